@@ -1,0 +1,54 @@
+"""The frame catalogue (``frames/catalogue.toml``) and question templates (``frames/questions.toml``).
+
+Read once per process; the files are the only place frame names and
+robot-facing wording live, so the engine stays free of domain words.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+from . import config
+from .errors import ConfigError
+
+
+@dataclass(frozen=True)
+class FrameInfo:
+    name: str  # the FrameNet name, e.g. "Bringing"
+    kind: str  # "action", "informational" or "unsupported"
+    label: str  # how the robot names the task to a person
+    gloss: str = ""
+    lexical_units: tuple[str, ...] = ()
+    reason: str = ""
+
+
+def read_toml(path: Path) -> dict[str, Any]:
+    try:
+        with open(path, "rb") as fh:
+            return tomllib.load(fh)
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: not found") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ConfigError(f"{path}: {err}") from None
+
+
+@lru_cache(maxsize=4)
+def frames(path: Path | None = None) -> dict[str, FrameInfo]:
+    """All frames of the catalogue, by FrameNet name."""
+    data = read_toml(path or config.frames_dir() / "catalogue.toml").get("frames", {})
+    return {
+        name: FrameInfo(name, spec.get("kind", "action"), spec.get("name", name.lower()),
+                        spec.get("gloss", ""), tuple(spec.get("lexical_units", ())), spec.get("reason", ""))
+        for name, spec in data.items()
+    }
+
+
+@lru_cache(maxsize=4)
+def questions(path: Path | None = None) -> dict[str, Any]:
+    """The question templates, as written in ``frames/questions.toml``."""
+    path = path or config.frames_dir() / "questions.toml"
+    return read_toml(path) if path.exists() else {}

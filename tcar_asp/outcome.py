@@ -1,0 +1,91 @@
+"""What one run of tcar-asp produces: status, tasks, dialogue, plan, answer, question, explanation.
+
+Shared by the logic program (which decides the status), the dialogue (which
+asks and folds answers back in) and the command line (which prints it as the
+JSON of CONTRACT.md section 3 and exits with section 4's status).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from .errors import STATUS_EXIT
+from .tasks import Task
+
+STATUSES = tuple(STATUS_EXIT)
+
+
+@dataclass
+class Question:
+    """A pending question and what it is about, so an answer can be folded back in.
+
+    ``kind`` is one of ``missing`` (a required frame element nobody gave),
+    ``which`` (a referent matching several individuals; ``candidates`` are
+    their IRIs), ``confirm`` (verify a low-confidence task type), ``suggest``
+    (is this task similar to ``frame``?), ``clarify`` (a suggestion spelt out),
+    ``teach`` (ask for the steps of an unknown composite task).
+    """
+
+    kind: str
+    text: str
+    task: int | None = None  # index into Outcome.tasks
+    role: str | None = None
+    frame: str | None = None
+    candidates: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Step:
+    action: str
+    args: list[str]
+
+    def to_json(self) -> dict[str, Any]:
+        return {"action": self.action, "args": list(self.args)}
+
+
+@dataclass
+class Hints:
+    """What the dialogue has learnt, handed back to the logic program on the next solve.
+
+    Keys are (task index, role).  ``arguments`` are words the human supplied,
+    ``referents`` individuals the human chose, ``frames`` task types the
+    human confirmed or chose.
+    """
+
+    arguments: dict[tuple[int, str], str] = field(default_factory=dict)
+    referents: dict[tuple[int, str], str] = field(default_factory=dict)
+    frames: dict[int, str] = field(default_factory=dict)
+
+
+@dataclass
+class Outcome:
+    instruction: str
+    status: str
+    tasks: list[Task] = field(default_factory=list)
+    dialogue: list[dict[str, str]] = field(default_factory=list)
+    plan: list[Step] = field(default_factory=list)
+    answer: str | None = None
+    question: Question | None = None
+    explanation: str | None = None
+    #: Things the robot tells the user on the way (Algorithm 1 corrections, inferred arguments).
+    notes: list[str] = field(default_factory=list)
+    #: The fluents true after the plan, as (name, args) pairs, for ``--commit``.
+    final_state: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
+
+    @property
+    def exit_code(self) -> int:
+        return STATUS_EXIT[self.status]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "instruction": self.instruction,
+            "status": self.status,
+            "tasks": [t.to_json() for t in self.tasks],
+            "dialogue": list(self.dialogue),
+            "plan": [s.to_json() for s in self.plan],
+            "answer": self.answer,
+            "question": self.question.text if self.question else None,
+            "explanation": self.explanation,
+            "notes": list(self.notes),
+        }

@@ -1,0 +1,65 @@
+"""The parsed-task model that flows from the parser to the logic program and the dialogue.
+
+A :class:`Task` is one frame instance found in an instruction, with its
+arguments as spans of the instruction's tokens.  Its JSON form is the one of
+CONTRACT.md section 3 (``frame``, ``lexical_unit``, ``confidence``,
+``arguments``); ``entities`` are added once a world has grounded them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+
+@dataclass
+class Argument:
+    """A frame element: its role, its words, and the word that carries its meaning."""
+
+    role: str
+    text: str
+    start: int = -1  # first token index in the instruction; -1 when supplied by dialogue
+    end: int = -1  # one past the last token
+    head: str = ""  # the semantic head ("mug" of "the red mug"), lower-cased lemma or word
+    confidence: float = 1.0
+    source: str = "instruction"  # "instruction", "dialogue" or "world"
+
+
+@dataclass
+class Task:
+    """One task (frame instance) of an instruction."""
+
+    frame: str
+    lexical_unit: str
+    confidence: float
+    arguments: list[Argument] = field(default_factory=list)
+    lu_start: int = -1
+    lu_end: int = -1
+    #: Other frame readings of the same lexical unit with their probabilities, best first.
+    alternatives: list[tuple[str, float]] = field(default_factory=list)
+    entities: dict[str, str] = field(default_factory=dict)
+
+    def argument(self, role: str) -> Argument | None:
+        return next((a for a in self.arguments if a.role == role), None)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "frame": self.frame,
+            "lexical_unit": self.lexical_unit,
+            "confidence": round(float(self.confidence), 4),
+            "arguments": {a.role: a.text for a in self.arguments},
+            "entities": dict(self.entities),
+        }
+
+
+@dataclass
+class ParsedInstruction:
+    """An instruction with its tokens and the tasks found in it, in the order spoken."""
+
+    text: str
+    tokens: list[str]
+    tasks: list[Task]
+    lemmas: list[str] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"instruction": self.text, "tasks": [t.to_json() for t in self.tasks]}
