@@ -1,0 +1,124 @@
+"""IOB sequence tagging with linear-chain CRFs (crfsuite), and the choice of their regularization.
+
+The regularization weights c1 (L1) and c2 (L2) are picked by cross-validation
+over the training sentences handed in, so an evaluation that trains on its
+training folds never sees its test fold while tuning.
+"""
+
+from __future__ import annotations
+
+import random
+import warnings
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+import sklearn_crfsuite
+
+Span = tuple[int, int, str]  # start, end (exclusive), label
+OUTSIDE = "O"
+#: (c1, c2) pairs tried when tuning; crfsuite's lbfgs with elastic-net regularization.
+GRID = ((0.0, 0.05), (0.05, 0.05), (0.1, 0.01), (0.1, 0.1), (0.2, 0.05), (0.05, 0.3))
+DEFAULT_C = (0.1, 0.05)
+MAX_ITERATIONS = 120
+
+
+def to_iob(length: int, spans: Sequence[Span]) -> list[str]:
+    """IOB tags for non-overlapping spans; a span overlapping an earlier one is dropped."""
+    tags = [OUTSIDE] * length
+    for start, end, label in spans:
+        if start < 0 or end > length or start >= end or any(t != OUTSIDE for t in tags[start:end]):
+            continue
+        tags[start] = f"B-{label}"
+        for k in range(start + 1, end):
+            tags[k] = f"I-{label}"
+    return tags
+
+
+def from_iob(tags: Sequence[str]) -> list[Span]:
+    """Spans of an IOB sequence; an I- without a matching open span starts one."""
+    spans: list[Span] = []
+    start, label = -1, ""
+    for i, tag in enumerate(list(tags) + [OUTSIDE]):
+        kind, _, lab = tag.partition("-")
+        if start >= 0 and (kind != "I" or lab != label):
+            spans.append((start, i, label))
+            start = -1
+        if kind == "B" or (kind == "I" and start < 0):
+            start, label = i, lab
+    return spans
+
+
+def span_probability(marginals: Sequence[dict[str, float]], start: int, end: int, label: str) -> float:
+    """Mean marginal probability of the tags that make up the span (B- then I-)."""
+    probs = [marginals[start].get(f"B-{label}", 0.0)]
+    probs += [marginals[k].get(f"I-{label}", 0.0) for k in range(start + 1, end)]
+    return sum(probs) / len(probs)
+
+
+def prf(gold: int, predicted: int, correct: int) -> dict[str, float]:
+    p = correct / predicted if predicted else 0.0
+    r = correct / gold if gold else 0.0
+    return {"precision": p, "recall": r, "f1": 2 * p * r / (p + r) if p + r else 0.0}
+
+
+def span_f1(gold: Sequence[Sequence[str]], predicted: Sequence[Sequence[str]]) -> float:
+    g = [set(from_iob(t)) for t in gold]
+    p = [set(from_iob(t)) for t in predicted]
+    return prf(sum(map(len, g)), sum(map(len, p)), sum(len(a & b) for a, b in zip(g, p)))["f1"]
+
+
+@dataclass
+class Tagger:
+    """A trained CRF and the regularization it was trained with."""
+
+    crf: Any
+    c1: float
+    c2: float
+
+    def tags(self, x: list[dict]) -> list[str]:
+        return list(self.crf.predict_single(x)) if x else []
+
+    def marginals(self, x: list[dict]) -> list[dict[str, float]]:
+        return list(self.crf.predict_marginals_single(x)) if x else []
+
+
+def fit_crf(xs: list[list[dict]], ys: list[list[str]], c1: float, c2: float) -> Tagger:
+    crf = sklearn_crfsuite.CRF(algorithm="lbfgs", c1=c1, c2=c2, max_iterations=MAX_ITERATIONS,
+                               all_possible_transitions=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        crf.fit(xs, ys)
+    return Tagger(crf, c1, c2)
+
+
+def folds(n: int, k: int, seed: int, groups: Sequence[Any] | None = None) -> list[list[int]]:
+    """k disjoint index lists; items sharing a group (one command's frames) stay together."""
+    keys = list(dict.fromkeys(groups)) if groups is not None else list(range(n))
+    random.Random(seed).shuffle(keys)
+    slot = {key: i % k for i, key in enumerate(keys)}
+    out: list[list[int]] = [[] for _ in range(k)]
+    for i in range(n):
+        out[slot[groups[i] if groups is not None else i]].append(i)
+    return out
+
+
+def tune_crf(xs: list[list[dict]], ys: list[list[str]], groups: Sequence[Any] | None = None,
+             k: int = 3, seed: int = 0, grid: Sequence[tuple[float, float]] = GRID,
+             score: Callable[[list, list], float] = span_f1, tick: Callable[[], None] | None = None) -> Tagger:
+    """Pick (c1, c2) by k-fold cross-validation on the given data, then fit on all of it."""
+    parts = folds(len(xs), k, seed, groups)
+    best, best_score = DEFAULT_C, -1.0
+    for c1, c2 in grid:
+        gold, pred = [], []
+        for held in parts:
+            held_set = set(held)
+            train = [i for i in range(len(xs)) if i not in held_set]
+            tagger = fit_crf([xs[i] for i in train], [ys[i] for i in train], c1, c2)
+            gold += [ys[i] for i in held]
+            pred += [tagger.tags(xs[i]) for i in held]
+        s = score(gold, pred)
+        if s > best_score + 1e-9:
+            best, best_score = (c1, c2), s
+        if tick:
+            tick()
+    return fit_crf(xs, ys, *best)
