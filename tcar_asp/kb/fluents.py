@@ -1,17 +1,25 @@
-"""The translation of a world graph into ASP facts, declared by SPARQL files under ``kb/fluents/``.
+"""The translation between a world graph and the planner's facts, declared by SPARQL files under ``kb/fluents/``.
 
 Each ``NAME.rq`` file is one SELECT query whose rows become facts of the
-predicate NAME, arguments in the order of the SELECT variables.  A header of
-``#@ key: value`` comment lines says how:
+predicate NAME, arguments in the order of the SELECT variables.  The queries
+run over the world plus ``kb/vocab.ttl`` (so ``isa`` is closed under the
+vocabulary's subclass axioms).  A header of ``#@ key: value`` comment lines
+says how (see :mod:`tcar_asp.kb.declared` for long values):
 
     #@ kind: fluent      rows are initial-state fluents: init(NAME(a, b))
     #@ kind: static      rows are static facts: NAME(a, b)  (the default)
     #@ const: ?var       values of ?var become ASP constants (IRI local name,
                          lower-cased) instead of strings
+    #@ literal: ?var     on write-back, values of ?var are literals, not IRIs
+    #@ add: CONSTRUCT …  on write-back, the triples that make a fluent true
+    #@ remove: CONSTRUCT …  on write-back, the triples that make it false
 
-IRIs and literals become clingo strings, integers numbers; they are built as
-clingo symbols, never spliced into program text.  Adding a world property and
-a fluent is adding one ``.rq`` file: no Python changes.
+The write-back templates run with the SELECT variables bound to the fluent's
+arguments; what they add goes through the world laws (``kb/laws``), so the
+newer fact replaces what it contradicts.  IRIs and literals become clingo
+strings, integers numbers; they are built as clingo symbols, never spliced
+into program text.  Adding a world property and a fluent is adding one
+``.rq`` file: no Python changes.
 """
 
 from __future__ import annotations
@@ -20,17 +28,26 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING, Iterable, Sequence
 
 import clingo
 from rdflib import Literal, URIRef
 from rdflib.namespace import XSD
 
 from .. import config
-from ..errors import ConfigError
-from .world import World
+from ..errors import ConfigError, InputError
+from .declared import local_name, read_headers, variables
+from .view import Row, Triple, View, bind_values, body
 
-_HEADER = re.compile(r"^#@\s*(\w+)\s*:\s*(.*?)\s*$")
+if TYPE_CHECKING:
+    from .world import World
+
+#: A fluent atom as the planner hands it back: ("hasobject", (holder_iri, object_iri)).
+Atom = tuple[str, tuple[str, ...]]
+
 _CONST = re.compile(r"^[a-z][A-Za-z0-9_]*$")
+_IRI = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:[^\s<>\"{}|^`\\]*$")
+_INTEGERS = frozenset(str(t) for t in (XSD.integer, XSD.int, XSD.long, XSD.short, XSD.nonNegativeInteger))
 
 
 @dataclass(frozen=True)
@@ -40,24 +57,30 @@ class FluentMapping:
     query: str
     consts: frozenset[str]
     path: Path
+    literals: frozenset[str] = frozenset()
+    add: tuple[str, ...] = ()
+    remove: tuple[str, ...] = ()
 
 
 def _read_mapping(path: Path) -> FluentMapping:
     text = path.read_text(encoding="utf-8")
-    meta: dict[str, list[str]] = {}
-    for line in text.splitlines():
-        m = _HEADER.match(line.strip())
-        if m:
-            meta.setdefault(m.group(1), []).append(m.group(2))
+    meta = read_headers(text, path)
     kind = (meta.get("kind") or ["static"])[0]
     if kind not in ("fluent", "static"):
         raise ConfigError(f"{path}: kind must be 'fluent' or 'static', not {kind!r}")
-    consts = frozenset(v.lstrip("?") for vals in meta.get("const", []) for v in vals.split())
-    return FluentMapping(path.stem, kind, text, consts, path)
+    if not re.search(r"\bSELECT\b", body(text), re.IGNORECASE):
+        raise ConfigError(f"{path}: a fluent mapping is one SELECT query")
+    return FluentMapping(
+        path.stem, kind, text,
+        consts=frozenset().union(*map(variables, meta.get("const", []))),
+        path=path,
+        literals=frozenset().union(*map(variables, meta.get("literal", []))),
+        add=tuple(meta.get("add", [])), remove=tuple(meta.get("remove", [])))
 
 
 @lru_cache(maxsize=8)
 def mappings(directory: Path | None = None) -> tuple[FluentMapping, ...]:
+    """The fluent mappings in ``kb/fluents`` (or ``directory``), by file name."""
     directory = directory or config.kb_dir() / "fluents"
     files = sorted(directory.glob("*.rq"))
     if not files:
@@ -65,33 +88,166 @@ def mappings(directory: Path | None = None) -> tuple[FluentMapping, ...]:
     return tuple(_read_mapping(p) for p in files)
 
 
-def local_name(iri: str) -> str:
-    return re.split(r"[#/]", iri.rstrip("/#"))[-1]
+def _select(view: View, mp: FluentMapping) -> tuple[list[str], list[Row]]:
+    """The mapping's rows, each once: facts are a set, whatever the engine's paths repeat."""
+    try:
+        names, rows = view.select(mp.query)
+    except InputError as err:  # a broken mapping file is the installation's fault, not the user's
+        raise ConfigError(f"{mp.path}: {err}") from None
+    return names, list(dict.fromkeys(rows))
 
 
-def _symbol(value, as_const: bool) -> clingo.Symbol:
+def world_rows(world: "World", directory: Path | None = None) -> dict[str, tuple[list[str], list[Row]]]:
+    """Every mapping's (variables, rows) on ``world``: the facts before they become symbols."""
+    view = world.view()
+    return {mp.name: _select(view, mp) for mp in mappings(directory)}
+
+
+class _Symbols:
+    """Engine terms to clingo symbols, each distinct term converted once (a big world repeats most terms)."""
+
+    def __init__(self, describe) -> None:
+        self._describe = describe
+        self._cache: tuple[dict, dict] = ({}, {})
+
+    def rows(self, rows: Iterable[tuple], flags: Sequence[bool]) -> list[list[clingo.Symbol]]:
+        """Each row's symbols, leaving out rows with an unbound column (no fact)."""
+        caches = [self._cache[f] for f in flags]
+        describe, out = self._describe, []
+        for row in rows:
+            args = []
+            for value, cache, as_const in zip(row, caches, flags):
+                sym = cache.get(value)
+                if sym is None:
+                    if value is None:
+                        break
+                    sym = cache[value] = _symbol(*describe(value), as_const)
+                args.append(sym)
+            else:
+                out.append(args)
+        return out
+
+
+def _symbol(text: str, is_iri: bool, datatype: str | None, as_const: bool) -> clingo.Symbol:
     if as_const:
-        name = local_name(str(value)).lower() if isinstance(value, URIRef) else str(value).lower()
+        name = (local_name(text) if is_iri else text).lower()
         if _CONST.match(name):
             return clingo.Function(name)
-    if isinstance(value, Literal) and value.datatype in (XSD.integer, XSD.int, XSD.long):
+    if datatype in _INTEGERS:
         try:
-            return clingo.Number(int(value))
-        except (TypeError, ValueError):
+            return clingo.Number(int(text))
+        except ValueError:
             pass
-    return clingo.String(str(value))
+    return clingo.String(text)
 
 
-def world_facts(world: World, directory: Path | None = None) -> list[clingo.Symbol]:
+def world_facts(world: "World", directory: Path | None = None) -> list[clingo.Symbol]:
     """All facts the mappings derive from ``world``, as clingo symbols."""
     facts: list[clingo.Symbol] = []
+    view = world.view()
+    function = clingo.Function
+    symbols = None
     for mp in mappings(directory):
-        result = world.query(mp.query)
-        names = [str(v) for v in result.vars]
-        for row in result:
-            args = [_symbol(val, name in mp.consts) for name, val in zip(names, row) if val is not None]
-            if len(args) != len(names):
-                continue  # an unbound column: no fact
-            atom = clingo.Function(mp.name, args)
-            facts.append(clingo.Function("init", [atom]) if mp.kind == "fluent" else atom)
+        try:
+            names, rows, describe = view.select_native(mp.query)
+        except InputError as err:
+            raise ConfigError(f"{mp.path}: {err}") from None
+        symbols = symbols or _Symbols(describe)
+        atoms = [function(mp.name, args) for args in
+                 symbols.rows(dict.fromkeys(rows), [name in mp.consts for name in names])]
+        facts.extend([function("init", (a,)) for a in atoms] if mp.kind == "fluent" else atoms)
     return facts
+
+
+def _fluent_mappings(directory: Path | None) -> dict[str, FluentMapping]:
+    return {mp.name: mp for mp in mappings(directory) if mp.kind == "fluent"}
+
+
+def current_fluents(view: View, directory: Path | None = None) -> dict[str, tuple[list[str], set[tuple[str, ...]]]]:
+    """Each fluent mapping's variables and its atoms' arguments (as strings) in ``view``."""
+    out = {}
+    for name, mp in _fluent_mappings(directory).items():
+        names, rows = _select(view, mp)
+        out[name] = (names, {tuple(str(v) for v in row) for row in rows if None not in row})
+    return out
+
+
+def world_fluents(world: "World", directory: Path | None = None) -> set[Atom]:
+    """The world's fluent atoms, in the form :meth:`World.apply_state` takes."""
+    return {(name, args) for name, (_, atoms) in current_fluents(world.view(), directory).items()
+            for args in atoms}
+
+
+def _arg_text(value) -> str:
+    """A fluent argument as the planner may give it (str, rdflib term or clingo symbol) as a string."""
+    if isinstance(value, clingo.Symbol):
+        if value.type == clingo.SymbolType.String:
+            return value.string
+        if value.type == clingo.SymbolType.Number:
+            return str(value.number)
+        return str(value)
+    return str(value)
+
+
+def _normalise(fluents: Iterable[Atom | clingo.Symbol]) -> set[Atom]:
+    out = set()
+    for item in fluents:
+        if isinstance(item, clingo.Symbol):  # init(f(..)) or f(..)
+            if item.name == "init" and len(item.arguments) == 1:
+                item = item.arguments[0]
+            item = (item.name, tuple(item.arguments))
+        try:
+            name, args = item
+        except (TypeError, ValueError):
+            raise InputError(f"a fluent is (name, args), not {item!r}") from None
+        out.add((str(name), tuple(_arg_text(a) for a in args)))
+    return out
+
+
+def _term(mp: FluentMapping, var: str, text: str):
+    if var in mp.literals:
+        return Literal(text)
+    if not _IRI.match(text):
+        raise InputError(f"fluent {mp.name}: argument ?{var} must be an IRI, not {text!r}")
+    return URIRef(text)
+
+
+def _instantiate(view: View, mp: FluentMapping, templates: Sequence[str], names: list[str],
+                 atoms: Iterable[tuple[str, ...]], what: str) -> set[Triple]:
+    rows = []
+    for args in atoms:
+        if len(args) != len(names):
+            raise InputError(f"fluent {mp.name} takes {len(names)} arguments, not {len(args)}: {args}")
+        rows.append(tuple(_term(mp, var, a) for var, a in zip(names, args)))
+    if not rows:
+        return set()
+    if not templates:
+        raise ConfigError(f"{mp.path}: no '#@ {what}:' template, so the world cannot record this change of {mp.name}")
+    triples: set[Triple] = set()
+    for template in templates:
+        query = bind_values(template, names, rows)
+        if query:
+            try:
+                triples |= view.construct(query)
+            except InputError as err:
+                raise ConfigError(f"{mp.path}: '#@ {what}:' template: {err}") from None
+    return triples
+
+
+def state_update(view: View, fluents: Iterable[Atom | clingo.Symbol],
+                 directory: Path | None = None) -> tuple[set[Triple], set[Triple]]:
+    """The triples to remove and to add so that ``view``'s fluents become exactly ``fluents``.
+
+    Names without a fluent mapping (atoms the rules derive, such as
+    near_device) are ignored: the world records only what the mappings read.
+    """
+    target = _normalise(fluents)
+    maps = _fluent_mappings(directory)
+    remove: set[Triple] = set()
+    add: set[Triple] = set()
+    for name, (names, now) in current_fluents(view, directory).items():
+        wanted = {args for n, args in target if n == name}
+        mp = maps[name]
+        remove |= _instantiate(view, mp, mp.remove, names, now - wanted, "remove")
+        add |= _instantiate(view, mp, mp.add, names, wanted - now, "add")
+    return remove, add

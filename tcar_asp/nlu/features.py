@@ -50,6 +50,21 @@ def lexicon_matches(lemmas: Sequence[str]) -> list[list[tuple[str, str]]]:
     return marks
 
 
+def unit_extent(lemmas: Sequence[str], start: int, end: int, frame: str) -> tuple[int, int]:
+    """Widen a detected span to the catalogue's multi-word unit of that frame it is part of ("pick" -> "pick up")."""
+    best = (start, end)
+    for unit, frames in lexicon().items():
+        n = len(unit)
+        if n < 2 or frame not in frames:
+            continue
+        for i in range(max(0, start - n + 1), min(end, len(lemmas) - n + 1)):
+            if tuple(lemmas[i:i + n]) == unit:
+                cand = (min(start, i), max(end, i + n))
+                if cand[1] - cand[0] > best[1] - best[0]:
+                    best = cand
+    return best
+
+
 def _lemma(tok) -> str:
     return (tok.lemma_ or tok.lower_).lower()
 
@@ -58,7 +73,7 @@ def governing_verb(tok):
     """The nearest verbal ancestor (or the token itself), and the dependency labels climbed to reach it."""
     path = []
     cur = tok
-    while cur.pos_ not in VERBAL and cur.head is not cur:
+    while cur.pos_ not in VERBAL and cur.head.i != cur.i:
         path.append(cur.dep_)
         cur = cur.head
     return cur, path
@@ -138,10 +153,6 @@ def token_features(doc) -> list[Features]:
     return feats
 
 
-def _descendants(tok, within: range | None = None):
-    return [t for t in tok.subtree if t is not tok and (within is None or t.i in within)]
-
-
 def span_root(doc, start: int, end: int):
     """The token of doc[start:end] whose head lies outside the span."""
     return doc[start:end].root
@@ -166,6 +177,36 @@ def semantic_head(doc, start: int, end: int) -> int:
     return cur.i
 
 
+def constituent(tok, anchor):
+    """The dependent of ``anchor`` whose subtree holds ``tok`` (None outside it): the phrase a role fills."""
+    cur = tok
+    while cur.head.i != cur.i:
+        if cur.head.i == anchor.i:
+            return cur
+        cur = cur.head
+    return None
+
+
+def constituent_features(tok, anchor, lemmas: Sequence[str], prefix: str, frame: str = "") -> Features:
+    """Which phrase of ``anchor`` the token lies in, what introduces it, and whether it starts or ends it."""
+    c = constituent(tok, anchor)
+    if c is None:
+        return {f"{prefix}.none": 1.0}
+    first = lemmas[c.left_edge.i]
+    f: Features = {f"{prefix}.dep": c.dep_, f"{prefix}.lemma": lemmas[c.i], f"{prefix}.first": first,
+                   f"{prefix}.dep|first": f"{c.dep_}|{first}"}
+    if tok.i == c.left_edge.i:
+        f[f"{prefix}.left"] = 1.0
+    if tok.i == c.right_edge.i:
+        f[f"{prefix}.right"] = 1.0
+    if tok.i == c.i:
+        f[f"{prefix}.is_head"] = 1.0
+    if frame:
+        f[f"{prefix}.frame|dep|first"] = f"{frame}|{c.dep_}|{first}"
+        f[f"{prefix}.frame|lemma"] = f"{frame}|{lemmas[c.i]}"
+    return f
+
+
 def predicate_features(doc, base: list[Features], lu: tuple[int, int], frame: str,
                        predicates: Sequence[tuple[int, int]]) -> list[Features]:
     """Token features relative to one frame instance (target), the standard SRL setup.
@@ -176,6 +217,7 @@ def predicate_features(doc, base: list[Features], lu: tuple[int, int], frame: st
     start, end = lu
     target = span_root(doc, start, end)
     starts = sorted({p[0] for p in predicates} | {start})
+    lemmas = [b["lemma"] for b in base]
     out = []
     for tok, f in zip(doc, base):
         i = tok.i
@@ -196,6 +238,7 @@ def predicate_features(doc, base: list[Features], lu: tuple[int, int], frame: st
         })
         if rel != "in":
             g["frame|rel|w"] = f"{frame}|{rel}|{tok.lower_}"
+            g.update(constituent_features(tok, target, lemmas, "const", frame))
         out.append(g)
     return out
 
@@ -216,7 +259,7 @@ def sentence_features(doc, base: list[Features], lu: tuple[int, int],
     for bi_frame in (k for k in base[start] if k.startswith("lex.")):
         f[bi_frame] = 1.0
         f[f"lu|{bi_frame}"] = lu_lemma
-    f["lu.head"] = _lemma(root.head) if root.head is not root else "ROOT"
+    f["lu.head"] = _lemma(root.head) if root.head.i != root.i else "ROOT"
     for side, j in (("prev", start - 1), ("next", end)):
         if 0 <= j < len(doc):
             f[f"{side}.lemma"] = lemmas[j]
@@ -239,4 +282,63 @@ def sentence_features(doc, base: list[Features], lu: tuple[int, int],
     for p in others:
         side = "before" if p[0] < start else "after"
         f[f"pred.{side}:{' '.join(lemmas[p[0]:p[1]])}"] = 1.0
+    return f
+
+
+def argument_type_features(doc, base: list[Features]) -> list[Features]:
+    """Token features for tagging roles with no frame given: the governing verb stands in for it."""
+    lemmas = [b["lemma"] for b in base]
+    out = []
+    for tok, f in zip(doc, base):
+        verb, _ = governing_verb(tok)
+        g = dict(f)
+        rel = "self" if verb.i == tok.i else "before" if tok.i < verb.i else "after"
+        gl = f["gov.lemma"]
+        g.update({"gov.rel": rel, "gov|dep": f"{gl}|{tok.dep_}", "gov|w": f"{gl}|{tok.lower_}",
+                  "gov|rel": f"{gl}|{rel}", "gov|path": f"{gl}|{f['gov.path']}",
+                  "path.verb": dep_path(tok, verb)})
+        if verb.i != tok.i:
+            g.update(constituent_features(tok, verb, lemmas, "vconst", gl))
+        out.append(g)
+    return out
+
+
+def role_features(doc, base: list[Features], start: int, end: int, anchor_span: tuple[int, int],
+                  frame: str = "") -> Features:
+    """Features of one argument span for choosing its role, relative to its predicate.
+
+    ``anchor_span`` is the frame's lexical unit, or (with no frame) the span's
+    governing verb; the role then depends on that verb's lemma and the frames
+    the catalogue lets it evoke.
+    """
+    lemmas = [b["lemma"] for b in base]
+    anchor = span_root(doc, *anchor_span)
+    root = span_root(doc, start, end)
+    head = semantic_head(doc, start, end)
+    first = lemmas[start]
+    rel = "before" if end <= anchor_span[0] else "after" if start >= anchor_span[1] else "in"
+    c = constituent(root, anchor)
+    cdep = c.dep_ if c is not None else "none"
+    path = dep_path(root, anchor)
+    alemma = " ".join(lemmas[anchor_span[0]:anchor_span[1]])
+    f: Features = {
+        "bias": 1.0, "first": first, "first.pos": doc[start].pos_, "head": lemmas[head],
+        "head.pos": doc[head].pos_, "root.dep": root.dep_, "root": lemmas[root.i], "last": lemmas[end - 1],
+        "len": _bucket(end - start), "rel": rel, "path": path, "const.dep": cdep,
+        "const.dep|first": f"{cdep}|{first}", "dist": _bucket(start - anchor_span[1] if rel == "after"
+                                                             else anchor_span[0] - end),
+        "anchor": alemma, "anchor|first": f"{alemma}|{first}", "anchor|rel": f"{alemma}|{rel}",
+        "anchor|const": f"{alemma}|{cdep}", "anchor|head": f"{alemma}|{lemmas[head]}",
+        "first|head": f"{first}|{lemmas[head]}",
+    }
+    if start > 0:
+        f["prev"] = lemmas[start - 1]
+    if end < len(doc):
+        f["next"] = lemmas[end]
+    contexts = [frame] if frame else sorted({k.split(":", 1)[1] for k in base[anchor.i] if k.startswith("lex.")})
+    for fr in contexts:
+        for key in ("first", "head", "rel", "path", "const.dep", "const.dep|first", "root.dep", "first.pos"):
+            f[f"{fr}|{key}"] = f[key]
+        f[f"{fr}|rel|first"] = f"{rel}|{first}"
+        f[f"{fr}|rel|const"] = f"{rel}|{cdep}"
     return f

@@ -1,0 +1,108 @@
+; The robot's actions in PDDL: the twin of rules/domain.lp, for PDDL planners and
+; plan validation.  tests/logic/test_pddl.py checks that both give plans of the
+; same length on sample problems, and replays clingo's plans against these effects.
+; An action whose ASP twin takes fewer arguments is named ASPNAME or ASPNAME__VARIANT;
+; the ASP arguments are, in order, a subsequence of the PDDL parameters.
+; Helper fluents that ASP derives instead of storing: handempty (no holds),
+; accessible/inaccessible (an openable is open or not), not_on (a device is not on).
+(define (domain tcar-home)
+  (:requirements :strips)
+  (:constants s_on s_off s_open s_closed)
+  (:predicates
+    (at_robot ?p) (holds ?o) (hasobject ?h ?o) (current_state ?d ?s)
+    (handempty) (accessible ?h) (inaccessible ?h) (not_on ?d)
+    (found ?x) (seen ?x) (inspected ?x) (following ?x) (turned ?d)
+    (reach ?p ?q) (is_object ?o) (is_support ?h) (is_furniture ?h) (is_person ?h)
+    (is_openable ?d) (is_device ?d) (is_target ?x) (is_direction ?d))
+
+  (:action move
+    :parameters (?from ?to)
+    :precondition (and (at_robot ?from) (reach ?from ?to))
+    :effect (and (at_robot ?to) (not (at_robot ?from))))
+
+  (:action pick
+    :parameters (?o ?h)
+    :precondition (and (is_object ?o) (is_support ?h) (at_robot ?h) (hasobject ?h ?o) (handempty) (accessible ?h))
+    :effect (and (holds ?o) (not (hasobject ?h ?o)) (not (handempty))))
+
+  (:action put
+    :parameters (?o ?h)
+    :precondition (and (is_object ?o) (is_furniture ?h) (at_robot ?h) (holds ?o) (accessible ?h))
+    :effect (and (hasobject ?h ?o) (not (holds ?o)) (handempty)))
+
+  (:action hand
+    :parameters (?o ?h)
+    :precondition (and (is_object ?o) (is_person ?h) (at_robot ?h) (holds ?o))
+    :effect (and (hasobject ?h ?o) (not (holds ?o)) (handempty)))
+
+  (:action open
+    :parameters (?d)
+    :precondition (and (is_openable ?d) (at_robot ?d) (inaccessible ?d))
+    :effect (and (accessible ?d) (not (inaccessible ?d))
+                 (current_state ?d s_open) (not (current_state ?d s_closed))))
+
+  (:action close
+    :parameters (?d)
+    :precondition (and (is_openable ?d) (at_robot ?d) (accessible ?d))
+    :effect (and (inaccessible ?d) (not (accessible ?d))
+                 (current_state ?d s_closed) (not (current_state ?d s_open))))
+
+  (:action switch_on
+    :parameters (?d)
+    :precondition (and (is_device ?d) (at_robot ?d) (not_on ?d))
+    :effect (and (current_state ?d s_on) (not (current_state ?d s_off)) (not (not_on ?d))))
+
+  (:action switch_off
+    :parameters (?d)
+    :precondition (and (is_device ?d) (at_robot ?d) (current_state ?d s_on))
+    :effect (and (current_state ?d s_off) (not (current_state ?d s_on)) (not_on ?d)))
+
+  (:action find__here
+    :parameters (?x)
+    :precondition (and (is_target ?x) (at_robot ?x))
+    :effect (found ?x))
+  (:action find__at
+    :parameters (?x ?h)
+    :precondition (and (is_target ?x) (at_robot ?h) (hasobject ?h ?x))
+    :effect (found ?x))
+  (:action find__held
+    :parameters (?x)
+    :precondition (and (is_target ?x) (holds ?x))
+    :effect (found ?x))
+
+  (:action look_at__here
+    :parameters (?x)
+    :precondition (and (is_target ?x) (at_robot ?x))
+    :effect (seen ?x))
+  (:action look_at__at
+    :parameters (?x ?h)
+    :precondition (and (is_target ?x) (at_robot ?h) (hasobject ?h ?x))
+    :effect (seen ?x))
+  (:action look_at__held
+    :parameters (?x)
+    :precondition (and (is_target ?x) (holds ?x))
+    :effect (seen ?x))
+
+  (:action inspect__here
+    :parameters (?x)
+    :precondition (and (is_target ?x) (at_robot ?x))
+    :effect (inspected ?x))
+  (:action inspect__at
+    :parameters (?x ?h)
+    :precondition (and (is_target ?x) (at_robot ?h) (hasobject ?h ?x))
+    :effect (inspected ?x))
+  (:action inspect__held
+    :parameters (?x)
+    :precondition (and (is_target ?x) (holds ?x))
+    :effect (inspected ?x))
+
+  (:action follow
+    :parameters (?h)
+    :precondition (and (is_person ?h) (at_robot ?h))
+    :effect (following ?h))
+
+  (:action turn
+    :parameters (?d)
+    :precondition (is_direction ?d)
+    :effect (turned ?d))
+)

@@ -1,0 +1,47 @@
+% =============================================================================
+% language.lp -- the words the grounding rules need to know (English).
+% Words are lower-cased strings; the driver gives each argument's lower-cased
+% word n-grams and head (see world.lp), never program text.
+% =============================================================================
+
+% Pronouns and elliptic references, with the kind of antecedent they take.
+pronoun("it", thing).    pronoun("them", thing).   pronoun("one", thing).
+pronoun("this", thing).  pronoun("that", thing).   pronoun("these", thing).
+pronoun("those", thing). pronoun("its", thing).    pronoun("ones", thing).
+pronoun("there", place). pronoun("thither", place).
+pronoun("him", person).  pronoun("her", person).
+
+% Words for the speaker (the world labels the speaker "me" as well).
+speaker_word("me").  speaker_word("i").  speaker_word("myself").
+speaker_word("us").  speaker_word("my").  speaker_word("here").
+
+% Literal arguments: words -> the value they stand for, per kind of slot.
+literal_word(state, "on", "on").          literal_word(state, "off", "off").
+literal_word(state, "open", "open").      literal_word(state, "closed", "closed").
+literal_word(state, "close", "closed").   literal_word(state, "down", "off").
+literal_word(state, "up", "on").
+literal_word(direction, "left", "left").  literal_word(direction, "right", "right").
+literal_word(direction, "around", "around"). literal_word(direction, "back", "around").
+literal_word(direction, "backwards", "around"). literal_word(direction, "round", "around").
+
+% Lexical units that say which state a task sets (Closure: "open"/"close").
+lu_state("Closure", "open", "open").
+lu_state("Closure", "close", "closed").
+lu_state("Closure", "shut", "closed").
+lu_state("Closure", "lower", "closed").
+lu_state("Change_operational_state", "activate", "on").
+lu_state("Change_operational_state", "start", "on").
+lu_state("Change_operational_state", "deactivate", "off").
+lu_state("Change_operational_state", "stop", "off").
+lu_state("Change_operational_state", "shut", "off").
+
+% Kinds of slot a pronoun kind can stand for.
+pronoun_fits(thing, thing).
+pronoun_fits(place, place).
+pronoun_fits(thing, place).   % "put the keys in the fridge and close it"
+pronoun_fits(person, person).
+
+% Words that name a class of the world vocabulary ("is the mug an object?").
+class_word("object", object).    class_word("thing", object).   class_word("device", device).
+class_word("furniture", furniture). class_word("room", room).    class_word("person", person).
+class_word("container", container). class_word("robot", robot).

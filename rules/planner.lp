@@ -1,0 +1,17 @@
+% =============================================================================
+% planner.lp -- the goal test of incremental planning (clingo's incmode scheme).
+% The driver plans task by task: it sets current(K) for the task being planned,
+% keeps the plan found for the earlier tasks (as assumptions) and raises the
+% horizon t until the query(t) constraint can be met: each task's plan is the
+% shortest one given the state the earlier tasks' plans led to.
+% =============================================================================
+
+#program base.
+#external current(K) : task(K).
+plan_task(K) :- act(K).
+#show plan_task/1.
+
+#program check(t).
+#external query(t).
+:- query(t), current(K), goal(K, G), not holds(G, t).
+:- query(t), current(K), goal_not(K, G), holds(G, t).

@@ -1,0 +1,133 @@
+% =============================================================================
+% report.lp -- what the robot says: the status, the pending question, the
+% explanation of an infeasible or not understood request, notes (Algorithm 1
+% corrections, inferred arguments) and answers to informational requests.
+% Messages are keys with arguments; the wording is in frames/questions.toml
+% ([explanations], [notes], [answers], [missing], [which], [names]).
+% Arguments: e(IRI) an individual (named as [names] says), w("words") words,
+% frame(F) a task type, reason(F) the catalogue's reason for an unsupported frame.
+% =============================================================================
+
+#program base.
+
+% ---- problems of the chosen readings ----
+problem(K, no_such, (w(W),))       :- chosen(K, F), error(K, F, no_such(S)), main_head(K, F, S, W).
+problem(K, Key, (e(E), w(W)))      :- chosen(K, F), error(K, F, wrong_kind(S, E)), kind_message(F, S, Key),
+                                      kind_word(K, F, S, W).
+problem(K, wrong_kind, (e(E), w(W), frame(F))) :- chosen(K, F), error(K, F, wrong_kind(S, E)),
+                                      not kind_message(F, S, _), kind_word(K, F, S, W).
+% "a table cannot be grasped": the word said, or for a pronoun a name of what it refers to
+kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, _)), lexical(K, F, S), main_head(K, F, S, W).
+kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, E)), not lexical(K, F, S), W = #min { L : label(E, L) }.
+problem(K, unsupported, (frame(F), reason(F))) :- chosen(K, F), error(K, F, unsupported).
+problem(K, unlocated, (e(O),)) :- act(K), goal(K, G), mentions(G, O), isa(O, object),
+                                  not init_state(hasobject(_, O)), not init_state(holds(O)).
+problem(K, static_conflict, (e(O),)) :- static_conflict(O), task(K), K = #min { K2 : assumed(K2, _) }.
+unknown(K) :- chosen(K, F), not known(F).
+unknown(K) :- task(K), not chosen(K, _).
+
+kind_message(F, theme, not_graspable)    :- slot_ok(F, theme, object).
+kind_message(F, device, not_device)      :- slot(F, device).
+kind_message(F, container, not_openable) :- slot(F, container).
+kind_message(F, cotheme, not_person)     :- slot(F, cotheme).
+kind_message("Giving", recipient, not_person).
+kind_message("Placing", goal, not_support).
+kind_message("Releasing", goal, not_support).
+
+% ---- questions: a missing required slot, or a referent matching several individuals ----
+ask_role(K, F, S, Role) :- missing(K, F, S), slot_role(F, S, Role, P),
+                           P = #min { P2 : slot_role(F, S, _, P2) }.
+asking(K, missing, Role) :- chosen(K, F), ask_role(K, F, S, Role).
+asking(K, which, Role) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role).
+candidate(K, Role, E) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role), cand(K, F, S, E).
+
+% ---- the status: not understood > infeasible > a question > answered/planned ----
+no_task :- not task(_).
+status(not_understood) :- no_task.
+status(not_understood) :- unknown(_).
+status(infeasible)     :- not no_task, not unknown(_), problem(_, _, _).
+status(needs_input)    :- not no_task, not unknown(_), not problem(_, _, _), asking(_, _, _).
+status(answered)       :- not no_task, not unknown(_), not problem(_, _, _), not asking(_, _, _), not act(_).
+status(planned)        :- not no_task, not unknown(_), not problem(_, _, _), not asking(_, _, _), act(_).
+
+explain(0, no_task, ()) :- no_task.
+explain(K, unknown_task, (frame(F),)) :- unknown(K), chosen(K, F).
+explain(K, unknown_task, (frame(F),)) :- unknown(K), not chosen(K, _), reading(K, F, W),
+                                         W = #max { W2 : reading(K, _, W2) }.
+explain(K, Key, Args) :- problem(K, Key, Args), not unknown(_).
+% the first question only (task order, then role)
+first_ask(K) :- asking(K, _, _), K = #min { K2 : asking(K2, _, _) }.
+question(K, Kind, Role) :- first_ask(K), asking(K, Kind, Role),
+                           Role = #min { R : asking(K, _, R) }.
+question_candidate(K, Role, E) :- question(K, which, Role), candidate(K, Role, E).
+
+% ---- notes: corrections (Algorithm 1) and what the world told ----
+prep(H, "in")   :- isa(H, container).
+prep(H, "on")   :- isa(H, furniture), not isa(H, container).
+prep(H, "in")   :- isa(H, room).
+prep(H, "with") :- isa(H, person).
+prep(H, "at")   :- place(H), not isa(H, furniture), not isa(H, room), not isa(H, person).
+
+% the instruction placed the theme where the world says it is not
+said_at(K, O, P) :- chosen(K, F), located_pair(F, T, S), val(K, F, S, P), value(K, F, T, O), spoken(K, F, S).
+note(K, wrong_place, (e(O), w(Q), e(H), w(R), e(P))) :-
+    said_at(K, O, P), not located(O, P), init(hasobject(H, O)), prep(H, Q), prep(P, R),
+    option(world_context), not touched(K, obj(O)).
+note(K, assumed_at, (e(O), w(R), e(P))) :-
+    said_at(K, O, P), assumed(K, hasobject(P, O)), init_state(hasobject(P, O)), not init(hasobject(P, O)),
+    prep(P, R), option(world_context).
+note(K, found_at, (e(O), w(Q), e(H))) :-
+    chosen(K, F), inferred(K, F, S, H), infer_holder(F, S, T), value(K, F, T, O), prep(H, Q),
+    not touched(K, obj(O)).
+note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, _), infer_speaker(F, S), value(K, F, theme, O).
+note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
+note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0.
+
+% ---- answers to informational frames ----
+answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E).
+answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, furniture),
+                                                prep(H, Q), in_room(H, R).
+answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q), not in_room(H, _).
+answer(K, with_person, (e(E), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, person).
+answer(K, with_robot, (e(E),)) :- answer_theme(K, E), init(holds(E)).
+answer(K, robot_place, (e(P),)) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)).
+answer(K, person_at, (e(E), w(Q), e(P), e(R))) :- answer_theme(K, E), person_at(E, P), P != R, prep(P, Q),
+                                                  room_of(P, R), not isa(P, room).
+answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), in_room(E, R), not person_at(E, _),
+                                   not isa(E, robot).
+answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), person_at(E, R), isa(R, room).
+answer(K, is_room, (e(E),)) :- answer_theme(K, E), isa(E, room).
+answered(K) :- answer(K, _, _).
+answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
+
+category_item(K, E, C) :- chosen(K, "Being_in_category"), chosen_value(K, item, E), chosen_value(K, category, C).
+in_category(K) :- category_item(K, E, C), label(E, C).
+in_category(K) :- category_item(K, E, C), isa(E, Cl), class_word(C, Cl).
+answer(K, is_a, (e(E), w(C))) :- category_item(K, E, C), in_category(K).
+answer(K, is_not_a, (e(E), w(C))) :- category_item(K, E, C), not in_category(K).
+
+% ---- how to name individuals the messages mention ----
+name_class(E, speaker) :- isa(E, speaker).
+name_class(E, person)  :- isa(E, person), not isa(E, speaker).
+name_class(E, self)    :- isa(E, robot).
+
+% ---- the individuals the tasks' arguments denote (Outcome.tasks[k].entities) ----
+entity(K, Role, V) :- chosen(K, F), fills(K, F, S, Role), value(K, F, S, V).
+entity(K, Role, V) :- chosen(K, F), inferred(K, F, S, V), slot_role(F, S, Role, P),
+                      P = #min { P2 : slot_role(F, S, _, P2) }.
+
+#show entity/3.
+#show status/1.
+#show chosen/2.
+#show question/3.
+#show question_candidate/3.
+#show explain/3.
+#show note/3.
+#show answer/3.
+#show name_class/2.
+#show act/1.
+% the world's fluents planning carries; the driver keeps the others as the world has them
+carried(F) :- rel_fluent(F).
+carried(B) :- overridden(B).
+#show carried/1.
+#show state(F, 0) : holds(F, 0).

@@ -1,0 +1,217 @@
+% =============================================================================
+% templates.lp -- the task templates (the paper's Table of templates), one block
+% per frame: what kind of frame it is, which frame elements fill which slot,
+% which slots are required and which the world can infer, and the assumed
+% initial atoms and goal atoms built from the slots' values.
+%
+%   frame_kind(Frame, action|informational|unsupported)
+%   slot_role(Frame, Slot, Role, Priority)   frame element Role fills Slot (lowest priority first)
+%   slot_ok(Frame, Slot, Class)              an individual of Class may fill Slot
+%   slot_kind(Frame, Slot, thing|place|person)  what a pronoun in Slot may refer back to
+%   literal(Frame, Slot, Kind)               Slot holds a literal (language.lp literal_word/3)
+%   required(Frame, Slot)                    a plan needs Slot: missing -> a question
+%   infer_holder(Frame, Slot, Theme)         Slot is where the world has Theme (world context)
+%   infer_speaker(Frame, Slot)               Slot defaults to the speaker (world context)
+%   infer_held(Frame, Slot)                  Slot defaults to what the robot holds (world context)
+%   located_pair(Frame, Theme, Where)        Theme is said to be at Where (Algorithm 1 checks it)
+%   assume(K, Frame, Atom)                   assumed initial atom of task K read as Frame
+%   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
+% value(K, Frame, Slot, V) is the slot's value (world.lp).
+% A new task type: a block here, its frame in frames/catalogue.toml, its
+% questions in frames/questions.toml.
+% =============================================================================
+
+% ---- Bringing(Theme, Goal, Beneficiary, Source): hasobject(source, theme) -> hasobject(goal, theme)
+frame_kind("Bringing", action).
+slot_role("Bringing", theme, "Theme", 1).
+slot_role("Bringing", recipient, "Beneficiary", 1).
+slot_role("Bringing", recipient, "Goal", 2).
+slot_role("Bringing", source, "Source", 1).
+slot_ok("Bringing", theme, object).
+slot_ok("Bringing", recipient, (person; furniture; room)).
+slot_ok("Bringing", source, (furniture; person; room)).
+slot_kind("Bringing", theme, thing).
+slot_kind("Bringing", recipient, (person; place)).
+slot_kind("Bringing", source, place).
+required("Bringing", (theme; recipient; source)).
+infer_holder("Bringing", source, theme).
+infer_speaker("Bringing", recipient).
+located_pair("Bringing", theme, source).
+assume(K, "Bringing", hasobject(S, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", source, S), not isa(S, room).
+goal(K, "Bringing", hasobject(G, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G), not isa(G, room).
+% brought to a room: the robot is in the room with it
+goal(K, "Bringing", holds(O))     :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G), isa(G, room).
+goal(K, "Bringing", at_robot(G))  :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G), isa(G, room).
+
+% ---- Taking(Theme, Source): hasobject(source, theme) -> holds(theme)
+frame_kind("Taking", action).
+slot_role("Taking", theme, "Theme", 1).
+slot_role("Taking", source, "Source", 1).
+slot_ok("Taking", theme, object).
+slot_ok("Taking", source, (furniture; person; room)).
+slot_kind("Taking", theme, thing).
+slot_kind("Taking", source, place).
+required("Taking", (theme; source)).
+infer_holder("Taking", source, theme).
+located_pair("Taking", theme, source).
+assume(K, "Taking", hasobject(S, O)) :- value(K, "Taking", theme, O), value(K, "Taking", source, S), not isa(S, room).
+goal(K, "Taking", holds(O)) :- value(K, "Taking", theme, O).
+
+% ---- Placing(Theme, Goal): holds(theme) -> hasobject(goal, theme)
+frame_kind("Placing", action).
+slot_role("Placing", theme, "Theme", 1).
+slot_role("Placing", goal, "Goal", 1).
+slot_ok("Placing", theme, object).
+slot_ok("Placing", goal, furniture).
+slot_kind("Placing", theme, thing).
+slot_kind("Placing", goal, place).
+required("Placing", (theme; goal)).
+assume(K, "Placing", holds(O)) :- value(K, "Placing", theme, O).
+goal(K, "Placing", hasobject(G, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G).
+
+% ---- Motion(Goal, Direction, Path, Theme): {} -> at_robot(goal)
+frame_kind("Motion", action).
+slot_role("Motion", goal, "Goal", 1).
+slot_role("Motion", goal, "Path", 2).
+slot_ok("Motion", goal, (room; furniture; device; openable; person)).
+slot_kind("Motion", goal, (place; person)).
+required("Motion", goal).
+goal(K, "Motion", at_robot(G)) :- value(K, "Motion", goal, G).
+
+% ---- Arriving(Goal, Path): {} -> at_robot(goal)
+frame_kind("Arriving", action).
+slot_role("Arriving", goal, "Goal", 1).
+slot_role("Arriving", goal, "Path", 2).
+slot_ok("Arriving", goal, (room; furniture; device; openable; person)).
+slot_kind("Arriving", goal, place).
+required("Arriving", goal).
+goal(K, "Arriving", at_robot(G)) :- value(K, "Arriving", goal, G).
+
+% ---- Change_operational_state(Device, Operational_state): near_device(device) -> current_state(device, state)
+frame_kind("Change_operational_state", action).
+slot_role("Change_operational_state", device, "Device", 1).
+slot_role("Change_operational_state", state, "Operational_state", 1).
+slot_ok("Change_operational_state", device, device).
+slot_kind("Change_operational_state", device, (thing; place)).
+literal("Change_operational_state", state, state).
+required("Change_operational_state", (device; state)).
+state_ok("Change_operational_state", ("on"; "off")).
+assume(K, "Change_operational_state", at_robot(D)) :- value(K, "Change_operational_state", device, D).
+goal(K, "Change_operational_state", current_state(D, S)) :-
+    value(K, "Change_operational_state", device, D), value(K, "Change_operational_state", state, S).
+
+% ---- Closure(Containing_object, Container_portal): the lexical unit says open or closed
+frame_kind("Closure", action).
+slot_role("Closure", container, "Containing_object", 1).
+slot_role("Closure", container, "Container_portal", 2).
+slot_ok("Closure", container, openable).
+slot_kind("Closure", container, (thing; place)).
+literal("Closure", state, state).
+required("Closure", (container; state)).
+state_ok("Closure", ("open"; "closed")).
+goal(K, "Closure", current_state(D, S)) :- value(K, "Closure", container, D), value(K, "Closure", state, S).
+
+% ---- Giving(Theme, Recipient, Donor): hasobject(donor, theme) -> hasobject(recipient, theme)
+frame_kind("Giving", action).
+slot_role("Giving", theme, "Theme", 1).
+slot_role("Giving", recipient, "Recipient", 1).
+slot_role("Giving", donor, "Donor", 1).
+slot_ok("Giving", theme, object).
+slot_ok("Giving", recipient, person).
+slot_ok("Giving", donor, (person; furniture)).
+slot_kind("Giving", theme, thing).
+slot_kind("Giving", recipient, person).
+required("Giving", (theme; recipient)).
+infer_speaker("Giving", recipient).
+located_pair("Giving", theme, donor).
+assume(K, "Giving", hasobject(S, O)) :- value(K, "Giving", theme, O), value(K, "Giving", donor, S).
+goal(K, "Giving", hasobject(G, O)) :- value(K, "Giving", theme, O), value(K, "Giving", recipient, G).
+
+% ---- Releasing(Theme, Goal): holds(theme) -> hasobject(goal, theme), or the hand is empty of it
+frame_kind("Releasing", action).
+slot_role("Releasing", theme, "Theme", 1).
+slot_role("Releasing", goal, "Goal", 1).
+slot_ok("Releasing", theme, object).
+slot_ok("Releasing", goal, furniture).
+slot_kind("Releasing", theme, thing).
+slot_kind("Releasing", goal, place).
+required("Releasing", theme).
+infer_held("Releasing", theme).
+assume(K, "Releasing", holds(O)) :- value(K, "Releasing", theme, O).
+goal(K, "Releasing", hasobject(G, O)) :- value(K, "Releasing", theme, O), value(K, "Releasing", goal, G).
+goal_not(K, "Releasing", holds(O)) :- value(K, "Releasing", theme, O), not value(K, "Releasing", goal, _).
+
+% ---- Manipulation(Entity): hasobject(_, entity) -> holds(entity)
+frame_kind("Manipulation", action).
+slot_role("Manipulation", theme, "Entity", 1).
+slot_role("Manipulation", theme, "Theme", 2).
+slot_ok("Manipulation", theme, object).
+slot_kind("Manipulation", theme, thing).
+required("Manipulation", theme).
+goal(K, "Manipulation", holds(O)) :- value(K, "Manipulation", theme, O).
+
+% ---- Locating(Sought_entity, Ground): {} -> done(found, sought)
+frame_kind("Locating", action).
+slot_role("Locating", sought, "Sought_entity", 1).
+slot_role("Locating", ground, "Ground", 1).
+slot_ok("Locating", sought, (object; person)).
+slot_ok("Locating", ground, (room; furniture; person)).
+slot_kind("Locating", sought, (thing; person)).
+slot_kind("Locating", ground, place).
+required("Locating", sought).
+located_pair("Locating", sought, ground).
+goal(K, "Locating", done(found, X)) :- value(K, "Locating", sought, X).
+
+% ---- Inspecting(Ground, Desired_state): {} -> done(inspected, ground)
+frame_kind("Inspecting", action).
+slot_role("Inspecting", ground, "Ground", 1).
+slot_ok("Inspecting", ground, (room; furniture; device; openable; person; object)).
+slot_kind("Inspecting", ground, (place; thing)).
+required("Inspecting", ground).
+goal(K, "Inspecting", done(inspected, X)) :- value(K, "Inspecting", ground, X).
+
+% ---- Perception_active(Phenomenon): {} -> done(seen, phenomenon)
+frame_kind("Perception_active", action).
+slot_role("Perception_active", phenomenon, "Phenomenon", 1).
+slot_ok("Perception_active", phenomenon, (room; furniture; device; openable; person; object)).
+slot_kind("Perception_active", phenomenon, (thing; place; person)).
+required("Perception_active", phenomenon).
+goal(K, "Perception_active", done(seen, X)) :- value(K, "Perception_active", phenomenon, X).
+
+% ---- Cotheme(Cotheme, Goal, Manner): {} -> done(following, cotheme) [and at_robot(goal)]
+frame_kind("Cotheme", action).
+slot_role("Cotheme", cotheme, "Cotheme", 1).
+slot_role("Cotheme", goal, "Goal", 1).
+slot_ok("Cotheme", cotheme, person).
+slot_ok("Cotheme", goal, (room; furniture; device; openable)).
+slot_kind("Cotheme", cotheme, person).
+slot_kind("Cotheme", goal, place).
+required("Cotheme", cotheme).
+goal(K, "Cotheme", done(following, H)) :- value(K, "Cotheme", cotheme, H).
+goal(K, "Cotheme", at_robot(G)) :- value(K, "Cotheme", goal, G).
+
+% ---- Change_direction(Direction, Angle): {} -> done(turned, direction)
+frame_kind("Change_direction", action).
+slot_role("Change_direction", direction, "Direction", 1).
+literal("Change_direction", direction, direction).
+required("Change_direction", direction).
+goal(K, "Change_direction", done(turned, D)) :- value(K, "Change_direction", direction, D).
+
+% ---- informational frames: answered from the world model (world.lp answer/3)
+frame_kind("Being_located", informational).
+slot_role("Being_located", theme, "Theme", 1).
+slot_role("Being_located", location, "Location", 1).
+slot_ok("Being_located", theme, (object; person; furniture; device; openable; room)).
+slot_kind("Being_located", theme, (thing; person)).
+required("Being_located", theme).
+
+frame_kind("Being_in_category", informational).
+slot_role("Being_in_category", item, "Item", 1).
+slot_role("Being_in_category", category, "Category", 1).
+literal("Being_in_category", category, words).
+slot_ok("Being_in_category", item, (object; person; furniture; device; openable; room)).
+slot_kind("Being_in_category", item, (thing; person)).
+required("Being_in_category", (item; category)).
+
+% ---- frames the robot understands but cannot act on (the reason is in frames/catalogue.toml)
+frame_kind("Attaching", unsupported).

@@ -1,0 +1,218 @@
+% =============================================================================
+% world.lp -- grounding the instruction in the world, and Algorithm 1.
+%
+% Facts from the driver (tcar_asp/logic/facts.py), all words lower-cased strings:
+%   task(K)                      K-th task of the instruction (0-based, spoken order)
+%   reading(K, Frame, W)         a frame reading of task K with weight W (permille)
+%   lu(K, "words"), lu_word(K, "w")    the lexical unit
+%   words(K, Role, Src, "text")  an argument's words; Src = instruction | dialogue
+%   head(K, Role, Src, "w")      its semantic head (and the head's lemma)
+%   ngram(K, Role, Src, "w..", N, H)  its N-word n-grams, H=1 if they contain the head
+%   confidence(K, Role, W)       the argument's confidence (permille)
+%   hint_ref(K, Role, E), hint_frame(K, Frame)   what the dialogue settled
+%   option(world_context), option(coreference)   the configuration
+% World facts: kb/fluents/*.rq (isa, label, in_room, connected, person_at, init(F)).
+% =============================================================================
+
+#program base.
+
+% ---- readings and the frame element filling each slot ----
+rd(K, F) :- reading(K, F, _).
+rd(K, F) :- hint_frame(K, F), task(K).
+known(F) :- frame_kind(F, _).
+slot(F, S) :- slot_role(F, S, _, _).
+
+has_src(K, Role, Src) :- words(K, Role, Src, _).
+use(K, Role, dialogue)    :- has_src(K, Role, dialogue).
+use(K, Role, instruction) :- has_src(K, Role, instruction), not has_src(K, Role, dialogue).
+has_role(K, Role) :- use(K, Role, _).
+has_role(K, Role) :- hint_ref(K, Role, _).
+
+fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role),
+                        P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2) }.
+slot_head(K, F, S, W)          :- fills(K, F, S, Role), use(K, Role, Src), head(K, Role, Src, W).
+slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src), ngram(K, Role, Src, W, N, H).
+slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src), words(K, Role, Src, W).
+main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W2) }, slot_head(K, F, S, _).
+
+% ---- literal slots (states, directions, words) ----
+state_checked(F) :- state_ok(F, _).
+lit(K, F, S, V) :- literal(F, S, Kind), Kind != words, slot_ngram(K, F, S, W, _, _), literal_word(Kind, W, V),
+                   state_ok(F, V).
+lit(K, F, S, V) :- literal(F, S, Kind), Kind != words, slot_ngram(K, F, S, W, _, _), literal_word(Kind, W, V),
+                   not state_checked(F).
+lit(K, F, S, W) :- literal(F, S, words), slot_head(K, F, S, W).
+lit_value(K, F, S, V) :- lit(K, F, S, _), V = #min { V2 : lit(K, F, S, V2) }.
+% the lexical unit settles the state ("open the fridge", "deactivate the oven")
+lu_value(K, F, S, V) :- literal(F, S, state), rd(K, F), not lit(K, F, S, _), lu(K, W), lu_state(F, W, V).
+lu_value(K, F, S, V) :- literal(F, S, state), rd(K, F), not lit(K, F, S, _), not lu_full(K, F),
+                        lu_word(K, W), lu_state(F, W, V).
+lu_full(K, F) :- rd(K, F), lu(K, W), lu_state(F, W, _).
+
+% ---- referring words: pronouns, the speaker, labels ----
+fixed_slot(K, F, S) :- fills(K, F, S, Role), hint_ref(K, Role, _).
+pron(K, F, S, Kind) :- slot_head(K, F, S, W), pronoun(W, Kind), not literal(F, S, _), not fixed_slot(K, F, S).
+speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, S, _),
+                         not fixed_slot(K, F, S), not pron(K, F, S, _).
+lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
+                    not speaker_slot(K, F, S), not fixed_slot(K, F, S).
+
+% the longest n-gram containing the head that is some individual's label wins
+match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W).
+best_match(K, F, S, N) :- match(K, F, S, _, _), N = #max { N2 : match(K, F, S, _, N2) }.
+cand0(K, F, S, E) :- match(K, F, S, E, N), best_match(K, F, S, N).
+cand0(K, F, S, U) :- speaker_slot(K, F, S), isa(U, speaker).
+cand0(K, F, S, E) :- fills(K, F, S, Role), hint_ref(K, Role, E).
+
+% a pronoun takes the value of the compatible slot of the most recent earlier task
+% (the same slot first: "take the pen and bring it to me")
+ante(K, F, S, K2, S2) :- pron(K, F, S, PK), option(coreference), chosen(K2, F2), K2 < K,
+                         fills(K2, F2, S2, _), slot_kind(F2, S2, SK), pronoun_fits(PK, SK), chosen_value(K2, S2, _).
+% antecedents whose individual suits this slot come first ("put the keys in the fridge and close it")
+ante_fits(K, F, S, K2, S2) :- ante(K, F, S, K2, S2), chosen_value(K2, S2, E), slot_ok(F, S, C), isa(E, C).
+some_fitting(K, F, S) :- ante_fits(K, F, S, _, _).
+ante_ok(K, F, S, K2, S2) :- ante_fits(K, F, S, K2, S2).
+ante_ok(K, F, S, K2, S2) :- ante(K, F, S, K2, S2), not some_fitting(K, F, S).
+ante_task(K, F, S, KM) :- ante_ok(K, F, S, _, _), KM = #max { K2 : ante_ok(K, F, S, K2, _) }.
+ante_rank(K, F, S, K2, S2, 0) :- ante_ok(K, F, S, K2, S2), ante_task(K, F, S, K2), S2 = S.
+ante_rank(K, F, S, K2, S2, 1) :- ante_ok(K, F, S, K2, S2), ante_task(K, F, S, K2), S2 != S.
+best_rank(K, F, S, R) :- ante_rank(K, F, S, _, _, _), R = #min { R2 : ante_rank(K, F, S, _, _, R2) }.
+ante_slot(K, F, S, K2, SM) :- best_rank(K, F, S, R), ante_task(K, F, S, K2),
+                              SM = #min { S2 : ante_rank(K, F, S, K2, S2, R) }.
+cand0(K, F, S, E) :- ante_slot(K, F, S, K2, S2), chosen_value(K2, S2, E).
+resolved(K, F, S, K2) :- ante_slot(K, F, S, K2, _).
+
+% ---- which candidates fit: the slot's classes, then the rest of the instruction and the world ----
+ok_cand(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C).
+some_ok(K, F, S) :- ok_cand(K, F, S, _).
+type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S).
+
+located(O, H) :- init(hasobject(H, O)).
+located(O, R) :- init(hasobject(H, O)), room_of(H, R).
+located(O, R) :- init(holds(O)), init(at_robot(P)), room_of(P, R).
+located(H, P) :- person_at(H, P).
+located(E, R) :- in_room(E, R).
+
+% "the mug" with Source "the kitchen table"; "the mug on the kitchen table" (words without the head)
+fit(K, F, T, O, 100) :- located_pair(F, T, S), ok_cand(K, F, T, O), ok_cand(K, F, S, H), located(O, H).
+fit(K, F, S, H, 100) :- located_pair(F, T, S), ok_cand(K, F, S, H), ok_cand(K, F, T, O), located(O, H).
+modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label(H, W).
+fit(K, F, S, E, N) :- ok_cand(K, F, S, E), modifier(K, F, S, H, N), located(E, H).
+best_fit(K, F, S, M) :- fit(K, F, S, _, _), option(world_context), M = #max { N : fit(K, F, S, _, N) }.
+cand(K, F, S, E) :- ok_cand(K, F, S, E), best_fit(K, F, S, M), fit(K, F, S, E, M).
+cand(K, F, S, E) :- ok_cand(K, F, S, E), not best_fit(K, F, S, _).
+n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
+val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
+ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
+nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _).
+
+% ---- values, and what the world infers (use_world_context) ----
+value(K, F, S, E) :- val(K, F, S, E).
+value(K, F, S, V) :- lit_value(K, F, S, V).
+value(K, F, S, V) :- lu_value(K, F, S, V).
+spoken(K, F, S) :- fills(K, F, S, _), not pron(K, F, S, _).
+spoken(K, F, S) :- resolved(K, F, S, _).
+absent(K, F, S) :- rd(K, F), slot(F, S), not spoken(K, F, S).
+
+inferred(K, F, S, H) :- infer_holder(F, S, T), absent(K, F, S), value(K, F, T, O), init(hasobject(H, O)),
+                        option(world_context), not touched(K, obj(O)).
+inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), isa(U, speaker), option(world_context).
+inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).
+value(K, F, S, V) :- inferred(K, F, S, V).
+has_value(K, F, S) :- value(K, F, S, _).
+% where the theme is need not be asked when the world knows (or will tell) where it is
+waived(K, F, S) :- rd(K, F), infer_holder(F, S, _), option(world_context).
+
+missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S),
+                    not ambiguous(K, F, S), not nomatch(K, F, S), not type_error(K, F, S, _).
+
+% ---- what is wrong with a reading ----
+error(K, F, no_such(S)) :- nomatch(K, F, S).
+error(K, F, wrong_kind(S, E)) :- type_error(K, F, S, _), E = #min { E2 : type_error(K, F, S, E2) }.
+error(K, F, unsupported) :- rd(K, F), frame_kind(F, unsupported).
+incomplete(K, F) :- missing(K, F, _).
+incomplete(K, F) :- ambiguous(K, F, _).
+unmet(K, F) :- goal(K, F, G), not init(G).
+unmet(K, F) :- goal_not(K, F, G), init(G).
+has_goal(K, F) :- goal(K, F, _).
+has_goal(K, F) :- goal_not(K, F, _).
+pointless(K, F) :- has_goal(K, F), not unmet(K, F).
+
+% ---- the reading the world supports (the parser's weights break ties) ----
+tier(K, F, 0) :- rd(K, F), not known(F).
+tier(K, F, 0) :- rd(K, F), known(F), error(K, F, _), option(world_context).
+tier(K, F, 1) :- rd(K, F), known(F), not error(K, F, _), pointless(K, F), option(world_context).
+tier(K, F, 2) :- rd(K, F), known(F), not error(K, F, _), not pointless(K, F), incomplete(K, F), option(world_context).
+tier(K, F, 3) :- rd(K, F), known(F), not error(K, F, _), not pointless(K, F), not incomplete(K, F), option(world_context).
+tier(K, F, 3) :- rd(K, F), known(F), not option(world_context).
+weight(K, F, W) :- rd(K, F), W = #max { W2 : reading(K, F, W2); 0 }.
+forced(K) :- hint_frame(K, _).
+top_tier(K, T) :- task(K), not forced(K), T = #max { T2 : tier(K, _, T2) }, tier(K, _, _).
+top_weight(K, W) :- top_tier(K, T), W = #max { W2 : tier(K, F, T), weight(K, F, W2) }.
+chosen(K, F) :- hint_frame(K, F).
+chosen(K, F) :- top_tier(K, T), top_weight(K, W), tier(K, F, T), weight(K, F, W),
+                F = #min { F2 : tier(K, F2, T), weight(K, F2, W) }.
+
+chosen_value(K, S, V) :- chosen(K, F), value(K, F, S, V).
+kind(K, Kd) :- chosen(K, F), frame_kind(F, Kd).
+act(K) :- kind(K, action).
+goal(K, G) :- chosen(K, F), goal(K, F, G), act(K).
+goal_not(K, G) :- chosen(K, F), goal_not(K, F, G), act(K).
+assumed(K, A) :- chosen(K, F), assume(K, F, A), act(K).
+
+% ---- Algorithm 1: assumed atoms enter the initial state unless the world contradicts them ----
+% functional laws: one holder per object, one place for the robot, one state per thing
+key(hasobject(H, O), obj(O))      :- atom(hasobject(H, O)).
+key(holds(O), obj(O))             :- atom(holds(O)).
+key(at_robot(P), robot)           :- atom(at_robot(P)).
+key(current_state(D, S), state(D)) :- atom(current_state(D, S)).
+atom(A) :- init(A).
+atom(A) :- assumed(_, A).
+atom(A) :- goal(_, A).
+atom(A) :- goal_not(_, A).
+
+% a later task's assumption about something an earlier task changes is the planner's business
+touched(K, Ky) :- goal(K2, G), key(G, Ky), task(K), K2 < K.
+touched(K, Ky) :- goal_not(K2, G), key(G, Ky), task(K), K2 < K.
+applies(K, A) :- assumed(K, A), key(A, Ky), not touched(K, Ky).
+contradicted(K, A, B) :- applies(K, A), key(A, Ky), init(B), key(B, Ky), B != A.
+contradicted(K, A) :- contradicted(K, A, _).
+
+% with world context: the world wins
+init_state(A) :- init(A), option(world_context).
+init_state(A) :- applies(K, A), not contradicted(K, A), not init(A), option(world_context),
+                 not assumed_clash(A).
+assumed_clash(A) :- applies(K, A), applies(K2, B), A != B, key(A, Ky), key(B, Ky), K2 < K.
+% static templates (the paper's baseline and Id-P0): the templates' atoms as they are
+init_state(A) :- assumed(_, A), not option(world_context).
+init_state(B) :- init(B), not overridden(B), not option(world_context).
+overridden(B) :- init(B), assumed(_, A), key(A, Ky), key(B, Ky), A != B.
+static_conflict(O) :- assumed(_, A), assumed(_, B), A != B, key(A, obj(O)), key(B, obj(O)),
+                      not option(world_context).
+static_conflict(O) :- assumed(_, A), assumed(_, B), A != B, key(A, state(O)), key(B, state(O)),
+                      not option(world_context).
+
+% ---- relevance: only these individuals are grounded in the actions (domain.lp) ----
+mentions(hasobject(H, O), H) :- atom(hasobject(H, O)).
+mentions(hasobject(H, O), O) :- atom(hasobject(H, O)).
+mentions(holds(O), O) :- atom(holds(O)).
+mentions(at_robot(P), P) :- atom(at_robot(P)).
+mentions(current_state(D, S), D) :- atom(current_state(D, S)).
+mentions(done(Kd, X), X) :- goal(_, done(Kd, X)).
+task_atom(A) :- goal(_, A).
+task_atom(A) :- goal_not(_, A).
+task_atom(A) :- assumed(_, A).
+rel(X) :- task_atom(A), mentions(A, X).
+rel_obj(O) :- rel(O), isa(O, object).
+rel_obj(O) :- init_state(holds(O)).
+rel_target(X) :- goal(_, done(Kd, X)), Kd != turned, Kd != following.
+rel_direction(D) :- goal(_, done(turned, D)).
+rel_place(P) :- rel(P), place(P).
+rel_place(H) :- rel_obj(O), init_state(hasobject(H, O)).
+rel_place(H) :- rel_target(X), init_state(hasobject(H, X)).
+rel_place(R) :- isa(R, room).
+rel_place(P) :- init_state(at_robot(P)).
+rel_fluent(at_robot(P)) :- init_state(at_robot(P)).
+rel_fluent(holds(O)) :- init_state(holds(O)).
+rel_fluent(hasobject(H, O)) :- init_state(hasobject(H, O)), rel_obj(O).
+rel_fluent(current_state(D, S)) :- init_state(current_state(D, S)), rel_place(D).

@@ -1,0 +1,371 @@
+"""The conversation: one instruction, turn by turn, until there is a plan, an answer or nothing to do.
+
+A robot's software drives it one turn at a time::
+
+    conv = Conversation(load_world("house.ttl"))
+    out = conv.start("put it on the bookshelf")
+    while out.status == "needs_input":
+        out = conv.reply(ask_the_person(out.question.text))
+
+The robot asks only what neither the instruction nor the world fixes: the
+task type when the parser is unsure (the paper's strategy, in
+:mod:`.understanding`), then whatever the logic program says it lacks (a
+missing frame element, or which of several individuals).  A reply may be a
+yes or no, words for the element, a new instruction (which starts over) or
+the steps of a task it was taught.  When a plan is found the world is
+changed as the plan leaves it (the robot is assumed to carry it out), so the
+next instruction starts from there.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from typing import Callable, Protocol, Sequence
+
+from ..errors import InputError, TcarError
+from ..kb.world import World, load_world
+from ..logic.solver import SolveOptions, solve
+from ..outcome import Hints, Outcome, Question
+from ..tasks import Argument, ParsedInstruction, Task
+from . import referents
+from .answers import Reply, classify
+from .strategy import TaskRanker, default_ranker
+from .taught import Composite, TaughtTasks
+from .templates import say, section
+from .understanding import ASK, BEYOND, SETTLED, TEACH_STEPS, Move, TaskUnderstanding
+
+#: Below this confidence a task type is verified with the person (``TCAR_ASP_CONFIDENCE_THRESHOLD``).
+DEFAULT_CONFIDENCE_THRESHOLD = 0.6
+#: A reply parsed as a task at least this sure is a new instruction (``TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE``).
+DEFAULT_NEW_INSTRUCTION_CONFIDENCE = 0.8
+#: Question kinds of the task-type strategy (the rest come from the logic program).
+TASK_KINDS = ("confirm", "suggest", "clarify", "teach")
+
+#: Someone who answers questions: ``(question, outcome so far) -> reply``, None when they say nothing.
+Answerer = Callable[[Question, Outcome], "str | None"]
+
+
+class ParserLike(Protocol):
+    def parse(self, text: str) -> ParsedInstruction: ...
+
+    def argument_types(self, text: str) -> list[Argument]: ...
+
+
+def _setting(name: str, default: float) -> float:
+    raw = os.environ.get(name)
+    if not raw:
+        return default
+    try:
+        return float(raw)
+    except ValueError:
+        raise TcarError(f"{name}={raw!r}: not a number") from None
+
+
+def confidence_threshold() -> float:
+    return _setting("TCAR_ASP_CONFIDENCE_THRESHOLD", DEFAULT_CONFIDENCE_THRESHOLD)
+
+
+def new_instruction_confidence() -> float:
+    return _setting("TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE", DEFAULT_NEW_INSTRUCTION_CONFIDENCE)
+
+
+# --- words of the instruction, as the templates want them --------------------------------------
+
+def _analysis(text: str):
+    from ..nlu.pipeline import doc_from_text
+
+    return doc_from_text(text.strip())[0]
+
+
+def phrase_function(parsed: ParsedInstruction) -> Callable[[Argument], str]:
+    """Argument -> its words without a leading preposition ("to the bowl" -> "the bowl").
+
+    The clarification templates put their own preposition before a slot;
+    which tokens are prepositions the spaCy analysis says, not a word list.
+    """
+    doc = _analysis(parsed.text) if parsed.text.strip() else None
+
+    def phrase(arg: Argument) -> str:
+        if doc is None or not (0 <= arg.start < arg.end <= len(doc)):
+            return arg.text
+        start = arg.start
+        while start < arg.end - 1 and doc[start].pos_ == "ADP":
+            start += 1
+        return " ".join(parsed.tokens[start:arg.end]) if len(parsed.tokens) >= arg.end else arg.text
+
+    return phrase
+
+
+def understanding_for(parser: ParserLike, parsed: ParsedInstruction, ranker: TaskRanker | None = None,
+                      threshold: float | None = None) -> TaskUnderstanding:
+    """The task-type dialogue for one parsed instruction (shared by the conversation and the evaluation)."""
+    return TaskUnderstanding(parsed, parser.argument_types(parsed.text), ranker or default_ranker(),
+                             confidence_threshold() if threshold is None else threshold,
+                             phrase=phrase_function(parsed))
+
+
+def reframe(parser: ParserLike, parsed: ParsedInstruction, settled: dict[int, str],
+            ranker: TaskRanker | None = None) -> ParsedInstruction:
+    """The instruction with the task types the person settled, arguments read again for the new type.
+
+    A task's frame elements depend on its type ("put on the tv" has a Device
+    and an Operational_state as switching, a Theme as placing), so they are
+    extracted again with the settled type; with no task at all (a verb the
+    parser did not recognise) one is made from the first verb.
+    """
+    ranker = ranker or default_ranker()
+    tasks = list(parsed.tasks)
+    doc = None
+    for index, frame in sorted(settled.items()):
+        old = tasks[index] if index < len(tasks) else None
+        if old is not None and old.frame == frame:
+            continue
+        doc = doc if doc is not None else _analysis(parsed.text)
+        lu = (old.lu_start, old.lu_end) if old is not None and old.lu_start >= 0 else _first_verb(doc)
+        args = _arguments_for(parser, parsed, doc, lu, frame, [(t.lu_start, t.lu_end) for t in tasks], ranker)
+        confidence = dict(old.alternatives).get(frame, 0.0) if old is not None else 0.0
+        new = Task(frame=frame, lexical_unit=" ".join(parsed.tokens[lu[0]:lu[1]]), confidence=confidence,
+                   arguments=args, lu_start=lu[0], lu_end=lu[1],
+                   alternatives=[(f, p) for f, p in (old.alternatives if old else []) if f != frame])
+        if index < len(tasks):
+            tasks[index] = new
+        else:
+            tasks.append(new)
+    return dataclasses.replace(parsed, tasks=tasks)
+
+
+def _first_verb(doc) -> tuple[int, int]:
+    verbs = [t.i for t in doc if t.pos_ == "VERB"] if doc is not None else []
+    return (verbs[0], verbs[0] + 1) if verbs else (0, 1)
+
+
+def _arguments_for(parser, parsed, doc, lu, frame, lus, ranker) -> list[Argument]:
+    """Frame elements for a settled type: the argument extractor given that type, else the type-free spans."""
+    extract = getattr(parser, "arguments", None)
+    out: list[Argument] = []
+    if callable(extract) and doc is not None:
+        for start, end, role, p in extract(doc, lu, frame, [x for x in lus if x[0] >= 0] or [lu]):
+            out.append(Argument(role, " ".join(parsed.tokens[start:end]), start, end,
+                                _head(doc, start, end, parsed), round(p, 4)))
+    if not out:
+        allowed = ranker.roles_of(frame)
+        out = [a for a in parser.argument_types(parsed.text) if a.role in allowed]
+    return out
+
+
+def _head(doc, start: int, end: int, parsed: ParsedInstruction) -> str:
+    from ..nlu.features import semantic_head
+
+    return parsed.tokens[semantic_head(doc, start, end)].lower()
+
+
+# --- the conversation ------------------------------------------------------------------------------
+
+class Conversation:
+    """One instruction at a time; ``start`` then ``reply`` while ``outcome.status`` is ``needs_input``.
+
+    ``world`` is changed in place by every plan (pass ``world.copy()`` to
+    keep yours); ``parser`` defaults to the cached parser; ``threshold`` is
+    the confidence below which a task type is verified.
+    """
+
+    def __init__(self, world: World | None = None, parser: ParserLike | None = None, *,
+                 threshold: float | None = None, options: SolveOptions | None = None,
+                 taught: TaughtTasks | None = None, ranker: TaskRanker | None = None,
+                 execute: bool = True):
+        self.world = world if world is not None else load_world(None)
+        if parser is None:
+            from ..nlu.parser import Parser
+
+            parser = Parser.load(progress=False)
+        self.parser = parser
+        self.threshold = confidence_threshold() if threshold is None else threshold
+        self.options = options or SolveOptions()
+        self.taught = taught or TaughtTasks()
+        self.ranker = ranker or default_ranker()
+        self.execute = execute
+        self.outcome: Outcome | None = None
+        self._reset("")
+
+    # --- public turns ---------------------------------------------------------------------
+
+    def start(self, instruction: str) -> Outcome:
+        """Take a new instruction (any pending question is dropped)."""
+        text = (instruction or "").strip()
+        if not text:
+            raise InputError("empty instruction")
+        self._reset(text)
+        return self._begin(text)
+
+    def reply(self, text: str) -> Outcome:
+        """Answer the pending question."""
+        question = self.question
+        if question is None:
+            raise InputError("no question is pending; start a new instruction")
+        self._dialogue.append({"robot": question.text, "human": text})
+        reply = classify(text)
+        if question.kind != "teach" and self._is_new_instruction(text, reply):
+            self._notes.append(say("task_questions", "restart"))
+            self._request = text.strip()
+            self._hints = Hints()
+            return self._begin(self._request)
+        if question.kind in TASK_KINDS:
+            return self._after(self._understanding.answer(reply))
+        if question.kind == "which":
+            return self._which_reply(question, reply)
+        return self._missing_reply(question, reply)
+
+    @property
+    def question(self) -> Question | None:
+        """The pending question, if any."""
+        out = self.outcome
+        return out.question if out is not None and out.status == "needs_input" else None
+
+    def run(self, instruction: str, answer: Answerer) -> Outcome:
+        """Start and keep asking ``answer`` until it says nothing or no question is left."""
+        out = self.start(instruction)
+        while out.status == "needs_input" and out.question is not None:
+            text = answer(out.question, out)
+            if text is None:
+                break
+            out = self.reply(text)
+        return out
+
+    # --- the steps ---------------------------------------------------------------------
+
+    def _reset(self, request: str) -> None:
+        self._request = request
+        self._dialogue: list[dict[str, str]] = []
+        self._notes: list[str] = []
+        self._hints = Hints()
+        self._parsed: ParsedInstruction | None = None
+        self._understanding: TaskUnderstanding | None = None
+        self._composite: Composite | None = None
+
+    def _begin(self, text: str) -> Outcome:
+        """Parse (a taught composite's steps instead of its name) and settle uncertain task types."""
+        composite = self.taught.lookup(text)
+        if composite is not None:
+            return self._run_composite(composite)
+        self._parsed = self.parser.parse(text)
+        self._understanding = understanding_for(self.parser, self._parsed, self.ranker, self.threshold)
+        return self._after(self._understanding.start())
+
+    def _run_composite(self, composite: Composite) -> Outcome:
+        """A taught task: its steps as one instruction, their task types as confirmed when taught."""
+        self._composite = composite
+        self._notes.append(say("teaching", "known", request=composite.name, steps=_joined(composite.steps)))
+        self._parsed = self.parser.parse(composite.text)
+        if len(composite.frames) == len(self._parsed.tasks):
+            settled = dict(enumerate(composite.frames))
+            self._parsed = reframe(self.parser, self._parsed, settled, self.ranker)
+            self._hints.frames.update(settled)
+        self._understanding = None
+        return self._solve()
+
+    def _after(self, move: Move) -> Outcome:
+        if move.event == ASK:
+            return self._ask(move.question)
+        if move.event == BEYOND:
+            request = self._request.rstrip(".!?")
+            return self._finish(Outcome(self._request, "not_understood", tasks=self._tasks(),
+                                        explanation=say("task_questions", "beyond", request=request)))
+        if move.event == TEACH_STEPS:
+            return self._learn(move.steps_text)
+        assert move.event == SETTLED and self._understanding is not None and self._parsed is not None
+        settled = self._understanding.settled
+        if settled:
+            self._notes.append(say("task_questions", "understood"))
+            self._parsed = reframe(self.parser, self._parsed, settled, self.ranker)
+            self._hints.frames.update(settled)
+        return self._solve()
+
+    def _learn(self, steps_text: str) -> Outcome:
+        """Remember the steps of an unknown task under the request's words, then do them."""
+        steps = self.parser.parse(steps_text)
+        if not steps.tasks:
+            question = self._understanding.question if self._understanding else None
+            if question is None:
+                raise TcarError("internal error: steps without a teaching question")
+            again = Question("teach", f"{say('teaching', 'steps_not_understood')} {question.text}",
+                             task=question.task)
+            self._understanding.question = again
+            return self._ask(again)
+        composite = self.taught.remember(self._request, steps_text, steps.tasks)
+        self._notes.append(say("teaching", "learned", request=composite.name, steps=_joined(composite.steps)))
+        self._composite, self._parsed, self._understanding = composite, steps, None
+        self._hints = Hints(frames={k: t.frame for k, t in enumerate(steps.tasks)})
+        return self._solve()
+
+    def _solve(self) -> Outcome:
+        assert self._parsed is not None
+        out = solve(self._parsed, self.world, self._hints, self.options)
+        if out.status == "needs_input" and out.question is not None:
+            question = self._described(out.question, out)
+            return self._finish(dataclasses.replace(out, question=question))
+        if out.status == "planned" and self.execute and out.final_state:
+            self.world.apply_state(out.final_state)
+        return self._finish(out)
+
+    def _described(self, question: Question, out: Outcome) -> Question:
+        """A [which] question names its candidates with where they are, so they can be told apart."""
+        if question.kind != "which" or len(question.candidates) < 2:
+            return question
+        task = out.tasks[question.task] if question.task is not None and question.task < len(out.tasks) else None
+        arg = task.argument(question.role) if task and question.role else None
+        head = (arg.head or arg.text) if arg else (question.role or "")
+        text = referents.which_question(self.world, head, question.candidates)
+        return dataclasses.replace(question, text=text)
+
+    # --- replies to the logic program's questions ------------------------------------------
+
+    def _missing_reply(self, question: Question, reply: Reply) -> Outcome:
+        if not reply.phrase or reply.kind in ("not_understood", "teach"):
+            return self._reask(question)
+        self._hints.arguments[(question.task or 0, question.role or "")] = reply.phrase
+        return self._solve()
+
+    def _which_reply(self, question: Question, reply: Reply) -> Outcome:
+        words = reply.phrase or reply.text
+        chosen = referents.choose(self.world, question.candidates, words) if words else None
+        if chosen is None:
+            return self._reask(question)
+        self._hints.referents[(question.task or 0, question.role or "")] = chosen
+        return self._solve()
+
+    def _reask(self, question: Question) -> Outcome:
+        again = say("task_questions", "again")
+        text = question.text if question.text.startswith(again) else f"{again} {question.text}"
+        out = dataclasses.replace(self.outcome, question=dataclasses.replace(question, text=text))
+        return self._finish(out)
+
+    def _is_new_instruction(self, text: str, reply: Reply) -> bool:
+        """A reply that is itself a confident task ("no wait, bring me the book") starts over."""
+        if reply.kind in ("yes", "no", "not_understood", "dont_know", "teach", "empty") and not reply.phrase:
+            return False
+        try:
+            parsed = self.parser.parse(text)
+        except InputError:
+            return False
+        return any(t.confidence >= new_instruction_confidence() for t in parsed.tasks)
+
+    # --- outcomes ----------------------------------------------------------------------------
+
+    def _tasks(self) -> list[Task]:
+        return list(self._parsed.tasks) if self._parsed is not None else []
+
+    def _ask(self, question: Question) -> Outcome:
+        return self._finish(Outcome(self._request, "needs_input", tasks=self._tasks(), question=question))
+
+    def _finish(self, out: Outcome) -> Outcome:
+        """The outcome as the person sees it: their words, the whole dialogue, the robot's remarks."""
+        notes = list(self._notes) + [n for n in out.notes if n not in self._notes]
+        out = dataclasses.replace(out, instruction=self._request, dialogue=list(self._dialogue), notes=notes)
+        self.outcome = out
+        return out
+
+
+def _joined(steps: Sequence[str]) -> str:
+    sep = section("teaching").get("step_separator", ", then ")
+    return sep.join(s[:1].lower() + s[1:].rstrip(".;!?") for s in steps)

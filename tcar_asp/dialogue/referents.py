@@ -1,0 +1,89 @@
+"""Telling candidates apart: describing them from the world and finding the one a reply means.
+
+"Which mug do you mean: the red mug on the kitchen table or the blue mug on
+the dinner table?" names each candidate by its label and where it is, so the
+person can answer with either ("the red one", "the one on the dinner table",
+"the second").  The wording per kind of place is ``[describe]`` in
+``frames/questions.toml``; where things are comes from the contract's
+vocabulary (``tcar:at``, ``tcar:inRoom``, ``tcar:holds``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+from rdflib import URIRef
+from rdflib.namespace import RDF, RDFS, SKOS
+
+from ..kb.world import TCAR, World
+from ..logic.messages import Speaker
+from .answers import normalise, ordinal
+from .templates import section
+
+
+@dataclass(frozen=True)
+class Candidate:
+    iri: str
+    description: str
+    words: frozenset[str]  # every word of its names and of its place's names
+
+
+def _names(world: World, node: URIRef) -> list[str]:
+    return [str(v) for p in (RDFS.label, SKOS.prefLabel, SKOS.altLabel) for v in world.graph.objects(node, p)]
+
+
+def _place(world: World, node: URIRef) -> URIRef | None:
+    """Where an individual is: what it is at, who holds it, or its room."""
+    graph = world.graph
+    return (graph.value(node, TCAR.at) or graph.value(None, TCAR.holds, node)
+            or graph.value(node, TCAR.inRoom))
+
+
+def _describe(world: World, iri: str, speaker: Speaker) -> Candidate:
+    node = URIRef(iri)
+    name = speaker.name(iri)
+    words = {w for n in _names(world, node) for w in normalise(n).split()}
+    place = _place(world, node)
+    if place is None:
+        return Candidate(iri, name, frozenset(words))
+    room = world.graph.value(place, TCAR.inRoom)
+    for where in (place, room) if room is not None else (place,):
+        words |= {w for n in _names(world, where) for w in normalise(n).split()}
+    table = section("describe")
+    types = {str(t).rsplit("#", 1)[-1] for t in world.graph.objects(place, RDF.type)}
+    template = next((table[k] for k in table if k in types), table.get("default", "{name}"))
+    return Candidate(iri, template.format(name=name, place=speaker.name(str(place))), frozenset(words))
+
+
+def describe(world: World, candidates: Sequence[str]) -> list[Candidate]:
+    """Each candidate with its description; where two read the same, only the place tells them apart anyway."""
+    speaker = Speaker(world)
+    return [_describe(world, iri, speaker) for iri in candidates]
+
+
+def which_question(world: World, head: str, candidates: Sequence[str]) -> str:
+    """The [which] question of the logic program's wording, with candidates described by place."""
+    table = section("which")
+    described = [c.description for c in describe(world, candidates)]
+    sep, last = table.get("separator", ", "), table.get("last_separator", " or ")
+    listed = last.join([sep.join(described[:-1]), described[-1]]) if len(described) > 1 else "".join(described)
+    templates = table.get("default", ["{candidates}?"])
+    template = templates[0] if isinstance(templates, list) else templates
+    text = template.format(head=head, candidates=listed)
+    return text[:1].upper() + text[1:]
+
+
+def choose(world: World, candidates: Sequence[str], reply: str) -> str | None:
+    """The candidate a reply points at: by IRI, by ordinal, or by the most words shared, if unique."""
+    text = reply.strip()
+    if text in candidates:
+        return text
+    index = ordinal(text, len(candidates))
+    if index is not None:
+        return candidates[index]
+    said = set(normalise(text).split())
+    scores = [(len(said & c.words), c.iri) for c in describe(world, candidates)]
+    best = max((s for s, _ in scores), default=0)
+    winners = [iri for s, iri in scores if s == best]
+    return winners[0] if best > 0 and len(winners) == 1 else None

@@ -1,0 +1,126 @@
+"""The order in which the robot suggests task types: the paper's T'.
+
+The verb of a novel or ambiguous instruction is exactly what the parser cannot
+be trusted on, but the roles around it still say a lot ("some water" and "to
+the bowl" are a Theme and a Goal whatever the verb).  So the argument-type
+predictor's role set AT_P is compared with the role sets AT_D of every task
+instance of the training corpus; a task type is as likely as the share of its
+instances that contain AT_P.
+
+Two choices the paper leaves open, made here:
+
+* ``AT_P ⊆ AT_D`` (subset or equal) rather than a proper subset: with a proper
+  subset, "put the book on the table" ({Theme, Goal}) would not count the
+  Placing instances that have exactly a Theme and a Goal, the commonest ones.
+* When no instance holds every predicted role (a spurious role, or one the
+  corpus rarely annotates), the rarest role is dropped until some instance
+  does: a single wrong role then costs a little precision, not the whole list.
+  An empty AT_P is contained in every AT_D, so the ranking falls back to how
+  common each task type is.
+
+Ties (and near-ties, which the counts produce often for small AT_P) are broken
+by the parser's own frame distribution, then by corpus frequency, then by name,
+so the order is deterministic.  ``parser_weight`` optionally mixes the parser's
+distribution into the score itself; the evaluation reports what it changes.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Iterable, Mapping, Sequence
+
+from .. import catalogue
+from ..corpus import Command, load_corpus
+
+#: How the counted subsets are compared: "subset" (AT_P ⊆ AT_D) or "proper" (AT_P ⊂ AT_D, the paper's symbol).
+RELATIONS = ("subset", "proper")
+
+
+@dataclass(frozen=True)
+class Ranked:
+    frame: str
+    probability: float
+
+
+@dataclass(frozen=True)
+class TaskRanker:
+    """Task-type instances of the training corpus as (frame, role set) pairs."""
+
+    instances: tuple[tuple[str, frozenset[str]], ...]
+    relation: str = "subset"
+    backoff: bool = True
+    parser_weight: float = 0.0
+
+    @classmethod
+    def from_commands(cls, commands: Iterable[Command], known: Iterable[str] | None = None,
+                      **options) -> "TaskRanker":
+        """AT_D of every frame instance whose frame the robot knows (the catalogue's)."""
+        known = set(known if known is not None else catalogue.frames())
+        instances = tuple((f.name, frozenset(e.role for e in f.elements))
+                          for c in commands for f in c.frames if f.name in known)
+        return cls(instances, **options)
+
+    @property
+    def frequency(self) -> Counter:
+        return Counter(frame for frame, _ in self.instances)
+
+    def roles_of(self, frame: str) -> frozenset[str]:
+        """Every role the corpus annotates for a frame: where a chosen frame's arguments may come from."""
+        return frozenset(r for f, roles in self.instances if f == frame for r in roles)
+
+    def _contains(self, at_d: frozenset[str], at_p: frozenset[str]) -> bool:
+        return at_p < at_d if self.relation == "proper" else at_p <= at_d
+
+    def counts(self, at_p: Iterable[str]) -> Counter:
+        """Instances per task type whose role set contains AT_P (the paper's counts)."""
+        at_p = frozenset(at_p)
+        return Counter(f for f, at_d in self.instances if self._contains(at_d, at_p))
+
+    def supported_roles(self, at_p: Iterable[str]) -> frozenset[str]:
+        """AT_P itself, or with its rarest roles dropped until some instance contains it."""
+        roles = frozenset(at_p)
+        if not self.backoff:
+            return roles
+        role_freq = Counter(r for _, rs in self.instances for r in rs)
+        while roles and not self.counts(roles):
+            roles = roles - {min(roles, key=lambda r: (role_freq[r], r))}
+        return roles
+
+    def rank(self, at_p: Iterable[str], exclude: Iterable[str] = (),
+             parser: Mapping[str, float] | None = None) -> list[Ranked]:
+        """T': task types by estimated probability, best first, without the excluded ones."""
+        counts = self.counts(self.supported_roles(at_p))
+        excluded = set(exclude)
+        counts = Counter({f: n for f, n in counts.items() if f not in excluded})
+        total = sum(counts.values())
+        if not total:
+            return []
+        parser = _normalised({f: p for f, p in (parser or {}).items() if f not in excluded})
+        freq = self.frequency
+        scores = {f: (1 - self.parser_weight) * n / total + self.parser_weight * parser.get(f, 0.0)
+                  for f, n in counts.items()}
+        order = sorted(scores, key=lambda f: (-round(scores[f], 9), -parser.get(f, 0.0), -freq[f], f))
+        return [Ranked(f, scores[f]) for f in order]
+
+
+def _normalised(dist: Mapping[str, float]) -> dict[str, float]:
+    total = sum(dist.values())
+    return {k: v / total for k, v in dist.items()} if total > 0 else dict(dist)
+
+
+def parser_distribution(frame: str | None, confidence: float,
+                        alternatives: Sequence[tuple[str, float]]) -> dict[str, float]:
+    """The parser's frame distribution for one task, from its best frame and alternatives."""
+    dist = {f: p for f, p in alternatives}
+    if frame:
+        dist[frame] = max(confidence, dist.get(frame, 0.0))
+    return dist
+
+
+@lru_cache(maxsize=8)
+def default_ranker(relation: str = "subset", backoff: bool = True, parser_weight: float = 0.0) -> TaskRanker:
+    """The ranker over the bundled corpus (the parser's training data)."""
+    return TaskRanker.from_commands(load_corpus(), relation=relation, backoff=backoff,
+                                    parser_weight=parser_weight)

@@ -1,0 +1,190 @@
+"""Settling the task type of uncertain tasks by asking, as the paper's dialogue strategy does.
+
+For each task the parser is not sure of (confidence below the threshold, or
+no task found at all) the robot asks one mandatory verification ("Is this
+task similar to placing?"); if refused, it suggests the task types of T' one
+by one; a suggestion the person does not understand is spelt out with the
+instruction's own words; once T' is exhausted the robot may ask to be taught
+the steps, and otherwise gives up (an expert is needed).
+
+This class only keeps the state and words of that exchange; the conversation
+parses replies that may be new instructions or taught steps, and the
+evaluation drives it directly with a simulated participant.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Mapping, Sequence
+
+from ..outcome import Question
+from ..tasks import Argument, ParsedInstruction
+from .answers import Reply
+from .strategy import TaskRanker, parser_distribution
+from .templates import clarification, frame_name, say, section
+
+#: What answering a question leads to (``Move.event``).
+ASK, SETTLED, TEACH_STEPS, BEYOND = "ask", "settled", "teach_steps", "beyond"
+
+
+@dataclass
+class Move:
+    """The result of one answer: ask the next question, go on with the frames settled, learn steps, or give up."""
+
+    event: str
+    question: Question | None = None
+    steps_text: str = ""
+
+
+@dataclass
+class _State:
+    task: int
+    stage: str  # "confirm", "suggest", "clarify", "teach"
+    frame: str | None
+    remaining: list[str] = field(default_factory=list)
+    refused: list[str] = field(default_factory=list)
+    suggested: bool = False  # whether T' has been computed
+
+
+class TaskUnderstanding:
+    """The task-type questions for one parsed instruction, one at a time."""
+
+    def __init__(self, parsed: ParsedInstruction, argument_types: Sequence[Argument], ranker: TaskRanker,
+                 threshold: float, phrase: Callable[[Argument], str] | None = None,
+                 offer_teaching: bool | None = None,
+                 suggester: Callable[[int, Sequence[str]], list[str]] | None = None):
+        self.parsed = parsed
+        self.argument_types = list(argument_types)
+        self.ranker = ranker
+        self.threshold = threshold
+        self.phrase = phrase or (lambda a: a.text)
+        #: Another ranking of task types (task index, excluded frames -> frames), e.g. the WordNet baseline.
+        self.suggester = suggester
+        self.offer_teaching = (bool(section("teaching").get("offer_after_suggestions", True))
+                               if offer_teaching is None else offer_teaching)
+        #: Task index -> the frame the person agreed to.
+        self.settled: dict[int, str] = {}
+        self._queue = self._uncertain()
+        self._state: _State | None = None
+        self.question: Question | None = None
+
+    # --- the flow ---------------------------------------------------------------------------
+
+    def _uncertain(self) -> list[int]:
+        """Tasks to verify, in spoken order; with no task at all, one unknown task at index 0."""
+        if not self.parsed.tasks:
+            return [0]
+        return [i for i, t in enumerate(self.parsed.tasks) if t.confidence < self.threshold]
+
+    def start(self) -> Move:
+        """The first question, or SETTLED when every task is certain enough."""
+        return self._next_task()
+
+    def _next_task(self) -> Move:
+        if not self._queue:
+            self._state, self.question = None, None
+            return Move(SETTLED)
+        index = self._queue.pop(0)
+        frame = self.parsed.tasks[index].frame if index < len(self.parsed.tasks) else None
+        self._state = _State(index, "confirm", frame)
+        if frame is None:
+            return self._suggest_next()
+        return self._ask("confirm", frame)
+
+    def answer(self, reply: Reply) -> Move:
+        """Fold one classified reply in and say what happens next."""
+        state = self._state
+        if state is None:
+            return Move(SETTLED)
+        if state.stage == "teach":
+            return self._teach_reply(reply)
+        if reply.kind == "teach":
+            return self._ask_steps()
+        if reply.is_yes:
+            return self._accept(state.frame)
+        if reply.kind == "not_understood" and state.stage != "clarify":
+            return self._clarify()
+        if reply.is_no or reply.kind == "not_understood":
+            if state.frame:
+                state.refused.append(state.frame)
+            return self._suggest_next()
+        return self._again()
+
+    # --- moves ------------------------------------------------------------------------------
+
+    def _accept(self, frame: str | None) -> Move:
+        assert self._state is not None and frame
+        self.settled[self._state.task] = frame
+        return self._next_task()
+
+    def _suggest_next(self) -> Move:
+        state = self._state
+        assert state is not None
+        if not state.suggested:
+            state.remaining = (self.suggester(state.task, list(state.refused)) if self.suggester else
+                               [r.frame for r in self.suggestions(state.task, exclude=state.refused)])
+            state.suggested = True
+        state.remaining = [f for f in state.remaining if f not in state.refused]
+        if not state.remaining:
+            return self._ask_steps() if self.offer_teaching else Move(BEYOND)
+        frame = state.remaining.pop(0)
+        state.frame, state.stage = frame, "suggest"
+        return self._ask("suggest", frame)
+
+    def suggestions(self, task: int, exclude: Sequence[str] = ()):
+        """T' for one task: the argument types' ranking with the parser's frame distribution for ties."""
+        at_p = {a.role for a in self.argument_types}
+        dist: dict[str, float] = {}
+        if task < len(self.parsed.tasks):
+            t = self.parsed.tasks[task]
+            dist = parser_distribution(t.frame, t.confidence, t.alternatives)
+        return self.ranker.rank(at_p, exclude=exclude, parser=dist)
+
+    def _clarify(self) -> Move:
+        state = self._state
+        assert state is not None and state.frame
+        state.stage = "clarify"
+        text = clarification(state.frame, self.slot_values())
+        self.question = Question("clarify", text, task=state.task, frame=state.frame)
+        return Move(ASK, self.question)
+
+    def _ask_steps(self) -> Move:
+        state = self._state
+        assert state is not None
+        state.stage, state.frame = "teach", None
+        text = say("teaching", "ask_steps", request=self.parsed.text.strip().rstrip(".!?"))
+        self.question = Question("teach", text, task=state.task)
+        return Move(ASK, self.question)
+
+    def _teach_reply(self, reply: Reply) -> Move:
+        if reply.is_no or reply.kind == "empty":
+            return Move(BEYOND)
+        if reply.kind in ("not_understood", "teach") or (reply.is_yes and not reply.phrase):
+            return self._again()
+        return Move(TEACH_STEPS, steps_text=reply.phrase if reply.is_yes else reply.text)
+
+    def _again(self) -> Move:
+        """Re-ask the pending question, saying the reply was not understood (it counts as a new question)."""
+        assert self.question is not None
+        q = self.question
+        self.question = Question(q.kind, f"{say('task_questions', 'again')} {q.text}", task=q.task,
+                                 role=q.role, frame=q.frame, candidates=list(q.candidates))
+        return Move(ASK, self.question)
+
+    def _ask(self, kind: str, frame: str) -> Move:
+        assert self._state is not None
+        self.question = Question(kind, say("task_questions", kind, name=frame_name(frame)),
+                                 task=self._state.task, frame=frame)
+        return Move(ASK, self.question)
+
+    # --- words for the templates -----------------------------------------------------------------
+
+    def slot_values(self) -> Mapping[str, str]:
+        """Role -> words for the clarification templates: the argument-type predictor's, then the parser's."""
+        values: dict[str, str] = {}
+        state = self._state
+        task_args = (self.parsed.tasks[state.task].arguments
+                     if state is not None and state.task < len(self.parsed.tasks) else [])
+        for arg in list(self.argument_types) + list(task_args):
+            values.setdefault(arg.role, self.phrase(arg))
+        return values

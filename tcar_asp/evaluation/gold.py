@@ -1,0 +1,126 @@
+"""What a correct run of a HuRIC command achieves: its gold tasks, their referents and their goal.
+
+The gold goal is not written by hand: the command's annotated frames and
+elements are turned into the parser's output format, every element is bound
+to the individual HuRIC grounds its semantic head to, and the complete system
+solves that.  A predicted run is then correct for a task when its final state
+satisfies what the gold run had to make true, so the evaluation checks the
+same templates the robot uses, fed with the annotation instead of the parser.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from rdflib import URIRef
+
+from ..corpus.model import Command
+from ..kb.fluents import local_name
+from ..nlu.gold import gold_frames
+from ..outcome import Hints, Outcome
+from ..tasks import Argument, ParsedInstruction, Task
+
+Fluent = tuple[str, tuple[str, ...]]
+
+#: HuRIC part-of-speech tags of prepositions; a span's core (its head noun phrase) ends at the first one.
+_PREPOSITION_TAGS = ("IN", "TO")
+
+
+def gold_instruction(command: Command) -> ParsedInstruction:
+    """The command's annotation as if a perfect parser had read it."""
+    words = command.words
+    lemmas = [t.lemma.lower() for t in command.tokens]
+    tasks = []
+    for frame in gold_frames(command):
+        args = [Argument(role=el.role, text=" ".join(words[el.start:el.end]), start=el.start, end=el.end,
+                         head=lemmas[el.head] if 0 <= el.head < len(words) else lemmas[el.end - 1])
+                for el in frame.elements]
+        tasks.append(Task(frame=frame.name, lexical_unit=" ".join(words[frame.start:frame.end]),
+                          confidence=1.0, arguments=args, lu_start=frame.start, lu_end=frame.end))
+    return ParsedInstruction(text=" ".join(words), tokens=words, tasks=tasks, lemmas=lemmas)
+
+
+def world_iris(world) -> dict[str, str]:
+    """Individuals of a world by the local name of their IRI (HuRIC's atom)."""
+    return {local_name(str(s)): str(s) for s in set(world.graph.subjects()) if isinstance(s, URIRef)}
+
+
+def grounded_token(command: Command, start: int, end: int, head: int, grounded: set[int]) -> int | None:
+    """The token of a span whose grounding names the span's referent, or None.
+
+    The annotated semantic head when HuRIC grounds it.  When the head is
+    missing or lies outside the span (annotation slips), the last grounded
+    token of the span's core: the words before its first preposition, after
+    any leading ones ("to the computer", "the glass jar", but not the table
+    of "the radio on the table").
+    """
+    if start <= head < end:
+        return head if head in grounded else None
+    pos = [t.pos for t in command.tokens]
+    k = start
+    while k < end and pos[k] in _PREPOSITION_TAGS:
+        k += 1
+    core_end = next((i for i in range(k, end) if pos[i] in _PREPOSITION_TAGS), end)
+    return next((i for i in range(core_end - 1, k - 1, -1) if i in grounded), None)
+
+
+def gold_referents(command: Command, gold: ParsedInstruction, world
+                   ) -> tuple[dict[tuple[int, str], str], dict[tuple[int, str], str]]:
+    """(task, role) -> IRI of the individual HuRIC grounds the element to, where the world has it.
+
+    Also returns (task, role) -> atom for the groundings whose atom the world lacks.
+
+    Groundings to atoms the semantic map lacks (pronouns such as "it", rooms
+    named in the sentence but not mapped) give no referent; the complete
+    system then resolves those words itself, as it would for the robot.
+    """
+    iris = world_iris(world)
+    index = {t.id: n for n, t in enumerate(command.tokens)}
+    atom_at = {index[g.token]: g.atom for g in command.groundings if g.token in index}
+    heads = {(f.start, f.end): f for f in gold_frames(command)}
+    referents: dict[tuple[int, str], str] = {}
+    unmapped: dict[tuple[int, str], str] = {}
+    for ti, task in enumerate(gold.tasks):
+        frame = heads[(task.lu_start, task.lu_end)]
+        for el in frame.elements:
+            tok = grounded_token(command, el.start, el.end, el.head, set(atom_at))
+            if tok is None:
+                continue
+            if atom_at[tok] in iris:
+                referents[(ti, el.role)] = iris[atom_at[tok]]
+            else:
+                unmapped[(ti, el.role)] = atom_at[tok]
+    return referents, unmapped
+
+
+@dataclass
+class GoldRun:
+    """The complete system's run on the annotation, and the fluents a correct run must make true."""
+
+    instruction: ParsedInstruction
+    referents: dict[tuple[int, str], str]
+    #: (task, role) -> HuRIC atom grounded in the annotation but absent from the semantic map.
+    unmapped: dict[tuple[int, str], str]
+    outcome: Outcome | None
+    #: Per gold task: the fluents that must hold after a correct plan (None: no gold goal).
+    goals: list[frozenset[Fluent] | None] = field(default_factory=list)
+    #: Fluents the gold plan made false; a correct run must not leave them true.
+    removed: frozenset[Fluent] = frozenset()
+    error: str | None = None
+
+    @property
+    def solved(self) -> bool:
+        return self.outcome is not None and self.outcome.status in ("planned", "answered")
+
+
+def changed_fluents(initial: set[Fluent], final: set[Fluent]) -> tuple[frozenset[Fluent], frozenset[Fluent]]:
+    """Fluents a run made true, and those it made false."""
+    return frozenset(final - initial), frozenset(initial - final)
+
+
+def goal_satisfied(final_state, goal: frozenset[Fluent] | None, removed: frozenset[Fluent] = frozenset()) -> bool:
+    """Whether a predicted final state holds the gold goal (and drops what the gold plan dropped)."""
+    if goal is None:
+        return False
+    final = {(n, tuple(a)) for n, a in final_state}
+    return goal <= final and not (removed & final)

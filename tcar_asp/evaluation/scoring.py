@@ -1,0 +1,227 @@
+"""Scoring one run against its gold: identified, planned, correct, and why not.
+
+Counts are per gold task (frame instance), as in the paper's tables.  A task
+is identified when a predicted task has its frame and shares a token of its
+lexical unit; it has a plan when the run ends planned (answered for an
+informational frame; refused with the catalogue's reason for an unsupported
+one) and the task was identified; it is correct when, in addition, the final
+state holds the gold goal (the right individual for an informational frame).
+A task that is not correct gets one reason class, so errors can be worked
+down class by class.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+from .. import catalogue
+from ..corpus.model import Command
+from ..outcome import Outcome
+from ..tasks import ParsedInstruction, Task
+from .gold import GoldRun, goal_satisfied
+
+# Reason classes, in the order they are tested.
+MISPARSE = "misparse"
+UNSUPPORTED = "unsupported frame"
+UNANSWERED = "question unanswered"
+MISSING_GROUNDING = "missing grounding"
+NO_PLAN = "no plan"
+WRONG_PLAN = "wrong plan"
+NO_GOLD = "no gold plan"
+CLASSES = (MISPARSE, UNSUPPORTED, UNANSWERED, MISSING_GROUNDING, NO_PLAN, WRONG_PLAN, NO_GOLD)
+
+REFUSED = ("infeasible", "not_understood")
+
+
+@dataclass
+class TaskResult:
+    command: str
+    group: str
+    task: int  # index of the gold task in spoken order
+    frame: str
+    kind: str  # the catalogue's kind of the gold frame
+    identified: bool
+    planned: bool
+    correct: bool
+    status: str
+    failure: str | None = None
+    detail: str = ""
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+def overlaps(a: Task, b: Task) -> bool:
+    return a.lu_start < b.lu_end and b.lu_start < a.lu_end
+
+
+def match(gold: Task, predicted: list[Task]) -> int | None:
+    """Index of the predicted task with the gold frame and an overlapping lexical unit."""
+    return next((i for i, p in enumerate(predicted) if p.frame == gold.frame and overlaps(gold, p)), None)
+
+
+def frame_kind(frame: str) -> str:
+    info = catalogue.frames().get(frame)
+    return info.kind if info else "unknown"
+
+
+def refused_as_unsupported(outcome: Outcome, frame: str) -> bool:
+    """The run refused the instruction and told the catalogue's reason for ``frame``."""
+    info = catalogue.frames().get(frame)
+    return bool(info and info.reason and outcome.status in REFUSED
+                and info.reason.lower() in (outcome.explanation or "").lower())
+
+
+def refused_for_unsupported(outcome: Outcome) -> str | None:
+    """The unsupported frame the run was refused for, if any."""
+    for name, info in catalogue.frames().items():
+        if info.kind == "unsupported" and refused_as_unsupported(outcome, name):
+            return name
+    return None
+
+
+def argument_differences(gold: Task, predicted: Task | None) -> list[str]:
+    """Roles whose words the parser got differently from the annotation (empty: the same)."""
+    if predicted is None:
+        return []
+    diffs = []
+    pred = {a.role: a for a in predicted.arguments}
+    for a in gold.arguments:
+        p = pred.pop(a.role, None)
+        if p is None:
+            diffs.append(f"{a.role} '{a.text}' not found")
+        elif (p.start, p.end) != (a.start, a.end) and p.start >= 0:
+            diffs.append(f"{a.role} '{p.text}' instead of '{a.text}'")
+    diffs += [f"{r} '{p.text}' not annotated" for r, p in pred.items() if p.source == "instruction"]
+    return diffs
+
+
+def _outcome_task(gold: Task, parsed_index: int | None, outcome: Outcome) -> Task | None:
+    """The outcome's version of a matched task (the run may add entities and dialogue arguments)."""
+    found = match(gold, outcome.tasks)
+    if found is not None:
+        return outcome.tasks[found]
+    if parsed_index is not None and parsed_index < len(outcome.tasks):
+        return outcome.tasks[parsed_index]
+    return None
+
+
+def _entities_right(ti: int, gold_run: GoldRun, task: Task | None) -> tuple[bool, str]:
+    """For an informational task: does the predicted task denote the gold individuals?"""
+    expected = {role: iri for (t, role), iri in gold_run.referents.items() if t == ti}
+    if gold_run.outcome is not None and ti < len(gold_run.outcome.tasks):
+        expected = {**gold_run.outcome.tasks[ti].entities, **expected}
+    got = task.entities if task else {}
+    wrong = [f"{r}: {got.get(r)} instead of {iri}" for r, iri in expected.items() if got.get(r) != iri]
+    return not wrong, "; ".join(wrong)
+
+
+def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction,
+                  outcome: Outcome, unanswered: str | None = None) -> list[TaskResult]:
+    """One TaskResult per gold task of the command.
+
+    ``unanswered`` says why the dialogue ended with a question pending (None:
+    it did not, or the system has no dialogue).
+    """
+    results = []
+    gold = gold_run.instruction
+    blocker = refused_for_unsupported(outcome)
+    for ti, g in enumerate(gold.tasks):
+        kind = frame_kind(g.frame)
+        pi = match(g, parsed.tasks)
+        identified = pi is not None
+        task = _outcome_task(g, pi, outcome) if identified else None
+        detail = ""
+        if kind == "unsupported":
+            planned = correct = identified and refused_as_unsupported(outcome, g.frame)
+        elif kind == "informational":
+            planned = identified and (outcome.status == "answered" or
+                                      (outcome.status == "planned" and outcome.answer is not None))
+            correct, detail = _entities_right(ti, gold_run, task) if planned else (False, "")
+        else:
+            planned = identified and outcome.status == "planned"
+            correct = planned and gold_run.solved and goal_satisfied(
+                outcome.final_state, gold_run.goals[ti] if ti < len(gold_run.goals) else None, gold_run.removed)
+        failure = None
+        if not correct:
+            failure, why = classify(command, ti, g, kind, identified, planned, task, outcome,
+                                    gold_run, blocker, unanswered)
+            detail = "; ".join(x for x in (why, detail) if x)
+        results.append(TaskResult(command.id, command.group, ti, g.frame, kind, identified, planned,
+                                  correct, outcome.status, failure, detail))
+    return results
+
+
+def classify(command: Command, ti: int, g: Task, kind: str, identified: bool, planned: bool,
+             task: Task | None, outcome: Outcome, gold_run: GoldRun, blocker: str | None,
+             unanswered: str | None) -> tuple[str, str]:
+    """The reason class of a task that is not correct, and a line saying what happened."""
+    if not identified:
+        found = ", ".join(f"{p.frame} '{p.lexical_unit}'" for p in outcome.tasks) or "no task"
+        return MISPARSE, f"frame {g.frame} '{g.lexical_unit}' not identified (parser: {found})"
+    if kind == "unsupported":
+        return UNSUPPORTED, f"not refused with the catalogue's reason (status {outcome.status})"
+    if blocker and blocker != g.frame:
+        return UNSUPPORTED, f"instruction refused for the unsupported frame {blocker}"
+    diffs = argument_differences(g, task)
+    if outcome.status == "needs_input":
+        q = outcome.question
+        asked = f"{q.kind} {q.role or ''} of task {q.task}: {q.text}" if q else "a question"
+        why = unanswered or "no dialogue in this system"
+        return UNANSWERED, f"pending {asked} ({why})" + (f"; parser: {', '.join(diffs)}" if diffs else "")
+    gold_missing = [r for (t, r) in _unreferenced(gold_run, ti)]
+    if kind == "action" and not gold_run.solved:
+        reason = (gold_run.error or (gold_run.outcome.explanation if gold_run.outcome else "") or "").strip()
+        if gold_missing:
+            return MISSING_GROUNDING, (f"gold run {_status(gold_run)} and no individual in the semantic map for "
+                                       f"{', '.join(gold_missing)}: {reason}")
+        return NO_GOLD, f"the annotation itself gets no plan ({_status(gold_run)}: {reason})"
+    if outcome.status in REFUSED:
+        why = f"{outcome.status}: {outcome.explanation or ''}".strip()
+        if diffs:
+            return MISPARSE, f"arguments: {', '.join(diffs)} -> {why}"
+        ungrounded = _ungrounded_roles(task, ti, gold_run)
+        if ungrounded:
+            return MISSING_GROUNDING, f"no individual for {', '.join(ungrounded)} -> {why}"
+        return NO_PLAN, why
+    if diffs:
+        return MISPARSE, f"arguments: {', '.join(diffs)} -> {outcome.status} but wrong"
+    if not planned:
+        return NO_PLAN, f"status {outcome.status}"
+    return WRONG_PLAN, _goal_difference(ti, outcome, gold_run)
+
+
+def _status(gold_run: GoldRun) -> str:
+    return gold_run.outcome.status if gold_run.outcome else "failed"
+
+
+def _unreferenced(gold_run: GoldRun, ti: int) -> list[tuple[int, str]]:
+    """Gold elements of task ``ti`` grounded to an atom the map does not hold, and not resolved otherwise."""
+    solved = gold_run.outcome.tasks[ti].entities if gold_run.outcome and ti < len(gold_run.outcome.tasks) else {}
+    return [(t, role) for (t, role) in gold_run.unmapped if t == ti and role not in solved]
+
+
+def _ungrounded_roles(task: Task | None, ti: int, gold_run: GoldRun) -> list[str]:
+    """Roles the gold grounds to an individual but the run left without one."""
+    got = task.entities if task else {}
+    return [role for (t, role) in gold_run.referents if t == ti and role not in got]
+
+
+def _goal_difference(ti: int, outcome: Outcome, gold_run: GoldRun) -> str:
+    goal = gold_run.goals[ti] if ti < len(gold_run.goals) else None
+    if goal is None:
+        return "no gold goal for this task"
+    final = {(n, tuple(a)) for n, a in outcome.final_state}
+    missing = sorted(goal - final)
+    kept = sorted(gold_run.removed & final)
+    parts = []
+    if missing:
+        parts.append("goal fluents not reached: " + ", ".join(_fmt(f) for f in missing[:4]))
+    if kept:
+        parts.append("fluents the gold plan ends still hold: " + ", ".join(_fmt(f) for f in kept[:4]))
+    return "; ".join(parts)
+
+
+def _fmt(fluent) -> str:
+    name, args = fluent
+    return f"{name}({', '.join(a.rsplit('#', 1)[-1] for a in args)})"

@@ -1,0 +1,141 @@
+"""Typed ASP facts for a parsed instruction, the dialogue's hints and the configuration.
+
+User words become clingo ``String`` symbols built with clingo's symbol API and
+are handed to the program through the backend, so an instruction full of ASP
+syntax (quotes, ``:-``, ``#show``, ``%``) is read as words, never as rules.
+The fact schema is documented at the top of ``rules/world.lp``.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Iterable, Iterator
+
+import clingo
+
+from ..outcome import Hints
+from ..tasks import Argument, ParsedInstruction, Task
+
+_WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
+
+#: Where an argument's words came from (the ``Src`` column of ``words/4``).
+INSTRUCTION = clingo.Function("instruction")
+DIALOGUE = clingo.Function("dialogue")
+
+
+def fact(name: str, *args: clingo.Symbol | str | int) -> clingo.Symbol:
+    """A fact whose Python ``str`` arguments become quoted clingo strings."""
+    return clingo.Function(name, [_term(a) for a in args])
+
+
+def _term(value: clingo.Symbol | str | int) -> clingo.Symbol:
+    if isinstance(value, clingo.Symbol):
+        return value
+    if isinstance(value, bool):
+        raise TypeError("booleans are not ASP terms")
+    if isinstance(value, int):
+        return clingo.Number(value)
+    return clingo.String(value)
+
+
+def permille(p: float) -> int:
+    """Weights as integers: clingo aggregates work on integers."""
+    return max(0, min(1000, round(float(p) * 1000)))
+
+
+def words_of(text: str) -> list[str]:
+    return [w.lower() for w in _WORD.findall(text)]
+
+
+def ngrams(words: list[str], heads: set[str]) -> Iterator[tuple[str, int, int]]:
+    """Every contiguous n-gram, its length and whether it contains a head word.
+
+    With no head known (a reply typed in the dialogue), every n-gram counts as
+    containing it, so the longest label match still wins.
+    """
+    for i in range(len(words)):
+        for j in range(i + 1, len(words) + 1):
+            gram = words[i:j]
+            has_head = not heads or any(w in heads for w in gram)
+            yield " ".join(gram), j - i, int(has_head)
+
+
+def _span_words(arg: Argument, parsed: ParsedInstruction) -> tuple[list[str], list[str]]:
+    """The argument's words and lemmas: from its token span if known, else from its text."""
+    if 0 <= arg.start < arg.end <= len(parsed.tokens):
+        toks = [t.lower() for t in parsed.tokens[arg.start:arg.end]]
+        lems = [l.lower() for l in parsed.lemmas[arg.start:arg.end]] if len(parsed.lemmas) == len(parsed.tokens) else []
+        return toks, lems
+    return words_of(arg.text), []
+
+
+def argument_facts(k: int, role: str, src: clingo.Symbol, text: str, words: list[str],
+                   lemmas: list[str], head: str, confidence: float) -> Iterator[clingo.Symbol]:
+    """words/4, head/4, ngram/6 and confidence/3 facts of one argument."""
+    head = head.lower().strip()
+    heads = {head} if head else ({words[-1]} if words else set())
+    if head and lemmas and head in words:  # the head's lemma, by position
+        heads.add(lemmas[words.index(head)])
+    elif head and lemmas and head in lemmas:
+        heads.add(words[lemmas.index(head)])
+    yield fact("words", k, role, src, " ".join(text.lower().split()))
+    for h in sorted(heads):
+        yield fact("head", k, role, src, h)
+    grams = set(ngrams(words, heads if head else set()))
+    if lemmas and lemmas != words:
+        grams |= set(ngrams(lemmas, heads if head else set()))
+    for gram, n, has_head in sorted(grams):
+        yield fact("ngram", k, role, src, gram, n, has_head)
+    yield fact("confidence", k, role, permille(confidence))
+
+
+def task_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
+    yield fact("task", k)
+    readings: dict[str, float] = {task.frame: task.confidence}
+    for frame, p in task.alternatives:
+        readings[frame] = max(p, readings.get(frame, 0.0))
+    for frame, p in readings.items():
+        yield fact("reading", k, frame, permille(p))
+    lu = " ".join(task.lexical_unit.lower().split())
+    yield fact("lu", k, lu)
+    for w in words_of(lu):
+        yield fact("lu_word", k, w)
+    for arg in task.arguments:
+        words, lemmas = _span_words(arg, parsed)
+        src = DIALOGUE if arg.source == "dialogue" else INSTRUCTION
+        yield from argument_facts(k, arg.role, src, arg.text, words, lemmas, arg.head, arg.confidence)
+
+
+def hint_facts(hints: Hints) -> Iterator[clingo.Symbol]:
+    for (k, role), text in sorted(hints.arguments.items()):
+        yield from argument_facts(k, role, DIALOGUE, text, words_of(text), [], "", 1.0)
+    for (k, role), iri in sorted(hints.referents.items()):
+        yield fact("hint_ref", k, role, iri)
+    for k, frame in sorted(hints.frames.items()):
+        yield fact("hint_frame", k, frame)
+
+
+def option_facts(world_context: bool, coreference: bool) -> Iterator[clingo.Symbol]:
+    if world_context:
+        yield fact("option", clingo.Function("world_context"))
+    if coreference:
+        yield fact("option", clingo.Function("coreference"))
+
+
+def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_context: bool = True,
+                      coreference: bool = True) -> list[clingo.Symbol]:
+    """All facts describing one instruction, its hints and the configuration."""
+    out: list[clingo.Symbol] = []
+    for k, task in enumerate(parsed.tasks):
+        out.extend(task_facts(k, task, parsed))
+    if hints:
+        out.extend(hint_facts(hints))
+    out.extend(option_facts(world_context, coreference))
+    return out
+
+
+def add_facts(ctl: clingo.Control, facts: Iterable[clingo.Symbol]) -> None:
+    """Ground facts through the backend: symbols, never program text."""
+    with ctl.backend() as backend:
+        for sym in facts:
+            backend.add_rule([backend.add_atom(sym)])

@@ -1,0 +1,103 @@
+"""Turning the program's message atoms into sentences, with frames/questions.toml's wording.
+
+The rules decide *what* to say (a key and its arguments: ``e(IRI)``,
+``w("words")``, ``frame(F)``, ``reason(F)``); this module only looks the key up
+in a section of the question file and fills in names, so every robot-facing
+word lives in ``frames/``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Mapping, Sequence
+
+import clingo
+from rdflib import URIRef
+from rdflib.namespace import RDFS, SKOS
+
+from .. import catalogue
+from ..kb.fluents import local_name
+from ..kb.world import World
+
+
+def text_of(sym: clingo.Symbol) -> str:
+    """A symbol as the plain value the outside world sees (IRI, literal or constant)."""
+    if sym.type == clingo.SymbolType.String:
+        return sym.string
+    if sym.type == clingo.SymbolType.Number:
+        return str(sym.number)
+    return str(sym)
+
+
+def _first(templates: Any, fields: Mapping[str, str], values: Sequence[str] = ()) -> str | None:
+    """The first template (a string or a list) whose placeholders can all be filled."""
+    for tpl in [templates] if isinstance(templates, str) else list(templates or []):
+        try:
+            return tpl.format(*values, **fields)
+        except (KeyError, IndexError):
+            continue
+    return None
+
+
+def sentence(text: str) -> str:
+    return text[:1].upper() + text[1:] if text else text
+
+
+@dataclass
+class Speaker:
+    """Names individuals and renders message keys for one world."""
+
+    world: World
+    name_classes: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def texts(self) -> dict[str, Any]:
+        return catalogue.questions()
+
+    def label(self, iri: str) -> str:
+        graph, ref = self.world.graph, URIRef(iri)
+        for prop in (RDFS.label, SKOS.prefLabel, SKOS.altLabel):
+            value = graph.value(ref, prop)
+            if value is not None:
+                return str(value)
+        return local_name(iri).replace("_", " ")
+
+    def name(self, iri: str) -> str:
+        names = self.texts.get("names", {})
+        tpl = names.get(self.name_classes.get(iri, "default"), names.get("default", "{label}"))
+        return tpl.format(label=self.label(iri))
+
+    def frame_name(self, frame: str) -> str:
+        info = catalogue.frames().get(frame)
+        return info.label if info else frame
+
+    def reason(self, frame: str) -> str:
+        info = catalogue.frames().get(frame)
+        return info.reason if info and info.reason else self.frame_name(frame)
+
+    def argument(self, sym: clingo.Symbol) -> str:
+        if sym.type == clingo.SymbolType.Function and len(sym.arguments) == 1 and sym.name:
+            inner = text_of(sym.arguments[0])
+            render = {"e": self.name, "w": str, "frame": self.frame_name, "reason": self.reason}
+            return render.get(sym.name, str)(inner)
+        return text_of(sym)
+
+    def render(self, section: str, key: str, args: Sequence[clingo.Symbol], **extra: str) -> str:
+        """The message ``key`` of ``section`` with positional arguments {0}, {1}, ..."""
+        values = [self.argument(a) for a in args]
+        text = _first(self.texts.get(section, {}).get(key), extra, values)
+        return sentence(text or " ".join([key.replace("_", " "), *values]))
+
+    def missing(self, frame: str, role: str, fields: Mapping[str, str]) -> str:
+        table = self.texts.get("missing", {})
+        extra = {"role": role.lower().replace("_", " "), "name": self.frame_name(frame)} | dict(fields)
+        text = _first(table.get(frame, {}).get(role, []), extra) or _first(table.get("default", []), extra)
+        return sentence(text or f"{role}?")
+
+    def which(self, head: str, candidates: Sequence[str], fields: Mapping[str, str]) -> str:
+        table = self.texts.get("which", {})
+        names = [self.name(c) for c in candidates]
+        sep, last = table.get("separator", ", "), table.get("last_separator", ", ")
+        listed = last.join([sep.join(names[:-1]), names[-1]]) if len(names) > 1 else "".join(names)
+        extra = {"head": head, "candidates": listed} | dict(fields)
+        return sentence(_first(table.get("default", []), extra) or listed + "?")

@@ -1,0 +1,275 @@
+"""The clingo driver: one logic program grounds the instruction, applies Algorithm 1 and plans.
+
+Why multi-shot: the base part decides, from the tasks' facts and the world's,
+the frame reading, the individuals, the status and the initial and goal states;
+then the same Control plans task by task (clingo's incmode scheme: ``step(t)``,
+``check(t)`` with an ``#external query(t)``), each task's plan the shortest one
+from the state the earlier plans led to, earlier steps kept as assumptions.
+Serialized planning stays cheap where one horizon for all tasks explodes, and
+the rules ground only the individuals the tasks touch (world.lp's relevance).
+All knowledge is in ``rules/*.lp``; this module only moves symbols around.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import clingo
+from clingo import ast
+
+from .. import config
+from ..errors import ConfigError, TcarError
+from ..kb.fluents import world_facts
+from ..kb.world import World
+from ..outcome import Hints, Outcome, Question
+from ..tasks import Argument, ParsedInstruction, Task
+from . import plans
+from .facts import add_facts, fact, instruction_facts
+from .messages import Speaker, text_of
+
+
+@dataclass
+class SolveOptions:
+    """Switches of the paper's evaluation and planning bounds.
+
+    ``use_world_context`` False is the paper's static templates (baseline and
+    Id-P0): assumed atoms taken as they are, nothing inferred from the world.
+    ``resolve_pronouns`` False leaves "it"/"there" unresolved (no coreference).
+    """
+
+    horizon: int = 40  # steps for the whole instruction
+    task_horizon: int = 25  # steps for one task
+    use_world_context: bool = True
+    resolve_pronouns: bool = True
+    rules_dirs: list[Path] = field(default_factory=list)
+
+
+def rule_files(extra: Sequence[Path] = ()) -> list[Path]:
+    """The bundled rules, then extra folders, then the user's (teaching writes there)."""
+    dirs = [config.rules_dir(), *map(Path, extra)]
+    user = config.user_rules_dir()
+    if user.is_dir() and user not in dirs:
+        dirs.append(user)
+    return [p for d in dirs for p in sorted(Path(d).glob("*.lp"))]
+
+
+_AST_CACHE: dict[tuple[tuple[str, float], ...], list] = {}
+
+
+def parsed_rules(files: Sequence[Path]) -> list:
+    """The rules' syntax trees, parsed once per set of file versions (parsing is a third of a solve)."""
+    stamp = tuple((str(p), p.stat().st_mtime) for p in files)
+    if stamp not in _AST_CACHE:
+        errors: list[str] = []
+        statements: list = []
+        try:
+            ast.parse_files([str(p) for p in files], statements.append,
+                            logger=lambda _code, msg: errors.append(msg))
+        except RuntimeError:
+            detail = errors[0].strip().splitlines()[0] if errors else "syntax error"
+            raise ConfigError(f"the rules do not load: {detail}") from None
+        _AST_CACHE.clear()
+        _AST_CACHE[stamp] = statements
+    return _AST_CACHE[stamp]
+
+
+_WORLD_CACHE: dict[int, tuple[int, list[clingo.Symbol]]] = {}
+
+
+def world_symbols(world: World) -> list[clingo.Symbol]:
+    """The world's facts, recomputed only when the graph changed (SPARQL is the slow part)."""
+    stamp = hash(frozenset(world.graph))
+    cached = _WORLD_CACHE.get(id(world.graph))
+    if cached and cached[0] == stamp:
+        return cached[1]
+    syms = world_facts(world)
+    _WORLD_CACHE[id(world.graph)] = (stamp, syms)
+    return syms
+
+
+@dataclass
+class BaseModel:
+    """What the base part decided, as shown symbols."""
+
+    symbols: list[clingo.Symbol]
+
+    def atoms(self, name: str, arity: int) -> list[clingo.Symbol]:
+        return [s for s in self.symbols if s.match(name, arity)]
+
+    def status(self) -> str:
+        found = self.atoms("status", 1)
+        if len(found) != 1:
+            raise TcarError(f"internal error: the rules gave {len(found)} statuses")
+        return found[0].arguments[0].name
+
+
+class Run:
+    """One solve of one instruction: the Control, the base decision, the plan."""
+
+    def __init__(self, parsed: ParsedInstruction, world: World, hints: Hints | None, options: SolveOptions):
+        self.parsed, self.world, self.hints, self.options = parsed, world, hints or Hints(), options
+        self.errors: list[str] = []
+        self.ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: self.errors.append(msg))
+        try:
+            with ast.ProgramBuilder(self.ctl) as builder:
+                for statement in parsed_rules(rule_files(options.rules_dirs)):
+                    builder.add(statement)
+            self.world_facts = world_symbols(world)
+            add_facts(self.ctl, self.world_facts)
+            add_facts(self.ctl, instruction_facts(parsed, hints, options.use_world_context,
+                                                  options.resolve_pronouns))
+            self.ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+        except RuntimeError as err:
+            detail = self.errors[0].strip().splitlines()[0] if self.errors else str(err)
+            raise ConfigError(f"the rules do not load: {detail}") from None
+        self.speaker = Speaker(world)
+        #: (task, first step - 1, last step) of each planned task; the plan so far as assumptions.
+        self.segments: list[tuple[int, int, int]] = []
+        self.fixed: list[tuple[clingo.Symbol, bool]] = []
+        self.grounded = 0
+        self.untouched: list[clingo.Symbol] = []
+
+    def solve(self, assumptions: Sequence[tuple[clingo.Symbol, bool]] = ()) -> list[clingo.Symbol] | None:
+        found: list[list[clingo.Symbol]] = []
+        self.ctl.solve(assumptions=list(assumptions), on_model=lambda m: found.append(m.symbols(shown=True)))
+        return found[-1] if found else None
+
+    # ---- planning ----
+    #: Steps grounded per call: a ground call has a fixed cost larger than one step's rules.
+    CHUNK = 4
+
+    def plan(self, tasks: list[int]) -> tuple[list[clingo.Symbol], int] | tuple[None, int]:
+        """Plan the action tasks in order; returns the last model and its horizon (or the failed task)."""
+        ctl, t, fixed, model = self.ctl, 0, self.fixed, None
+        for k in tasks:
+            self._select(k, tasks)
+            start = t
+            while True:
+                self._activate(t)
+                ctl.assign_external(fact("query", t), True)
+                model = self.solve(fixed)
+                ctl.assign_external(fact("query", t), False)
+                if model is not None:
+                    break
+                if t - start >= self.options.task_horizon or t >= self.options.horizon:
+                    return None, k
+                t += 1
+            acts = plans.occurrences(model)
+            fixed += [(fact("occurs", acts[s], s), True) for s in range(start + 1, t + 1)]
+            self.segments.append((k, start, t))
+        return model, t
+
+    def _activate(self, horizon: int) -> None:
+        """Ground steps up to ``horizon`` if needed; steps after it do nothing."""
+        while self.grounded < horizon:
+            first = self.grounded + 1
+            last = min(first + self.CHUNK - 1, self.options.horizon)
+            self.ctl.ground([part for s in range(first, last + 1)
+                             for part in (("step", [clingo.Number(s)]), ("check", [clingo.Number(s)]))])
+            self.grounded = last
+        for s in range(1, self.grounded + 1):
+            self.ctl.assign_external(fact("active", s), s <= horizon)
+
+    def _select(self, k: int, tasks: list[int]) -> None:
+        for j in tasks:
+            self.ctl.assign_external(fact("current", j), j == k)
+
+
+def _ordered(items: list[clingo.Symbol]) -> list[clingo.Symbol]:
+    return sorted(items, key=lambda s: (s.arguments[0].number, str(s)))
+
+
+class Report:
+    """Builds the Outcome from the base model (and the plan), rendering every message."""
+
+    def __init__(self, run: Run, base: BaseModel):
+        self.run, self.base = run, base
+        self.speaker = run.speaker
+        self.speaker.name_classes = {text_of(s.arguments[0]): s.arguments[1].name
+                                     for s in base.atoms("name_class", 2)}
+
+    def tasks(self) -> list[Task]:
+        chosen = {s.arguments[0].number: s.arguments[1].string for s in self.base.atoms("chosen", 2)}
+        out = []
+        for k, task in enumerate(self.run.parsed.tasks):
+            ents = {s.arguments[1].string: text_of(s.arguments[2])
+                    for s in self.base.atoms("entity", 3) if s.arguments[0].number == k}
+            args = list(task.arguments)
+            for (hk, role), words in self.run.hints.arguments.items():
+                if hk == k:
+                    args = [a for a in args if a.role != role] + [Argument(role, words, source="dialogue")]
+            out.append(dataclasses.replace(task, frame=chosen.get(k, task.frame), arguments=args, entities=ents))
+        return out
+
+    def messages(self, name: str, section: str) -> list[str]:
+        return [self.speaker.render(section, s.arguments[1].name, s.arguments[2].arguments)
+                for s in _ordered(self.base.atoms(name, 3))]
+
+    def question(self, tasks: list[Task]) -> Question | None:
+        found = self.base.atoms("question", 3)
+        if not found:
+            return None
+        k, kind, role = found[0].arguments[0].number, found[0].arguments[1].name, found[0].arguments[2].string
+        task = tasks[k]
+        fields = {a.role: a.text for a in task.arguments} | {"lexical_unit": task.lexical_unit}
+        if kind == "which":
+            cands = sorted(text_of(s.arguments[2]) for s in self.base.atoms("question_candidate", 3))
+            arg = task.argument(role)
+            head = (arg.head or arg.text) if arg else role
+            return Question("which", self.speaker.which(head, cands, fields), k, role, task.frame, cands)
+        return Question("missing", self.speaker.missing(task.frame, role, fields), k, role, task.frame)
+
+
+def solve(parsed: ParsedInstruction, world: World, hints: Hints | None = None,
+          options: SolveOptions | None = None) -> Outcome:
+    """Ground, check and plan one instruction in ``world``; the status says what came of it."""
+    return solve_run(parsed, world, hints, options)[0]
+
+
+def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = None,
+              options: SolveOptions | None = None) -> tuple[Outcome, "Run"]:
+    """:func:`solve`, also handing back the Control (the PDDL export reads more from it)."""
+    options = options or SolveOptions()
+    run = Run(parsed, world, hints, options)
+    base_syms = run.solve()
+    if base_syms is None:
+        raise TcarError("internal error: the rules have no answer set for this instruction")
+    base = BaseModel(base_syms)
+    report = Report(run, base)
+    tasks = report.tasks()
+    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes"))
+    answers = report.messages("answer", "answers")
+    out.answer = " ".join(answers) or None
+    if out.status in ("infeasible", "not_understood"):
+        out.explanation = " ".join(report.messages("explain", "explanations")) or None
+        return out, run
+    if out.status == "needs_input":
+        out.question = report.question(tasks)
+        return out, run
+    run.untouched = untouched(run.world_facts, base)
+    out.final_state = plans.state_at(base_syms, 0, run.untouched)
+    if out.status == "planned":
+        _plan(run, base, out)
+    return out, run
+
+
+def untouched(world_facts: list[clingo.Symbol], base: BaseModel) -> list[clingo.Symbol]:
+    """The world's initial fluents the program did not carry (they stay as they are)."""
+    carried = {s.arguments[0] for s in base.atoms("carried", 1)}
+    return [f.arguments[0] for f in world_facts if f.match("init", 1) and f.arguments[0] not in carried]
+
+
+def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
+    order = sorted(s.arguments[0].number for s in base.atoms("plan_task", 1))
+    model, last = run.plan(order)
+    if model is None:
+        out.status, out.final_state, out.notes = "infeasible", [], out.notes
+        frame = run.speaker.frame_name(out.tasks[last].frame)
+        out.explanation = run.speaker.render(
+            "explanations", "no_plan", [clingo.String(str(run.options.task_horizon)), clingo.String(frame)])
+        return
+    out.plan = plans.steps(plans.occurrences(model), 1, last)
+    out.final_state = plans.state_at(model, last, run.untouched)

@@ -1,0 +1,337 @@
+"""The frame-semantic parser: task types, their arguments, and argument types without tasks.
+
+Three CRFs as in the paper, plus one classifier:
+
+1. the task-type predictor tags the frame-evoking tokens (IOB over frame
+   names); its spans are kept, and
+2. each span's frame is then chosen by a classifier over the whole sentence
+   combined with the CRF's marginals, because the verb alone does not tell
+   "take it to me" (Bringing) from "take it from the table" (Taking);
+3. the argument extractor runs once per frame instance with features marking
+   that target (the SRL setup), so each frame element belongs to one frame
+   even when a sentence has several;
+4. the argument-type predictor tags frame elements with no frame given, for
+   the dialogue strategy.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+from sklearn.feature_extraction import DictVectorizer
+from sklearn.linear_model import LogisticRegression
+
+from ..corpus.model import Command
+from ..errors import InputError
+from ..tasks import Argument, ParsedInstruction, Task
+from . import features as F
+from .gold import gold_frames, sentence_elements
+from .pipeline import doc_from_text, docs_from_words
+from .tagging import OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf
+
+#: Alternatives below this probability are not worth offering to the logic program.
+MIN_ALTERNATIVE = 0.01
+#: Weight of the sentence classifier against the CRF marginals when choosing a span's frame.
+CLASSIFIER_WEIGHT = 0.5
+
+
+@dataclass
+class Predicted:
+    """One predicted frame instance before it becomes a :class:`Task`."""
+
+    name: str
+    start: int
+    end: int
+    confidence: float
+    alternatives: list[tuple[str, float]] = field(default_factory=list)
+
+    @property
+    def lu(self) -> tuple[int, int]:
+        return self.start, self.end
+
+
+@dataclass
+class Classifier:
+    """Logistic regression over a feature dict: a span's frame, or an argument's role."""
+
+    vectorizer: DictVectorizer
+    model: LogisticRegression
+
+    @classmethod
+    def fit(cls, xs: list[dict], ys: list[str], c: float = 1.0) -> "Classifier":
+        vec = DictVectorizer()
+        model = LogisticRegression(C=c, max_iter=2000)
+        if len(set(ys)) < 2:  # a one-label training set: a constant classifier
+            ys = list(ys) + ["\0"]
+            xs = list(xs) + [{}]
+        model.fit(vec.fit_transform(xs), ys)
+        return cls(vec, model)
+
+    def distribution(self, x: dict, allowed: frozenset[str] | set[str] | None = None) -> dict[str, float]:
+        """Label probabilities, renormalized over ``allowed`` labels when given (and any is known)."""
+        probs = self.model.predict_proba(self.vectorizer.transform([x]))[0]
+        dist = {str(c): float(p) for c, p in zip(self.model.classes_, probs) if c != "\0"}
+        if allowed:
+            kept = {k: v for k, v in dist.items() if k in allowed}
+            if kept:
+                dist = _normalize(kept)
+        return dist
+
+    def best(self, x: dict, allowed=None) -> tuple[str, float]:
+        dist = self.distribution(x, allowed)
+        return max(dist.items(), key=lambda kv: kv[1])
+
+
+#: The label of argument spans for the segmenters (roles are chosen afterwards).
+SEGMENT = "ARG"
+
+
+def _segments(length: int, spans) -> list[str]:
+    return to_iob(length, [(s, e, SEGMENT) for s, e, *_ in spans])
+
+
+def _anchor(doc, start: int, end: int) -> tuple[int, int]:
+    """The governing verb of a span, standing in for its predicate when no frame is known."""
+    verb, _ = F.governing_verb(F.span_root(doc, start, end))
+    return verb.i, verb.i + 1
+
+
+@dataclass
+class Parser:
+    task_tagger: Tagger
+    frame_classifier: Classifier
+    argument_tagger: Tagger  # segments the arguments of one frame instance
+    role_classifier: Classifier  # their roles, given the frame
+    type_tagger: Tagger  # segments the arguments of a sentence, no frame given
+    type_classifier: Classifier  # their roles, given the governing verb
+    roles: dict[str, frozenset[str]]  # the roles each frame takes in the training data
+    classifier_weight: float = CLASSIFIER_WEIGHT
+    info: dict = field(default_factory=dict)
+
+    # --- training -----------------------------------------------------------------------------
+
+    @classmethod
+    def train(cls, commands: Sequence[Command], progress: bool = False, tune: bool = True,
+              seed: int = 0) -> "Parser":
+        """Train on the given commands in memory (no cache); c1/c2 tuned on these commands only."""
+        from .tagging import GRID
+
+        commands = list(commands)
+        if not commands:
+            raise InputError("no training commands")
+        steps = 3 * (len(GRID) if tune else 0) + 5
+        bar = _progress(steps, progress, "training the parser")
+        docs = docs_from_words([c.words for c in commands])
+        bar.update(1)
+        golds = [gold_frames(c) for c in commands]
+        bases = [F.token_features(d) for d in docs]
+
+        def fit(xs, ys, groups):
+            if tune:
+                return tune_crf(xs, ys, groups, seed=seed, tick=lambda: bar.update(1))
+            return fit_crf(xs, ys, *_default_c())
+
+        task_y = [to_iob(len(d), [(f.start, f.end, f.name) for f in g]) for d, g in zip(docs, golds)]
+        task_tagger = fit(bases, task_y, None)
+        bar.update(1)
+
+        sx, sy, ax, ay, rx, ry, groups = [], [], [], [], [], [], []
+        roles: dict[str, set[str]] = {}
+        for n, (doc, base, gold) in enumerate(zip(docs, bases, golds)):
+            lus = [f.lu for f in gold]
+            for frame in gold:
+                sx.append(F.sentence_features(doc, base, frame.lu, lus))
+                sy.append(frame.name)
+                ax.append(F.predicate_features(doc, base, frame.lu, frame.name, lus))
+                ay.append(_segments(len(doc), [(e.start, e.end) for e in frame.elements]))
+                groups.append(n)
+                for e in frame.elements:
+                    rx.append(F.role_features(doc, base, e.start, e.end, frame.lu, frame.name))
+                    ry.append(e.role)
+                    roles.setdefault(frame.name, set()).add(e.role)
+        frame_classifier = Classifier.fit(sx, sy)
+        role_classifier = Classifier.fit(rx, ry)
+        bar.update(1)
+        argument_tagger = fit(ax, ay, groups)
+        bar.update(1)
+        tx, ty = [], []
+        for doc, gold in zip(docs, golds):
+            base = F.token_features(doc)
+            elements = sentence_elements(gold)
+            ty.append(_segments(len(doc), [(e.start, e.end) for e in elements]))
+            for e in elements:
+                tx.append(F.role_features(doc, base, e.start, e.end, _anchor(doc, e.start, e.end)))
+        type_classifier = Classifier.fit(tx, [e.role for g in golds for e in sentence_elements(g)])
+        type_tagger = fit([F.argument_type_features(d, b) for d, b in zip(docs, bases)], ty, None)
+        bar.update(1)
+        bar.close()
+        info = {"commands": len(commands), "c": {"task_type": [task_tagger.c1, task_tagger.c2],
+                                                 "argument": [argument_tagger.c1, argument_tagger.c2],
+                                                 "argument_type": [type_tagger.c1, type_tagger.c2]}}
+        return cls(task_tagger, frame_classifier, argument_tagger, role_classifier, type_tagger,
+                   type_classifier, {k: frozenset(v) for k, v in roles.items()}, info=info)
+
+    @classmethod
+    def load(cls, progress: bool = True) -> "Parser":
+        """The cached parser for the bundled corpus and this code, trained and cached on first use."""
+        from .cache import load_or_train
+
+        return load_or_train(progress=progress)
+
+    # --- prediction on analysed sentences (also used by the evaluation) ------------------------
+
+    def frames(self, doc) -> list[Predicted]:
+        """Frame instances of a sentence in spoken order, with confidence and alternative frames."""
+        if not len(doc):
+            return []
+        base = F.token_features(doc)
+        marginals = self.task_tagger.marginals(base)
+        spans = _unlabelled_spans(self.task_tagger.tags(base))
+        labels = sorted({t[2:] for t in self.task_tagger.crf.classes_ if t != OUTSIDE})
+        lemmas = [b["lemma"] for b in base]
+        out = []
+        for start, end in spans:
+            detected = sum(1.0 - marginals[k].get(OUTSIDE, 0.0) for k in range(start, end)) / (end - start)
+            crf = _normalize({lab: span_probability(marginals, start, end, lab) for lab in labels})
+            clf = self.frame_classifier.distribution(F.sentence_features(doc, base, (start, end), spans))
+            dist = _mix(crf, clf, self.classifier_weight)
+            ranked = sorted(dist.items(), key=lambda kv: -kv[1])
+            name, p = ranked[0]
+            alts = [(lab, round(detected * q, 4)) for lab, q in ranked[1:] if q >= MIN_ALTERNATIVE]
+            s, e = F.unit_extent(lemmas, start, end, name)
+            if any(s < o[1] and o[0] < e for o in spans if o != (start, end)):
+                s, e = start, end
+            out.append(Predicted(name, s, e, max(min(detected * p, 1.0), 1e-6), alts))
+        return out
+
+    def arguments(self, doc, frame: tuple[int, int], name: str,
+                  predicates: Sequence[tuple[int, int]]) -> list[tuple[int, int, str, float]]:
+        """Frame elements of one frame instance: (start, end, role, probability)."""
+        base = F.token_features(doc)
+        x = F.predicate_features(doc, base, frame, name, predicates)
+        spans = [sp for sp in from_iob(self.argument_tagger.tags(x)) if sp[1] <= frame[0] or sp[0] >= frame[1]]
+        if not spans:
+            return []
+        marginals = self.argument_tagger.marginals(x)
+        out = []
+        for s, e, _ in spans:
+            role, p = self.role_classifier.best(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
+            out.append((s, e, role, p * span_probability(marginals, s, e, SEGMENT)))
+        return out
+
+    def element_spans(self, doc) -> list[tuple[int, int, str, float]]:
+        """Frame elements of a sentence with no frame given (the argument-type predictor)."""
+        if not len(doc):
+            return []
+        base = F.token_features(doc)
+        x = F.argument_type_features(doc, base)
+        spans = from_iob(self.type_tagger.tags(x))
+        if not spans:
+            return []
+        marginals = self.type_tagger.marginals(x)
+        out = []
+        for s, e, _ in spans:
+            role, p = self.type_classifier.best(F.role_features(doc, base, s, e, _anchor(doc, s, e)))
+            out.append((s, e, role, p * span_probability(marginals, s, e, SEGMENT)))
+        return out
+
+    # --- public parsing -------------------------------------------------------------------------
+
+    def parse(self, text: str) -> ParsedInstruction:
+        """The tasks of a raw instruction, tokenized by spaCy."""
+        doc, words = self._text(text)
+        return self._instruction(text, doc, words)
+
+    def parse_tokens(self, words: list[str]) -> ParsedInstruction:
+        """The tasks of a pre-tokenized instruction (a HuRIC command)."""
+        words = [w for w in words if w and not w.isspace()]
+        if not words:
+            raise InputError("empty instruction")
+        doc = docs_from_words([words])[0]
+        return self._instruction(" ".join(words), doc, list(words))
+
+    def argument_types(self, text: str) -> list[Argument]:
+        """Frame elements of an instruction without their tasks (roles only), for the dialogue."""
+        doc, words = self._text(text)
+        return [self._argument(doc, words, s, e, role, p) for s, e, role, p in self.element_spans(doc)]
+
+    # --- helpers ----------------------------------------------------------------------------------
+
+    @staticmethod
+    def _text(text: str):
+        if not isinstance(text, str) or not text.strip():
+            raise InputError("empty instruction")
+        doc, words = doc_from_text(text.strip())
+        if doc is None:
+            raise InputError("empty instruction")
+        return doc, words
+
+    @staticmethod
+    def _argument(doc, words, start, end, role, p) -> Argument:
+        head = F.semantic_head(doc, start, end)
+        return Argument(role=role, text=" ".join(words[start:end]), start=start, end=end,
+                        head=words[head].lower(), confidence=round(p, 4))
+
+    def _instruction(self, text: str, doc, words: list[str]) -> ParsedInstruction:
+        predicted = self.frames(doc)
+        lus = [p.lu for p in predicted]
+        tasks = []
+        for p in predicted:
+            args = [self._argument(doc, words, s, e, role, q) for s, e, role, q in
+                    self.arguments(doc, p.lu, p.name, lus)]
+            tasks.append(Task(frame=p.name, lexical_unit=" ".join(words[p.start:p.end]),
+                              confidence=round(p.confidence, 4), arguments=args,
+                              lu_start=p.start, lu_end=p.end, alternatives=p.alternatives))
+        return ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
+                                 lemmas=[t.lemma_.lower() for t in doc])
+
+
+def _default_c() -> tuple[float, float]:
+    from .tagging import DEFAULT_C
+
+    return DEFAULT_C
+
+
+def _unlabelled_spans(tags: Sequence[str]) -> list[tuple[int, int]]:
+    """Frame-evoking spans regardless of label (B- opens, I- continues whatever its label)."""
+    spans, start = [], -1
+    for i, tag in enumerate(list(tags) + [OUTSIDE]):
+        if start >= 0 and not tag.startswith("I-"):
+            spans.append((start, i))
+            start = -1
+        if tag.startswith("B-") or (tag.startswith("I-") and start < 0):
+            if start >= 0:
+                spans.append((start, i))
+            start = i
+    return spans
+
+
+def _normalize(dist: dict[str, float]) -> dict[str, float]:
+    total = sum(dist.values())
+    return {k: v / total for k, v in dist.items()} if total > 0 else dist
+
+
+def _mix(a: dict[str, float], b: dict[str, float], weight: float) -> dict[str, float]:
+    """Geometric mixture of two distributions (weight on b), renormalized."""
+    keys = set(a) | set(b)
+    eps = 1e-6
+    return _normalize({k: math.exp((1 - weight) * math.log(a.get(k, 0.0) + eps)
+                                   + weight * math.log(b.get(k, 0.0) + eps)) for k in keys})
+
+
+class _NoBar:
+    def update(self, n: int = 1) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+def _progress(total: int, show: bool, desc: str):
+    if not show:
+        return _NoBar()
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="step", leave=False)

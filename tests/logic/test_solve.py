@@ -1,0 +1,251 @@
+"""The solve API on the example world: statuses, plans, final states, questions, notes.
+
+The parser's output is built by hand (build.instruction); every plan is replayed
+on rules/domain.pddl by unified-planning (checking.solve_checked).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from build import W, instruction as I
+from checking import solve_checked
+from tcar_asp.logic.solver import SolveOptions, solve
+from tcar_asp.outcome import Hints
+
+
+def fl(name: str, *local: str) -> tuple[str, tuple[str, ...]]:
+    return name, tuple(a if a in ("on", "off", "open", "closed") else W + a for a in local)
+
+
+def acts(out) -> list[tuple[str, ...]]:
+    return [(s.action, *(a.split("#")[-1] for a in s.args)) for s in out.plan]
+
+
+BRING_BOOK = I("Bring me the book.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"), "Theme": ("the book", "book")}))
+TAKE_AND_BRING = I("Take the mug and bring it to me.", ("Taking", "Take", {"Theme": ("the mug", "mug")}),
+                   ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("to me", "me")}))
+PUT_IT = I("Put it on the bookshelf.", ("Placing", "Put", {"Theme": ("it", "it"), "Goal": ("on the bookshelf", "bookshelf")}))
+
+
+# ---- the conformance scenarios, at the API ----
+
+def test_turn_on_the_tv(world):
+    out = solve_checked(I("Turn on the tv.", ("Change_operational_state", "Turn",
+                                              {"Operational_state": ("on", "on"), "Device": ("the tv", "tv")})), world)
+    assert out.status == "planned"
+    assert acts(out) == [("move", "tv"), ("switch_on", "tv")]
+    assert fl("current_state", "tv", "on") in out.final_state
+    assert fl("current_state", "tv", "off") not in out.final_state
+    assert out.tasks[0].entities["Device"] == W + "tv"
+
+
+def test_bring_me_the_book(world):
+    out = solve_checked(BRING_BOOK, world)
+    assert out.status == "planned"
+    assert fl("hasobject", "user", "book") in out.final_state
+    assert fl("hasobject", "coffee_table", "book") not in out.final_state
+    assert out.tasks[0].entities == {"Theme": W + "book", "Beneficiary": W + "user", "Source": W + "coffee_table"}
+    assert acts(out)[-1] == ("hand", "book", "user")
+
+
+def test_take_the_mug_and_bring_it_to_me(world):
+    out = solve_checked(TAKE_AND_BRING, world)
+    assert out.status == "planned"
+    assert out.tasks[1].entities["Theme"] == W + "mug"
+    assert acts(out)[:2] == [("move", "kitchen_table"), ("pick", "mug", "kitchen_table")]
+    assert fl("hasobject", "user", "mug") in out.final_state
+    assert not any(name == "holds" for name, _ in out.final_state)
+
+
+def test_bring_me_the_coke_opens_the_fridge(world):
+    out = solve_checked(I("Bring me the coke.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
+                                                                      "Theme": ("the coke", "coke")})), world)
+    assert out.status == "planned"
+    steps = acts(out)
+    assert steps.index(("open", "fridge")) < steps.index(("pick", "coke", "fridge"))
+    assert fl("hasobject", "user", "coke") in out.final_state
+    assert fl("current_state", "fridge", "open") in out.final_state
+
+
+def test_where_is_the_remote(world):
+    out = solve(I("Where is the remote?", ("Being_located", "is", {"Theme": ("the remote", "remote")})), world)
+    assert out.status == "answered"
+    assert out.answer == "The remote is on the sofa in the living room."
+    assert out.plan == []
+
+
+def test_absent_object_is_infeasible(world):
+    out = solve(I("Bring me the umbrella.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
+                                                                  "Theme": ("the umbrella", "umbrella")})), world)
+    assert out.status == "infeasible"
+    assert "umbrella" in out.explanation and out.plan == []
+
+
+def test_pronoun_without_antecedent_asks_then_plans_with_the_answer(world):
+    out = solve(PUT_IT, world)
+    assert out.status == "needs_input"
+    assert out.question.kind == "missing" and (out.question.task, out.question.role) == (0, "Theme")
+    assert out.question.text == "What should I put on the bookshelf?"
+    out = solve_checked(PUT_IT, world, Hints(arguments={(0, "Theme"): "the keys"}))
+    assert out.status == "planned"
+    assert fl("hasobject", "bookshelf", "keys") in out.final_state
+    assert out.tasks[0].entities["Theme"] == W + "keys"
+    assert out.tasks[0].argument("Theme").text == "the keys"
+
+
+# ---- Algorithm 1, grounding, readings ----
+
+def test_wrong_source_is_corrected_by_the_world(world):
+    out = solve_checked(I("Take the mug from the counter.", ("Taking", "Take", {
+        "Theme": ("the mug", "mug"), "Source": ("from the counter", "counter")})), world)
+    assert out.status == "planned"
+    assert acts(out) == [("move", "kitchen_table"), ("pick", "mug", "kitchen_table")]
+    assert any("kitchen table" in n and "counter" in n for n in out.notes)
+
+
+def test_static_templates_take_the_assumption_as_it_is(world):
+    wrong = I("Take the mug from the counter.", ("Taking", "Take", {
+        "Theme": ("the mug", "mug"), "Source": ("from the counter", "counter")}))
+    out = solve(wrong, world, options=SolveOptions(use_world_context=False))
+    assert acts(out) == [("move", "counter"), ("pick", "mug", "counter")]
+    # no inference from the world either: the source is asked for
+    out = solve(I("Take the mug.", ("Taking", "Take", {"Theme": ("the mug", "mug")})), world,
+                options=SolveOptions(use_world_context=False))
+    assert out.status == "needs_input" and out.question.role == "Source"
+
+
+def test_without_coreference_it_is_missing(world):
+    out = solve(TAKE_AND_BRING, world, options=SolveOptions(resolve_pronouns=False))
+    assert out.status == "needs_input"
+    assert (out.question.task, out.question.role) == (1, "Theme")
+
+
+def test_a_table_cannot_be_grasped(world):
+    out = solve(I("Take the table.", ("Taking", "Take", {"Theme": ("the table", "table")})), world)
+    assert out.status == "infeasible"
+    assert out.explanation.startswith("A table cannot be grasped")
+
+
+def test_longest_label_wins(world):
+    out = solve_checked(I("Go to the kitchen table.", ("Motion", "Go", {"Goal": ("to the kitchen table", "table")})), world)
+    assert out.status == "planned" and acts(out) == [("move", "kitchen_table")]
+
+
+def test_several_matches_make_a_which_question(world):
+    go = I("Go to the table.", ("Motion", "Go", {"Goal": ("to the table", "table")}))
+    out = solve(go, world)
+    assert out.status == "needs_input" and out.question.kind == "which"
+    assert sorted(out.question.candidates) == [W + "coffee_table", W + "kitchen_table"]
+    out = solve_checked(go, world, Hints(referents={(0, "Goal"): W + "coffee_table"}))
+    assert acts(out) == [("move", "coffee_table")]  # the hallway links the living room
+
+
+def test_the_rest_of_the_instruction_disambiguates(world):
+    by_source = I("Take the book from the table.", ("Taking", "Take", {
+        "Theme": ("the book", "book"), "Source": ("from the table", "table")}))
+    out = solve_checked(by_source, world)
+    assert out.status == "planned" and out.tasks[0].entities["Source"] == W + "coffee_table"
+    by_modifier = I("Go to the table in the kitchen.", ("Motion", "Go", {"Goal": ("to the table in the kitchen", "table")}))
+    out = solve_checked(by_modifier, world)
+    assert out.status == "planned" and acts(out) == [("move", "kitchen_table")]
+
+
+def test_the_world_chooses_between_frame_readings(world):
+    # Bringing the mug to where it already is makes no sense here: Taking wins despite 0.6/0.4
+    text = I("Take the mug to the kitchen table.", ("Bringing", "Take", {
+        "Theme": ("the mug", "mug"), "Goal": ("to the kitchen table", "table")}, [("Bringing", 0.6), ("Taking", 0.4)]))
+    out = solve_checked(text, world)
+    assert out.tasks[0].frame == "Taking"
+    assert fl("holds", "mug") in out.final_state
+    # a confirmed frame (a hint) is taken as it is
+    out = solve(text, world, Hints(frames={0: "Bringing"}))
+    assert out.tasks[0].frame == "Bringing" and out.plan == []
+
+
+def test_asp_syntax_in_words_is_read_as_words(world):
+    nasty = 'the "x". :- #show %* book'
+    out = solve_checked(I(f"Bring me {nasty}", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
+                                                                     "Theme": (nasty, "book")})), world)
+    assert out.status == "planned" and out.tasks[0].entities["Theme"] == W + "book"
+    hint = 'foo". bar :- #show. % "'
+    out = solve(PUT_IT, world, Hints(arguments={(0, "Theme"): hint}))
+    assert out.status == "infeasible" and out.tasks[0].argument("Theme").text == hint
+
+
+def test_unknown_and_unsupported_frames(world):
+    out = solve(I("Dance.", ("Dancing", "Dance", {})), world)
+    assert out.status == "not_understood"
+    out = solve(I("Plug the lamp.", ("Attaching", "Plug", {"Item": ("the lamp", "lamp")})), world)
+    assert out.status == "infeasible" and "plug" in out.explanation
+
+
+def test_no_plan_within_the_horizon(world):
+    coke = I("Bring me the coke.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"), "Theme": ("the coke", "coke")}))
+    out = solve(coke, world, options=SolveOptions(task_horizon=3))
+    assert out.status == "infeasible" and "3 steps" in out.explanation
+
+
+# ---- one task of every frame the robot acts on ----
+
+FRAMES = [
+    (("Placing", "Put", {"Theme": ("the mug", "mug"), "Goal": ("on the counter", "counter")}), fl("hasobject", "counter", "mug")),
+    (("Motion", "Go", {"Goal": ("to the kitchen", "kitchen")}), fl("at_robot", "kitchen")),
+    (("Closure", "Close", {"Containing_object": ("the bedroom door", "door")}), fl("current_state", "bedroom_door", "closed")),
+    (("Closure", "Open", {"Containing_object": ("the fridge", "fridge")}), fl("current_state", "fridge", "open")),
+    (("Giving", "Give", {"Theme": ("the remote", "remote"), "Recipient": ("to Alice", "alice")}), fl("hasobject", "alice", "remote")),
+    (("Taking", "Take", {"Theme": ("the keys", "keys")}), fl("holds", "keys")),
+    (("Manipulation", "Grasp", {"Entity": ("the coke", "coke")}), fl("holds", "coke")),
+    (("Arriving", "Enter", {"Goal": ("the bedroom", "bedroom")}), fl("at_robot", "bedroom")),
+    (("Locating", "Find", {"Sought_entity": ("the keys", "keys")}), fl("at_robot", "nightstand")),
+    (("Inspecting", "Check", {"Ground": ("the bedroom", "bedroom")}), fl("at_robot", "bedroom")),
+    (("Perception_active", "Look", {"Phenomenon": ("at the tv", "tv")}), fl("at_robot", "tv")),
+    (("Cotheme", "Follow", {"Cotheme": ("me", "me")}), fl("at_robot", "user")),
+    (("Change_operational_state", "Switch", {"Device": ("the lamp", "lamp"), "Operational_state": ("off", "off")}),
+     fl("current_state", "lamp", "off")),
+    (("Bringing", "Bring", {"Theme": ("the book", "book"), "Goal": ("to the kitchen", "kitchen")}), fl("holds", "book")),
+]
+
+
+@pytest.mark.parametrize("task,expected", FRAMES, ids=[f"{t[0]}-{t[1]}" for t, _ in FRAMES])
+def test_every_action_frame(world, task, expected):
+    out = solve_checked(I(task[1] + " ...", task), world)
+    assert out.status == "planned", out.explanation or out.question
+    assert out.plan and expected in out.final_state
+
+
+def test_turn_and_release(world):
+    out = solve_checked(I("Turn left.", ("Change_direction", "Turn", {"Direction": ("left", "left")})), world)
+    assert acts(out) == [("turn", "left")]
+    out = solve_checked(I("Take the mug and drop it.", ("Taking", "Take", {"Theme": ("the mug", "mug")}),
+                          ("Releasing", "drop", {"Theme": ("it", "it")})), world)
+    assert out.status == "planned" and acts(out)[-1] == ("put", "mug", "kitchen_table")
+    assert fl("hasobject", "kitchen_table", "mug") in out.final_state
+
+
+def test_compound_instruction_carries_the_state(world):
+    five = I("Turn off the lamp, bring me the book, take the mug, put it on the counter and turn on the tv.",
+             ("Change_operational_state", "Turn", {"Operational_state": ("off", "off"), "Device": ("the lamp", "lamp")}),
+             ("Bringing", "bring", {"Beneficiary": ("me", "me"), "Theme": ("the book", "book")}),
+             ("Taking", "take", {"Theme": ("the mug", "mug")}),
+             ("Placing", "put", {"Theme": ("it", "it"), "Goal": ("on the counter", "counter")}),
+             ("Change_operational_state", "turn", {"Operational_state": ("on", "on"), "Device": ("the tv", "tv")}))
+    out = solve_checked(five, world)
+    assert out.status == "planned"
+    for f in (fl("current_state", "lamp", "off"), fl("hasobject", "user", "book"),
+              fl("hasobject", "counter", "mug"), fl("current_state", "tv", "on"), fl("at_robot", "tv")):
+        assert f in out.final_state
+
+
+def test_irrelevant_objects_do_not_change_the_plan(world):
+    from rdflib import Literal, Namespace, RDF, RDFS
+    base = solve(BRING_BOOK, world)
+    T, H = Namespace("https://w3id.org/tcar-asp/vocab#"), Namespace(W)
+    for i in range(200):
+        o = H[f"thing{i}"]
+        world.graph.add((o, RDF.type, T.Object))
+        world.graph.add((o, RDFS.label, Literal(f"thing {i}")))
+        world.graph.add((o, T.at, H.counter))
+    big = solve(BRING_BOOK, world)
+    assert acts(big) == acts(base)
+    assert fl("hasobject", "counter", "thing7") in big.final_state  # untouched fluents stay
