@@ -140,6 +140,66 @@ def evaluate(parser, items: Sequence[Item], ranker: TaskRanker, wordnet=None,
     return total | {"per_instruction": rows}
 
 
+#: Parser weights compared by the cross-validation (0 is the paper's ranking).
+WEIGHTS = (0.0, 0.25, 0.5, 0.75, 1.0)
+
+
+def questions_needed(ranker: TaskRanker, at_p: set[str], dist: dict[str, float], initial: str | None,
+                     gold: str) -> int | None:
+    """Questions until ``gold`` under the protocol (verification, then T'); None when never suggested."""
+    if initial == gold:
+        return 1
+    order = [r.frame for r in ranker.rank(at_p, exclude=[initial] if initial else [], parser=dist)]
+    if gold not in order:
+        return None
+    return (1 if initial else 0) + order.index(gold) + 1
+
+
+def validate(commands: Sequence, folds: int = 2, seed: int = 0, weights: Sequence[float] = WEIGHTS,
+             progress: Callable[[], None] = lambda: None) -> dict:
+    """Cross-validated on the corpus: how each parser weight does on the parser's own mistakes.
+
+    Each fold's parser (untuned CRFs, for time) and AT_D come from the other
+    folds; every gold frame whose span the held-out parse labels with
+    another frame (or misses) is one trial of the dialogue strategy.  This
+    chooses the ranking on data that is not the evaluation's.
+    """
+    from ..nlu.gold import gold_frames
+    from ..nlu.parser import Parser
+    from ..nlu.pipeline import docs_from_words
+    from ..nlu.tagging import folds as make_folds
+    from .strategy import parser_distribution
+
+    commands = list(commands)
+    totals = {w: [0, 0] for w in weights}  # questions, resolved
+    trials = 0
+    for test in make_folds(len(commands), folds, seed):
+        held = set(test)
+        train = [c for i, c in enumerate(commands) if i not in held]
+        parser = Parser.train(train, tune=False, seed=seed)
+        rankers = {w: TaskRanker.from_commands(train, parser_weight=w) for w in weights}
+        known = {f for f, _ in rankers[weights[0]].instances}
+        for i in test:
+            doc = docs_from_words([commands[i].words])[0]
+            predicted = parser.frames(doc)
+            at_p = {role for _, _, role, _ in parser.element_spans(doc)}
+            for g in gold_frames(commands[i]):
+                p = next((x for x in predicted if x.start < g.end and g.start < x.end), None)
+                if g.name not in known or (p is not None and p.name == g.name):
+                    continue
+                trials += 1
+                dist = parser_distribution(p.name, p.confidence, p.alternatives) if p else {}
+                for w, ranker in rankers.items():
+                    n = questions_needed(ranker, at_p, dist, p.name if p else None, g.name)
+                    if n is not None:
+                        totals[w][0] += n
+                        totals[w][1] += 1
+        progress()
+    return {"folds": folds, "seed": seed, "trials": trials,
+            "by_weight": {str(w): {"questions": q, "resolved": r, "mean": round(q / r, 3) if r else None}
+                          for w, (q, r) in totals.items()}}
+
+
 def _wordnet():
     from . import wordnet_baseline as wb
 

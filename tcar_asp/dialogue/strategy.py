@@ -52,6 +52,8 @@ class TaskRanker:
     relation: str = "subset"
     backoff: bool = True
     parser_weight: float = 0.0
+    #: Append the task types neither expert supports, so a long dialogue still reaches every known type.
+    relax: bool = True
 
     @classmethod
     def from_commands(cls, commands: Iterable[Command], known: Iterable[str] | None = None,
@@ -90,19 +92,45 @@ class TaskRanker:
 
     def rank(self, at_p: Iterable[str], exclude: Iterable[str] = (),
              parser: Mapping[str, float] | None = None) -> list[Ranked]:
-        """T': task types by estimated probability, best first, without the excluded ones."""
-        counts = self.counts(self.supported_roles(at_p))
+        """T': task types by estimated probability, best first, without the excluded ones.
+
+        With ``parser_weight`` 0 this is the paper's T' (only task types some
+        instance supports), the parser's distribution only breaking ties;
+        above 0 the score is the mixture ``(1 - w) P_AT + w P_parser`` over
+        both experts' task types, each renormalised over what is left.
+        """
         excluded = set(exclude)
+        counts = self.counts(self.supported_roles(at_p))
         counts = Counter({f: n for f, n in counts.items() if f not in excluded})
         total = sum(counts.values())
-        if not total:
-            return []
-        parser = _normalised({f: p for f, p in (parser or {}).items() if f not in excluded})
+        known = {f for f, _ in self.instances}
+        parser = _normalised({f: p for f, p in (parser or {}).items() if f not in excluded and f in known})
+        w = self.parser_weight
+        frames = set(counts) | (set(parser) if w > 0 else set())
+        at = {f: counts[f] / total if total else 0.0 for f in frames}
+        scores = {f: (1 - w) * at[f] + w * parser.get(f, 0.0) for f in frames}
         freq = self.frequency
-        scores = {f: (1 - self.parser_weight) * n / total + self.parser_weight * parser.get(f, 0.0)
-                  for f, n in counts.items()}
-        order = sorted(scores, key=lambda f: (-round(scores[f], 9), -parser.get(f, 0.0), -freq[f], f))
-        return [Ranked(f, scores[f]) for f in order]
+        order = sorted(frames, key=lambda f: (-round(scores[f], 9), -parser.get(f, 0.0), -freq[f], f))
+        ranked = [Ranked(f, scores[f]) for f in order]
+        if self.relax:
+            ranked += [Ranked(f, 0.0) for f in self._relaxed(at_p, excluded | set(order))]
+        return ranked
+
+    def _relaxed(self, at_p: Iterable[str], listed: set[str]) -> list[str]:
+        """The task types no expert supports, from the evidence relaxed role by role (rarest role first).
+
+        Dropping roles until none is left ends at the corpus frequencies, so
+        every known task type is suggested at last, the least likely last.
+        """
+        role_freq = Counter(r for _, rs in self.instances for r in rs)
+        roles, out = frozenset(at_p), []
+        while True:
+            counts = self.counts(roles)
+            out += [f for f, _ in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))
+                    if f not in listed and f not in out]
+            if not roles:
+                return out
+            roles = roles - {min(roles, key=lambda r: (role_freq[r], r))}
 
 
 def _normalised(dist: Mapping[str, float]) -> dict[str, float]:
@@ -120,7 +148,8 @@ def parser_distribution(frame: str | None, confidence: float,
 
 
 @lru_cache(maxsize=8)
-def default_ranker(relation: str = "subset", backoff: bool = True, parser_weight: float = 0.0) -> TaskRanker:
+def default_ranker(relation: str = "subset", backoff: bool = True, parser_weight: float = 0.0,
+                   relax: bool = True) -> TaskRanker:
     """The ranker over the bundled corpus (the parser's training data)."""
     return TaskRanker.from_commands(load_corpus(), relation=relation, backoff=backoff,
-                                    parser_weight=parser_weight)
+                                    parser_weight=parser_weight, relax=relax)

@@ -10,17 +10,17 @@ same templates the robot uses, fed with the annotation instead of the parser.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from rdflib import URIRef
 
 from ..corpus.model import Command
 from ..kb.fluents import local_name
 from ..nlu.gold import gold_frames
+from ..errors import TcarError
 from ..outcome import Hints, Outcome
 from ..tasks import Argument, ParsedInstruction, Task
-
-Fluent = tuple[str, tuple[str, ...]]
+from .goals import Atom, SolvedRun, solve_goals
 
 #: HuRIC part-of-speech tags of prepositions; a span's core (its head noun phrase) ends at the first one.
 _PREPOSITION_TAGS = ("IN", "TO")
@@ -33,11 +33,27 @@ def gold_instruction(command: Command) -> ParsedInstruction:
     tasks = []
     for frame in gold_frames(command):
         args = [Argument(role=el.role, text=" ".join(words[el.start:el.end]), start=el.start, end=el.end,
-                         head=lemmas[el.head] if 0 <= el.head < len(words) else lemmas[el.end - 1])
+                         head=lemmas[head_token(command, el.start, el.end, el.head)])
                 for el in frame.elements]
         tasks.append(Task(frame=frame.name, lexical_unit=" ".join(words[frame.start:frame.end]),
                           confidence=1.0, arguments=args, lu_start=frame.start, lu_end=frame.end))
     return ParsedInstruction(text=" ".join(words), tokens=words, tasks=tasks, lemmas=lemmas)
+
+
+def _core(command: Command, start: int, end: int) -> tuple[int, int]:
+    """The span's head noun phrase: past any leading prepositions, up to the next one."""
+    pos = [t.pos for t in command.tokens]
+    k = start
+    while k < end - 1 and pos[k] in _PREPOSITION_TAGS:
+        k += 1
+    return k, next((i for i in range(k, end) if pos[i] in _PREPOSITION_TAGS), end)
+
+
+def head_token(command: Command, start: int, end: int, head: int) -> int:
+    """The annotated semantic head, or (missing, or outside the span) the last token of the span's core."""
+    if start <= head < end:
+        return head
+    return _core(command, start, end)[1] - 1
 
 
 def world_iris(world) -> dict[str, str]:
@@ -56,11 +72,7 @@ def grounded_token(command: Command, start: int, end: int, head: int, grounded: 
     """
     if start <= head < end:
         return head if head in grounded else None
-    pos = [t.pos for t in command.tokens]
-    k = start
-    while k < end and pos[k] in _PREPOSITION_TAGS:
-        k += 1
-    core_end = next((i for i in range(k, end) if pos[i] in _PREPOSITION_TAGS), end)
+    k, core_end = _core(command, start, end)
     return next((i for i in range(core_end - 1, k - 1, -1) if i in grounded), None)
 
 
@@ -95,32 +107,37 @@ def gold_referents(command: Command, gold: ParsedInstruction, world
 
 @dataclass
 class GoldRun:
-    """The complete system's run on the annotation, and the fluents a correct run must make true."""
+    """The complete system's run on the annotation: what a correct run must make true, task by task."""
 
     instruction: ParsedInstruction
     referents: dict[tuple[int, str], str]
     #: (task, role) -> HuRIC atom grounded in the annotation but absent from the semantic map.
     unmapped: dict[tuple[int, str], str]
-    outcome: Outcome | None
-    #: Per gold task: the fluents that must hold after a correct plan (None: no gold goal).
-    goals: list[frozenset[Fluent] | None] = field(default_factory=list)
-    #: Fluents the gold plan made false; a correct run must not leave them true.
-    removed: frozenset[Fluent] = frozenset()
+    run: SolvedRun | None = None
     error: str | None = None
+
+    @property
+    def outcome(self) -> Outcome | None:
+        return self.run.outcome if self.run else None
 
     @property
     def solved(self) -> bool:
         return self.outcome is not None and self.outcome.status in ("planned", "answered")
 
+    def goal(self, task: int) -> frozenset[Atom] | None:
+        """The atoms gold task ``task`` must make true; None when the gold run has no plan for it."""
+        if self.run is None or self.outcome is None or self.outcome.status != "planned":
+            return None
+        return self.run.goals.get(task, frozenset())
 
-def changed_fluents(initial: set[Fluent], final: set[Fluent]) -> tuple[frozenset[Fluent], frozenset[Fluent]]:
-    """Fluents a run made true, and those it made false."""
-    return frozenset(final - initial), frozenset(initial - final)
 
-
-def goal_satisfied(final_state, goal: frozenset[Fluent] | None, removed: frozenset[Fluent] = frozenset()) -> bool:
-    """Whether a predicted final state holds the gold goal (and drops what the gold plan dropped)."""
-    if goal is None:
-        return False
-    final = {(n, tuple(a)) for n, a in final_state}
-    return goal <= final and not (removed & final)
+def gold_run(command: Command, world, options) -> GoldRun:
+    """Solve the annotation, its elements bound to HuRIC's groundings, with the given (complete) options."""
+    instruction = gold_instruction(command)
+    referents, unmapped = gold_referents(command, instruction, world)
+    gold = GoldRun(instruction, referents, unmapped)
+    try:
+        gold.run = solve_goals(instruction, world, Hints(referents=dict(referents)), options)
+    except TcarError as err:
+        gold.error = str(err)
+    return gold

@@ -10,9 +10,14 @@ Each command is parsed once per protocol; all systems reuse that parse.
 
 from __future__ import annotations
 
+import hashlib
+import os
+import pickle
 import random
+import tempfile
 from collections import defaultdict
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Sequence
 
 from tqdm import tqdm
@@ -28,12 +33,14 @@ class Protocol:
     name: str  # "cv" or "in_sample"
     folds: int = 10
     seed: int = 0
+    tune: bool = False  # tune the CRFs' c1/c2 inside each training fold
 
     def describe(self) -> dict:
         if self.name == "cv":
             return {"protocol": "cv", "folds": self.folds, "seed": self.seed,
-                    "split": "by command, stratified by group"}
-        return {"protocol": "in_sample", "training": "all commands"}
+                    "split": "by command, stratified by group",
+                    "regularization": "tuned in each training fold" if self.tune else "fixed defaults"}
+        return {"protocol": "in_sample", "training": "all commands (the cached parser)"}
 
 
 def assign_folds(commands: Sequence[Command], k: int, seed: int) -> dict[str, int]:
@@ -59,15 +66,60 @@ def parse_commands(selected: Sequence[Command], corpus: Sequence[Command], proto
     from ..nlu.parser import Parser
 
     if protocol.name == "in_sample":
-        parser = Parser.load()
+        parser = Parser.load(progress=progress)
         return {c.id: parser.parse_tokens(c.words)
                 for c in tqdm(selected, desc="parse (in-sample)", unit="cmd", disable=not progress)}
     fold_of = assign_folds(corpus, protocol.folds, protocol.seed)
-    wanted = sorted({fold_of[c.id] for c in selected})
-    parses: dict[str, ParsedInstruction] = {}
+    cache = _cache_file(corpus, protocol)
+    parses = _read_cache(cache)
+    todo = [c for c in selected if c.id not in parses]
+    wanted = sorted({fold_of[c.id] for c in todo})
     for fold in tqdm(wanted, desc=f"train {protocol.folds}-fold parsers", unit="fold", disable=not progress):
-        parser = Parser.train([c for c in corpus if fold_of[c.id] != fold], progress=False)
-        for c in selected:
+        parser = Parser.train([c for c in corpus if fold_of[c.id] != fold], progress=False, tune=protocol.tune,
+                              seed=protocol.seed)
+        for c in corpus:  # the whole held-out fold: a later run on other groups finds it cached
             if fold_of[c.id] == fold:
                 parses[c.id] = parser.parse_tokens(c.words)
-    return parses
+        _write_cache(cache, parses)
+    return {c.id: parses[c.id] for c in selected}
+
+
+# --- the cross-validation parses are kept: the logic changes far more often than the parser ----
+
+def _cache_file(corpus: Sequence[Command], protocol: Protocol) -> Path:
+    """A file named by everything the parses depend on: corpus, parser code, spaCy pipeline, folds."""
+    from .. import config
+    from ..nlu import pipeline
+
+    digest = hashlib.sha256()
+    parts: list[bytes | object] = [config.corpus_file().read_bytes()]
+    for path in sorted(Path(pipeline.__file__).parent.glob("*.py")):
+        parts += [path.name, path.read_bytes()]
+    parts += [pipeline.pipeline_id(), len(corpus), (protocol.folds, protocol.seed, protocol.tune)]
+    for part in parts:
+        digest.update(part if isinstance(part, bytes) else repr(part).encode())
+    return config.cache_dir() / "eval-plans" / f"cv-parses-{digest.hexdigest()[:16]}.pkl"
+
+
+def _read_cache(path: Path) -> dict[str, ParsedInstruction]:
+    try:
+        with open(path, "rb") as fh:
+            data = pickle.load(fh)
+        return data if isinstance(data, dict) else {}
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):
+        return {}
+
+
+def _write_cache(path: Path, parses: dict[str, ParsedInstruction]) -> None:
+    """Atomically: a run stopped half-way leaves the previous file whole."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".parses-", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            pickle.dump(parses, fh)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

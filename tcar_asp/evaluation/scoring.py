@@ -12,13 +12,15 @@ down class by class.
 
 from __future__ import annotations
 
+import re
 from dataclasses import asdict, dataclass
 
 from .. import catalogue
 from ..corpus.model import Command
 from ..outcome import Outcome
 from ..tasks import ParsedInstruction, Task
-from .gold import GoldRun, goal_satisfied
+from .gold import GoldRun
+from .goals import SolvedRun
 
 # Reason classes, in the order they are tested.
 MISPARSE = "misparse"
@@ -117,13 +119,14 @@ def _entities_right(ti: int, gold_run: GoldRun, task: Task | None) -> tuple[bool
 
 
 def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction,
-                  outcome: Outcome, unanswered: str | None = None) -> list[TaskResult]:
+                  run: SolvedRun, unanswered: str | None = None) -> list[TaskResult]:
     """One TaskResult per gold task of the command.
 
     ``unanswered`` says why the dialogue ended with a question pending (None:
     it did not, or the system has no dialogue).
     """
     results = []
+    outcome = run.outcome
     gold = gold_run.instruction
     blocker = refused_for_unsupported(outcome)
     for ti, g in enumerate(gold.tasks):
@@ -140,11 +143,12 @@ def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction
             correct, detail = _entities_right(ti, gold_run, task) if planned else (False, "")
         else:
             planned = identified and outcome.status == "planned"
-            correct = planned and gold_run.solved and goal_satisfied(
-                outcome.final_state, gold_run.goals[ti] if ti < len(gold_run.goals) else None, gold_run.removed)
+            goal = gold_run.goal(ti)
+            j = match(g, outcome.tasks) if planned else None
+            correct = planned and goal is not None and goal <= run.state_after(j if j is not None else pi)
         failure = None
         if not correct:
-            failure, why = classify(command, ti, g, kind, identified, planned, task, outcome,
+            failure, why = classify(command, ti, g, kind, identified, planned, task, run,
                                     gold_run, blocker, unanswered)
             detail = "; ".join(x for x in (why, detail) if x)
         results.append(TaskResult(command.id, command.group, ti, g.frame, kind, identified, planned,
@@ -153,9 +157,10 @@ def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction
 
 
 def classify(command: Command, ti: int, g: Task, kind: str, identified: bool, planned: bool,
-             task: Task | None, outcome: Outcome, gold_run: GoldRun, blocker: str | None,
+             task: Task | None, run: SolvedRun, gold_run: GoldRun, blocker: str | None,
              unanswered: str | None) -> tuple[str, str]:
     """The reason class of a task that is not correct, and a line saying what happened."""
+    outcome = run.outcome
     if not identified:
         found = ", ".join(f"{p.frame} '{p.lexical_unit}'" for p in outcome.tasks) or "no task"
         return MISPARSE, f"frame {g.frame} '{g.lexical_unit}' not identified (parser: {found})"
@@ -188,7 +193,7 @@ def classify(command: Command, ti: int, g: Task, kind: str, identified: bool, pl
         return MISPARSE, f"arguments: {', '.join(diffs)} -> {outcome.status} but wrong"
     if not planned:
         return NO_PLAN, f"status {outcome.status}"
-    return WRONG_PLAN, _goal_difference(ti, outcome, gold_run)
+    return WRONG_PLAN, _goal_difference(ti, g, run, gold_run)
 
 
 def _status(gold_run: GoldRun) -> str:
@@ -207,21 +212,15 @@ def _ungrounded_roles(task: Task | None, ti: int, gold_run: GoldRun) -> list[str
     return [role for (t, role) in gold_run.referents if t == ti and role not in got]
 
 
-def _goal_difference(ti: int, outcome: Outcome, gold_run: GoldRun) -> str:
-    goal = gold_run.goals[ti] if ti < len(gold_run.goals) else None
+def _goal_difference(ti: int, g: Task, run: SolvedRun, gold_run: GoldRun) -> str:
+    goal = gold_run.goal(ti)
     if goal is None:
         return "no gold goal for this task"
-    final = {(n, tuple(a)) for n, a in outcome.final_state}
-    missing = sorted(goal - final)
-    kept = sorted(gold_run.removed & final)
-    parts = []
-    if missing:
-        parts.append("goal fluents not reached: " + ", ".join(_fmt(f) for f in missing[:4]))
-    if kept:
-        parts.append("fluents the gold plan ends still hold: " + ", ".join(_fmt(f) for f in kept[:4]))
-    return "; ".join(parts)
+    j = match(g, run.outcome.tasks)
+    missing = sorted(goal - run.state_after(j))
+    return "goal not reached: " + ", ".join(_short(a) for a in missing[:4])
 
 
-def _fmt(fluent) -> str:
-    name, args = fluent
-    return f"{name}({', '.join(a.rsplit('#', 1)[-1] for a in args)})"
+def _short(atom: str) -> str:
+    """An atom with its IRIs cut to their local names, for people reading the list."""
+    return re.sub(r'"[^"]*#([^"#]*)"', r"\1", atom)

@@ -142,7 +142,21 @@ def _symbol(text: str, is_iri: bool, datatype: str | None, as_const: bool) -> cl
 
 
 def world_facts(world: "World", directory: Path | None = None) -> list[clingo.Symbol]:
-    """All facts the mappings derive from ``world``, as clingo symbols."""
+    """All facts the mappings derive from ``world``, as clingo symbols (a fresh list each call).
+
+    Remembered until the world changes, so a conversation planning task after
+    task on an unchanged world translates it once.
+    """
+    key = (world.generation, directory)
+    if key[0] is not None and world._facts is not None and world._facts[0] == key:
+        return list(world._facts[1])
+    facts = _translate(world, directory)
+    if key[0] is not None:
+        world._facts = (key, facts)
+    return list(facts)
+
+
+def _translate(world: "World", directory: Path | None) -> list[clingo.Symbol]:
     facts: list[clingo.Symbol] = []
     view = world.view()
     function = clingo.Function
@@ -251,3 +265,16 @@ def state_update(view: View, fluents: Iterable[Atom | clingo.Symbol],
         remove |= _instantiate(view, mp, mp.remove, names, now - wanted, "remove")
         add |= _instantiate(view, mp, mp.add, names, wanted - now, "add")
     return remove, add
+
+
+def check_state(view: View, fluents: Iterable[Atom | clingo.Symbol], directory: Path | None = None) -> None:
+    """Raise unless ``view``'s fluents are exactly ``fluents``: a state breaking the laws cannot be written."""
+    target = _normalise(fluents)
+    names = set(_fluent_mappings(directory))
+    now = {(name, args) for name, (_, atoms) in current_fluents(view, directory).items() for args in atoms}
+    wanted = {(n, a) for n, a in target if n in names}
+    lost, extra = sorted(wanted - now), sorted(now - wanted)
+    if lost or extra:
+        shown = [f"{n}({', '.join(map(local_name, a))})" for n, a in (lost or extra)[:3]]
+        raise InputError(("the state breaks the world laws; it cannot hold " if lost else
+                          "the state breaks the world laws; it would also make true ") + ", ".join(shown))

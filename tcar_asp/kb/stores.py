@@ -125,8 +125,10 @@ class SparqlBackend:
         from rdflib.plugins.stores.sparqlstore import SPARQLUpdateStore
         self.spec = f"sparql:{url}"
         self.query_url, self.update_url = _endpoints(url)
-        store = SPARQLUpdateStore(query_endpoint=self.query_url, update_endpoint=self.update_url)
-        self.graph = rdflib.Graph(store=store, identifier=DATASET_DEFAULT_GRAPH_ID)
+        # not context-aware: queries and updates address the endpoint's default graph as such
+        store = SPARQLUpdateStore(query_endpoint=self.query_url, update_endpoint=self.update_url,
+                                  context_aware=False)
+        self.graph = rdflib.Graph(store=store)
 
     def _post(self, url: str, body: str, content_type: str, accept: str | None = None) -> bytes:
         headers = {"Content-Type": content_type + "; charset=utf-8"}

@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Iterable, Protocol
+from typing import TYPE_CHECKING, Callable, Iterable, Protocol
 
 import rdflib
 from rdflib.namespace import RDF, RDFS, SKOS, Namespace
@@ -150,6 +150,12 @@ class World:
     read_only: bool = False
     backend: Backend | None = field(default=None, repr=False)
     _view: tuple[int, View] | None = field(default=None, init=False, repr=False, compare=False)
+    _facts: tuple[object, list] | None = field(default=None, init=False, repr=False, compare=False)
+
+    @property
+    def generation(self) -> int | None:
+        """Changes so far to an in-memory world (None when they cannot be counted: stores, foreign graphs)."""
+        return getattr(self.graph.store, "generation", None)
 
     # --- reading -------------------------------------------------------------------------------
     def query(self, sparql: str) -> rdflib.query.Result:
@@ -159,7 +165,7 @@ class World:
 
     def view(self) -> View:
         """The world plus the vocabulary, for the declared queries; rebuilt only when the world changed."""
-        generation = getattr(self.graph.store, "generation", None)
+        generation = self.generation
         if self._view is not None and generation is not None and self._view[0] == generation:
             return self._view[1]
         if self.backend is not None:
@@ -183,11 +189,17 @@ class World:
         return world_fluents(self)
 
     # --- changing ------------------------------------------------------------------------------
-    def change(self, remove: Iterable[Triple] = (), add: Iterable[Triple] = (), view: View | None = None) -> Change:
-        """Remove and add facts under the world laws: an added fact replaces the old ones it contradicts."""
+    def change(self, remove: Iterable[Triple] = (), add: Iterable[Triple] = (), view: View | None = None,
+               check: Callable[[View], None] | None = None) -> Change:
+        """Remove and add facts under the world laws: an added fact replaces the old ones it contradicts.
+
+        ``check`` may inspect the settled view and raise before anything reaches the world.
+        """
         view = view or self.view()
         try:
             change = settle(view, remove, add)
+            if check is not None:
+                check(view)
             self._commit(change)
         except BaseException:
             self._view = None  # the view may be half-changed; build it afresh next time
@@ -225,10 +237,11 @@ class World:
         consistent (the robot's room follows its place, an object handed to
         a person leaves its furniture).  Call :meth:`save` to write the file.
         """
-        from .fluents import state_update
+        from .fluents import check_state, state_update
+        fluents = list(fluents)
         view = self.view()
         remove, add = state_update(view, fluents)
-        return self.change(remove, add, view)
+        return self.change(remove, add, view, check=lambda settled: check_state(settled, fluents))
 
     def _commit(self, change: Change) -> None:
         if self.backend is not None:
@@ -239,7 +252,7 @@ class World:
         for triple in change.added:
             self.graph.add(triple)
         if self._view is not None:  # the view already holds the change
-            self._view = (getattr(self.graph.store, "generation", -1), self._view[1])
+            self._view = (self.generation, self._view[1])
 
     # --- copies and files ----------------------------------------------------------------------
     def local_graph(self) -> rdflib.Graph:

@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..errors import InputError
+from ..errors import InputError, TcarError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -33,12 +33,16 @@ def _read_instruction(name: str) -> str:
 
 def run(args: argparse.Namespace) -> int:
     from ..kb.world import load_world
-    from ..nlu.parser import Parser  # the parser is heavy: loaded only when this command runs
     from .pddl import export
 
     text = _read_instruction(args.file)
     world = load_world(args.world)
-    parsed = Parser.load().parse(text)
+    try:
+        from ..nlu.parser import Parser  # heavy: loaded only when this command runs
+        parser = Parser.load()
+    except ImportError as err:
+        raise TcarError(f"the parser is not available: {err}") from None
+    parsed = parser.parse(text)
     domain, problem = export(parsed, world, args.out)
     print(domain)
     for path in sorted(Path(args.out).glob("problem*.pddl")):

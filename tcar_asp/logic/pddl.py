@@ -122,6 +122,8 @@ def export(parsed: ParsedInstruction, world: World, out_dir: Path | str,
         raise TcarError("nothing to export: the instruction needs no action")
     domain = out / "domain.pddl"
     shutil.copyfile(domain_file(), domain)
+    for stale in out.glob("problem-*.pddl"):  # of an earlier, longer instruction
+        stale.unlink()
     paths = []
     for i, p in enumerate(result.problems):
         path = out / ("problem.pddl" if i == 0 else f"problem-{i + 1}.pddl")

@@ -34,10 +34,10 @@ def steps(actions: dict[int, clingo.Symbol], first: int, last: int) -> list[Step
     return [as_step(actions[t]) for t in range(first, last + 1) if t in actions]
 
 
-def state_at(symbols: Iterable[clingo.Symbol], t: int, untouched: Iterable[clingo.Symbol] = ()) -> list[Fluent]:
+def state_at(symbols: Iterable[clingo.Symbol], t: int, untouched: Iterable[Fluent] = ()) -> list[Fluent]:
     """The fluents at step ``t`` the rules show, plus the ``untouched`` ones planning never carried."""
     out = {as_fluent(s.arguments[0]) for s in symbols if s.match("state", 2) and s.arguments[1].number == t}
-    out.update(as_fluent(f) for f in untouched)
+    out.update(untouched)
     return sorted(out)
 
 

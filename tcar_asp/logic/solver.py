@@ -76,18 +76,29 @@ def parsed_rules(files: Sequence[Path]) -> list:
     return _AST_CACHE[stamp]
 
 
-_WORLD_CACHE: dict[int, tuple[int, list[clingo.Symbol]]] = {}
+@dataclass
+class WorldFacts:
+    symbols: list[clingo.Symbol]
+    #: the initial fluents, as the Outcome gives fluents
+    fluents: dict[clingo.Symbol, plans.Fluent]
 
 
-def world_symbols(world: World) -> list[clingo.Symbol]:
+_WORLD_CACHE: dict[int, tuple[int, WorldFacts]] = {}
+
+
+def world_symbols(world: World) -> WorldFacts:
     """The world's facts, recomputed only when the graph changed (SPARQL is the slow part)."""
-    stamp = hash(frozenset(world.graph))
+    generation = getattr(world, "generation", None)
+    stamp = generation if generation is not None else hash(frozenset(world.graph))
     cached = _WORLD_CACHE.get(id(world.graph))
     if cached and cached[0] == stamp:
         return cached[1]
     syms = world_facts(world)
-    _WORLD_CACHE[id(world.graph)] = (stamp, syms)
-    return syms
+    facts = WorldFacts(syms, {f.arguments[0]: plans.as_fluent(f.arguments[0]) for f in syms if f.match("init", 1)})
+    if len(_WORLD_CACHE) > 8:
+        _WORLD_CACHE.clear()
+    _WORLD_CACHE[id(world.graph)] = (stamp, facts)
+    return facts
 
 
 @dataclass
@@ -118,7 +129,7 @@ class Run:
                 for statement in parsed_rules(rule_files(options.rules_dirs)):
                     builder.add(statement)
             self.world_facts = world_symbols(world)
-            add_facts(self.ctl, self.world_facts)
+            add_facts(self.ctl, self.world_facts.symbols)
             add_facts(self.ctl, instruction_facts(parsed, hints, options.use_world_context,
                                                   options.resolve_pronouns))
             self.ctl.ground([("base", []), ("check", [clingo.Number(0)])])
@@ -130,7 +141,7 @@ class Run:
         self.segments: list[tuple[int, int, int]] = []
         self.fixed: list[tuple[clingo.Symbol, bool]] = []
         self.grounded = 0
-        self.untouched: list[clingo.Symbol] = []
+        self.untouched: list[plans.Fluent] = []
 
     def solve(self, assumptions: Sequence[tuple[clingo.Symbol, bool]] = ()) -> list[clingo.Symbol] | None:
         found: list[list[clingo.Symbol]] = []
@@ -256,10 +267,10 @@ def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = Non
     return out, run
 
 
-def untouched(world_facts: list[clingo.Symbol], base: BaseModel) -> list[clingo.Symbol]:
+def untouched(world: WorldFacts, base: BaseModel) -> list[plans.Fluent]:
     """The world's initial fluents the program did not carry (they stay as they are)."""
     carried = {s.arguments[0] for s in base.atoms("carried", 1)}
-    return [f.arguments[0] for f in world_facts if f.match("init", 1) and f.arguments[0] not in carried]
+    return [fl for sym, fl in world.fluents.items() if sym not in carried]
 
 
 def _plan(run: Run, base: BaseModel, out: Outcome) -> None:

@@ -84,12 +84,22 @@ class Classifier:
         return max(dist.items(), key=lambda kv: kv[1])
 
 
-#: The label of argument spans for the segmenters (roles are chosen afterwards).
+#: The segmenters tag a span with its role when the role is this frequent in training, else with SEGMENT;
+#: the role itself is chosen afterwards.  Frequent roles keep their label because whether a phrase
+#: continues an argument depends on its role ("take [the box on the table]" vs "bring [it] [on the table]").
+MIN_SEGMENT_ROLE = 40
 SEGMENT = "ARG"
 
 
-def _segments(length: int, spans) -> list[str]:
-    return to_iob(length, [(s, e, SEGMENT) for s, e, *_ in spans])
+def _segment_labels(roles: list[str]) -> frozenset[str]:
+    counts: dict[str, int] = {}
+    for r in roles:
+        counts[r] = counts.get(r, 0) + 1
+    return frozenset(r for r, n in counts.items() if n >= MIN_SEGMENT_ROLE)
+
+
+def _segments(length: int, spans, kept: frozenset[str]) -> list[str]:
+    return to_iob(length, [(s, e, role if role in kept else SEGMENT) for s, e, role in spans])
 
 
 def _anchor(doc, start: int, end: int) -> tuple[int, int]:
@@ -145,7 +155,7 @@ class Parser:
                 sx.append(F.sentence_features(doc, base, frame.lu, lus))
                 sy.append(frame.name)
                 ax.append(F.predicate_features(doc, base, frame.lu, frame.name, lus))
-                ay.append(_segments(len(doc), [(e.start, e.end) for e in frame.elements]))
+                ay.append([(e.start, e.end, e.role) for e in frame.elements])
                 groups.append(n)
                 for e in frame.elements:
                     rx.append(F.role_features(doc, base, e.start, e.end, frame.lu, frame.name))
@@ -154,13 +164,15 @@ class Parser:
         frame_classifier = Classifier.fit(sx, sy)
         role_classifier = Classifier.fit(rx, ry)
         bar.update(1)
-        argument_tagger = fit(ax, ay, groups)
+        kept = _segment_labels(ry)
+        argument_tagger = fit(ax, [_segments(len(x), y, kept) for x, y in zip(ax, ay)], groups)
         bar.update(1)
         tx, ty = [], []
+        kept = _segment_labels([e.role for g in golds for e in sentence_elements(g)])
         for doc, gold in zip(docs, golds):
             base = F.token_features(doc)
             elements = sentence_elements(gold)
-            ty.append(_segments(len(doc), [(e.start, e.end) for e in elements]))
+            ty.append(_segments(len(doc), [(e.start, e.end, e.role) for e in elements], kept))
             for e in elements:
                 tx.append(F.role_features(doc, base, e.start, e.end, _anchor(doc, e.start, e.end)))
         type_classifier = Classifier.fit(tx, [e.role for g in golds for e in sentence_elements(g)])
@@ -216,9 +228,9 @@ class Parser:
             return []
         marginals = self.argument_tagger.marginals(x)
         out = []
-        for s, e, _ in spans:
+        for s, e, label in spans:
             role, p = self.role_classifier.best(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
-            out.append((s, e, role, p * span_probability(marginals, s, e, SEGMENT)))
+            out.append((s, e, role, p * span_probability(marginals, s, e, label)))
         return out
 
     def element_spans(self, doc) -> list[tuple[int, int, str, float]]:
@@ -232,9 +244,9 @@ class Parser:
             return []
         marginals = self.type_tagger.marginals(x)
         out = []
-        for s, e, _ in spans:
+        for s, e, label in spans:
             role, p = self.type_classifier.best(F.role_features(doc, base, s, e, _anchor(doc, s, e)))
-            out.append((s, e, role, p * span_probability(marginals, s, e, SEGMENT)))
+            out.append((s, e, role, p * span_probability(marginals, s, e, label)))
         return out
 
     # --- public parsing -------------------------------------------------------------------------

@@ -1,0 +1,68 @@
+"""The T' ranking counted from the bundled corpus (the parser's training data)."""
+
+from collections import Counter
+
+from tcar_asp.corpus import load_corpus
+from tcar_asp.dialogue.strategy import TaskRanker, default_ranker
+
+
+def _order(ranked):
+    return [r.frame for r in ranked]
+
+
+def test_counts_follow_the_corpus():
+    ranker = default_ranker()
+    commands = load_corpus()
+    expected = Counter(f.name for c in commands for f in c.frames
+                       if {"Theme", "Source"} <= {e.role for e in f.elements})
+    assert ranker.counts({"Theme", "Source"}) == +Counter({k: v for k, v in expected.items()
+                                                           if k in {f for f, _ in ranker.instances}})
+
+
+def test_ranking_is_a_distribution_sorted_best_first():
+    ranked = default_ranker().rank({"Theme", "Goal"})
+    probs = [r.probability for r in ranked]
+    assert abs(sum(probs) - 1) < 1e-9 and probs == sorted(probs, reverse=True)
+
+
+def test_a_role_only_one_task_has_points_at_it():
+    assert _order(default_ranker().rank({"Cotheme"}))[0] == "Cotheme"
+
+
+def test_excluded_tasks_are_not_suggested():
+    ranked = _order(default_ranker().rank({"Theme", "Goal"}, exclude=["Bringing"]))
+    assert ranked and "Bringing" not in ranked
+
+
+def test_empty_argument_types_fall_back_to_frequency():
+    ranker = default_ranker()
+    assert _order(ranker.rank(set())) == [f for f, _ in sorted(ranker.frequency.items(), key=lambda kv: (-kv[1], kv[0]))]
+
+
+def test_subset_or_equal_counts_exact_role_sets_and_proper_subset_does_not():
+    instances = (("Placing", frozenset({"Theme", "Goal"})), ("Bringing", frozenset({"Theme", "Goal", "Beneficiary"})))
+    assert _order(TaskRanker(instances).rank({"Theme", "Goal"})) == ["Bringing", "Placing"]
+    assert _order(TaskRanker(instances, relation="proper").rank({"Theme", "Goal"})) == ["Bringing"]
+
+
+def test_backoff_drops_the_rarest_role():
+    instances = (("Placing", frozenset({"Theme", "Goal"})),) * 3 + (("Motion", frozenset({"Goal"})),)
+    ranker = TaskRanker(instances)
+    assert _order(ranker.rank({"Theme", "Goal", "Manner"})) == ["Placing"]
+    assert TaskRanker(instances, backoff=False).rank({"Theme", "Goal", "Manner"}) == []
+
+
+def test_ties_are_broken_by_the_parser():
+    instances = (("Placing", frozenset({"Theme"})), ("Taking", frozenset({"Theme"})))
+    ranker = TaskRanker(instances)
+    assert _order(ranker.rank({"Theme"}, parser={"Taking": 0.2, "Placing": 0.1})) == ["Taking", "Placing"]
+    assert _order(ranker.rank({"Theme"}, parser={"Placing": 0.2, "Taking": 0.1})) == ["Placing", "Taking"]
+
+
+def test_parser_weight_brings_in_the_parsers_alternatives():
+    instances = (("Placing", frozenset({"Goal"})),) * 9 + (("Motion", frozenset({"Goal"})),)
+    parser = {"Change_operational_state": 0.9, "Motion": 0.1}
+    assert "Change_operational_state" not in _order(TaskRanker(instances).rank({"Goal"}, parser=parser))
+    mixed = TaskRanker(instances + (("Change_operational_state", frozenset({"Device"})),), parser_weight=0.5)
+    assert _order(mixed.rank({"Goal"}, exclude=["Placing"], parser=parser)) == ["Motion", "Change_operational_state"]
+    assert _order(mixed.rank({"Goal"}, exclude=["Motion"], parser=parser))[0] == "Change_operational_state"

@@ -1,0 +1,71 @@
+"""The task-type strategy on hand-built parser output (the real parser is in test_conversation)."""
+
+from tcar_asp.dialogue.answers import classify
+from tcar_asp.dialogue.conversation import phrase_function
+from tcar_asp.dialogue.strategy import default_ranker
+from tcar_asp.dialogue.understanding import ASK, BEYOND, SETTLED, TEACH_STEPS, TaskUnderstanding
+from tcar_asp.tasks import Argument, ParsedInstruction, Task
+
+TEXT = "add some water to the bowl"
+TOKENS = TEXT.split()
+AT_P = [Argument("Theme", "some water", 1, 3), Argument("Goal", "to the bowl", 3, 6)]
+
+
+def _parsed(frame="Bringing", confidence=0.48, tasks=True):
+    task = Task(frame, "add", confidence, list(AT_P), 0, 1, alternatives=[("Placing", 0.06)])
+    return ParsedInstruction(TEXT, TOKENS, [task] if tasks else [], lemmas=TOKENS)
+
+
+def _dialogue(parsed, threshold=0.6, **kw):
+    return TaskUnderstanding(parsed, AT_P, default_ranker(), threshold, phrase=phrase_function(parsed), **kw)
+
+
+def test_the_papers_example_dialogue():
+    u = _dialogue(_parsed("Placing"))
+    move = u.start()
+    assert (move.event, move.question.kind, move.question.text) == (ASK, "confirm", "Is this task similar to placing?")
+    move = u.answer(classify("I didn't understand"))
+    assert (move.question.kind, move.question.text) == ("clarify", "Do you want me to put some water in the bowl?")
+    move = u.answer(classify("Yes"))
+    assert move.event == SETTLED and u.settled == {0: "Placing"}
+
+
+def test_a_confident_task_needs_no_question():
+    assert _dialogue(_parsed(confidence=0.95)).start().event == SETTLED
+
+
+def test_refusals_walk_down_t_prime_without_repeating():
+    u = _dialogue(_parsed(), offer_teaching=False)
+    move, asked = u.start(), []
+    while move.event == ASK:
+        asked.append(move.question.frame)
+        move = u.answer(classify("no"))
+    assert move.event == BEYOND
+    assert asked[0] == "Bringing" and len(asked) == len(set(asked))
+    assert asked[1:] == [r.frame for r in u.suggestions(0, exclude=["Bringing"])]
+
+
+def test_no_task_found_starts_with_suggestions():
+    move = _dialogue(_parsed(tasks=False)).start()
+    assert move.question.kind == "suggest"
+
+
+def test_after_the_last_suggestion_the_robot_asks_to_be_taught():
+    u = _dialogue(_parsed(), offer_teaching=True)
+    move = u.start()
+    while move.event == ASK and move.question.kind != "teach":
+        move = u.answer(classify("no"))
+    assert move.question.kind == "teach"
+    assert u.answer(classify("take the bowl. put it on the table")).event == TEACH_STEPS
+    u2 = _dialogue(_parsed())
+    u2.start()
+    move = u2.answer(classify("let me teach you"))
+    assert move.question.kind == "teach"
+    assert u2.answer(classify("no")).event == BEYOND
+
+
+def test_an_unclear_reply_repeats_the_question():
+    u = _dialogue(_parsed())
+    first = u.start().question
+    again = u.answer(classify("the bowl")).question
+    assert again.kind == first.kind and again.text.endswith(first.text) and again.text != first.text

@@ -1,0 +1,136 @@
+"""The declared RDF -> fluent translation (kb/fluents/*.rq) on real graphs, with both query engines."""
+
+import shutil
+from pathlib import Path
+
+import clingo
+import pytest
+import rdflib
+
+from tcar_asp import config
+from tcar_asp.kb import view as view_module
+from tcar_asp.kb.fluents import mappings, world_facts, world_fluents
+from tcar_asp.kb.world import TCAR, World, load_world, new_graph
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "kb"
+H = "https://w3id.org/tcar-asp/world/house#"
+
+
+def facts_of(world, directory=None) -> set[str]:
+    return {str(f) for f in world_facts(world, directory)}
+
+
+@pytest.fixture
+def example():
+    return load_world(DATA / "example-world.ttl")
+
+
+@pytest.fixture(params=["pyoxigraph", "rdflib"])
+def engine(request, monkeypatch):
+    """Run a test with the fast engine and with rdflib alone: the same files must give the same facts."""
+    if request.param == "pyoxigraph":
+        pytest.importorskip("pyoxigraph")
+    else:
+        monkeypatch.setattr(view_module, "ox", None)
+    return request.param
+
+
+def test_isa_is_closed_under_the_vocabulary_without_it_in_the_world(example, engine):
+    facts = facts_of(example)
+    assert f'isa("{H}user",speaker)' in facts and f'isa("{H}user",person)' in facts
+    for cls in ("container", "furniture", "openable"):
+        assert f'isa("{H}fridge",{cls})' in facts
+    assert not any("rdf-schema" in f or "subClassOf" in f for f in facts)
+    assert (None, rdflib.RDFS.subClassOf, None) not in example.graph  # the vocabulary stayed out of the world
+
+
+def test_example_world_fluents(example, engine):
+    facts = facts_of(example)
+    expected = {
+        f'init(at_robot("{H}hallway"))',
+        f'init(hasobject("{H}kitchen_table","{H}mug"))',
+        f'init(hasobject("{H}fridge","{H}coke"))',
+        f'init(current_state("{H}tv","off"))',
+        f'init(current_state("{H}bedroom_door","open"))',
+        f'person_at("{H}user","{H}sofa")',
+        f'in_room("{H}fridge","{H}kitchen")',
+        f'connected("{H}kitchen","{H}hallway")',
+        f'connected("{H}hallway","{H}kitchen")',
+        f'label("{H}alice","alice")',
+        f'label("{H}living_room","lounge")',
+    }
+    assert expected <= facts
+    assert sum(f.startswith("init(hasobject(") for f in facts) == 5  # five objects, nobody holds one
+    assert not any(f.startswith("init(holds(") for f in facts)
+
+
+def test_no_vocabulary_labels_leak_into_the_facts(example, engine):
+    assert not any("vocab#" in f for f in facts_of(example) if f.startswith("label("))
+
+
+def test_a_person_holding_something_gives_hasobject_person(example, engine):
+    example.graph.add((rdflib.URIRef(H + "user"), TCAR.holds, rdflib.URIRef(H + "keys")))
+    example.graph.remove((rdflib.URIRef(H + "keys"), TCAR.at, None))
+    assert f'init(hasobject("{H}user","{H}keys"))' in facts_of(example)
+
+
+def test_both_engines_give_the_same_facts_on_the_house(monkeypatch):
+    pytest.importorskip("pyoxigraph")
+    fast = facts_of(load_world())
+    monkeypatch.setattr(view_module, "ox", None)
+    assert facts_of(load_world()) == fast
+
+
+def test_facts_are_clingo_symbols_the_program_can_ground(example):
+    ctl = clingo.Control(["--warn=none"])
+    with ctl.backend() as backend:
+        for fact in world_facts(example):
+            backend.add_rule([backend.add_atom(fact)])
+    ctl.add("base", [], "speaker(E) :- isa(E, speaker). #show speaker/1.")
+    ctl.ground([("base", [])])
+    shown = []
+    ctl.solve(on_model=lambda m: shown.extend(map(str, m.symbols(shown=True))))
+    assert shown == [f'speaker("{H}user")']
+
+
+def test_a_new_fluent_is_one_file_and_no_python(tmp_path, example):
+    folder = tmp_path / "fluents"
+    shutil.copytree(config.kb_dir() / "fluents", folder)
+    (folder / "charge.rq").write_text(
+        "#@ kind: fluent\n# charge(Robot, Level): a new property and a new fluent.\n"
+        "SELECT ?r ?level WHERE { ?r a tcar:Robot ; <https://example.org/charge> ?level }\n")
+    example.graph.add((rdflib.URIRef(H + "robot"), rdflib.URIRef("https://example.org/charge"), rdflib.Literal(80)))
+    assert f'init(charge("{H}robot",80))' in facts_of(example, folder)
+
+
+def test_world_fluents_are_what_apply_state_takes(example):
+    fluents = world_fluents(example)
+    assert ("at_robot", (H + "hallway",)) in fluents
+    assert ("current_state", (H + "lamp", "on")) in fluents
+    assert all(isinstance(a, str) for _, args in fluents for a in args)
+
+
+def test_facts_follow_changes_of_the_graph(example):
+    before = facts_of(example)
+    example.graph.set((rdflib.URIRef(H + "tv"), TCAR.state, rdflib.Literal("on")))
+    after = facts_of(example)
+    assert f'init(current_state("{H}tv","on"))' in after - before
+
+
+def test_plain_rdflib_graphs_work_too():
+    graph = rdflib.Graph()  # not the counting store: no caching, same answers
+    graph.parse(DATA / "example-world.ttl")
+    world = World(graph)
+    assert f'isa("{H}user",person)' in facts_of(world)
+
+
+def test_every_mapping_declares_its_kind_and_fluents_can_be_written_back():
+    kinds = {m.name: m.kind for m in mappings()}
+    assert {"isa", "label", "in_room", "connected", "person_at"} <= {n for n, k in kinds.items() if k == "static"}
+    for mp in mappings():
+        if mp.kind == "fluent":
+            assert mp.add and mp.remove, mp.path
+
+
+def test_empty_world_gives_no_facts():
+    assert world_facts(World(new_graph())) == []
