@@ -39,6 +39,8 @@ from .understanding import ASK, BEYOND, SETTLED, TEACH_STEPS, Move, TaskUndersta
 DEFAULT_CONFIDENCE_THRESHOLD = 0.6
 #: A reply parsed as a task at least this sure is a new instruction (``TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE``).
 DEFAULT_NEW_INSTRUCTION_CONFIDENCE = 0.8
+#: How often a question is repeated after replies that do not answer it before the robot stops asking.
+MAX_REPEATS = 2
 #: Question kinds of the task-type strategy (the rest come from the logic program).
 TASK_KINDS = ("confirm", "suggest", "clarify", "teach")
 
@@ -212,6 +214,8 @@ class Conversation:
             return self._begin(self._request)
         if question.kind in TASK_KINDS:
             return self._after(self._understanding.answer(reply))
+        if reply.kind == "teach":
+            return self._after(self._teaching().teach(question.task or 0))
         if question.kind == "which":
             return self._which_reply(question, reply)
         return self._missing_reply(question, reply)
@@ -222,10 +226,15 @@ class Conversation:
         out = self.outcome
         return out.question if out is not None and out.status == "needs_input" else None
 
+    @property
+    def stuck(self) -> bool:
+        """Whether the pending question was repeated MAX_REPEATS times without an answer."""
+        return self._repeats > MAX_REPEATS
+
     def run(self, instruction: str, answer: Answerer) -> Outcome:
-        """Start and keep asking ``answer`` until it says nothing or no question is left."""
+        """Start and keep asking ``answer`` until it says nothing, no question is left, or it is stuck."""
         out = self.start(instruction)
-        while out.status == "needs_input" and out.question is not None:
+        while out.status == "needs_input" and out.question is not None and not self.stuck:
             text = answer(out.question, out)
             if text is None:
                 break
@@ -242,6 +251,7 @@ class Conversation:
         self._parsed: ParsedInstruction | None = None
         self._understanding: TaskUnderstanding | None = None
         self._composite: Composite | None = None
+        self._repeats = 0
 
     def _begin(self, text: str) -> Outcome:
         """Parse (a taught composite's steps instead of its name) and settle uncertain task types."""
@@ -300,6 +310,7 @@ class Conversation:
 
     def _solve(self) -> Outcome:
         assert self._parsed is not None
+        self._repeats = 0
         out = solve(self._parsed, self.world, self._hints, self.options)
         if out.status == "needs_input" and out.question is not None:
             question = self._described(out.question, out)
@@ -334,7 +345,15 @@ class Conversation:
         self._hints.referents[(question.task or 0, question.role or "")] = chosen
         return self._solve()
 
+    def _teaching(self) -> TaskUnderstanding:
+        """The task-type dialogue to teach through, made when the instruction needed none."""
+        if self._understanding is None:
+            parsed = self._parsed or ParsedInstruction(self._request, self._request.split(), [])
+            self._understanding = understanding_for(self.parser, parsed, self.ranker, self.threshold)
+        return self._understanding
+
     def _reask(self, question: Question) -> Outcome:
+        self._repeats += 1
         again = say("task_questions", "again")
         text = question.text if question.text.startswith(again) else f"{again} {question.text}"
         out = dataclasses.replace(self.outcome, question=dataclasses.replace(question, text=text))
@@ -356,6 +375,7 @@ class Conversation:
         return list(self._parsed.tasks) if self._parsed is not None else []
 
     def _ask(self, question: Question) -> Outcome:
+        self._repeats = 0
         return self._finish(Outcome(self._request, "needs_input", tasks=self._tasks(), question=question))
 
     def _finish(self, out: Outcome) -> Outcome:

@@ -140,8 +140,14 @@ def evaluate(parser, items: Sequence[Item], ranker: TaskRanker, wordnet=None,
     return total | {"per_instruction": rows}
 
 
-#: Parser weights compared by the cross-validation (0 is the paper's ranking).
-WEIGHTS = (0.0, 0.25, 0.5, 0.75, 1.0)
+#: Rankings compared by the cross-validation: the paper's counts, two mixtures, the parser alone, the product.
+VARIANTS = {"paper": {"combine": "mix", "parser_weight": 0.0, "generalise": False},
+            "mix-0.5": {"combine": "mix", "parser_weight": 0.5, "generalise": False},
+            "mix-0.9": {"combine": "mix", "parser_weight": 0.9, "generalise": False},
+            "parser": {"combine": "mix", "parser_weight": 1.0, "generalise": False},
+            "product": {"combine": "product", "generalise": False},
+            "paper-generalised": {"combine": "mix", "parser_weight": 0.0, "generalise": True},
+            "product-generalised": {"combine": "product", "generalise": True}}
 
 
 def questions_needed(ranker: TaskRanker, at_p: set[str], dist: dict[str, float], initial: str | None,
@@ -155,9 +161,9 @@ def questions_needed(ranker: TaskRanker, at_p: set[str], dist: dict[str, float],
     return (1 if initial else 0) + order.index(gold) + 1
 
 
-def validate(commands: Sequence, folds: int = 2, seed: int = 0, weights: Sequence[float] = WEIGHTS,
+def validate(commands: Sequence, folds: int = 2, seed: int = 0, variants: dict[str, dict] | None = None,
              progress: Callable[[], None] = lambda: None) -> dict:
-    """Cross-validated on the corpus: how each parser weight does on the parser's own mistakes.
+    """Cross-validated on the corpus: how each ranking does on the parser's own mistakes.
 
     Each fold's parser (untuned CRFs, for time) and AT_D come from the other
     folds; every gold frame whose span the held-out parse labels with
@@ -171,20 +177,24 @@ def validate(commands: Sequence, folds: int = 2, seed: int = 0, weights: Sequenc
     from .strategy import parser_distribution
 
     commands = list(commands)
-    totals = {w: [0, 0] for w in weights}  # questions, resolved
+    variants = variants or VARIANTS
+    totals = {name: [0, 0] for name in variants}  # questions, resolved
     trials = 0
+    confidences: list[tuple[float, bool]] = []  # every matched prediction: confidence, right frame
     for test in make_folds(len(commands), folds, seed):
         held = set(test)
         train = [c for i, c in enumerate(commands) if i not in held]
         parser = Parser.train(train, tune=False, seed=seed)
-        rankers = {w: TaskRanker.from_commands(train, parser_weight=w) for w in weights}
-        known = {f for f, _ in rankers[weights[0]].instances}
+        rankers = {name: TaskRanker.from_commands(train, **kw) for name, kw in variants.items()}
+        known = {f for f, _ in next(iter(rankers.values())).instances}
         for i in test:
             doc = docs_from_words([commands[i].words])[0]
             predicted = parser.frames(doc)
             at_p = {role for _, _, role, _ in parser.element_spans(doc)}
             for g in gold_frames(commands[i]):
                 p = next((x for x in predicted if x.start < g.end and g.start < x.end), None)
+                if p is not None:
+                    confidences.append((p.confidence, p.name == g.name))
                 if g.name not in known or (p is not None and p.name == g.name):
                     continue
                 trials += 1
@@ -196,8 +206,19 @@ def validate(commands: Sequence, folds: int = 2, seed: int = 0, weights: Sequenc
                         totals[w][1] += 1
         progress()
     return {"folds": folds, "seed": seed, "trials": trials,
-            "by_weight": {str(w): {"questions": q, "resolved": r, "mean": round(q / r, 3) if r else None}
-                          for w, (q, r) in totals.items()}}
+            "rankings": {name: {"questions": q, "resolved": r, "mean": round(q / r, 3) if r else None}
+                         for name, (q, r) in totals.items()},
+            "thresholds": threshold_table(confidences)}
+
+
+def threshold_table(confidences: Sequence[tuple[float, bool]],
+                    thresholds: Sequence[float] = (0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)) -> dict:
+    """Per threshold: the share of right predictions verified for nothing and of wrong ones caught."""
+    right = [c for c, ok in confidences if ok]
+    wrong = [c for c, ok in confidences if not ok]
+    return {str(t): {"needless": round(sum(c < t for c in right) / len(right), 3) if right else None,
+                     "caught": round(sum(c < t for c in wrong) / len(wrong), 3) if wrong else None}
+            for t in thresholds} | {"right": len(right), "wrong": len(wrong)}
 
 
 def _wordnet():
@@ -215,6 +236,9 @@ def register_eval(sub: argparse._SubParsersAction) -> None:
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--json", action="store_true", help="print the results as one JSON object")
     p.add_argument("--plot", metavar="FILE.png", help="draw the paper's bar chart into FILE.png")
+    p.add_argument("--validate", metavar="FOLDS", type=int, default=0,
+                   help="also cross-validate the ranking and the confidence threshold on the corpus "
+                        "(trains FOLDS parsers; slow)")
     p.set_defaults(func=run)
 
 
@@ -243,6 +267,12 @@ def run(args: argparse.Namespace) -> int:
     }
     if note:
         results["note"] = note
+    if args.validate:
+        if args.validate < 2:
+            raise InputError(f"--validate needs at least 2 folds (got {args.validate})")
+        from ..corpus import load_corpus
+
+        results["validation"] = validate(load_corpus(), folds=args.validate)
     if args.plot:
         plot(results, Path(args.plot))
     if args.json:

@@ -34,6 +34,10 @@ from typing import Iterable, Mapping, Sequence
 from .. import catalogue
 from ..corpus import Command, load_corpus
 
+#: Add-half smoothing of P(AT_P ⊆ AT_D | T) in the product ranking.
+LIKELIHOOD_PRIOR = 0.5
+#: Probability given to task types the parser did not report (it drops those below 1%).
+PARSER_FLOOR = 0.005
 #: How the counted subsets are compared: "subset" (AT_P ⊆ AT_D) or "proper" (AT_P ⊂ AT_D, the paper's symbol).
 RELATIONS = ("subset", "proper")
 
@@ -51,9 +55,14 @@ class TaskRanker:
     instances: tuple[tuple[str, frozenset[str]], ...]
     relation: str = "subset"
     backoff: bool = True
-    parser_weight: float = 0.0
+    #: Weight of the parser's own frame distribution in the "mix" score (0: the paper's T').
+    parser_weight: float = 0.5
     #: Append the task types neither expert supports, so a long dialogue still reaches every known type.
     relax: bool = True
+    #: "product": P(T | verb, AT_P) ∝ P_parser(T) · P(AT_P ⊆ AT_D | T); "mix": the weighted mixture.
+    combine: str = "mix"
+    #: Drop predicted roles that only refused task types have (evidence for nothing left).
+    generalise: bool = True
 
     @classmethod
     def from_commands(cls, commands: Iterable[Command], known: Iterable[str] | None = None,
@@ -100,6 +109,10 @@ class TaskRanker:
         both experts' task types, each renormalised over what is left.
         """
         excluded = set(exclude)
+        if self.generalise and excluded:
+            at_p = self.without_refused_roles(at_p, excluded)
+        if self.combine == "product":
+            return self._product(at_p, excluded, parser or {})
         counts = self.counts(self.supported_roles(at_p))
         counts = Counter({f: n for f, n in counts.items() if f not in excluded})
         total = sum(counts.values())
@@ -115,6 +128,35 @@ class TaskRanker:
         if self.relax:
             ranked += [Ranked(f, 0.0) for f in self._relaxed(at_p, excluded | set(order))]
         return ranked
+
+    def without_refused_roles(self, at_p: Iterable[str], refused: set[str]) -> frozenset[str]:
+        """AT_P without the roles only refused task types have.
+
+        The argument-type predictor names roles as the verb's likely frame
+        would ("the book" is the Entity of grasping); once that frame is
+        refused, a role no other task type has says nothing about the rest.
+        """
+        elsewhere = {r for f, roles in self.instances if f not in refused for r in roles}
+        return frozenset(r for r in at_p if r in elsewhere)
+
+    def _product(self, at_p: Iterable[str], excluded: set[str], parser: Mapping[str, float]) -> list[Ranked]:
+        """The two experts as independent evidence: the parser's P(T | words) times P(AT_P | T) from AT_D.
+
+        The likelihood is add-half smoothed so a task type no instance
+        supports is unlikely, not impossible; the parser's distribution gets
+        a small floor for the types below its reporting cut-off, and with no
+        parser reading at all the corpus frequency stands in for it.
+        """
+        freq = self.frequency
+        counts = self.counts(self.supported_roles(at_p))
+        prior = _normalised(dict(freq))
+        parser = _normalised({f: p for f, p in parser.items() if f in freq and f not in excluded})
+        scores = {f: (counts[f] + LIKELIHOOD_PRIOR) / (n + 2 * LIKELIHOOD_PRIOR)
+                  * (parser.get(f, 0.0) + PARSER_FLOOR if parser else prior[f])
+                  for f, n in freq.items() if f not in excluded}
+        total = sum(scores.values()) or 1.0
+        order = sorted(scores, key=lambda f: (-round(scores[f], 12), -parser.get(f, 0.0), -freq[f], f))
+        return [Ranked(f, scores[f] / total) for f in order]
 
     def _relaxed(self, at_p: Iterable[str], listed: set[str]) -> list[str]:
         """The task types no expert supports, from the evidence relaxed role by role (rarest role first).
@@ -147,9 +189,11 @@ def parser_distribution(frame: str | None, confidence: float,
     return dist
 
 
+def default_ranker(**options) -> TaskRanker:
+    """The ranker over the bundled corpus (the parser's training data); options as :class:`TaskRanker`'s."""
+    return _default_ranker(tuple(sorted(options.items())))
+
+
 @lru_cache(maxsize=8)
-def default_ranker(relation: str = "subset", backoff: bool = True, parser_weight: float = 0.0,
-                   relax: bool = True) -> TaskRanker:
-    """The ranker over the bundled corpus (the parser's training data)."""
-    return TaskRanker.from_commands(load_corpus(), relation=relation, backoff=backoff,
-                                    parser_weight=parser_weight, relax=relax)
+def _default_ranker(options: tuple) -> TaskRanker:
+    return TaskRanker.from_commands(load_corpus(), **dict(options))

@@ -7,7 +7,9 @@ scripts can drive ``tcar-asp chat`` too.
 
 from __future__ import annotations
 
+import os
 import sys
+from pathlib import Path
 from typing import Callable, TextIO
 
 from .. import config
@@ -18,6 +20,12 @@ from .conversation import Conversation
 from .templates import section
 
 HISTORY_FILE = "chat-history"
+
+
+def history_path() -> Path:
+    """Where the chat's line history is kept: ``TCAR_ASP_CHAT_HISTORY``, else the cache folder."""
+    named = os.environ.get("TCAR_ASP_CHAT_HISTORY")
+    return Path(named) if named else config.cache_dir() / HISTORY_FILE
 
 
 def _is_terminal() -> bool:
@@ -33,7 +41,7 @@ class LineReader:
             from prompt_toolkit import PromptSession
             from prompt_toolkit.history import FileHistory
 
-            self._session = PromptSession(history=FileHistory(str(config.cache_dir() / HISTORY_FILE)))
+            self._session = PromptSession(history=FileHistory(str(history_path())))
 
     def read(self, prompt: str) -> str | None:
         try:

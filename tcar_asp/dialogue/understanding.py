@@ -91,6 +91,12 @@ class TaskUnderstanding:
             return self._suggest_next()
         return self._ask("confirm", frame)
 
+    def teach(self, task: int = 0) -> Move:
+        """Ask for the steps now (the person offered to teach in reply to some other question)."""
+        if self._state is None:
+            self._state = _State(task, "teach", None)
+        return self._ask_steps()
+
     def answer(self, reply: Reply) -> Move:
         """Fold one classified reply in and say what happens next."""
         state = self._state

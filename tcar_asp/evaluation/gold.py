@@ -10,9 +10,10 @@ same templates the robot uses, fed with the annotation instead of the parser.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
-from rdflib import URIRef
+from rdflib import RDFS, URIRef
 
 from ..corpus.model import Command
 from ..kb.fluents import local_name
@@ -129,6 +130,30 @@ class GoldRun:
         if self.run is None or self.outcome is None or self.outcome.status != "planned":
             return None
         return self.run.goals.get(task, frozenset())
+
+
+def participant_tasks(gold: GoldRun, world) -> list[Task]:
+    """What the simulated participant knows: the annotated elements, and what the world fixes for the rest.
+
+    A person asked "From where should I take the mug?" knows where the mug
+    is, though the instruction does not say it; the annotation does not
+    either, but the gold run inferred it from the world.  Such an element is
+    answered with the individual's label; ``entities`` are the gold
+    individuals, for "which one?" questions.
+    """
+    out = []
+    solved = gold.outcome.tasks if gold.outcome is not None else []
+    for ti, task in enumerate(gold.instruction.tasks):
+        entities = dict(solved[ti].entities) if ti < len(solved) else {}
+        entities.update({role: iri for (t, role), iri in gold.referents.items() if t == ti})
+        args = list(task.arguments)
+        said = {a.role for a in args}
+        for role, iri in entities.items():
+            label = world.graph.value(URIRef(iri), RDFS.label) if iri.startswith("http") else None
+            if role not in said and label is not None:
+                args.append(Argument(role, str(label), source="world"))
+        out.append(dataclasses.replace(task, arguments=args, entities=entities))
+    return out
 
 
 def gold_run(command: Command, world, options) -> GoldRun:

@@ -22,7 +22,7 @@ from tqdm import tqdm
 
 from ..corpus import Command, load_corpus
 from ..errors import InputError
-from .gold import GoldRun, gold_run
+from .gold import GoldRun, gold_run, participant_tasks
 from .protocol import Protocol, parse_commands
 from .report import failure_counts, format_table, gains, plot, tally, write_failures
 from .scoring import TaskResult, score_command
@@ -100,7 +100,7 @@ def evaluate(commands: Sequence[Command], corpus: Sequence[Command], protocols: 
         per_system: dict[str, list[TaskResult]] = {s.key: [] for s in systems}
         for c in tqdm(commands, desc=f"solve ({protocol.name})", unit="cmd", disable=not progress):
             for system in systems:
-                participant = SimulatedParticipant.from_command(c)
+                participant = SimulatedParticipant(participant_tasks(golds[c.id], worlds[c.id]))
                 done = run_system(system, parses[c.id], worlds[c.id], participant)
                 per_system[system.key] += score_command(c, golds[c.id], parses[c.id], done.run, done.unanswered)
         ev.results[protocol.name] = per_system

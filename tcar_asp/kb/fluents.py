@@ -37,7 +37,7 @@ from rdflib.namespace import XSD
 from .. import config
 from ..errors import ConfigError, InputError
 from .declared import local_name, read_headers, variables
-from .view import Row, Triple, View, bind_values, body
+from .view import Row, Triple, View, bind_values, body, paused_gc
 
 if TYPE_CHECKING:
     from .world import World
@@ -46,6 +46,7 @@ if TYPE_CHECKING:
 Atom = tuple[str, tuple[str, ...]]
 
 _CONST = re.compile(r"^[a-z][A-Za-z0-9_]*$")
+_PREFIX = re.compile(r"^\s*PREFIX\s+[\w.-]*:\s*<[^>]*>", re.IGNORECASE | re.MULTILINE)
 _IRI = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:[^\s<>\"{}|^`\\]*$")
 _INTEGERS = frozenset(str(t) for t in (XSD.integer, XSD.int, XSD.long, XSD.short, XSD.nonNegativeInteger))
 
@@ -70,12 +71,14 @@ def _read_mapping(path: Path) -> FluentMapping:
         raise ConfigError(f"{path}: kind must be 'fluent' or 'static', not {kind!r}")
     if not re.search(r"\bSELECT\b", body(text), re.IGNORECASE):
         raise ConfigError(f"{path}: a fluent mapping is one SELECT query")
+    prologue = "".join(m.group(0) + "\n" for m in _PREFIX.finditer(body(text)))  # templates share the file's prefixes
     return FluentMapping(
         path.stem, kind, text,
         consts=frozenset().union(*map(variables, meta.get("const", []))),
         path=path,
         literals=frozenset().union(*map(variables, meta.get("literal", []))),
-        add=tuple(meta.get("add", [])), remove=tuple(meta.get("remove", [])))
+        add=tuple(prologue + t for t in meta.get("add", [])),
+        remove=tuple(prologue + t for t in meta.get("remove", [])))
 
 
 @lru_cache(maxsize=8)
@@ -150,7 +153,8 @@ def world_facts(world: "World", directory: Path | None = None) -> list[clingo.Sy
     key = (world.generation, directory)
     if key[0] is not None and world._facts is not None and world._facts[0] == key:
         return list(world._facts[1])
-    facts = _translate(world, directory)
+    with paused_gc():
+        facts = _translate(world, directory)
     if key[0] is not None:
         world._facts = (key, facts)
     return list(facts)

@@ -84,6 +84,28 @@ def _consequences(view: View, fresh: set[Triple], effect: str,
     return out
 
 
+def violations(view: View, declared: Iterable[Law] | None = None) -> list[tuple[Law, Triple]]:
+    """Where a world breaks its laws: old facts a retract law would remove, facts a derive law is missing.
+
+    Every fact is taken as new, so a world passes only if no fact contradicts
+    another and nothing that follows is absent.  For hand-written worlds.
+    """
+    found: list[tuple[Law, Triple]] = []
+    for law in tuple(laws() if declared is None else declared):
+        _, rows = view.select(f"SELECT ?s ?o WHERE {{ ?s {law.on.n3()} ?o }}")
+        query = bind_values(law.query, ("s", "o"), rows)
+        for triple in sorted(view.construct(query)) if query else ():
+            if (triple in view) == (law.effect == "retract"):
+                found.append((law, triple))
+    return found
+
+
+def describe(found: list[tuple[Law, Triple]]) -> list[str]:
+    """One line per broken law, as a person reads it."""
+    return [f"{'contradicted' if law.effect == 'retract' else 'missing'}: '{_say(t)}' (law {law.name})"
+            for law, t in found]
+
+
 def _say(triple: Triple) -> str:
     return " ".join(local_name(t) for t in triple)
 

@@ -59,6 +59,9 @@ def summary(world: World) -> str:
         lines.append("People: " + "; ".join(_person(p, places, room_of, on, name) for p in people))
     for room in rooms + [None]:
         lines += _room_block(room, classes, room_of, on, state, name)
+    broken = world.violations()
+    if broken:
+        lines += ["", f"Breaks the world laws ({len(broken)}):"] + [f"  {b}" for b in broken[:10]]
     return "\n".join(lines)
 
 

@@ -25,7 +25,7 @@ from .. import config
 from ..errors import InputError
 from .atomic import write_atomic
 from .laws import Change, settle
-from .view import Triple, View, make_view
+from .view import Triple, View, make_view, paused_gc
 
 if TYPE_CHECKING:
     import clingo
@@ -82,12 +82,22 @@ def new_graph(prefixes: dict[str, str] | None = None) -> rdflib.Graph:
     return graph
 
 
+def _error_line(err: Exception) -> int | None:
+    """The 1-based line of a parse error: counted from the parser's own text and offset when it keeps them
+    (rdflib's Turtle parser does; its "at line N" is sometimes off), else read from the message."""
+    text, offset = getattr(err, "_str", None), getattr(err, "_i", None)
+    if isinstance(text, (bytes, str)) and isinstance(offset, int):
+        return text[:offset].count(b"\n" if isinstance(text, bytes) else "\n") + 1
+    found = _LINE.search(str(err))
+    return int(found.group(1)) if found else None
+
+
 def _syntax_message(path: Path, err: Exception) -> str:
     text = str(err)
-    line = _LINE.search(text)
+    line = _error_line(err)
     detail = next((ln.strip() for ln in text.splitlines() if ln.strip().lower().startswith("bad syntax")), "")
     detail = re.sub(r"\s*at \^ in:.*", "", detail) or (text.splitlines()[0] if text else type(err).__name__)
-    where = f"{path}:{line.group(1)}" if line else str(path)
+    where = f"{path}:{line}" if line else str(path)
     return f"{where}: malformed world: {detail}"
 
 
@@ -99,7 +109,8 @@ def read_graph(path: Path, fmt: str | None = None) -> tuple[rdflib.Graph, dict[s
     """A world file's graph and the prefixes the file declares; :class:`InputError` on any problem."""
     graph = rdflib.Graph(store=CountingMemory(), bind_namespaces="none")
     try:
-        graph.parse(str(path), format=_format(path, fmt))
+        with paused_gc():
+            graph.parse(str(path), format=_format(path, fmt))
     except FileNotFoundError:
         raise InputError(f"{path}: no such world file") from None
     except (IsADirectoryError, PermissionError, UnicodeDecodeError) as err:
@@ -168,12 +179,13 @@ class World:
         generation = self.generation
         if self._view is not None and generation is not None and self._view[0] == generation:
             return self._view[1]
-        if self.backend is not None:
-            view = make_view(ntriples=self.backend.ntriples())
-        elif isinstance(self.graph.store, CountingMemory):
-            view = make_view(grouped=self.graph.store.grouped())
-        else:
-            view = make_view(self.graph)
+        with paused_gc():
+            if self.backend is not None:
+                view = make_view(ntriples=self.backend.ntriples())
+            elif isinstance(self.graph.store, CountingMemory):
+                view = make_view(grouped=self.graph.store.grouped())
+            else:
+                view = make_view(self.graph)
         if generation is not None:
             self._view = (generation, view)
         return view
@@ -187,6 +199,11 @@ class World:
         """The world's fluent atoms as (name, args) with string args: what :meth:`apply_state` takes."""
         from .fluents import world_fluents
         return world_fluents(self)
+
+    def violations(self) -> list[str]:
+        """The world laws this world breaks, one line each (empty for a lawful world)."""
+        from .laws import describe, violations
+        return describe(violations(self.view()))
 
     # --- changing ------------------------------------------------------------------------------
     def change(self, remove: Iterable[Triple] = (), add: Iterable[Triple] = (), view: View | None = None,

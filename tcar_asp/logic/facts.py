@@ -18,6 +18,11 @@ from ..tasks import Argument, ParsedInstruction, Task
 
 _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 
+#: The predicates of the facts this module gives the program (whatever their arity): what
+#: depends on them is decided per instruction, the rest once per world (program.py).
+INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "confidence",
+                              "hint_ref", "hint_frame", "option"})
+
 #: Where an argument's words came from (the ``Src`` column of ``words/4``).
 INSTRUCTION = clingo.Function("instruction")
 DIALOGUE = clingo.Function("dialogue")

@@ -22,12 +22,12 @@ from clingo import ast
 
 from .. import config
 from ..errors import ConfigError, TcarError
-from ..kb.fluents import world_facts
 from ..kb.world import World
 from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
 from . import plans
 from .facts import add_facts, fact, instruction_facts
+from .program import Knowledge, block, knowledge, program, rule_files
 from .messages import Speaker, text_of
 
 
@@ -47,74 +47,29 @@ class SolveOptions:
     rules_dirs: list[Path] = field(default_factory=list)
 
 
-def rule_files(extra: Sequence[Path] = ()) -> list[Path]:
-    """The bundled rules, then extra folders, then the user's (teaching writes there)."""
-    dirs = [config.rules_dir(), *map(Path, extra)]
-    user = config.user_rules_dir()
-    if user.is_dir() and user not in dirs:
-        dirs.append(user)
-    return [p for d in dirs for p in sorted(Path(d).glob("*.lp"))]
-
-
-_AST_CACHE: dict[tuple[tuple[str, float], ...], list] = {}
-
-
-def parsed_rules(files: Sequence[Path]) -> list:
-    """The rules' syntax trees, parsed once per set of file versions (parsing is a third of a solve)."""
-    stamp = tuple((str(p), p.stat().st_mtime) for p in files)
-    if stamp not in _AST_CACHE:
-        errors: list[str] = []
-        statements: list = []
-        try:
-            ast.parse_files([str(p) for p in files], statements.append,
-                            logger=lambda _code, msg: errors.append(msg))
-        except RuntimeError:
-            detail = errors[0].strip().splitlines()[0] if errors else "syntax error"
-            raise ConfigError(f"the rules do not load: {detail}") from None
-        _AST_CACHE.clear()
-        _AST_CACHE[stamp] = statements
-    return _AST_CACHE[stamp]
-
-
-@dataclass
-class WorldFacts:
-    symbols: list[clingo.Symbol]
-    #: the initial fluents, as the Outcome gives fluents
-    fluents: dict[clingo.Symbol, plans.Fluent]
-
-
-_WORLD_CACHE: dict[int, tuple[int, WorldFacts]] = {}
-
-
-def world_symbols(world: World) -> WorldFacts:
-    """The world's facts, recomputed only when the graph changed (SPARQL is the slow part)."""
-    generation = getattr(world, "generation", None)
-    stamp = generation if generation is not None else hash(frozenset(world.graph))
-    cached = _WORLD_CACHE.get(id(world.graph))
-    if cached and cached[0] == stamp:
-        return cached[1]
-    syms = world_facts(world)
-    facts = WorldFacts(syms, {f.arguments[0]: plans.as_fluent(f.arguments[0]) for f in syms if f.match("init", 1)})
-    if len(_WORLD_CACHE) > 8:
-        _WORLD_CACHE.clear()
-    _WORLD_CACHE[id(world.graph)] = (stamp, facts)
-    return facts
-
-
-@dataclass
 class BaseModel:
-    """What the base part decided, as shown symbols."""
+    """What the base part decided, as shown symbols (grouped by signature once)."""
 
-    symbols: list[clingo.Symbol]
+    def __init__(self, symbols: list[clingo.Symbol]):
+        self.symbols = symbols
+        self._groups = signatures(symbols)
 
     def atoms(self, name: str, arity: int) -> list[clingo.Symbol]:
-        return [s for s in self.symbols if s.match(name, arity)]
+        return self._groups.get((name, arity), [])
 
     def status(self) -> str:
         found = self.atoms("status", 1)
         if len(found) != 1:
             raise TcarError(f"internal error: the rules gave {len(found)} statuses")
         return found[0].arguments[0].name
+
+
+def signatures(symbols: list[clingo.Symbol]) -> dict[tuple[str, int], list[clingo.Symbol]]:
+    """Symbols by (name, arity): one pass instead of one ``match`` per symbol and signature."""
+    out: dict[tuple[str, int], list[clingo.Symbol]] = {}
+    for sym in symbols:
+        out.setdefault((sym.name, len(sym.arguments)), []).append(sym)
+    return out
 
 
 class Run:
@@ -125,14 +80,15 @@ class Run:
         self.errors: list[str] = []
         self.ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: self.errors.append(msg))
         try:
+            prog = program(rule_files(options.rules_dirs))
+            self.world_facts: Knowledge = knowledge(world, prog)
             with ast.ProgramBuilder(self.ctl) as builder:
-                for statement in parsed_rules(rule_files(options.rules_dirs)):
+                for statement in prog.dynamic:
                     builder.add(statement)
-            self.world_facts = world_symbols(world)
-            add_facts(self.ctl, self.world_facts.symbols)
+                self.world_facts.facts.load(self.ctl, builder)
             add_facts(self.ctl, instruction_facts(parsed, hints, options.use_world_context,
                                                   options.resolve_pronouns))
-            self.ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+            self.ctl.ground([("base", []), ("check", block(0, 0))], context=self.world_facts.facts)
         except RuntimeError as err:
             detail = self.errors[0].strip().splitlines()[0] if self.errors else str(err)
             raise ConfigError(f"the rules do not load: {detail}") from None
@@ -141,6 +97,7 @@ class Run:
         self.segments: list[tuple[int, int, int]] = []
         self.fixed: list[tuple[clingo.Symbol, bool]] = []
         self.grounded = 0
+        self.horizon = 0  # active(1..horizon) are true
         self.untouched: list[plans.Fluent] = []
 
     def solve(self, assumptions: Sequence[tuple[clingo.Symbol, bool]] = ()) -> list[clingo.Symbol] | None:
@@ -168,7 +125,7 @@ class Run:
                 if t - start >= self.options.task_horizon or t >= self.options.horizon:
                     return None, k
                 t += 1
-            acts = plans.occurrences(model)
+            acts = plans.occurrences(signatures(model).get(("occurs", 2), []))
             fixed += [(fact("occurs", acts[s], s), True) for s in range(start + 1, t + 1)]
             self.segments.append((k, start, t))
         return model, t
@@ -178,11 +135,12 @@ class Run:
         while self.grounded < horizon:
             first = self.grounded + 1
             last = min(first + self.CHUNK - 1, self.options.horizon)
-            self.ctl.ground([part for s in range(first, last + 1)
-                             for part in (("step", [clingo.Number(s)]), ("check", [clingo.Number(s)]))])
+            self.ctl.ground([("step", block(first, last)), ("check", block(first, last))])
             self.grounded = last
-        for s in range(1, self.grounded + 1):
+        # only the steps whose switch changes (a new block's externals start false)
+        for s in range(min(horizon, self.horizon) + 1, max(horizon, self.horizon) + 1):
             self.ctl.assign_external(fact("active", s), s <= horizon)
+        self.horizon = horizon
 
     def _select(self, k: int, tasks: list[int]) -> None:
         for j in tasks:
@@ -261,13 +219,13 @@ def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = Non
         out.question = report.question(tasks)
         return out, run
     run.untouched = untouched(run.world_facts, base)
-    out.final_state = plans.state_at(base_syms, 0, run.untouched)
+    out.final_state = plans.state_at(base.atoms("state", 2), 0, run.untouched)
     if out.status == "planned":
         _plan(run, base, out)
     return out, run
 
 
-def untouched(world: WorldFacts, base: BaseModel) -> list[plans.Fluent]:
+def untouched(world: Knowledge, base: BaseModel) -> list[plans.Fluent]:
     """The world's initial fluents the program did not carry (they stay as they are)."""
     carried = {s.arguments[0] for s in base.atoms("carried", 1)}
     return [fl for sym, fl in world.fluents.items() if sym not in carried]
@@ -282,5 +240,6 @@ def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
         out.explanation = run.speaker.render(
             "explanations", "no_plan", [clingo.String(str(run.options.task_horizon)), clingo.String(frame)])
         return
-    out.plan = plans.steps(plans.occurrences(model), 1, last)
-    out.final_state = plans.state_at(model, last, run.untouched)
+    groups = signatures(model)
+    out.plan = plans.steps(plans.occurrences(groups.get(("occurs", 2), [])), 1, last)
+    out.final_state = plans.state_at(groups.get(("state", 2), []), last, run.untouched)

@@ -20,9 +20,6 @@ import math
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-from sklearn.feature_extraction import DictVectorizer
-from sklearn.linear_model import LogisticRegression
-
 from ..corpus.model import Command
 from ..errors import InputError
 from ..tasks import Argument, ParsedInstruction, Task
@@ -54,25 +51,22 @@ class Predicted:
 
 @dataclass
 class Classifier:
-    """Logistic regression over a feature dict: a span's frame, or an argument's role."""
+    """A maximum-entropy classifier over a feature dict (a span's frame, an argument's role).
 
-    vectorizer: DictVectorizer
-    model: LogisticRegression
+    It is crfsuite on one-item sequences, which is multinomial logistic
+    regression trained in C on sparse features - much faster here than a
+    dense solver over thousands of feature columns.
+    """
+
+    tagger: Tagger
 
     @classmethod
-    def fit(cls, xs: list[dict], ys: list[str], c: float = 1.0) -> "Classifier":
-        vec = DictVectorizer()
-        model = LogisticRegression(C=c, max_iter=2000)
-        if len(set(ys)) < 2:  # a one-label training set: a constant classifier
-            ys = list(ys) + ["\0"]
-            xs = list(xs) + [{}]
-        model.fit(vec.fit_transform(xs), ys)
-        return cls(vec, model)
+    def fit(cls, xs: list[dict], ys: list[str], c1: float = 0.0, c2: float = 0.1) -> "Classifier":
+        return cls(fit_crf([[x] for x in xs], [[y] for y in ys], c1, c2))
 
     def distribution(self, x: dict, allowed: frozenset[str] | set[str] | None = None) -> dict[str, float]:
         """Label probabilities, renormalized over ``allowed`` labels when given (and any is known)."""
-        probs = self.model.predict_proba(self.vectorizer.transform([x]))[0]
-        dist = {str(c): float(p) for c, p in zip(self.model.classes_, probs) if c != "\0"}
+        dist = self.tagger.marginals([x])[0]
         if allowed:
             kept = {k: v for k, v in dist.items() if k in allowed}
             if kept:

@@ -17,9 +17,11 @@ import sklearn_crfsuite
 Span = tuple[int, int, str]  # start, end (exclusive), label
 OUTSIDE = "O"
 #: (c1, c2) pairs tried when tuning; crfsuite's lbfgs with elastic-net regularization.
-GRID = ((0.0, 0.05), (0.05, 0.05), (0.1, 0.01), (0.1, 0.1), (0.2, 0.05), (0.05, 0.3))
-DEFAULT_C = (0.1, 0.05)
+GRID = ((0.01, 0.005), (0.02, 0.02), (0.1, 0.05))
+DEFAULT_C = (0.02, 0.02)
 MAX_ITERATIONS = 120
+#: Iterations of the fits inside tuning: enough to rank settings, half the cost of a full fit.
+TUNING_ITERATIONS = 60
 
 
 def to_iob(length: int, spans: Sequence[Span]) -> list[str]:
@@ -82,8 +84,9 @@ class Tagger:
         return list(self.crf.predict_marginals_single(x)) if x else []
 
 
-def fit_crf(xs: list[list[dict]], ys: list[list[str]], c1: float, c2: float) -> Tagger:
-    crf = sklearn_crfsuite.CRF(algorithm="lbfgs", c1=c1, c2=c2, max_iterations=MAX_ITERATIONS,
+def fit_crf(xs: list[list[dict]], ys: list[list[str]], c1: float, c2: float,
+            iterations: int = MAX_ITERATIONS) -> Tagger:
+    crf = sklearn_crfsuite.CRF(algorithm="lbfgs", c1=c1, c2=c2, max_iterations=iterations,
                                all_possible_transitions=True)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -103,7 +106,7 @@ def folds(n: int, k: int, seed: int, groups: Sequence[Any] | None = None) -> lis
 
 
 def tune_crf(xs: list[list[dict]], ys: list[list[str]], groups: Sequence[Any] | None = None,
-             k: int = 3, seed: int = 0, grid: Sequence[tuple[float, float]] = GRID,
+             k: int = 2, seed: int = 0, grid: Sequence[tuple[float, float]] = GRID,
              score: Callable[[list, list], float] = span_f1, tick: Callable[[], None] | None = None) -> Tagger:
     """Pick (c1, c2) by k-fold cross-validation on the given data, then fit on all of it."""
     parts = folds(len(xs), k, seed, groups)
@@ -113,7 +116,7 @@ def tune_crf(xs: list[list[dict]], ys: list[list[str]], groups: Sequence[Any] | 
         for held in parts:
             held_set = set(held)
             train = [i for i in range(len(xs)) if i not in held_set]
-            tagger = fit_crf([xs[i] for i in train], [ys[i] for i in train], c1, c2)
+            tagger = fit_crf([xs[i] for i in train], [ys[i] for i in train], c1, c2, TUNING_ITERATIONS)
             gold += [ys[i] for i in held]
             pred += [tagger.tags(xs[i]) for i in held]
         s = score(gold, pred)

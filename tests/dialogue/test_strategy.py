@@ -20,9 +20,20 @@ def test_counts_follow_the_corpus():
 
 
 def test_ranking_is_a_distribution_sorted_best_first():
-    ranked = default_ranker().rank({"Theme", "Goal"})
-    probs = [r.probability for r in ranked]
-    assert abs(sum(probs) - 1) < 1e-9 and probs == sorted(probs, reverse=True)
+    for combine in ("mix", "product"):
+        ranked = default_ranker(combine=combine, relax=False).rank({"Theme", "Goal"}, parser={"Motion": 0.7})
+        probs = [r.probability for r in ranked]
+        assert abs(sum(probs) - 1) < 1e-9 and probs == sorted(probs, reverse=True)
+
+
+def test_product_weighs_the_parser_by_how_well_the_roles_fit():
+    instances = (("Placing", frozenset({"Theme", "Goal"})),) * 5 + (("Motion", frozenset({"Goal"})),) * 5
+    ranker = TaskRanker(instances, combine="product")
+    # the parser prefers Motion, but no Motion instance has a Theme
+    assert _order(ranker.rank({"Theme", "Goal"}, parser={"Motion": 0.6, "Placing": 0.4}))[0] == "Placing"
+    assert _order(ranker.rank({"Goal"}, parser={"Motion": 0.6, "Placing": 0.4}))[0] == "Motion"
+    # every known type is ranked, the refused ones excepted
+    assert _order(ranker.rank({"Goal"}, exclude=["Motion"])) == ["Placing"]
 
 
 def test_a_role_only_one_task_has_points_at_it():
@@ -35,26 +46,34 @@ def test_excluded_tasks_are_not_suggested():
 
 
 def test_empty_argument_types_fall_back_to_frequency():
-    ranker = default_ranker()
+    ranker = default_ranker(parser_weight=0.0)
     assert _order(ranker.rank(set())) == [f for f, _ in sorted(ranker.frequency.items(), key=lambda kv: (-kv[1], kv[0]))]
 
 
 def test_subset_or_equal_counts_exact_role_sets_and_proper_subset_does_not():
     instances = (("Placing", frozenset({"Theme", "Goal"})), ("Bringing", frozenset({"Theme", "Goal", "Beneficiary"})))
-    assert _order(TaskRanker(instances).rank({"Theme", "Goal"})) == ["Bringing", "Placing"]
-    assert _order(TaskRanker(instances, relation="proper").rank({"Theme", "Goal"})) == ["Bringing"]
+    assert _order(TaskRanker(instances, combine="mix", parser_weight=0.0, generalise=False, relax=False).rank({"Theme", "Goal"})) == ["Bringing", "Placing"]
+    assert _order(TaskRanker(instances, combine="mix", parser_weight=0.0, generalise=False, relation="proper", relax=False).rank({"Theme", "Goal"})) == ["Bringing"]
 
 
 def test_backoff_drops_the_rarest_role():
     instances = (("Placing", frozenset({"Theme", "Goal"})),) * 3 + (("Motion", frozenset({"Goal"})),)
-    ranker = TaskRanker(instances)
+    ranker = TaskRanker(instances, combine="mix", parser_weight=0.0, generalise=False, relax=False)
     assert _order(ranker.rank({"Theme", "Goal", "Manner"})) == ["Placing"]
-    assert TaskRanker(instances, backoff=False).rank({"Theme", "Goal", "Manner"}) == []
+    assert TaskRanker(instances, combine="mix", parser_weight=0.0, generalise=False, backoff=False, relax=False).rank({"Theme", "Goal", "Manner"}) == []
+
+
+def test_relaxing_the_evidence_reaches_every_known_task_least_likely_last():
+    instances = ((("Placing", frozenset({"Theme", "Goal"})),) * 3 + (("Motion", frozenset({"Goal"})),) * 2
+                 + (("Cotheme", frozenset({"Cotheme"})),))
+    ranked = TaskRanker(instances, combine="mix", parser_weight=0.0, generalise=False).rank({"Theme", "Goal"})
+    assert _order(ranked) == ["Placing", "Motion", "Cotheme"]
+    assert ranked[0].probability == 1.0 and ranked[1].probability == 0.0
 
 
 def test_ties_are_broken_by_the_parser():
     instances = (("Placing", frozenset({"Theme"})), ("Taking", frozenset({"Theme"})))
-    ranker = TaskRanker(instances)
+    ranker = TaskRanker(instances, combine="mix", parser_weight=0.0, generalise=False)
     assert _order(ranker.rank({"Theme"}, parser={"Taking": 0.2, "Placing": 0.1})) == ["Taking", "Placing"]
     assert _order(ranker.rank({"Theme"}, parser={"Placing": 0.2, "Taking": 0.1})) == ["Placing", "Taking"]
 
@@ -62,7 +81,8 @@ def test_ties_are_broken_by_the_parser():
 def test_parser_weight_brings_in_the_parsers_alternatives():
     instances = (("Placing", frozenset({"Goal"})),) * 9 + (("Motion", frozenset({"Goal"})),)
     parser = {"Change_operational_state": 0.9, "Motion": 0.1}
-    assert "Change_operational_state" not in _order(TaskRanker(instances).rank({"Goal"}, parser=parser))
-    mixed = TaskRanker(instances + (("Change_operational_state", frozenset({"Device"})),), parser_weight=0.5)
+    assert "Change_operational_state" not in _order(TaskRanker(instances, combine="mix", parser_weight=0.0, generalise=False, relax=False).rank({"Goal"}, parser=parser))
+    mixed = TaskRanker(instances + (("Change_operational_state", frozenset({"Device"})),), combine="mix", generalise=False,
+                       parser_weight=0.5)
     assert _order(mixed.rank({"Goal"}, exclude=["Placing"], parser=parser)) == ["Motion", "Change_operational_state"]
     assert _order(mixed.rank({"Goal"}, exclude=["Motion"], parser=parser))[0] == "Change_operational_state"

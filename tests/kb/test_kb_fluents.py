@@ -93,14 +93,31 @@ def test_facts_are_clingo_symbols_the_program_can_ground(example):
     assert shown == [f'speaker("{H}user")']
 
 
-def test_a_new_fluent_is_one_file_and_no_python(tmp_path, example):
+CHARGE = """#@ kind: fluent
+#@ literal: ?level
+#@ add:
+#@    CONSTRUCT { ?r ex:charge ?level } WHERE { ?c rdfs:subClassOf* tcar:Robot . ?r a ?c }
+#@ remove:
+#@    CONSTRUCT { ?r ex:charge ?level } WHERE { ?c rdfs:subClassOf* tcar:Robot . ?r a ?c }
+PREFIX ex: <https://example.org/>
+SELECT ?level WHERE { ?c rdfs:subClassOf* tcar:Robot . ?r a ?c ; ex:charge ?level }
+"""
+
+
+def test_a_new_fluent_is_one_file_and_no_python(tmp_path, example, monkeypatch):
+    """The user guide's example: a new property read into a fluent and written back."""
     folder = tmp_path / "fluents"
     shutil.copytree(config.kb_dir() / "fluents", folder)
-    (folder / "charge.rq").write_text(
-        "#@ kind: fluent\n# charge(Robot, Level): a new property and a new fluent.\n"
-        "SELECT ?r ?level WHERE { ?r a tcar:Robot ; <https://example.org/charge> ?level }\n")
-    example.graph.add((rdflib.URIRef(H + "robot"), rdflib.URIRef("https://example.org/charge"), rdflib.Literal(80)))
-    assert f'init(charge("{H}robot",80))' in facts_of(example, folder)
+    (folder / "charge.rq").write_text(CHARGE)
+    charge = rdflib.URIRef("https://example.org/charge")
+    example.graph.add((rdflib.URIRef(H + "robot"), charge, rdflib.Literal("80")))
+    assert 'init(charge("80"))' in facts_of(example, folder)
+    from tcar_asp.kb import fluents as fluents_module
+    real = fluents_module.mappings
+    monkeypatch.setattr(fluents_module, "mappings", lambda directory=None: real(directory or folder))
+    state = (world_fluents(example) - {("charge", ("80",))}) | {("charge", ("35",))}
+    example.apply_state(state)
+    assert set(example.graph.objects(rdflib.URIRef(H + "robot"), charge)) == {rdflib.Literal("35")}
 
 
 def test_world_fluents_are_what_apply_state_takes(example):

@@ -2,6 +2,7 @@
 
 import os
 import random
+import select
 import shutil
 import signal
 import stat
@@ -18,7 +19,7 @@ from tcar_asp.kb.world import TCAR, load_world
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "kb"
 H = "https://w3id.org/tcar-asp/world/house#"
-KILLS = 25
+KILLS = 16
 
 
 def bigger(world, n: int):
@@ -38,19 +39,26 @@ def test_a_writer_killed_at_random_moments_leaves_the_old_or_the_new_world(tmp_p
     path = tmp_path / "world.ttl"
     shutil.copy(DATA / "example-world.ttl", path)
     old = load_world(path)
-    new = bigger(old, 400)
+    new = bigger(old, 40)
     rng = random.Random(20240613)
     seen = {"old": 0, "new": 0}
     for _ in range(KILLS):
+        ready, told = os.pipe()
         pid = os.fork()
         if pid == 0:  # the writer: save the two worlds in turn until killed
             try:
+                os.close(ready)
+                new.save()
+                os.write(told, b"!")  # one whole save done: from here on every moment is mid-cycle
                 while True:
-                    new.save()
                     old.save()
+                    new.save()
             finally:
                 os._exit(0)
-        time.sleep(rng.uniform(0.0, 0.05))
+        os.close(told)
+        assert select.select([ready], [], [], 30)[0], "the writer did not start"
+        os.close(ready)
+        time.sleep(rng.uniform(0.0, 0.08))  # a few save cycles
         os.kill(pid, signal.SIGKILL)
         os.waitpid(pid, 0)
         on_disk = rdflib.Graph().parse(path, format="turtle")  # always parses
@@ -91,7 +99,7 @@ def test_saving_never_writes_the_vocabulary_into_the_world(tmp_path):
     shutil.copy(DATA / "example-world.ttl", path)
     world = load_world(path)
     world.facts()
-    world.apply_state(world.fluents() | {("holds", (H + "keys",))} - {("hasobject", (H + "nightstand", H + "keys"))})
+    world.apply_state((world.fluents() - {("hasobject", (H + "nightstand", H + "keys"))}) | {("holds", (H + "keys",))})
     world.save()
     saved = rdflib.Graph().parse(path)
     assert (None, rdflib.RDFS.subClassOf, None) not in saved

@@ -128,7 +128,7 @@ def test_apply_state_writes_only_the_differences(world):
                     add=[("at_robot", (H + "sofa",)), ("hasobject", (H + "user", H + "mug")),
                          ("current_state", (H + "tv", "on"))])
     change = world.apply_state(final)
-    assert world.fluents() == final
+    assert world.fluents() == final and world.violations() == []
     assert change.added == {(h("robot"), TCAR.at, h("sofa")), (h("robot"), TCAR.inRoom, h("living_room")),
                             (h("user"), TCAR.holds, h("mug")), (h("tv"), TCAR.state, Literal("on"))}
     assert change.removed == {(h("robot"), TCAR.at, h("hallway")), (h("robot"), TCAR.inRoom, h("hallway")),

@@ -94,6 +94,15 @@ def broken_laws(graph: rdflib.Graph) -> list[str]:
 
 def test_house_keeps_the_laws(house):
     assert broken_laws(house.graph) == []
+    assert house.violations() == []  # the same, by the declared laws (kb/laws)
+
+
+def test_declared_laws_find_a_broken_world(tmp_path):
+    path = tmp_path / "broken.ttl"
+    path.write_text((DATA / "example-world.ttl").read_text() + "\nw:mug tcar:at w:sofa .\nw:robot tcar:inRoom w:kitchen .\n")
+    found = load_world(path).violations()
+    assert "contradicted: 'mug at sofa' (law one_place)" in found
+    assert any("robot inRoom" in f for f in found)
 
 
 def test_every_furniture_device_and_openable_is_in_a_room(house):

@@ -1,0 +1,311 @@
+"""The rule files as the driver hands them to clingo: parsed once, split once, the world's part solved once.
+
+Why: clingo prepares every rule of a part anew at each ``ground`` call, a fixed
+cost of tens of microseconds per rule that dominates a solve; and handing a
+world's facts one by one through the backend costs a Python call each.  So:
+
+- the files are parsed once per set of file versions (comments dropped);
+- the base rules that depend only on the world and on the rule files' own facts
+  (places, rooms, where things are, how to name them: found by predicate
+  dependencies, no rule named here) are solved once per world, in a Control of
+  their own; their model is handed to each instruction's Control, with the
+  world's facts, as one grounding callback per predicate;
+- parts with one parameter (clingo's incmode ``#program step(t).``) are rewritten
+  to parts over a block of values, so the planner grounds several steps in one
+  call instead of one call per step.
+
+The rule files keep their plain form; everything here is about predicates and
+parts, never about what the rules mean.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import clingo
+from clingo import ast
+
+from .. import config
+from ..errors import ConfigError
+from ..kb.fluents import world_facts
+from ..kb.world import World
+from . import plans
+from .facts import INPUT_PREDICATES
+
+Signature = tuple[str, int]
+
+_LOC = ast.Location(ast.Position("<tcar-asp>", 1, 1), ast.Position("<tcar-asp>", 1, 1))
+_BLOCK_VAR = "TcarBlockStep"
+_BOUNDS = ("tcar_first", "tcar_last")
+
+
+def rule_files(extra: Sequence[Path] = ()) -> list[Path]:
+    """The bundled rules, then extra folders, then the user's (teaching writes there)."""
+    dirs = [config.rules_dir(), *map(Path, extra)]
+    user = config.user_rules_dir()
+    if user.is_dir() and user not in dirs:
+        dirs.append(user)
+    return [p for d in dirs for p in sorted(Path(d).glob("*.lp"))]
+
+
+@dataclass
+class Program:
+    """The rules of one set of file versions, split for the driver."""
+
+    stamp: tuple
+    #: statements of every instruction's Control (the static rules left out)
+    dynamic: list
+    #: base rules whose predicates depend on the world and the rule files only
+    static: list
+    static_predicates: frozenset[Signature] = frozenset()
+
+
+_PROGRAMS: dict[tuple, Program] = {}
+
+
+def program(files: Sequence[Path]) -> Program:
+    """The parsed, split rules, once per set of file versions."""
+    stamp = tuple((str(p), p.stat().st_mtime) for p in files)
+    if stamp not in _PROGRAMS:
+        statements = _parse(files)
+        blocks = _Blocks()
+        statements = [out for s in statements for out in blocks.program(s)]
+        static, dynamic, preds = _split(statements)
+        _PROGRAMS.clear()
+        _PROGRAMS[stamp] = Program(stamp, dynamic, static, preds)
+    return _PROGRAMS[stamp]
+
+
+def _parse(files: Sequence[Path]) -> list:
+    errors: list[str] = []
+    statements: list = []
+    try:
+        ast.parse_files([str(p) for p in files], statements.append,
+                        logger=lambda _code, msg: errors.append(msg))
+    except RuntimeError:
+        detail = errors[0].strip().splitlines()[0] if errors else "syntax error"
+        raise ConfigError(f"the rules do not load: {detail}") from None
+    return [s for s in statements if s.ast_type != ast.ASTType.Comment]
+
+
+# ---- static / dynamic split by predicate dependencies ----
+
+class _Atoms(ast.Transformer):
+    """Collects the predicate signatures of the symbolic atoms in a syntax tree."""
+
+    def __init__(self) -> None:
+        self.found: set[Signature] = set()
+        self.opaque = False  # an atom whose predicate cannot be read (classical negation, pools)
+
+    def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:
+        term = atom.symbol
+        if term.ast_type == ast.ASTType.Function:
+            self.found.add((term.name, len(term.arguments)))
+        elif term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:
+            self.found.add((term.symbol.name, len(term.symbol.arguments)))
+        else:
+            self.opaque = True
+        return atom
+
+
+def _atoms(nodes: Iterable[ast.AST]) -> tuple[set[Signature], bool]:
+    collect = _Atoms()
+    for node in nodes:
+        collect(node)
+    return collect.found, collect.opaque
+
+
+def _split(statements: list) -> tuple[list, list, frozenset[Signature]]:
+    """(static base rules, the other statements, the static predicates).
+
+    A predicate is static when every rule defining it is a normal base rule whose
+    body uses static predicates only; the instruction's facts (facts.py) and
+    anything defined outside base, by a choice or as an external are not.
+    """
+    part = "base"
+    rules: list[tuple[int, Signature, set[Signature]]] = []  # candidate static rules
+    dynamic: set[Signature] = set()
+    dynamic_names = set(INPUT_PREDICATES)
+    for i, stmt in enumerate(statements):
+        kind = stmt.ast_type
+        if kind == ast.ASTType.Program:
+            part = stmt.name if not stmt.parameters else None
+            continue
+        if kind == ast.ASTType.Rule:
+            head = stmt.head
+            heads, opaque_head = _atoms([head])
+            body, opaque_body = _atoms(stmt.body)
+            simple = (head.ast_type == ast.ASTType.Literal and head.sign == ast.Sign.NoSign
+                      and head.atom.ast_type == ast.ASTType.SymbolicAtom and len(heads) == 1)
+            if part == "base" and simple and not opaque_head and not opaque_body:
+                rules.append((i, next(iter(heads)), body))
+            else:
+                dynamic |= heads
+        elif kind in (ast.ASTType.External,):
+            found, _ = _atoms([stmt.atom])
+            dynamic |= found
+    changed = True
+    while changed:
+        changed = False
+        for _i, head, body in rules:
+            if head in dynamic:
+                continue
+            if any(b in dynamic or b[0] in dynamic_names for b in body) or head[0] in dynamic_names:
+                dynamic.add(head)
+                changed = True
+    moved = {i for i, head, _ in rules if head not in dynamic}
+    static_preds = frozenset(head for _i, head, _ in rules if head not in dynamic)
+    static = [ast.Program(_LOC, "base", [])] + [statements[i] for i in sorted(moved)]
+    rest = [s for i, s in enumerate(statements) if i not in moved]
+    return static, rest, static_preds
+
+
+# ---- parts over blocks of steps ----
+
+class _Blocks(ast.Transformer):
+    """Rewrites a part with one parameter (``#program step(t).``) into a part over a block of values.
+
+    The driver grounds ``step(first, last)`` and ``check(first, last)``.  The
+    parameter becomes a variable bound by a ``_tcar_NAME(first, last, V)`` literal
+    added to every statement with a body (the block's bounds in it, so a later
+    block does not see an earlier one's values).
+    """
+
+    def __init__(self) -> None:
+        self.param: str | None = None
+        self.guard = None
+
+    def program(self, stmt: ast.AST) -> list[ast.AST]:
+        if stmt.ast_type == ast.ASTType.Program:
+            if len(stmt.parameters) != 1:
+                self.param = None
+                return [stmt]
+            name, loc = stmt.name, stmt.location
+            self.param = stmt.parameters[0].name
+            bounds = [ast.SymbolicTerm(loc, clingo.Function(b)) for b in _BOUNDS]
+            self.guard = ast.Literal(loc, ast.Sign.NoSign, ast.SymbolicAtom(
+                ast.Function(loc, f"_tcar_{name}", [*bounds, ast.Variable(loc, _BLOCK_VAR)], 0)))
+            fact = ast.Rule(loc, ast.Literal(loc, ast.Sign.NoSign, ast.SymbolicAtom(
+                ast.Function(loc, f"_tcar_{name}", [*bounds, ast.Interval(loc, *bounds)], 0))), [])
+            return [ast.Program(loc, name, [ast.Id(loc, b) for b in _BOUNDS]), fact]
+        if self.param is None:
+            return [stmt]
+        stmt = self(stmt)
+        if "body" in stmt.child_keys:
+            stmt = stmt.update(body=[*stmt.body, self.guard])
+        return [stmt]
+
+    def visit_SymbolicTerm(self, term: ast.AST) -> ast.AST:
+        sym = term.symbol
+        if sym.type == clingo.SymbolType.Function and sym.name == self.param and not sym.arguments:
+            return ast.Variable(term.location, _BLOCK_VAR)
+        return term
+
+
+def block(first: int, last: int) -> list[clingo.Symbol]:
+    """The arguments of a block part: steps ``first`` to ``last``."""
+    return [clingo.Number(first), clingo.Number(last)]
+
+
+# ---- the world's part, solved once per world ----
+
+def _fact_rule(name: str, arity: int) -> ast.AST:
+    """``name(V0, ..., Vn) :- (V0, ..., Vn) = @facts("name", n).``, built as a syntax tree."""
+    args = [ast.Variable(_LOC, f"V{i}") for i in range(arity)]
+    head = ast.Literal(_LOC, ast.Sign.NoSign, ast.SymbolicAtom(ast.Function(_LOC, name, args, 0)))
+    call = ast.Function(_LOC, "facts", [ast.SymbolicTerm(_LOC, clingo.String(name)),
+                                        ast.SymbolicTerm(_LOC, clingo.Number(arity))], 1)
+    pattern = args[0] if arity == 1 else ast.Function(_LOC, "", args, 0)
+    body = ast.Literal(_LOC, ast.Sign.NoSign,
+                       ast.Comparison(pattern, [ast.Guard(ast.ComparisonOperator.Equal, call)]))
+    return ast.Rule(_LOC, head, [body])
+
+
+@dataclass
+class Facts:
+    """Facts grouped by predicate, as the grounding callback hands them over."""
+
+    by_signature: dict[Signature, list[clingo.Symbol]] = field(default_factory=dict)
+    constants: list[clingo.Symbol] = field(default_factory=list)  # facts without arguments
+    rules: list = field(default_factory=list)
+
+    @classmethod
+    def of(cls, symbols: Iterable[clingo.Symbol]) -> "Facts":
+        groups: dict[Signature, list[clingo.Symbol]] = {}
+        constants = []
+        for sym in symbols:
+            args = sym.arguments
+            if not args:
+                constants.append(sym)
+            else:
+                groups.setdefault((sym.name, len(args)), []).append(
+                    args[0] if len(args) == 1 else clingo.Tuple_(args))
+        return cls(groups, constants, [ast.Program(_LOC, "base", [])]
+                   + [_fact_rule(n, a) for n, a in sorted(groups)])
+
+    def facts(self, name: clingo.Symbol, arity: clingo.Symbol) -> list[clingo.Symbol]:
+        """The grounding callback of :func:`_fact_rule`."""
+        return self.by_signature.get((name.string, arity.number), [])
+
+    def load(self, ctl: clingo.Control, builder: ast.ProgramBuilder) -> None:
+        for rule in self.rules:
+            builder.add(rule)
+        if self.constants:
+            with ctl.backend() as backend:
+                for sym in self.constants:
+                    backend.add_rule([backend.add_atom(sym)])
+
+
+@dataclass
+class Knowledge:
+    """What a Control needs of one world: its fluents and the world's part of the program, solved."""
+
+    #: the initial fluents, as the Outcome gives fluents
+    fluents: dict[clingo.Symbol, plans.Fluent]
+    facts: Facts
+
+
+_KNOWLEDGE: dict[int, tuple[object, World, Knowledge]] = {}
+
+
+def knowledge(world: World, prog: Program) -> Knowledge:
+    """The world's facts and the static rules' model, recomputed only when the world or the rules changed.
+
+    Kept per World object and its graph's generation, so an unchanged world costs
+    no SPARQL and no Python loop over its facts.
+    """
+    generation = getattr(world, "generation", None)
+    stamp = (generation if generation is not None else hash(frozenset(world.graph)), prog.stamp)
+    cached = _KNOWLEDGE.get(id(world))
+    if cached and cached[1] is world and cached[0] == stamp:
+        return cached[2]
+    syms = world_facts(world)
+    fluents = {f.arguments[0]: plans.as_fluent(f.arguments[0]) for f in syms if f.match("init", 1)}
+    known = Knowledge(fluents, Facts.of(_static_model(syms, prog)))
+    if len(_KNOWLEDGE) > 8:
+        _KNOWLEDGE.clear()
+    _KNOWLEDGE[id(world)] = (stamp, world, known)
+    return known
+
+
+def _static_model(world_syms: list[clingo.Symbol], prog: Program) -> list[clingo.Symbol]:
+    """The world's facts and what the static rules derive from them (their one answer set)."""
+    errors: list[str] = []
+    ctl = clingo.Control(["--warn=none", "--models=2"], logger=lambda _code, msg: errors.append(msg))
+    given = Facts.of(world_syms)
+    try:
+        with ast.ProgramBuilder(ctl) as builder:
+            for stmt in prog.static:
+                builder.add(stmt)
+            given.load(ctl, builder)
+        ctl.ground([("base", [])], context=given)
+    except RuntimeError as err:
+        detail = errors[0].strip().splitlines()[0] if errors else str(err)
+        raise ConfigError(f"the rules do not load: {detail}") from None
+    models: list[list[clingo.Symbol]] = []
+    ctl.solve(on_model=lambda m: models.append(m.symbols(atoms=True)))
+    if len(models) != 1:  # cannot happen for normal rules without cycles through negation
+        raise ConfigError(f"the rules do not load: the world's part has {len(models)} answer sets, not one")
+    return models[0]

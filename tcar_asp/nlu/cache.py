@@ -1,0 +1,115 @@
+"""The trained parser on disk, keyed by everything it was derived from.
+
+The key hashes the corpus bytes, the source of every ``tcar_asp/nlu`` module,
+the frame catalogue and the spaCy pipeline's name and version, so editing any
+of them retrains instead of loading a stale model.  Files are written
+atomically and a lock file keeps two processes from training at once.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import sys
+import tempfile
+from pathlib import Path
+
+from .. import config
+from ..errors import ConfigError
+
+NLU_DIR = Path(__file__).resolve().parent
+_LOADED: dict[str, object] = {}
+
+
+def model_key() -> str:
+    from .pipeline import pipeline_id
+
+    h = hashlib.sha256()
+    for path in [config.corpus_file(), config.frames_dir() / "catalogue.toml", *sorted(NLU_DIR.glob("*.py"))]:
+        h.update(path.name.encode())
+        h.update(path.read_bytes() if path.is_file() else b"")
+    h.update(pipeline_id().encode())
+    return h.hexdigest()[:20]
+
+
+def model_path(key: str | None = None) -> Path:
+    return config.cache_dir() / "models" / f"parser-{key or model_key()}.pkl"
+
+
+def save(parser, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".parser-", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            pickle.dump(parser, fh, protocol=pickle.HIGHEST_PROTOCOL)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _read(path: Path):
+    try:
+        with open(path, "rb") as fh:
+            return pickle.load(fh)
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):
+        return None  # unreadable or from other code: retrain
+
+
+def train_and_save(progress: bool = True):
+    """Train on the bundled corpus and cache the result; returns the parser."""
+    from ..corpus import load_corpus
+    from .parser import Parser
+
+    key = model_key()
+    parser = Parser.train(load_corpus(), progress=progress)
+    parser.info["key"] = key
+    save(parser, model_path(key))
+    _LOADED[key] = parser
+    return parser
+
+
+def load_or_train(progress: bool = True):
+    key = model_key()
+    if key in _LOADED:
+        return _LOADED[key]
+    path = model_path(key)
+    parser = _read(path) if path.is_file() else None
+    if parser is None:
+        with _lock(path.with_suffix(".lock")):
+            parser = _read(path) if path.is_file() else None  # another process may have trained it meanwhile
+            if parser is None:
+                if progress:
+                    print("tcar-asp: no trained parser cached; training it once (about a minute)", file=sys.stderr)
+                return train_and_save(progress)
+    _LOADED[key] = parser
+    return parser
+
+
+class _lock:
+    """An exclusive advisory lock on a file (a no-op where fcntl is missing)."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.fh = None
+
+    def __enter__(self):
+        try:
+            import fcntl
+        except ImportError:
+            return self
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self.fh = open(self.path, "a")
+            fcntl.flock(self.fh, fcntl.LOCK_EX)
+        except OSError as err:
+            raise ConfigError(f"{self.path}: cannot lock the model cache: {err}") from None
+        return self
+
+    def __exit__(self, *exc):
+        if self.fh is not None:
+            self.fh.close()  # closing releases the lock
+        return False

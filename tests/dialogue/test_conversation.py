@@ -1,0 +1,100 @@
+"""The conversation with the real parser, the real logic program and real worlds."""
+
+from __future__ import annotations
+
+import pytest
+
+from tcar_asp.dialogue.answers import classify
+from tcar_asp.dialogue.conversation import Conversation, understanding_for
+from tcar_asp.dialogue.taught import TaughtTasks
+from tcar_asp.dialogue.understanding import ASK
+from tcar_asp.kb.world import load_world
+
+from helpers import DATA, W, solve, world_copy
+
+
+def _replies_until(parser, text: str, frame: str) -> list[str]:
+    """"no" to every task type the robot suggests before ``frame`` (which depends on the trained parser)."""
+    u = understanding_for(parser, parser.parse(text))
+    move, replies = u.start(), []
+    while move.event == ASK and move.question.frame != frame:
+        replies.append("no")
+        move = u.answer(classify("no"))
+    assert move.event == ASK, f"{frame} is never suggested for {text!r}"
+    return replies
+
+
+def test_the_papers_example_conversation_through_answers(parser, capsys, tmp_path, monkeypatch):
+    # the paper's scenario is a low-confidence prediction: every prediction is verified here
+    monkeypatch.setenv("TCAR_ASP_CONFIDENCE_THRESHOLD", "1.01")
+    text = "add some water to the bowl"
+    answers = _replies_until(parser, text, "Placing") + ["I didn't understand", "Yes"]
+    code, out = solve(capsys, tmp_path, text, answers, world=world_copy(tmp_path))
+    turns = [(t["robot"], t["human"]) for t in out["dialogue"]]
+    assert turns[-2:] == [("Is this task similar to placing?", "I didn't understand"),
+                          ("Do you want me to put some water in the bowl?", "Yes")]
+    assert "Got it." in out["notes"]
+    assert out["tasks"][0]["frame"] == "Placing"
+    assert out["tasks"][0]["entities"].get("Theme") == W + "water"
+    assert (out["status"], code) == ("planned", 0)
+    assert out["plan"][-1]["args"][:2] == [W + "water", W + "bowl"]
+
+
+def test_a_missing_element_is_asked_and_the_answer_used(parser, capsys, tmp_path):
+    world = tmp_path / "example.ttl"
+    world.write_bytes((DATA.parent.parent / "data" / "logic-example-world.ttl").read_bytes())
+    code, out = solve(capsys, tmp_path, "Put it on the bookshelf.", world=world)
+    assert (out["status"], code) == ("needs_input", 3) and out["question"]
+    code, out = solve(capsys, tmp_path, "Put it on the bookshelf.", ["the keys"], world=world, extra=("--commit",))
+    assert (out["status"], code) == ("planned", 0)
+    assert out["dialogue"][0]["human"] == "the keys"
+    assert load_world(world).query("ASK { <%skeys> tcar:at <%sbookshelf> }" % (W, W)).askAnswer
+
+
+def test_several_referents_are_told_apart_by_where_they_are(parser, tmp_path):
+    conv = Conversation(load_world(world_copy(tmp_path)), parser)
+    out = conv.start("bring me the mug")
+    assert out.status == "needs_input" and out.question.kind == "which"
+    assert "the red mug on the kitchen table" in out.question.text
+    assert "the blue mug on the dinner table" in out.question.text
+    out = conv.reply("the one on the dinner table")
+    assert out.status == "planned"
+    assert out.tasks[0].entities["Theme"] == W + "blue_mug"
+    # the plan was carried out: the world changed in place for the next instruction
+    assert not conv.world.query("ASK { <%sblue_mug> tcar:at <%sdinner_table> }" % (W, W)).askAnswer
+
+
+def test_a_reply_that_is_an_instruction_starts_over(parser, tmp_path):
+    conv = Conversation(load_world(world_copy(tmp_path)), parser)
+    out = conv.start("put it on the shelf")
+    assert out.status == "needs_input"
+    out = conv.reply("bring me the book")
+    assert out.instruction == "bring me the book"
+    assert out.status == "planned" and out.tasks[0].frame == "Bringing"
+    assert out.dialogue[-1]["human"] == "bring me the book"
+
+
+def test_teaching_a_composite_task_then_using_it_without_questions(parser, tmp_path):
+    conv = Conversation(load_world(world_copy(tmp_path)), parser)
+    out = conv.start("set the table")
+    assert out.status == "needs_input", "the request should need a question"
+    out = conv.reply("let me teach you")
+    assert out.question.kind == "teach"
+    out = conv.reply("take the book. put it on the kitchen table")
+    assert out.status == "planned"
+    assert any("set the table" in n for n in out.notes)
+    taught = TaughtTasks().load()["set the table"]
+    assert taught.steps == ("take the book.", "put it on the kitchen table")
+    fresh = Conversation(load_world(world_copy(tmp_path)), parser)
+    again = fresh.start("please set the table")
+    assert again.status == "planned" and again.dialogue == []
+    assert [s.to_json() for s in again.plan] == [s.to_json() for s in out.plan]
+
+
+def test_refusing_every_suggestion_ends_beyond_the_robot(parser, tmp_path, monkeypatch):
+    monkeypatch.setenv("TCAR_ASP_CONFIDENCE_THRESHOLD", "1.01")
+    conv = Conversation(load_world(world_copy(tmp_path)), parser)
+    out = conv.run("grasp the book", lambda q, o: "no")
+    assert out.status == "not_understood" and "expert" in out.explanation
+    kinds = [t["robot"] for t in out.dialogue]
+    assert len(kinds) == len(set(kinds)), "a task type was suggested twice"
