@@ -136,7 +136,11 @@ unmet(K, F) :- goal(K, F, G), not init(G).
 unmet(K, F) :- goal_not(K, F, G), init(G).
 has_goal(K, F) :- goal(K, F, _).
 has_goal(K, F) :- goal_not(K, F, _).
-pointless(K, F) :- has_goal(K, F), not unmet(K, F).
+% ... unless an earlier task changes it first ("take the apple and drop it")
+goal_key(K, F, Ky) :- goal(K, F, G), key(G, Ky).
+goal_key(K, F, Ky) :- goal_not(K, F, G), key(G, Ky).
+changed_before(K, F) :- goal_key(K, F, Ky), touched(K, Ky).
+pointless(K, F) :- has_goal(K, F), not unmet(K, F), not changed_before(K, F).
 
 % ---- the reading the world supports (the parser's weights break ties) ----
 tier(K, F, 0) :- rd(K, F), not known(F).
@@ -170,6 +174,8 @@ atom(A) :- init(A).
 atom(A) :- assumed(_, A).
 atom(A) :- goal(_, A).
 atom(A) :- goal_not(_, A).
+atom(A) :- goal(_, _, A).
+atom(A) :- goal_not(_, _, A).
 
 % a later task's assumption about something an earlier task changes is the planner's business
 touched(K, Ky) :- goal(K2, G), key(G, Ky), task(K), K2 < K.
@@ -201,6 +207,8 @@ mentions(current_state(D, S), D) :- atom(current_state(D, S)).
 mentions(done(Kd, X), X) :- goal(_, done(Kd, X)).
 task_atom(A) :- goal(_, A).
 task_atom(A) :- goal_not(_, A).
+atom(A) :- goal(_, _, A).
+atom(A) :- goal_not(_, _, A).
 task_atom(A) :- assumed(_, A).
 rel(X) :- task_atom(A), mentions(A, X).
 rel_obj(O) :- rel(O), isa(O, object).

@@ -57,13 +57,18 @@ class Evaluation:
         return data
 
 
-def select(corpus: Sequence[Command], groups: Sequence[str] | None, limit: int | None) -> list[Command]:
+def select(corpus: Sequence[Command], groups: Sequence[str] | None, limit: int | None,
+           ids: Sequence[str] | None = None) -> list[Command]:
     known = sorted({c.group for c in corpus})
+    if ids:
+        missing = sorted(set(ids) - {c.id for c in corpus})
+        if missing:
+            raise InputError(f"no HuRIC command with id {', '.join(missing)}")
     if groups:
         unknown = [g for g in groups if g not in known]
         if unknown:
             raise InputError(f"unknown group {', '.join(unknown)} (known: {', '.join(known)})")
-    chosen = [c for c in corpus if not groups or c.group in groups]
+    chosen = [c for c in corpus if (not groups or c.group in groups) and (not ids or c.id in ids)]
     if limit is not None:
         if limit < 1:
             raise InputError("--limit must be at least 1")
@@ -126,6 +131,7 @@ def register_eval(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--systems", nargs="+", metavar="SYSTEM",
                    help=f"systems to run (default all: {', '.join(s.key for s in SYSTEMS)})")
     p.add_argument("--limit", type=int, default=None, metavar="N", help="only the first N selected commands")
+    p.add_argument("--commands", nargs="+", metavar="ID", help="only these HuRIC command ids (to work a failure down)")
     p.add_argument("--plot", type=Path, metavar="FILE.png", help="bar chart of plans per group and system")
     p.add_argument("--failures", type=Path, metavar="FILE",
                    help="the tasks not planned correctly with their reason class (.json: all systems; "
@@ -141,7 +147,7 @@ def cmd_plans(args: argparse.Namespace) -> int:
         raise InputError(f"{args.plot}: the plot is written as PNG; name it FILE.png")
     corpus = load_corpus()
     systems = systems_named(args.systems)
-    commands = select(corpus, args.groups, args.limit)
+    commands = select(corpus, args.groups, args.limit, args.commands)
     protocols = [Protocol(name, args.folds, args.seed, args.tune) for name in PROTOCOL_CHOICES[args.protocol]]
     ev = evaluate(commands, corpus, protocols, systems, progress=not args.no_progress)
     report = ev.report()

@@ -26,6 +26,8 @@ from ..corpus.model import Command
 from ..tasks import ParsedInstruction
 
 PROTOCOLS = ("cv", "in_sample")
+#: Modules of the NLU package that do not change a parse (its command line and its own evaluation).
+_NOT_PARSING = ("commands.py", "evaluate.py")
 
 
 @dataclass(frozen=True)
@@ -87,14 +89,16 @@ def parse_commands(selected: Sequence[Command], corpus: Sequence[Command], proto
 # --- the cross-validation parses are kept: the logic changes far more often than the parser ----
 
 def _cache_file(corpus: Sequence[Command], protocol: Protocol) -> Path:
-    """A file named by everything the parses depend on: corpus, parser code, spaCy pipeline, folds."""
+    """A file named by everything the parses depend on: corpus, catalogue, parser code, spaCy pipeline, folds."""
     from .. import config
     from ..nlu import pipeline
 
     digest = hashlib.sha256()
-    parts: list[bytes | object] = [config.corpus_file().read_bytes()]
+    parts: list[bytes | object] = [config.corpus_file().read_bytes(),
+                                   (config.frames_dir() / "catalogue.toml").read_bytes()]
     for path in sorted(Path(pipeline.__file__).parent.glob("*.py")):
-        parts += [path.name, path.read_bytes()]
+        if path.name not in _NOT_PARSING:
+            parts += [path.name, path.read_bytes()]
     parts += [pipeline.pipeline_id(), len(corpus), (protocol.folds, protocol.seed, protocol.tune)]
     for part in parts:
         digest.update(part if isinstance(part, bytes) else repr(part).encode())

@@ -2,10 +2,12 @@
 
 Counts are per gold task (frame instance), as in the paper's tables.  A task
 is identified when a predicted task has its frame and shares a token of its
-lexical unit; it has a plan when the run ends planned (answered for an
-informational frame; refused with the catalogue's reason for an unsupported
-one) and the task was identified; it is correct when, in addition, the final
-state holds the gold goal (the right individual for an informational frame).
+lexical unit; it has a plan when the run ends planned (answered or planned
+for an informational frame, which may be a question or a descriptive clause;
+refused with the catalogue's reason for an unsupported one) and the task was
+identified; it is correct when, in addition, the gold task's goal atoms hold
+when the plan of the matching predicted task ends (for an informational
+frame: the predicted task denotes the gold individuals).
 A task that is not correct gets one reason class, so errors can be worked
 down class by class.
 """
@@ -138,8 +140,8 @@ def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction
         if kind == "unsupported":
             planned = correct = identified and refused_as_unsupported(outcome, g.frame)
         elif kind == "informational":
-            planned = identified and (outcome.status == "answered" or
-                                      (outcome.status == "planned" and outcome.answer is not None))
+            # answered, or (a descriptive clause: "take the coke that is in the kitchen") part of a plan
+            planned = identified and outcome.status in ("answered", "planned")
             correct, detail = _entities_right(ti, gold_run, task) if planned else (False, "")
         else:
             planned = identified and outcome.status == "planned"
@@ -175,7 +177,7 @@ def classify(command: Command, ti: int, g: Task, kind: str, identified: bool, pl
         why = unanswered or "no dialogue in this system"
         return UNANSWERED, f"pending {asked} ({why})" + (f"; parser: {', '.join(diffs)}" if diffs else "")
     gold_missing = [r for (t, r) in _unreferenced(gold_run, ti)]
-    if kind == "action" and not gold_run.solved:
+    if not gold_run.solved:
         reason = (gold_run.error or (gold_run.outcome.explanation if gold_run.outcome else "") or "").strip()
         if gold_missing:
             return MISSING_GROUNDING, (f"gold run {_status(gold_run)} and no individual in the semantic map for "

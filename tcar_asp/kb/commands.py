@@ -117,6 +117,8 @@ def cmd_query(args: argparse.Namespace) -> int:
 def _print_result(result, world: World, as_json: bool) -> None:
     out = sys.stdout
     if result.type in ("CONSTRUCT", "DESCRIBE"):
+        for prefix, ns in world.graph.namespaces():
+            result.graph.bind(prefix, ns, override=True)
         out.write(result.graph.serialize(format="json-ld" if as_json else "turtle"))
     elif as_json:
         out.write(result.serialize(format="json").decode("utf-8") + "\n")

@@ -223,9 +223,9 @@ class OxView:
             self.store.load("".join(lines).encode("utf-8"), format=ox.RdfFormat.N_TRIPLES)
         self.add(odd)
 
-    def _run(self, query: str, union: bool = True):
+    def _run(self, query: str):
         try:
-            return self.store.query(query, prefixes=_NS, default_graph=self._union if union else None)
+            return self.store.query(query, prefixes=_NS, default_graph=self._union)
         except SyntaxError as err:
             raise _query_error(err) from None
 
@@ -246,10 +246,6 @@ class OxView:
     def construct(self, query: str) -> set[Triple]:
         rdf = self._rdf
         return {(rdf(t.subject), rdf(t.predicate), rdf(t.object)) for t in self._run(query)}
-
-    def world_query(self, query: str):
-        """A user's query on the world alone (the pyoxigraph result object)."""
-        return self._run(query, union=False)
 
     def update(self, update: str, prefixes: dict[str, str] | None = None) -> None:
         """A user's update on the world alone; ``prefixes`` (the world's) add to the defaults."""
@@ -283,9 +279,9 @@ class RdflibView:
             self.graph.add(t)
         self._union = ReadOnlyGraphAggregate([self.graph, vocabulary()])
 
-    def _run(self, query: str, target=None):
+    def _run(self, query: str):
         try:
-            return (target or self._union).query(query, initNs=_NS)
+            return self._union.query(query, initNs=_NS)
         except Exception as err:  # pyparsing and evaluation errors alike
             raise _query_error(err) from None
 
@@ -299,9 +295,6 @@ class RdflibView:
 
     def construct(self, query: str) -> set[Triple]:
         return set(self._run(query))
-
-    def world_query(self, query: str):
-        return self._run(query, self.graph)
 
     def update(self, update: str, prefixes: dict[str, str] | None = None) -> None:
         try:

@@ -18,27 +18,25 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Iterable, Protocol
 
 import rdflib
-from rdflib.namespace import RDF, RDFS, SKOS, Namespace
+from rdflib.namespace import Namespace
 from rdflib.plugins.stores.memory import Memory
 
 from .. import config
 from ..errors import InputError
 from .atomic import write_atomic
 from .laws import Change, settle
-from .view import Triple, View, make_view, paused_gc
+from .view import Triple, View, default_prefixes, make_view, paused_gc
 
 if TYPE_CHECKING:
     import clingo
 
     from .fluents import Atom
 
-TCAR = Namespace("https://w3id.org/tcar-asp/vocab#")
+#: Prefixes every query may use without declaring them (tcar, rdf, rdfs, skos, xsd).
+DEFAULT_PREFIXES = {p: Namespace(ns) for p, ns in default_prefixes().items()}
+TCAR = DEFAULT_PREFIXES["tcar"]
 
-#: Prefixes every query may use without declaring them.
-DEFAULT_PREFIXES = {"tcar": TCAR, "rdf": RDF, "rdfs": RDFS, "skos": SKOS,
-                    "xsd": Namespace("http://www.w3.org/2001/XMLSchema#")}
-
-_QUERY_PREFIXES = {p: str(ns) for p, ns in DEFAULT_PREFIXES.items()}
+_QUERY_PREFIXES = default_prefixes()
 _LINE = re.compile(r"(?:at line|line:?)\s*(\d+)", re.IGNORECASE)
 _FORMATS = {"turtle": "turtle", "nt": "nt", "ntriples": "nt", "xml": "xml", "n3": "n3",
             "json-ld": "json-ld", "trig": "trig", "nquads": "nquads"}
@@ -60,11 +58,11 @@ class CountingMemory(Memory):
         super().remove(triple, context)
 
     def grouped(self):
-        """(subject, predicate, objects) groups straight from the index: a view is built 3x faster than by
-        rdflib's generic iteration, which resolves each triple's contexts.  One graph per store."""
+        """(subject, predicate, objects) groups straight from the index, faster than rdflib's generic
+        iteration, which resolves each triple's contexts.  A world graph is the store's only graph."""
         spo = getattr(self, "_Memory__spo", None)
         if spo is None:  # another rdflib release: the generic way
-            for s, p, o in self.triples((None, None, None), None):
+            for (s, p, o), _ in self.triples((None, None, None), None):
                 yield s, p, (o,)
             return
         for s, po in spo.items():

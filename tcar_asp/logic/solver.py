@@ -107,7 +107,7 @@ class Run:
 
     # ---- planning ----
     #: Steps grounded per call: a ground call has a fixed cost larger than one step's rules.
-    CHUNK = 4
+    CHUNK = 6
 
     def plan(self, tasks: list[int]) -> tuple[list[clingo.Symbol], int] | tuple[None, int]:
         """Plan the action tasks in order; returns the last model and its horizon (or the failed task)."""

@@ -105,19 +105,21 @@ def scores(results: Sequence[Result]) -> dict[str, dict[str, float]]:
     return out
 
 
-def run_fold(train: Sequence[Command], test: Sequence[Command], seed: int, tune: bool = True) -> list[Result]:
-    parser = Parser.train(train, progress=False, tune=tune, seed=seed)
+def run_fold(train: Sequence[Command], test: Sequence[Command], seed: int, tune: bool = True,
+             progress: bool = False) -> list[Result]:
+    parser = Parser.train(train, progress=progress, tune=tune, seed=seed)
     docs = docs_from_words([c.words for c in test])
     return [evaluate_command(parser, c, d) for c, d in zip(test, docs)]
 
 
-def split_protocol(commands: list[Command], seed: int, tune: bool = True) -> tuple[dict, list[Result]]:
+def split_protocol(commands: list[Command], seed: int, tune: bool = True,
+                   progress: bool = False) -> tuple[dict, list[Result]]:
     order = list(range(len(commands)))
     random.Random(seed).shuffle(order)
     n_test = round(0.2 * len(commands))
     test = [commands[i] for i in sorted(order[:n_test])]
     train = [commands[i] for i in sorted(order[n_test:])]
-    results = run_fold(train, test, seed, tune)
+    results = run_fold(train, test, seed, tune, progress)
     return scores(results), results
 
 
@@ -164,6 +166,8 @@ def register_eval(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the split and of the folds (default 0)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--errors", action="store_true", help="list the task-type errors of the cross-validation")
+    p.add_argument("--limit", type=int, default=0, metavar="N",
+                   help="evaluate on a seeded sample of N commands only (a quick smoke run)")
     p.set_defaults(func=cmd_eval_nlu)
 
 
@@ -173,14 +177,18 @@ def cmd_eval_nlu(args: argparse.Namespace) -> int:
     if args.folds < 2:
         raise InputError(f"--folds must be at least 2 (got {args.folds})")
     commands = load_corpus()
+    if args.limit:
+        if args.limit < 2 * args.folds:
+            raise InputError(f"--limit must be at least twice --folds (got {args.limit})")
+        commands = [commands[i] for i in sorted(random.Random(args.seed).sample(range(len(commands)),
+                                                                                min(args.limit, len(commands))))]
     if args.folds > len(commands):
         raise InputError(f"--folds must be at most the number of commands ({len(commands)})")
     docs_from_words([c.words for c in commands])  # analyse once; the analysis is not trained on HuRIC
-    print("80:20 split ...", file=sys.stderr)
-    split, _ = split_protocol(commands, args.seed)
+    split, _ = split_protocol(commands, args.seed, progress=True)
     cv, pooled = cv_protocol(commands, args.folds, args.seed)
     groups = per_group(pooled)
-    split.update({"seed": args.seed, "test_share": 0.2})
+    split.update({"seed": args.seed, "test_share": 0.2, "commands": len(commands)})
     cv["seed"] = args.seed
     cv["groups"] = groups
     if args.json:

@@ -86,13 +86,13 @@ def test_chat_in_a_real_terminal(tmp_path):
 
     subprocess.run([tmux, "new-session", "-d", "-s", session, "-x", "150", "-y", "45", command], check=True)
     try:
-        wait_for("you> ")
+        wait_for("you>")
         type_line("put it on the shelf")
-        shown = wait_for("robot> ")
-        assert "What should I put" in shown or "?" in shown.split("robot> ", 1)[1]
-        type_line("the book")
+        shown = wait_for("robot>")
+        assert "What should I put" in shown or "?" in shown.split("robot>", 1)[1]
+        type_line("the water")
         shown = wait_for("plan:")
-        wait_for("you> ", count=3)
+        wait_for("you>", count=3)
         shown = screen()
         assert "  1. move " in shown and "shelf" in shown.split("plan:", 1)[1]
         type_line("quit")

@@ -1,7 +1,10 @@
 """From text to plan: the real parser (CRFs trained on HuRIC) and the logic program.
 
-Skipped while the parser cannot be loaded; the hand-built parses of
-test_solve.py cover the logic program itself.
+The acceptance cases of the issue on the bundled world kb/worlds/house.ttl, and
+the conformance scenarios on the example world.  Skipped while the parser
+cannot be loaded; the hand-built parses of test_solve.py cover the logic
+program itself.  Assertions are on frames, individuals, plans and final states,
+not on the parser's confidences.
 """
 
 from __future__ import annotations
@@ -10,6 +13,9 @@ import pytest
 
 from build import W
 from checking import solve_checked
+from tcar_asp import config
+from tcar_asp.kb.world import load_world
+from tcar_asp.logic.solver import solve
 from tcar_asp.outcome import Hints
 
 
@@ -17,20 +23,129 @@ from tcar_asp.outcome import Hints
 def parser():
     try:
         from tcar_asp.nlu.parser import Parser
-        return Parser.load()
+        return Parser.load(progress=False)
     except (ImportError, FileNotFoundError) as err:
         pytest.skip(f"the parser is not available: {err}")
 
 
-CASES = [  # the conformance scenarios: instruction, hints, status, a fluent true afterwards
+@pytest.fixture
+def house():
+    return load_world(config.kb_dir() / "worlds" / "house.ttl")
+
+
+def acts(out) -> list[tuple[str, ...]]:
+    return [(s.action, *(a.split("#")[-1] for a in s.args)) for s in out.plan]
+
+
+def fl(name: str, *local: str) -> tuple[str, tuple[str, ...]]:
+    return name, tuple(a if a in ("on", "off", "open", "closed", "left") else W + a for a in local)
+
+
+def parsed_frames(out) -> list[str]:
+    return [t.frame for t in out.tasks]
+
+
+# ---- one task of each supported frame, on the bundled house ----
+
+SINGLE = [  # instruction, frame, plan, a fluent true afterwards (None: a marker action only)
+    ("Take the red mug.", "Taking", [("move", "kitchen"), ("move", "dining_table"), ("pick", "red_mug", "dining_table")],
+     fl("holds", "red_mug")),
+    ("Bring me the book.", "Bringing", [("move", "coffee_table"), ("pick", "book", "coffee_table"), ("move", "user"),
+                                        ("hand", "book", "user")], fl("hasobject", "user", "book")),
+    ("Go to the kitchen.", "Motion", [("move", "kitchen")], fl("at_robot", "kitchen")),
+    ("Enter the bathroom.", "Arriving", [("move", "bathroom")], fl("at_robot", "bathroom")),
+    ("Turn on the tv.", "Change_operational_state", [("move", "tv"), ("switch_on", "tv")], fl("current_state", "tv", "on")),
+    ("Open the fridge.", "Closure", [("move", "fridge"), ("open", "fridge")], fl("current_state", "fridge", "open")),
+    ("Close the bedroom door.", "Closure", [("move", "bedroom_door"), ("close", "bedroom_door")],
+     fl("current_state", "bedroom_door", "closed")),
+    ("Give the remote to Alice.", "Giving", [("move", "sofa"), ("pick", "remote", "sofa"), ("move", "dining_room"),
+                                             ("move", "alice"), ("hand", "remote", "alice")],
+     fl("hasobject", "alice", "remote")),
+    ("Grasp the apple.", "Manipulation", [("move", "counter"), ("pick", "apple", "counter")], fl("holds", "apple")),
+    ("Find the keys.", "Locating", [("move", "nightstand"), ("find", "keys")], fl("at_robot", "nightstand")),
+    ("Look at the tv.", "Perception_active", [("move", "tv"), ("look_at", "tv")], fl("at_robot", "tv")),
+    ("Check the bedroom.", "Inspecting", [("move", "bedroom"), ("inspect", "bedroom")], fl("at_robot", "bedroom")),
+    ("Follow me.", "Cotheme", [("move", "user"), ("follow", "user")], fl("at_robot", "user")),
+    ("Turn left.", "Change_direction", [("turn", "left")], None),
+]
+
+
+@pytest.mark.parametrize("text,frame,plan,fluent", SINGLE, ids=[c[1] + ": " + c[0] for c in SINGLE])
+def test_single_task_of_each_frame(parser, house, text, frame, plan, fluent):
+    out = solve(parser.parse(text), house)
+    assert parsed_frames(out) == [frame]
+    assert out.status == "planned", (out.explanation, out.question)
+    assert acts(out) == plan
+    if fluent:
+        assert fluent in out.final_state
+
+
+def test_placing_and_releasing(parser, house):
+    out = solve(parser.parse("Take the apple and drop it."), house)
+    assert parsed_frames(out) == ["Taking", "Releasing"]
+    assert out.status == "planned" and acts(out)[-1] == ("put", "apple", "counter")
+    out = solve(parser.parse("Put the book on the counter."), house)
+    assert parsed_frames(out) == ["Placing"]
+    assert out.status == "planned" and acts(out)[-1] == ("put", "book", "counter")
+    assert fl("hasobject", "counter", "book") in out.final_state
+
+
+# ---- the issue's other acceptance cases ----
+
+def test_take_the_mug_and_bring_it_to_me(parser, house):
+    # the house has three mugs ("mug", and the red and blue ones also called "mug"): asked, then planned
+    parsed = parser.parse("take the mug and bring it to me")
+    out = solve(parsed, house)
+    assert parsed_frames(out) == ["Taking", "Bringing"]
+    assert out.status == "needs_input" and out.question.kind == "which"
+    assert W + "mug" in out.question.candidates
+    out = solve_checked(parsed, house, Hints(referents={(out.question.task, out.question.role): W + "mug"}))
+    assert out.status == "planned"
+    assert out.tasks[1].entities["Theme"] == W + "mug"
+    assert acts(out)[:2] == [("move", "kitchen_table"), ("pick", "mug", "kitchen_table")]
+    assert acts(out)[-1] == ("hand", "mug", "user")
+    assert fl("hasobject", "user", "mug") in out.final_state
+
+
+def test_bring_me_the_coke_opens_the_closed_fridge(parser, house):
+    out = solve_checked(parser.parse("bring me the coke"), house)
+    assert parsed_frames(out) == ["Bringing"] and out.status == "planned"
+    steps = acts(out)
+    assert steps[:3] == [("move", "fridge"), ("open", "fridge"), ("pick", "coke", "fridge")]
+    assert fl("hasobject", "user", "coke") in out.final_state
+    assert fl("current_state", "fridge", "open") in out.final_state
+
+
+def test_a_wrong_source_is_corrected_by_the_world(parser, house):
+    out = solve(parser.parse("Take the book from the counter."), house)
+    assert parsed_frames(out) == ["Taking"] and out.status == "planned"
+    assert acts(out) == [("move", "coffee_table"), ("pick", "book", "coffee_table")]
+    assert any("coffee table" in n and "counter" in n for n in out.notes), out.notes
+
+
+def test_an_absent_object_is_infeasible(parser, house):
+    out = solve(parser.parse("Bring me the umbrella."), house)
+    assert parsed_frames(out) == ["Bringing"]
+    assert out.status == "infeasible" and out.plan == []
+    assert "umbrella" in out.explanation
+
+
+def test_where_is_the_remote_is_answered(parser, house):
+    out = solve(parser.parse("where is the remote?"), house)
+    assert out.status == "answered" and out.plan == []
+    assert "sofa" in out.answer and "living room" in out.answer
+
+
+# ---- the conformance scenarios, on the example world ----
+
+CASES = [  # instruction, answer, status, a fluent true afterwards
     ("Turn on the tv.", None, "planned", ("current_state", (W + "tv", "on"))),
     ("Bring me the book.", None, "planned", ("hasobject", (W + "user", W + "book"))),
     ("Take the mug and bring it to me.", None, "planned", ("hasobject", (W + "user", W + "mug"))),
-    ("Bring me the coke.", None, "planned", ("hasobject", (W + "user", W + "coke"))),
     ("Where is the remote?", None, "answered", None),
     ("Bring me the umbrella.", None, "infeasible", None),
     ("Put it on the bookshelf.", None, "needs_input", None),
-    ("Put it on the bookshelf.", {"the keys"}, "planned", ("hasobject", (W + "bookshelf", W + "keys"))),
+    ("Put it on the bookshelf.", "the keys", "planned", ("hasobject", (W + "bookshelf", W + "keys"))),
 ]
 
 
@@ -39,10 +154,10 @@ def test_conformance_instructions(parser, world, text, answer, status, fluent):
     parsed = parser.parse(text)
     hints = None
     if answer:
-        first = solve_checked(parsed, world)
+        first = solve(parsed, world)
         assert first.question is not None
-        hints = Hints(arguments={(first.question.task, first.question.role): next(iter(answer))})
-    out = solve_checked(parsed, world, hints)
+        hints = Hints(arguments={(first.question.task, first.question.role): answer})
+    out = solve(parsed, world, hints)
     assert out.status == status, (out.explanation, out.question, [t.to_json() for t in out.tasks])
     if fluent:
         assert fluent in out.final_state

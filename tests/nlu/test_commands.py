@@ -1,0 +1,63 @@
+"""``tcar-asp parse`` and ``tcar-asp eval nlu`` through the command line."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from tcar_asp import cli
+
+
+def test_parse_json_prints_the_contract_tasks(parser, capsys):
+    assert cli.main(["parse", "--json", "take the book from the table"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["instruction"] == "take the book from the table"
+    (task,) = out["tasks"]
+    assert set(task) >= {"frame", "lexical_unit", "confidence", "arguments"}
+    assert task["frame"] == "Taking" and task["arguments"] == {"Theme": "the book", "Source": "from the table"}
+
+
+def test_parse_human_readable(parser, capsys):
+    assert cli.main(["parse", "go", "to", "the", "kitchen"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("1. Motion \"go\"") and "Goal: to the kitchen" in out
+
+
+def test_parse_empty_input_exits_2_with_one_line():
+    proc = subprocess.run([sys.executable, "-m", "tcar_asp", "parse", "  "], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "empty" in lines[0] and "Traceback" not in proc.stderr
+
+
+def test_parse_unreadable_stdin_exits_2(capsys, monkeypatch):
+    import io
+
+    monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BytesIO(b"\xff\xfe\xfa")))
+    assert cli.main(["parse", "-"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_eval_nlu_small_run_reports_every_key(capsys):
+    assert cli.main(["eval", "nlu", "--folds", "2", "--limit", "60", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) == {"split", "cv"}
+    for protocol in ("split", "cv"):
+        for key in ("task_type", "argument_gold_frames", "argument_predicted_frames",
+                    "argument_head_predicted_frames", "argument_type"):
+            s = out[protocol][key]
+            assert {"precision", "recall", "f1"} <= set(s)
+            assert all(0.0 <= s[m] <= 1.0 for m in ("precision", "recall", "f1"))
+        assert 0.0 <= out[protocol]["sentence_frames_exact"] <= 1.0
+    assert "f1_std" in out["cv"]["task_type"] and out["cv"]["folds"] == 2
+    assert out["cv"]["task_type"]["f1"] > 0.5  # even 30 training commands find most verbs
+    assert set(out["cv"]["groups"]) <= {c for c in ("Release1", "Release2", "Robocup", "Rockin1", "Rockin2",
+                                                    "S4R", "Simpleset")}
+
+
+def test_eval_rejects_bad_folds(capsys):
+    assert cli.main(["eval", "nlu", "--folds", "1"]) == 2
+    assert "folds" in capsys.readouterr().err

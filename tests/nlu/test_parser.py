@@ -1,0 +1,108 @@
+"""The trained parser on instructions: task types, arguments attached to their frames, confidences."""
+
+from __future__ import annotations
+
+import math
+import pickle
+
+import pytest
+
+from tcar_asp.corpus import load_corpus
+from tcar_asp.errors import InputError
+from tcar_asp.nlu.parser import Parser
+
+
+def _args(task):
+    return {a.role: a.text for a in task.arguments}
+
+
+def test_taking_with_theme_and_source(parser):
+    parsed = parser.parse("take the book from the table")
+    assert [t.frame for t in parsed.tasks] == ["Taking"]
+    task = parsed.tasks[0]
+    assert task.lexical_unit == "take" and (task.lu_start, task.lu_end) == (0, 1)
+    assert _args(task) == {"Theme": "the book", "Source": "from the table"}
+    theme = task.argument("Theme")
+    assert parsed.tokens[theme.start:theme.end] == ["the", "book"] and theme.head == "book"
+    assert task.argument("Source").head == "table"
+
+
+def test_two_frames_each_with_its_own_arguments(parser):
+    parsed = parser.parse("take the mug and bring it to me")
+    assert [t.frame for t in parsed.tasks] == ["Taking", "Bringing"]
+    take, bring = parsed.tasks
+    assert _args(take) == {"Theme": "the mug"}
+    assert _args(bring)["Theme"] == "it"
+    assert "me" in " ".join(a.text for a in bring.arguments if a.role != "Theme")
+    assert all(a.start > bring.lu_start for a in bring.arguments)
+
+
+def test_confidence_and_alternatives_are_probabilities(parser):
+    for text in ("take the mug next to the keyboard", "bring me the book", "go to the kitchen"):
+        for task in parser.parse(text).tasks:
+            assert 0.0 < task.confidence <= 1.0
+            names = [name for name, _ in task.alternatives]
+            probs = [p for _, p in task.alternatives]
+            assert task.frame not in names and len(set(names)) == len(names)
+            assert all(0.0 < p <= task.confidence + 1e-9 for p in probs)
+            assert probs == sorted(probs, reverse=True)
+            assert task.confidence + sum(probs) <= 1.0 + 1e-6
+            for a in task.arguments:
+                assert 0.0 < a.confidence <= 1.0 and a.head == a.head.lower()
+
+
+def test_ambiguous_verb_offers_the_other_reading(parser):
+    task = parser.parse("take the mug next to the keyboard").tasks[0]
+    other = {"Bringing": "Taking", "Taking": "Bringing"}[task.frame]
+    assert other in dict(task.alternatives)
+
+
+def test_capitals_and_punctuation_do_not_change_the_reading(parser):
+    a = parser.parse("go to the kitchen")
+    b = parser.parse("Go to the Kitchen!")
+    assert [t.frame for t in a.tasks] == [t.frame for t in b.tasks] == ["Motion"]
+    assert _args(b.tasks[0]) == {"Goal": "to the Kitchen"}
+    assert b.tokens[-1] == "!"
+
+
+def test_parse_tokens_on_a_huric_command(parser):
+    cmd = next(c for c in load_corpus() if c.sentence == "bring the book on the table in the kitchen")
+    parsed = parser.parse_tokens(cmd.words)
+    assert parsed.tokens == cmd.words
+    assert [t.frame for t in parsed.tasks] == ["Bringing"]
+    assert parsed.to_json()["tasks"][0]["arguments"]["Theme"].startswith("the book")
+
+
+def test_argument_types_without_frames(parser):
+    args = parser.argument_types("bring the book to the kitchen")
+    spans = {a.role: a.text for a in args}
+    assert spans.get("Theme") == "the book"
+    assert spans.get("Goal") == "to the kitchen"
+    assert all(0 <= a.start < a.end for a in args)
+
+
+def test_empty_input_is_an_input_error(parser):
+    for bad in ("", "   ", "\n"):
+        with pytest.raises(InputError):
+            parser.parse(bad)
+        with pytest.raises(InputError):
+            parser.argument_types(bad)
+    with pytest.raises(InputError):
+        parser.parse_tokens([])
+
+
+def test_parser_survives_pickling(parser):
+    again = pickle.loads(pickle.dumps(parser))
+    text = "please switch on the tv"
+    a, b = parser.parse(text), again.parse(text)
+    assert a.to_json() == b.to_json()
+    assert math.isclose(a.tasks[0].confidence, b.tasks[0].confidence)
+
+
+def test_training_in_memory_learns_from_what_it_is_given():
+    corpus = load_corpus()
+    small = Parser.train(corpus[:150], tune=False)
+    assert small.info["commands"] == 150
+    known = {f for c in corpus[:150] for f in c.frames for f in [f.name]}
+    for task in small.parse("bring the book to the kitchen").tasks:
+        assert task.frame in known
