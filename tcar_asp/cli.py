@@ -17,15 +17,23 @@ from typing import Sequence
 from . import __version__
 from .errors import EXIT_USAGE, TcarError
 
-#: Modules exposing ``register(subparsers)``; each sets ``func`` on its parsers.
-COMMAND_MODULES = (
-    "tcar_asp.corpus.commands",
-    "tcar_asp.nlu.commands",
-    "tcar_asp.kb.commands",
-    "tcar_asp.logic.commands",
-    "tcar_asp.dialogue.commands",
-    "tcar_asp.evaluation.commands",
-)
+DESCRIPTION = ("tcar-asp: English instructions for a home robot to plans, through a frame-semantic "
+               "parser, a dialogue and one answer set program over an RDF world model.")
+
+#: Each command and the module whose ``register(subparsers)`` adds it (and sets ``func``).
+#: Only the module of the command being run is imported, so ``tcar-asp kb ...`` does
+#: not pay for loading the taggers; ``--help`` imports them all.
+COMMANDS = {
+    "solve": "tcar_asp.dialogue.commands",
+    "chat": "tcar_asp.dialogue.commands",
+    "parse": "tcar_asp.nlu.commands",
+    "train": "tcar_asp.nlu.commands",
+    "kb": "tcar_asp.kb.commands",
+    "export-pddl": "tcar_asp.logic.commands",
+    "corpus": "tcar_asp.corpus.commands",
+    "eval": "tcar_asp.evaluation.commands",
+}
+COMMAND_MODULES = tuple(dict.fromkeys(COMMANDS.values()))
 
 
 class _Parser(argparse.ArgumentParser):
@@ -35,24 +43,34 @@ class _Parser(argparse.ArgumentParser):
         raise TcarError(f"{self.prog}: {message} (see --help)")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="tcar-asp", description=__doc__.splitlines()[0])
+def import_command_module(name: str):
+    """The module, or None when it is not part of this installation (a missing dependency raises)."""
+    try:
+        return importlib.import_module(name)
+    except ModuleNotFoundError as err:
+        if not err.name or not name.startswith(err.name):
+            raise
+        return None
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The parser; with ``argv`` naming a command, only that command's module is loaded."""
+    parser = _Parser(prog="tcar-asp", description=DESCRIPTION)
     parser.add_argument("--version", action="version", version=f"tcar-asp {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    for name in COMMAND_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as err:
-            if not err.name or not name.startswith(err.name):  # a missing dependency, not a missing command module
-                raise
-            continue
-        module.register(subparsers)
+    first = next((a for a in argv or () if not a.startswith("-")), None)
+    modules = (COMMANDS[first],) if first in COMMANDS else COMMAND_MODULES
+    for name in modules:
+        module = import_command_module(name)
+        if module is not None:
+            module.register(subparsers)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     try:
-        parser = build_parser()
+        argv = list(sys.argv[1:] if argv is None else argv)
+        parser = build_parser(argv)
         args = parser.parse_args(argv)
         if not getattr(args, "func", None):
             parser.print_help(sys.stderr)

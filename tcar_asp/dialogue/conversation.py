@@ -36,7 +36,10 @@ from .templates import say, section
 from .understanding import ASK, BEYOND, SETTLED, TEACH_STEPS, Move, TaskUnderstanding
 
 #: Below this confidence a task type is verified with the person (``TCAR_ASP_CONFIDENCE_THRESHOLD``).
-DEFAULT_CONFIDENCE_THRESHOLD = 0.6
+#: Chosen with ``tcar-asp eval dialogue --validate 3``: at 0.4 about 1% of the right predictions of
+#: held-out HuRIC commands are verified for nothing (0.6: 3%, 0.9: 18%); wrong predictions mostly
+#: come with high confidence, so a higher threshold buys few caught errors for many needless questions.
+DEFAULT_CONFIDENCE_THRESHOLD = 0.4
 #: A reply parsed as a task at least this sure is a new instruction (``TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE``).
 DEFAULT_NEW_INSTRUCTION_CONFIDENCE = 0.8
 #: How often a question is repeated after replies that do not answer it before the robot stops asking.
