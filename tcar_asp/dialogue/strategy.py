@@ -18,10 +18,15 @@ Two choices the paper leaves open, made here:
   An empty AT_P is contained in every AT_D, so the ranking falls back to how
   common each task type is.
 
-Ties (and near-ties, which the counts produce often for small AT_P) are broken
-by the parser's own frame distribution, then by corpus frequency, then by name,
-so the order is deterministic.  ``parser_weight`` optionally mixes the parser's
-distribution into the score itself; the evaluation reports what it changes.
+Beyond the paper, measured with ``tcar-asp eval dialogue --validate 3``
+(the parser's own mistakes on held-out HuRIC commands) and reported by the
+evaluation: the score mixes the counts with the parser's frame distribution
+(``parser_weight``, 0.5 by default: the paper's counts alone need far more
+questions on those mistakes); a role only refused task types have is
+dropped; and after the supported task types the rest follow (``relax``), so
+every known type is suggested before the robot gives up.  ``combine =
+"product"`` is the Bayesian alternative P_parser(T) · P(AT_P ⊆ AT_D | T).
+Ties are broken by the parser, then corpus frequency, then name.
 """
 
 from __future__ import annotations

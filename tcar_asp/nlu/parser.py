@@ -217,7 +217,8 @@ class Parser:
         """Frame elements of one frame instance: (start, end, role, probability)."""
         base = F.token_features(doc)
         x = F.predicate_features(doc, base, frame, name, predicates)
-        spans = [sp for sp in from_iob(self.argument_tagger.tags(x)) if sp[1] <= frame[0] or sp[0] >= frame[1]]
+        spans = [sp for sp in _trimmed(doc, from_iob(self.argument_tagger.tags(x)))
+                 if sp[1] <= frame[0] or sp[0] >= frame[1]]
         if not spans:
             return []
         marginals = self.argument_tagger.marginals(x)
@@ -233,7 +234,7 @@ class Parser:
             return []
         base = F.token_features(doc)
         x = F.argument_type_features(doc, base)
-        spans = from_iob(self.type_tagger.tags(x))
+        spans = _trimmed(doc, from_iob(self.type_tagger.tags(x)))
         if not spans:
             return []
         marginals = self.type_tagger.marginals(x)
@@ -298,6 +299,19 @@ def _default_c() -> tuple[float, float]:
     from .tagging import DEFAULT_C
 
     return DEFAULT_C
+
+
+def _trimmed(doc, spans):
+    """Spans without leading or trailing punctuation (HuRIC has none, so the taggers never learnt to stop at it)."""
+    out = []
+    for s, e, label in spans:
+        while s < e and doc[s].is_punct:
+            s += 1
+        while e > s and doc[e - 1].is_punct:
+            e -= 1
+        if s < e:
+            out.append((s, e, label))
+    return out
 
 
 def _unlabelled_spans(tags: Sequence[str]) -> list[tuple[int, int]]:
