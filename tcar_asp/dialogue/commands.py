@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from ..errors import InputError
+from ..instruction import read_instruction
 from ..outcome import Outcome, Question
 
 
@@ -62,9 +63,8 @@ def _require_world_for_commit(args: argparse.Namespace) -> None:
 
 def run_solve(args: argparse.Namespace) -> int:
     _require_world_for_commit(args)
-    from ..logic.commands import _read_instruction  # one reader of instruction files for every command
 
-    text = _read_instruction(args.file)
+    text = read_instruction(args.file)
     answers = read_answers(args.answers) if args.answers else None
     from ..kb.world import load_world
     from .conversation import Conversation

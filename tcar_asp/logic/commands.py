@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from ..errors import InputError, TcarError
+from ..errors import TcarError
+from ..instruction import read_instruction
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -21,21 +21,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _read_instruction(name: str) -> str:
-    try:
-        text = sys.stdin.read() if name == "-" else Path(name).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as err:
-        raise InputError(f"{name}: cannot read the instruction: {err}") from None
-    if not text.strip():
-        raise InputError(f"{name}: the instruction is empty")
-    return text.strip()
-
-
 def run(args: argparse.Namespace) -> int:
     from ..kb.world import load_world
     from .pddl import export
 
-    text = _read_instruction(args.file)
+    text = read_instruction(args.file)
     world = load_world(args.world)
     try:
         from ..nlu.parser import Parser  # heavy: loaded only when this command runs
