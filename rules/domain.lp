@@ -10,7 +10,8 @@
 %   holds(O)               the robot has object O in its one hand
 %   hasobject(H, O)        object O is on/in furniture H or in person H's hand
 %   current_state(D, S)    device/openable D is "on"/"off"/"open"/"closed"
-%   done(Kind, X)          an observation or behaviour was carried out (markers;
+%   done(Kind, X)          an observation or behaviour was carried out, or a move in a
+%                          direction X ("go forward": done(moved, "forward")) (markers;
 %                          not written back to the world)
 % Every action has a twin in rules/domain.pddl; tests/logic/test_pddl.py keeps
 % them giving plans of the same length.
@@ -30,13 +31,18 @@ place(P) :- isa(P, device).
 place(P) :- isa(P, openable).
 place(P) :- isa(P, person).
 
-% Holders: where an object can be, besides the robot's hand.
-support(H) :- isa(H, furniture).
+% Holders: where an object can be, besides the robot's hand.  Objects are put
+% on furniture or down in a room; a person is handed them.
+surface(H) :- isa(H, furniture).
+surface(H) :- isa(H, room).
+support(H) :- surface(H).
 support(H) :- isa(H, person).
 
 % The room of a place; a person is in the room they are in, or by the place they are at.
 room_of(R, R) :- isa(R, room).
 room_of(P, R) :- in_room(P, R), place(P), not isa(P, room).
+% a place that is also an object (a kettle) is in the room of what it is on
+room_of(P, R) :- place(P), isa(P, object), not in_room(P, _), init(hasobject(H, P)), H != P, in_room(H, R).
 room_of(H, R) :- isa(H, person), not in_room(H, _), person_at(H, P), P != H, in_room(P, R).
 room_of(H, R) :- isa(H, person), not in_room(H, _), person_at(H, R), isa(R, room).
 
@@ -58,7 +64,7 @@ closed_at(H, 0) :- isa(H, openable), rel_place(H), not holds(current_state(H, "o
 % ---- the actions over relevant individuals (rel_* come from world.lp) ----
 action(move(P))        :- rel_place(P).
 action(pick(O, H))     :- rel_obj(O), rel_place(H), support(H).
-action(put(O, H))      :- rel_obj(O), rel_place(H), isa(H, furniture).
+action(put(O, H))      :- rel_obj(O), rel_place(H), surface(H).
 action(hand(O, H))     :- rel_obj(O), rel_place(H), isa(H, person).
 action(open(D))        :- rel_place(D), isa(D, openable).
 action(close(D))       :- rel_place(D), isa(D, openable).
@@ -69,6 +75,7 @@ action(look_at(X))     :- rel_target(X).
 action(inspect(X))     :- rel_target(X).
 action(follow(H))      :- rel_place(H), isa(H, person).
 action(turn(D))        :- rel_direction(D).
+action(go(D))          :- rel_heading(D).
 
 holds(F, 0) :- init_state(F), rel_fluent(F).
 holding(0) :- holds(holds(_), 0).
@@ -103,6 +110,7 @@ poss(look_at(X), t)    :- action(look_at(X)), near(X, t-1).
 poss(inspect(X), t)    :- action(inspect(X)), near(X, t-1).
 poss(follow(H), t)     :- action(follow(H)), holds(at_robot(H), t-1).
 poss(turn(D), t)       :- action(turn(D)).
+poss(go(D), t)         :- action(go(D)).
 :- occurs(A, t), not poss(A, t).
 
 % ---- effects ----
@@ -119,6 +127,7 @@ holds(done(seen, X), t)           :- occurs(look_at(X), t).
 holds(done(inspected, X), t)      :- occurs(inspect(X), t).
 holds(done(following, H), t)      :- occurs(follow(H), t).
 holds(done(turned, D), t)         :- occurs(turn(D), t).
+holds(done(moved, D), t)          :- occurs(go(D), t).
 
 % What an action makes false (functional laws: one place, one holder, one state).
 ends(at_robot(Q), t)          :- occurs(move(_), t), holds(at_robot(Q), t-1).

@@ -11,9 +11,9 @@
   (:predicates
     (at_robot ?p) (holds ?o) (hasobject ?h ?o) (current_state ?d ?s)
     (handempty) (accessible ?h) (inaccessible ?h) (not_on ?d)
-    (found ?x) (seen ?x) (inspected ?x) (following ?x) (turned ?d)
-    (reach ?p ?q) (is_object ?o) (is_support ?h) (is_furniture ?h) (is_person ?h)
-    (is_openable ?d) (is_device ?d) (is_target ?x) (is_direction ?d))
+    (found ?x) (seen ?x) (inspected ?x) (following ?x) (turned ?d) (moved ?d)
+    (reach ?p ?q) (is_object ?o) (is_support ?h) (is_surface ?h) (is_person ?h)
+    (is_openable ?d) (is_device ?d) (is_target ?x) (is_direction ?d) (is_heading ?d))
 
   (:action move
     :parameters (?from ?to)
@@ -27,7 +27,7 @@
 
   (:action put
     :parameters (?o ?h)
-    :precondition (and (is_object ?o) (is_furniture ?h) (at_robot ?h) (holds ?o) (accessible ?h))
+    :precondition (and (is_object ?o) (is_surface ?h) (at_robot ?h) (holds ?o) (accessible ?h))
     :effect (and (hasobject ?h ?o) (not (holds ?o)) (handempty)))
 
   (:action hand
@@ -105,4 +105,9 @@
     :parameters (?d)
     :precondition (is_direction ?d)
     :effect (turned ?d))
+
+  (:action go
+    :parameters (?d)
+    :precondition (is_heading ?d)
+    :effect (moved ?d))
 )

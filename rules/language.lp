@@ -23,6 +23,9 @@ literal_word(state, "up", "on").
 literal_word(direction, "left", "left").  literal_word(direction, "right", "right").
 literal_word(direction, "around", "around"). literal_word(direction, "back", "around").
 literal_word(direction, "backwards", "around"). literal_word(direction, "round", "around").
+literal_word(direction, "forward", "forward").  literal_word(direction, "forwards", "forward").
+literal_word(direction, "ahead", "forward").    literal_word(direction, "straight", "forward").
+literal_word(direction, "backward", "around").
 
 % Lexical units that say which state a task sets (Closure: "open"/"close").
 lu_state("Closure", "open", "open").

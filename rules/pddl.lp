@@ -31,12 +31,13 @@ pddl_fact(T, not_on, (D,)) :- pddl_time(T), rel_place(D), isa(D, device), not ho
 pddl_static(reach, (P, Q)) :- reach(P, Q).
 pddl_static(is_object, (O,)) :- rel_obj(O).
 pddl_static(is_support, (H,)) :- rel_place(H), support(H).
-pddl_static(is_furniture, (H,)) :- rel_place(H), isa(H, furniture).
+pddl_static(is_surface, (H,)) :- rel_place(H), surface(H).
 pddl_static(is_person, (H,)) :- rel_place(H), isa(H, person).
 pddl_static(is_openable, (D,)) :- rel_place(D), isa(D, openable).
 pddl_static(is_device, (D,)) :- rel_place(D), isa(D, device).
 pddl_static(is_target, (X,)) :- rel_target(X).
 pddl_static(is_direction, (D,)) :- rel_direction(D).
+pddl_static(is_heading, (D,)) :- rel_heading(D).
 
 pddl_goal(K, N, A) :- goal(K, G), pddl_of(G, N, A).
 % letting go of the one object held empties the hand

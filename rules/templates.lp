@@ -10,9 +10,11 @@
 %   slot_kind(Frame, Slot, thing|place|person)  what a pronoun in Slot may refer back to
 %   literal(Frame, Slot, Kind)               Slot holds a literal (language.lp literal_word/3)
 %   required(Frame, Slot)                    a plan needs Slot: missing -> a question
+%   instead(Frame, Slot, Other)              ... unless Other has a value ("go forward": no goal needed)
 %   infer_holder(Frame, Slot, Theme)         Slot is where the world has Theme (world context)
 %   infer_speaker(Frame, Slot)               Slot defaults to the speaker (world context)
 %   infer_held(Frame, Slot)                  Slot defaults to what the robot holds (world context)
+%   infer_here(Frame, Slot)                  Slot defaults to where the robot is ("this is a kitchen")
 %   located_pair(Frame, Theme, Where)        Theme is said to be at Where (Algorithm 1 checks it)
 %   assume(K, Frame, Atom)                   assumed initial atom of task K read as Frame
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
@@ -28,7 +30,8 @@ slot_role("Bringing", recipient, "Beneficiary", 1).
 slot_role("Bringing", recipient, "Goal", 2).
 slot_role("Bringing", source, "Source", 1).
 slot_ok("Bringing", theme, object).
-slot_ok("Bringing", recipient, (person; furniture; room)).
+% "bring the book near the lamp / next to the glass": anything can be where it goes
+slot_ok("Bringing", recipient, (person; furniture; room; device; openable; object)).
 slot_ok("Bringing", source, (furniture; person; room)).
 slot_kind("Bringing", theme, thing).
 slot_kind("Bringing", recipient, (person; place)).
@@ -38,10 +41,18 @@ infer_holder("Bringing", source, theme).
 infer_speaker("Bringing", recipient).
 located_pair("Bringing", theme, source).
 assume(K, "Bringing", hasobject(S, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", source, S), not isa(S, room).
-goal(K, "Bringing", hasobject(G, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G), not isa(G, room).
-% brought to a room: the robot is in the room with it
-goal(K, "Bringing", holds(O))     :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G), isa(G, room).
-goal(K, "Bringing", at_robot(G))  :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G), isa(G, room).
+goal(K, "Bringing", hasobject(G, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
+                                        holder_for(G).
+holder_for(G) :- isa(G, furniture).
+holder_for(G) :- isa(G, person).
+% brought to a room or next to a device: the robot is there with it
+goal(K, "Bringing", holds(O))     :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
+                                     not holder_for(G), place(G).
+goal(K, "Bringing", at_robot(G))  :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
+                                     not holder_for(G), place(G).
+% brought next to another object: where that object is
+goal(K, "Bringing", hasobject(H, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
+                                        not place(G), init(hasobject(H, G)), O != G.
 
 % ---- Taking(Theme, Source): hasobject(source, theme) -> holds(theme)
 frame_kind("Taking", action).
@@ -62,7 +73,7 @@ frame_kind("Placing", action).
 slot_role("Placing", theme, "Theme", 1).
 slot_role("Placing", goal, "Goal", 1).
 slot_ok("Placing", theme, object).
-slot_ok("Placing", goal, furniture).
+slot_ok("Placing", goal, (furniture; room)).
 slot_kind("Placing", theme, thing).
 slot_kind("Placing", goal, place).
 required("Placing", (theme; goal)).
@@ -73,10 +84,15 @@ goal(K, "Placing", hasobject(G, O)) :- value(K, "Placing", theme, O), value(K, "
 frame_kind("Motion", action).
 slot_role("Motion", goal, "Goal", 1).
 slot_role("Motion", goal, "Path", 2).
+slot_role("Motion", direction, "Direction", 1).
 slot_ok("Motion", goal, (room; furniture; device; openable; person)).
 slot_kind("Motion", goal, (place; person)).
+literal("Motion", direction, direction).
 required("Motion", goal).
+instead("Motion", goal, direction).
 goal(K, "Motion", at_robot(G)) :- value(K, "Motion", goal, G).
+% "go forward": a move in that direction
+goal(K, "Motion", done(moved, D)) :- value(K, "Motion", direction, D), not value(K, "Motion", goal, _).
 
 % ---- Arriving(Goal, Path): {} -> at_robot(goal)
 frame_kind("Arriving", action).
@@ -118,13 +134,13 @@ slot_role("Giving", recipient, "Recipient", 1).
 slot_role("Giving", donor, "Donor", 1).
 slot_ok("Giving", theme, object).
 slot_ok("Giving", recipient, person).
-slot_ok("Giving", donor, (person; furniture)).
+slot_ok("Giving", donor, (person; furniture; robot)).
 slot_kind("Giving", theme, thing).
 slot_kind("Giving", recipient, person).
 required("Giving", (theme; recipient)).
 infer_speaker("Giving", recipient).
 located_pair("Giving", theme, donor).
-assume(K, "Giving", hasobject(S, O)) :- value(K, "Giving", theme, O), value(K, "Giving", donor, S).
+assume(K, "Giving", hasobject(S, O)) :- value(K, "Giving", theme, O), value(K, "Giving", donor, S), support(S).
 goal(K, "Giving", hasobject(G, O)) :- value(K, "Giving", theme, O), value(K, "Giving", recipient, G).
 
 % ---- Releasing(Theme, Goal): holds(theme) -> hasobject(goal, theme), or the hand is empty of it
@@ -132,7 +148,7 @@ frame_kind("Releasing", action).
 slot_role("Releasing", theme, "Theme", 1).
 slot_role("Releasing", goal, "Goal", 1).
 slot_ok("Releasing", theme, object).
-slot_ok("Releasing", goal, furniture).
+slot_ok("Releasing", goal, (furniture; room)).
 slot_kind("Releasing", theme, thing).
 slot_kind("Releasing", goal, place).
 required("Releasing", theme).
@@ -154,8 +170,8 @@ goal(K, "Manipulation", holds(O)) :- value(K, "Manipulation", theme, O).
 frame_kind("Locating", action).
 slot_role("Locating", sought, "Sought_entity", 1).
 slot_role("Locating", ground, "Ground", 1).
-slot_ok("Locating", sought, (object; person)).
-slot_ok("Locating", ground, (room; furniture; person)).
+slot_ok("Locating", sought, (object; person; furniture; device; openable; room)).
+slot_ok("Locating", ground, (room; furniture; device; openable; person; object)).
 slot_kind("Locating", sought, (thing; person)).
 slot_kind("Locating", ground, place).
 required("Locating", sought).
@@ -201,7 +217,9 @@ goal(K, "Change_direction", done(turned, D)) :- value(K, "Change_direction", dir
 frame_kind("Being_located", informational).
 slot_role("Being_located", theme, "Theme", 1).
 slot_role("Being_located", location, "Location", 1).
-slot_ok("Being_located", theme, (object; person; furniture; device; openable; room)).
+slot_ok("Being_located", theme, (object; person; furniture; device; openable; room; robot)).
+slot_ok("Being_located", location, (object; person; furniture; device; openable; room; robot)).
+located_pair("Being_located", theme, location).
 slot_kind("Being_located", theme, (thing; person)).
 required("Being_located", theme).
 
@@ -212,6 +230,7 @@ literal("Being_in_category", category, words).
 slot_ok("Being_in_category", item, (object; person; furniture; device; openable; room)).
 slot_kind("Being_in_category", item, (thing; person)).
 required("Being_in_category", (item; category)).
+infer_here("Being_in_category", item).
 
 % ---- frames the robot understands but cannot act on (the reason is in frames/catalogue.toml)
 frame_kind("Attaching", unsupported).

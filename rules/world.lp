@@ -50,7 +50,7 @@ lu_value(K, F, S, V) :- literal(F, S, state), rd(K, F), not lit(K, F, S, _), not
 lu_full(K, F) :- rd(K, F), lu(K, W), lu_state(F, W, _).
 
 % ---- referring words: pronouns, the speaker, labels ----
-fixed_slot(K, F, S) :- fills(K, F, S, Role), hint_ref(K, Role, _).
+fixed_slot(K, F, S) :- fills(K, F, S, Role), hint_ref(K, Role, _), not literal(F, S, _).
 pron(K, F, S, Kind) :- slot_head(K, F, S, W), pronoun(W, Kind), not literal(F, S, _), not fixed_slot(K, F, S).
 speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, S, _),
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
@@ -61,8 +61,14 @@ lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _
 match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W).
 best_match(K, F, S, N) :- match(K, F, S, _, _), N = #max { N2 : match(K, F, S, _, N2) }.
 cand0(K, F, S, E) :- match(K, F, S, E, N), best_match(K, F, S, N).
+% no label holds the head ("to the left of the table", "the mobile phone"): the longest
+% other n-gram naming an individual that suits the slot
+side_match(K, F, S, E, N) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, N, 0),
+                             label(E, W), slot_ok(F, S, C), isa(E, C).
+best_side(K, F, S, N) :- side_match(K, F, S, _, _), N = #max { N2 : side_match(K, F, S, _, N2) }.
+cand0(K, F, S, E) :- side_match(K, F, S, E, N), best_side(K, F, S, N).
 cand0(K, F, S, U) :- speaker_slot(K, F, S), isa(U, speaker).
-cand0(K, F, S, E) :- fills(K, F, S, Role), hint_ref(K, Role, E).
+cand0(K, F, S, E) :- fills(K, F, S, Role), hint_ref(K, Role, E), not literal(F, S, _).
 
 % a pronoun takes the value of the compatible slot of the most recent earlier task
 % (the same slot first: "take the pen and bring it to me")
@@ -118,12 +124,14 @@ inferred(K, F, S, H) :- infer_holder(F, S, T), absent(K, F, S), value(K, F, T, O
                         option(world_context), not touched(K, obj(O)).
 inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), isa(U, speaker), option(world_context).
 inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).
+inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), option(world_context).
 value(K, F, S, V) :- inferred(K, F, S, V).
 has_value(K, F, S) :- value(K, F, S, _).
 % where the theme is need not be asked when the world knows (or will tell) where it is
 waived(K, F, S) :- rd(K, F), infer_holder(F, S, _), option(world_context).
 
-missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S),
+spared(K, F, S) :- rd(K, F), instead(F, S, S2), has_value(K, F, S2).
+missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S), not spared(K, F, S),
                     not ambiguous(K, F, S), not nomatch(K, F, S), not type_error(K, F, S, _).
 
 % ---- what is wrong with a reading ----
@@ -213,8 +221,9 @@ task_atom(A) :- assumed(_, A).
 rel(X) :- task_atom(A), mentions(A, X).
 rel_obj(O) :- rel(O), isa(O, object).
 rel_obj(O) :- init_state(holds(O)).
-rel_target(X) :- goal(_, done(Kd, X)), Kd != turned, Kd != following.
+rel_target(X) :- goal(_, done(Kd, X)), Kd != turned, Kd != following, Kd != moved.
 rel_direction(D) :- goal(_, done(turned, D)).
+rel_heading(D) :- goal(_, done(moved, D)).
 rel_place(P) :- rel(P), place(P).
 rel_place(H) :- rel_obj(O), init_state(hasobject(H, O)).
 rel_place(H) :- rel_target(X), init_state(hasobject(H, X)).

@@ -28,7 +28,7 @@ from ..kb.world import World, load_world
 from ..logic.solver import SolveOptions, solve
 from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
-from . import referents
+from . import evidence, referents
 from .answers import Reply, classify
 from .strategy import TaskRanker, default_ranker
 from .taught import Composite, TaughtTasks
@@ -40,12 +40,18 @@ from .understanding import ASK, BEYOND, SETTLED, TEACH_STEPS, Move, TaskUndersta
 #: held-out HuRIC commands are verified for nothing (0.6: 3%, 0.9: 18%); wrong predictions mostly
 #: come with high confidence, so a higher threshold buys few caught errors for many needless questions.
 DEFAULT_CONFIDENCE_THRESHOLD = 0.4
+#: Verify a confident prediction when its verb is no lexical unit of the training corpus
+#: (``TCAR_ASP_VERIFY_NEW_VERBS``, 1 or 0); see docs/dialogue-eval.md for the validation.
+DEFAULT_VERIFY_NEW_VERBS = False
 #: A reply parsed as a task at least this sure is a new instruction (``TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE``).
 DEFAULT_NEW_INSTRUCTION_CONFIDENCE = 0.8
 #: How often a question is repeated after replies that do not answer it before the robot stops asking.
 MAX_REPEATS = 2
 #: Question kinds of the task-type strategy (the rest come from the logic program).
 TASK_KINDS = ("confirm", "suggest", "clarify", "teach")
+
+#: Another ranking of task types for a parsed instruction: (task index, refused frames) -> frames.
+Suggester = Callable[[ParsedInstruction], Callable[[int, Sequence[str]], list[str]]]
 
 #: Someone who answers questions: ``(question, outcome so far) -> reply``, None when they say nothing.
 Answerer = Callable[[Question, Outcome], "str | None"]
@@ -69,6 +75,11 @@ def _setting(name: str, default: float) -> float:
 
 def confidence_threshold() -> float:
     return _setting("TCAR_ASP_CONFIDENCE_THRESHOLD", DEFAULT_CONFIDENCE_THRESHOLD)
+
+
+def verify_new_verbs_setting() -> bool:
+    """Whether a confident prediction at a verb no training frame has is verified all the same."""
+    return bool(_setting("TCAR_ASP_VERIFY_NEW_VERBS", float(DEFAULT_VERIFY_NEW_VERBS)))
 
 
 def new_instruction_confidence() -> float:
@@ -103,11 +114,24 @@ def phrase_function(parsed: ParsedInstruction) -> Callable[[Argument], str]:
 
 
 def understanding_for(parser: ParserLike, parsed: ParsedInstruction, ranker: TaskRanker | None = None,
-                      threshold: float | None = None) -> TaskUnderstanding:
-    """The task-type dialogue for one parsed instruction (shared by the conversation and the evaluation)."""
-    return TaskUnderstanding(parsed, parser.argument_types(parsed.text), ranker or default_ranker(),
+                      threshold: float | None = None, suggester: Suggester | None = None,
+                      verify_new_verbs: bool | None = None) -> TaskUnderstanding:
+    """The task-type dialogue for one parsed instruction (shared by the conversation and the evaluation).
+
+    ``suggester`` replaces tcar's ranking by another (parsed instruction -> ranking), e.g. WordNet's.
+    """
+    text = parsed.text.strip()
+    doc = _analysis(text) if text else None
+    roles = evidence.role_distributions(parser, text, doc) if text else None
+    verb_frames = evidence.frames_at(parser, text, doc=doc) if text and not parsed.tasks else {}
+    return TaskUnderstanding(parsed, parser.argument_types(parsed.text) if text else [],
+                             ranker or default_ranker(),
                              confidence_threshold() if threshold is None else threshold,
-                             phrase=phrase_function(parsed))
+                             phrase=phrase_function(parsed),
+                             suggester=suggester(parsed) if suggester is not None else None,
+                             roles=roles, verb_frames=verb_frames,
+                             verify_new_verbs=(verify_new_verbs_setting() if verify_new_verbs is None
+                                               else verify_new_verbs))
 
 
 def reframe(parser: ParserLike, parsed: ParsedInstruction, settled: dict[int, str],
@@ -178,7 +202,8 @@ class Conversation:
     def __init__(self, world: World | None = None, parser: ParserLike | None = None, *,
                  threshold: float | None = None, options: SolveOptions | None = None,
                  taught: TaughtTasks | None = None, ranker: TaskRanker | None = None,
-                 execute: bool = True):
+                 execute: bool = True, suggester: Suggester | None = None,
+                 verify_new_verbs: bool | None = None):
         self.world = world if world is not None else load_world(None)
         if parser is None:
             from ..nlu.parser import Parser
@@ -190,6 +215,8 @@ class Conversation:
         self.taught = taught or TaughtTasks()
         self.ranker = ranker or default_ranker()
         self.execute = execute
+        self.suggester = suggester
+        self.verify_new_verbs = verify_new_verbs
         self.outcome: Outcome | None = None
         self._reset("")
 
@@ -262,7 +289,8 @@ class Conversation:
         if composite is not None:
             return self._run_composite(composite)
         self._parsed = self.parser.parse(text)
-        self._understanding = understanding_for(self.parser, self._parsed, self.ranker, self.threshold)
+        self._understanding = understanding_for(self.parser, self._parsed, self.ranker, self.threshold,
+                                                self.suggester, self.verify_new_verbs)
         return self._after(self._understanding.start())
 
     def _run_composite(self, composite: Composite) -> Outcome:
@@ -352,7 +380,8 @@ class Conversation:
         """The task-type dialogue to teach through, made when the instruction needed none."""
         if self._understanding is None:
             parsed = self._parsed or ParsedInstruction(self._request, self._request.split(), [])
-            self._understanding = understanding_for(self.parser, parsed, self.ranker, self.threshold)
+            self._understanding = understanding_for(self.parser, parsed, self.ranker, self.threshold,
+                                                    self.suggester, self.verify_new_verbs)
         return self._understanding
 
     def _reask(self, question: Question) -> Outcome:

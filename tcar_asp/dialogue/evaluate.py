@@ -1,16 +1,26 @@
 """``tcar-asp eval dialogue``: questions asked until the intended task type is reached, tcar vs WordNet.
 
-Protocol (the paper's "Evaluation of the dialogue strategy"): every
-instruction of ``frames/dialogue-eval.toml`` is parsed by the cached parser
-(trained on the bundled HuRIC corpus, which holds none of them); the initial
-prediction is always verified (one mandatory question, whatever its
-confidence); if refused, task types are suggested in the order of the
-strategy under test until a simulated participant who knows the intended
-type says yes.  The mandatory verification and each suggestion count one
-question each; a clarification does not count.  An instruction is resolved
-when the dialogue settles on the intended type.  The WordNet baseline asks
-the same verification, then suggests task types by WordNet similarity of
-their commonest training verbs to the instruction's verb.
+Every instruction of ``frames/dialogue-eval.toml`` is parsed by the cached
+parser (trained on the bundled HuRIC corpus, which holds none of them) and
+talked through with a simulated participant who says yes only to the
+intended task type, under two policies, each for tcar's ranking T' and for
+the WordNet baseline (task types by WordNet similarity of their commonest
+training verbs to the instruction's verb):
+
+* real policy (the keys ``tcar_questions``, ``wordnet_questions``,
+  ``resolved``): the conversation as the robot runs it, in the evaluation's
+  world (``world`` in dialogue-eval.toml): a prediction is verified only when
+  its confidence is below the threshold (or its verb is new, if so
+  configured); otherwise the logic program picks among the parser's readings
+  the one that makes sense in the world, and nobody is asked.  A confident
+  wrong reading is therefore NOT resolved.  Resolved: the frame the robot
+  finally acts on is the intended one.
+* always verify (``*_always_verify``): the paper's protocol, every initial
+  prediction verified (one mandatory question), then the suggestions.
+
+Counted: the verification and each suggestion one question; a clarification
+none.  The logic program's own questions (a missing element, which of
+several things) are reported apart (``other_questions``).
 """
 
 from __future__ import annotations
@@ -52,10 +62,24 @@ class Dialogue:
     resolved: bool = False
     asked: list[str] = field(default_factory=list)  # the frames asked about, in order
     settled: str | None = None
+    other_questions: int = 0  # the logic program's (missing element, which individual)
+    status: str | None = None
+
+
+def eval_file() -> Path:
+    return config.frames_dir() / "dialogue-eval.toml"
+
+
+def eval_world(path: Path | None = None) -> Path:
+    """The world the real policy runs in: ``world`` of dialogue-eval.toml, relative to kb/worlds/."""
+    name = read_toml(path or eval_file()).get("world")
+    if not name:
+        raise InputError("dialogue-eval.toml: no world given (world = \"FILE.ttl\" under kb/worlds/)")
+    return config.kb_dir() / "worlds" / str(name)
 
 
 def load_sets(path: Path | None = None) -> dict[str, list[Item]]:
-    data = read_toml(path or config.frames_dir() / "dialogue-eval.toml")
+    data = read_toml(path or eval_file())
     try:
         return {name: [Item(e["instruction"], e["intended"], e.get("paper_prediction"))
                        for e in data.get(name, [])] for name in SETS}
@@ -105,7 +129,33 @@ def _wordnet_suggester(ranker, verb: str) -> Callable[[int, Sequence[str]], list
     return suggest
 
 
-def evaluate(parser, items: Sequence[Item], ranker: TaskRanker, wordnet=None,
+def real_dialogue(parser, item: Item, ranker: TaskRanker, world, suggester=None,
+                  verify_new_verbs: bool | None = None) -> Dialogue:
+    """The conversation as the robot runs it (threshold policy, world), with the simulated participant."""
+    from .conversation import TASK_KINDS, Conversation
+
+    participant = SimulatedParticipant([Task(item.intended, "", 1.0)])
+    conv = Conversation(world.copy(), parser, ranker=ranker, execute=False, suggester=suggester,
+                        verify_new_verbs=verify_new_verbs)
+    result = Dialogue()
+
+    def answer(question, outcome):
+        if question.kind in TASK_KINDS and question.kind != "clarify":
+            result.questions += 1
+            if question.frame:
+                result.asked.append(question.frame)
+        elif question.kind not in TASK_KINDS:
+            result.other_questions += 1
+        return participant(question, outcome)
+
+    out = conv.run(item.instruction, answer)
+    result.settled = out.tasks[0].frame if out.tasks else None
+    result.resolved = result.settled == item.intended
+    result.status = out.status
+    return result
+
+
+def evaluate(parser, items: Sequence[Item], ranker: TaskRanker, wordnet=None, world=None,
              progress: Callable[[], None] = lambda: None) -> dict:
     """One set: per instruction and in total, for tcar's strategy and (if given) the WordNet baseline."""
     from .conversation import understanding_for
@@ -114,48 +164,79 @@ def evaluate(parser, items: Sequence[Item], ranker: TaskRanker, wordnet=None,
     for item in items:
         parsed = parser.parse(item.instruction)
         gold = [Task(item.intended, "", 1.0)]
-        tcar = run_dialogue(understanding_for(parser, parsed, ranker, VERIFY_ALL),
-                            SimulatedParticipant(gold), parsed, item.intended)
+        always = run_dialogue(understanding_for(parser, parsed, ranker, VERIFY_ALL),
+                              SimulatedParticipant(gold), parsed, item.intended)
         row = {"instruction": item.instruction, "intended": item.intended,
                "paper_prediction": item.paper_prediction,
                "initial_prediction": parsed.tasks[0].frame if parsed.tasks else None,
                "confidence": parsed.tasks[0].confidence if parsed.tasks else None,
                "tasks_found": len(parsed.tasks),
                "argument_types": sorted({a.role for a in parser.argument_types(item.instruction)}),
-               "tcar_questions": tcar.questions, "tcar_resolved": tcar.resolved, "tcar_asked": tcar.asked}
+               "tcar_questions_always_verify": always.questions, "tcar_resolved_always_verify": always.resolved,
+               "tcar_asked_always_verify": always.asked}
+        if world is not None:
+            real = real_dialogue(parser, item, ranker, world)
+            row |= {"tcar_questions": real.questions, "tcar_resolved": real.resolved,
+                    "tcar_settled": real.settled, "tcar_status": real.status,
+                    "tcar_other_questions": real.other_questions}
         if wordnet is not None:
             verb = _verb(parsed)
             base = TaskUnderstanding(parsed, [], ranker, VERIFY_ALL, offer_teaching=False,
                                      suggester=_wordnet_suggester(wordnet, verb))
             wn = run_dialogue(base, SimulatedParticipant(gold), parsed, item.intended)
-            row |= {"verb": verb, "wordnet_questions": wn.questions, "wordnet_resolved": wn.resolved,
-                    "wordnet_asked": wn.asked}
+            row |= {"verb": verb, "wordnet_questions_always_verify": wn.questions,
+                    "wordnet_resolved_always_verify": wn.resolved, "wordnet_asked_always_verify": wn.asked}
+            if world is not None:
+                wreal = real_dialogue(parser, item, ranker, world,
+                                      suggester=lambda p: _wordnet_suggester(wordnet, _verb(p)))
+                row |= {"wordnet_questions": wreal.questions, "wordnet_resolved": wreal.resolved,
+                        "wordnet_settled": wreal.settled}
         rows.append(row)
         progress()
-    total = {"instructions": len(rows),
-             "tcar_questions": sum(r["tcar_questions"] for r in rows),
-             "resolved": sum(r["tcar_resolved"] for r in rows),
-             "wordnet_questions": sum(r["wordnet_questions"] for r in rows) if wordnet is not None else None,
-             "wordnet_resolved": sum(r["wordnet_resolved"] for r in rows) if wordnet is not None else None}
-    return total | {"per_instruction": rows}
+
+    def total(key: str):
+        return sum(r[key] for r in rows) if rows and key in rows[0] else None
+
+    return {"instructions": len(rows),
+            "tcar_questions": total("tcar_questions"), "resolved": total("tcar_resolved"),
+            "tcar_other_questions": total("tcar_other_questions"),
+            "wordnet_questions": total("wordnet_questions"), "wordnet_resolved": total("wordnet_resolved"),
+            "tcar_questions_always_verify": total("tcar_questions_always_verify"),
+            "resolved_always_verify": total("tcar_resolved_always_verify"),
+            "wordnet_questions_always_verify": total("wordnet_questions_always_verify"),
+            "wordnet_resolved_always_verify": total("wordnet_resolved_always_verify"),
+            "per_instruction": rows}
 
 
-#: Rankings compared by the cross-validation: the paper's counts, two mixtures, the parser alone, the product.
-VARIANTS = {"paper": {"combine": "mix", "parser_weight": 0.0, "generalise": False},
-            "mix-0.5": {"combine": "mix", "parser_weight": 0.5, "generalise": False},
-            "mix-0.9": {"combine": "mix", "parser_weight": 0.9, "generalise": False},
-            "parser": {"combine": "mix", "parser_weight": 1.0, "generalise": False},
-            "product": {"combine": "product", "generalise": False},
-            "paper-generalised": {"combine": "mix", "parser_weight": 0.0, "generalise": True},
-            "product-generalised": {"combine": "product", "generalise": True}}
+#: Rankings compared by the cross-validation: the paper's counts, two mixtures, the parser alone, the
+#: product; then the soft argument types (``head_weight``: weight of the head's verb-free role counts)
+#: and the parser's frame distribution at a verb it left untagged (``verb_frames``).
+HARD = {"soft_roles": False}
+VARIANTS = {"paper": {"combine": "mix", "parser_weight": 0.0, "generalise": False} | HARD,
+            "mix-0.5": {"combine": "mix", "parser_weight": 0.5, "generalise": False} | HARD,
+            "mix-0.9": {"combine": "mix", "parser_weight": 0.9, "generalise": False} | HARD,
+            "parser": {"combine": "mix", "parser_weight": 1.0, "generalise": False} | HARD,
+            "product": {"combine": "product", "generalise": False} | HARD,
+            "paper-generalised": {"combine": "mix", "parser_weight": 0.0, "generalise": True} | HARD,
+            "product-generalised": {"combine": "product", "generalise": True} | HARD,
+            "mix-0.5-generalised": {"combine": "mix", "parser_weight": 0.5} | HARD,
+            "soft-h0": {"parser_weight": 0.5, "head_weight": 0.0},
+            "soft-h0.5": {"parser_weight": 0.5, "head_weight": 0.5},
+            "soft-h1": {"parser_weight": 0.5, "head_weight": 1.0},
+            "soft-h0.5-w0.3": {"parser_weight": 0.3, "head_weight": 0.5},
+            "soft-h0.5-w0.7": {"parser_weight": 0.7, "head_weight": 0.5},
+            "soft-h0.5+verb": {"parser_weight": 0.5, "head_weight": 0.5, "verb_frames": True},
+            "mix-0.5-generalised+verb": {"combine": "mix", "parser_weight": 0.5, "verb_frames": True} | HARD}
+#: Options of a variant that are not the ranker's.
+EVIDENCE_OPTIONS = ("head_weight", "verb_frames")
 
 
 def questions_needed(ranker: TaskRanker, at_p: set[str], dist: dict[str, float], initial: str | None,
-                     gold: str) -> int | None:
+                     gold: str, soft=None) -> int | None:
     """Questions until ``gold`` under the protocol (verification, then T'); None when never suggested."""
     if initial == gold:
         return 1
-    order = [r.frame for r in ranker.rank(at_p, exclude=[initial] if initial else [], parser=dist)]
+    order = [r.frame for r in ranker.rank(at_p, exclude=[initial] if initial else [], parser=dist, soft=soft)]
     if gold not in order:
         return None
     return (1 if initial else 0) + order.index(gold) + 1
@@ -165,42 +246,55 @@ def validate(commands: Sequence, folds: int = 2, seed: int = 0, variants: dict[s
              progress: Callable[[], None] = lambda: None) -> dict:
     """Cross-validated on the corpus: how each ranking does on the parser's own mistakes.
 
-    Each fold's parser (untuned CRFs, for time) and AT_D come from the other
-    folds; every gold frame whose span the held-out parse labels with
-    another frame (or misses) is one trial of the dialogue strategy.  This
-    chooses the ranking on data that is not the evaluation's.
+    Each fold's parser (untuned CRFs, for time), AT_D, head role counts and
+    lexical units come from the other folds; every gold frame whose span the
+    held-out parse labels with another frame (or misses) is one trial of the
+    dialogue strategy.  This chooses the ranking on data that is not the
+    evaluation's.  Every matched prediction also enters the verification
+    table: its confidence, whether it is right, whether its verb is new.
     """
     from ..nlu.gold import gold_frames
     from ..nlu.parser import Parser
     from ..nlu.pipeline import docs_from_words
     from ..nlu.tagging import folds as make_folds
-    from .strategy import parser_distribution
+    from . import evidence
+    from .strategy import lexical_unit_lemmas, parser_distribution
 
     commands = list(commands)
     variants = variants or VARIANTS
     totals = {name: [0, 0] for name in variants}  # questions, resolved
     trials = 0
-    confidences: list[tuple[float, bool]] = []  # every matched prediction: confidence, right frame
+    confidences: list[tuple[float, bool, bool]] = []  # matched predictions: confidence, right frame, new verb
     for test in make_folds(len(commands), folds, seed):
         held = set(test)
         train = [c for i, c in enumerate(commands) if i not in held]
         parser = Parser.train(train, tune=False, seed=seed)
-        rankers = {name: TaskRanker.from_commands(train, **kw) for name, kw in variants.items()}
+        rankers = {name: TaskRanker.from_commands(train, **{k: v for k, v in kw.items()
+                                                            if k not in EVIDENCE_OPTIONS})
+                   for name, kw in variants.items()}
+        heads = evidence.head_roles(train)
+        units = lexical_unit_lemmas(train)
         known = {f for f, _ in next(iter(rankers.values())).instances}
         for i in test:
             doc = docs_from_words([commands[i].words])[0]
             predicted = parser.frames(doc)
             at_p = {role for _, _, role, _ in parser.element_spans(doc)}
+            soft = {hw: evidence.role_distributions(parser, "", doc, heads, hw)
+                    for hw in {kw["head_weight"] for kw in variants.values() if "head_weight" in kw}}
             for g in gold_frames(commands[i]):
                 p = next((x for x in predicted if x.start < g.end and g.start < x.end), None)
                 if p is not None:
-                    confidences.append((p.confidence, p.name == g.name))
+                    lu = " ".join(t.lemma_.lower() for t in doc[p.start:p.end])
+                    confidences.append((p.confidence, p.name == g.name, lu not in units))
                 if g.name not in known or (p is not None and p.name == g.name):
                     continue
                 trials += 1
                 dist = parser_distribution(p.name, p.confidence, p.alternatives) if p else {}
+                at_verb = evidence.frames_at(parser, "", (g.start, g.end), doc) if p is None else {}
                 for w, ranker in rankers.items():
-                    n = questions_needed(ranker, at_p, dist, p.name if p else None, g.name)
+                    kw = variants[w]
+                    n = questions_needed(ranker, at_p, at_verb if kw.get("verb_frames") and p is None else dist,
+                                         p.name if p else None, g.name, soft.get(kw.get("head_weight")))
                     if n is not None:
                         totals[w][0] += n
                         totals[w][1] += 1
@@ -208,7 +302,10 @@ def validate(commands: Sequence, folds: int = 2, seed: int = 0, variants: dict[s
     return {"folds": folds, "seed": seed, "trials": trials,
             "rankings": {name: {"questions": q, "resolved": r, "mean": round(q / r, 3) if r else None}
                          for name, (q, r) in totals.items()},
-            "thresholds": threshold_table(confidences)}
+            "thresholds": threshold_table([(c, ok) for c, ok, _ in confidences]),
+            "thresholds_or_new_verb": threshold_table([(0.0 if new else c, ok) for c, ok, new in confidences]),
+            "new_verbs": {"predictions": sum(new for _, _, new in confidences),
+                          "wrong": sum(new and not ok for _, ok, new in confidences)}}
 
 
 def threshold_table(confidences: Sequence[tuple[float, bool]],
@@ -246,7 +343,10 @@ def run(args: argparse.Namespace) -> int:
     from ..nlu.parser import Parser
     from tqdm import tqdm
 
+    from ..kb.world import load_world
+
     sets = load_sets()
+    world = load_world(eval_world())
     parser = Parser.load(progress=not args.json)
     ranker = default_ranker()
     wordnet, note = _wordnet()
@@ -254,13 +354,28 @@ def run(args: argparse.Namespace) -> int:
     with tqdm(total=sum(map(len, sets.values())), desc="dialogues", unit="instruction",
               leave=False, disable=args.json or not sys.stderr.isatty()) as bar:
         for name, items in sets.items():
-            results[name] = evaluate(parser, items, ranker, wordnet, progress=bar.update)
+            results[name] = evaluate(parser, items, ranker, wordnet, world, progress=bar.update)
+    from .conversation import confidence_threshold, verify_new_verbs_setting
+
     results["protocol"] = {
-        "verification": "every initial prediction verified (one mandatory question)",
-        "counted": "verification and each suggestion one question; clarifications none",
-        "participant": "simulated; yes only to the intended task type",
+        "policies": {
+            "real": "keys tcar_questions, wordnet_questions, resolved: the conversation as the robot runs it in "
+                    f"the world {eval_world().name}; a prediction is verified only below confidence "
+                    f"{confidence_threshold()}" + (" or at a verb new to the corpus" if verify_new_verbs_setting()
+                                                   else "") +
+                    "; otherwise the logic program chooses among the parser's readings; resolved = the frame "
+                    "acted on is the intended one (a confident wrong reading is unresolved)",
+            "always_verify": "keys *_always_verify: the paper's protocol, every initial prediction verified "
+                             "(one mandatory question), then suggestions",
+        },
+        "acceptance": "issue 5's targets (novel <= 20, ambiguous <= 9, every instruction resolved) are checked "
+                      "against the real policy's tcar_questions and resolved",
+        "counted": "verification and each suggestion one question; clarifications none; the logic program's "
+                   "questions apart (tcar_other_questions)",
+        "participant": "simulated; yes only to the intended task type; no other words",
         "tcar_ranking": f"argument types AT_P against AT_D, relation {ranker.relation}, backoff {ranker.backoff}, "
-                        f"parser weight {ranker.parser_weight}; ties by the parser's frame distribution",
+                        f"parser weight {ranker.parser_weight}, soft roles {ranker.soft_roles}, generalise "
+                        f"{ranker.generalise}",
         "wordnet": None if wordnet is None else f"{wordnet.measure} similarity, best over senses, "
                                                 "to each task's 3 commonest training verbs",
         "parser": parser.info,
@@ -286,16 +401,25 @@ def report(results: dict) -> str:
     lines = []
     for name in SETS:
         r = results[name]
-        wn = r["wordnet_questions"]
-        lines.append(f"{name}: tcar {r['tcar_questions']} questions, {r['resolved']}/{r['instructions']} resolved"
-                     + (f"; WordNet {wn} questions, {r['wordnet_resolved']}/{r['instructions']} resolved"
-                        if wn is not None else ""))
+        n = r["instructions"]
+        lines.append(f"{name}: real policy: tcar {r['tcar_questions']} questions, {r['resolved']}/{n} resolved"
+                     + (f"; WordNet {r['wordnet_questions']}, {r['wordnet_resolved']}/{n}"
+                        if r["wordnet_questions"] is not None else ""))
+        lines.append(f"{' ' * len(name)}  always verify: tcar {r['tcar_questions_always_verify']} questions, "
+                     f"{r['resolved_always_verify']}/{n} resolved"
+                     + (f"; WordNet {r['wordnet_questions_always_verify']}, {r['wordnet_resolved_always_verify']}/{n}"
+                        if r["wordnet_questions_always_verify"] is not None else ""))
         for row in r["per_instruction"]:
-            wq = row.get("wordnet_questions")
-            lines.append(f"  {row['instruction']!r:45} -> {row['intended']:24} initial {row['initial_prediction']}"
-                         f"  tcar {row['tcar_questions']}{'' if row['tcar_resolved'] else ' (unresolved)'}"
-                         + (f"  wordnet {wq}{'' if row['wordnet_resolved'] else ' (unresolved)'}"
-                            if wq is not None else ""))
+            def cell(prefix: str, suffix: str = "") -> str:
+                q = row.get(f"{prefix}_questions{suffix}")
+                if q is None:
+                    return "-"
+                ok = row[f"{prefix}_resolved{suffix}"]
+                settled = row.get(f"{prefix}_settled") if not suffix else None
+                return f"{q}" + ("" if ok else f" (unresolved{': ' + str(settled) if settled else ''})")
+            lines.append(f"  {row['instruction']!r:44} -> {row['intended']:24} initial {str(row['initial_prediction']):24}"
+                         f" real: tcar {cell('tcar')}, wordnet {cell('wordnet')};"
+                         f" always: tcar {cell('tcar', '_always_verify')}, wordnet {cell('wordnet', '_always_verify')}")
     if results.get("note"):
         lines.append(results["note"])
     return "\n".join(lines)
@@ -308,20 +432,23 @@ def plot(results: dict, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5), gridspec_kw={"width_ratios": [10, 6]})
-    for ax, name in zip(axes, SETS):
-        rows = results[name]["per_instruction"]
-        xs = range(len(rows))
-        tcar = [r["tcar_questions"] for r in rows]
-        ax.bar([x - 0.2 for x in xs], tcar, width=0.4, label=f"tcar-asp ({sum(tcar)})")
-        if all(r.get("wordnet_questions") is not None for r in rows):
-            wn = [r["wordnet_questions"] for r in rows]
-            ax.bar([x + 0.2 for x in xs], wn, width=0.4, label=f"WordNet baseline ({sum(wn)})")
-        ax.set_xticks(list(xs))
-        ax.set_xticklabels([r["instruction"] for r in rows], rotation=60, ha="right", fontsize=8)
-        ax.set_ylabel("questions until the intended task")
-        ax.set_title(f"{name} instructions")
-        ax.legend()
+    fig, axes = plt.subplots(2, 2, figsize=(13, 9), gridspec_kw={"width_ratios": [10, 6]})
+    for row_axes, (suffix, title) in zip(axes, (("", "real policy"), ("_always_verify", "always verify"))):
+        for ax, name in zip(row_axes, SETS):
+            rows = results[name]["per_instruction"]
+            xs = range(len(rows))
+            tcar = [r.get(f"tcar_questions{suffix}") or 0 for r in rows]
+            ax.bar([x - 0.2 for x in xs], tcar, width=0.4, label=f"tcar-asp ({sum(tcar)})",
+                   hatch=[("" if r.get(f"tcar_resolved{suffix}") else "//") for r in rows])
+            if all(r.get(f"wordnet_questions{suffix}") is not None for r in rows):
+                wn = [r[f"wordnet_questions{suffix}"] for r in rows]
+                ax.bar([x + 0.2 for x in xs], wn, width=0.4, label=f"WordNet baseline ({sum(wn)})",
+                       hatch=[("" if r.get(f"wordnet_resolved{suffix}") else "//") for r in rows])
+            ax.set_xticks(list(xs))
+            ax.set_xticklabels([r["instruction"] for r in rows], rotation=60, ha="right", fontsize=8)
+            ax.set_ylabel("task-type questions")
+            ax.set_title(f"{name} instructions, {title} (hatched: unresolved)", fontsize=10)
+            ax.legend(fontsize=8)
     fig.tight_layout()
     try:
         fig.savefig(path, format="png", dpi=120)

@@ -68,15 +68,24 @@ class TaskRanker:
     combine: str = "mix"
     #: Drop predicted roles that only refused task types have (evidence for nothing left).
     generalise: bool = True
+    #: Use every likely role of a span (its role distribution), not only the best one.
+    soft_roles: bool = True
+    #: Lemmas of the lexical units of the training corpus: a verb outside them is new to the parser.
+    units: frozenset[str] = frozenset()
 
     @classmethod
     def from_commands(cls, commands: Iterable[Command], known: Iterable[str] | None = None,
                       **options) -> "TaskRanker":
         """AT_D of every frame instance whose frame the robot knows (the catalogue's)."""
         known = set(known if known is not None else catalogue.frames())
+        commands = list(commands)
         instances = tuple((f.name, frozenset(e.role for e in f.elements))
                           for c in commands for f in c.frames if f.name in known)
-        return cls(instances, **options)
+        return cls(instances, units=frozenset(lexical_unit_lemmas(commands)), **options)
+
+    def is_new_verb(self, lemmas: Sequence[str]) -> bool:
+        """Whether no training frame was evoked by these lemmas (known only when the ranker has units)."""
+        return bool(self.units) and " ".join(lemmas).lower() not in self.units
 
     @property
     def frequency(self) -> Counter:
@@ -105,34 +114,65 @@ class TaskRanker:
         return roles
 
     def rank(self, at_p: Iterable[str], exclude: Iterable[str] = (),
-             parser: Mapping[str, float] | None = None) -> list[Ranked]:
+             parser: Mapping[str, float] | None = None,
+             soft: Sequence[Mapping[str, float]] | None = None) -> list[Ranked]:
         """T': task types by estimated probability, best first, without the excluded ones.
 
         With ``parser_weight`` 0 this is the paper's T' (only task types some
         instance supports), the parser's distribution only breaking ties;
         above 0 the score is the mixture ``(1 - w) P_AT + w P_parser`` over
         both experts' task types, each renormalised over what is left.
+        ``soft`` (one role distribution per argument span) replaces AT_P by
+        its expectation when ``soft_roles`` is on: see :meth:`soft_support`.
         """
         excluded = set(exclude)
         if self.generalise and excluded:
             at_p = self.without_refused_roles(at_p, excluded)
         if self.combine == "product":
             return self._product(at_p, excluded, parser or {})
-        counts = self.counts(self.supported_roles(at_p))
-        counts = Counter({f: n for f, n in counts.items() if f not in excluded})
-        total = sum(counts.values())
+        at = (self.soft_support(soft, excluded) if soft and self.soft_roles else None)
+        if at is None:
+            at = self.support(at_p, excluded)
         known = {f for f, _ in self.instances}
         parser = _normalised({f: p for f, p in (parser or {}).items() if f not in excluded and f in known})
         w = self.parser_weight
-        frames = set(counts) | (set(parser) if w > 0 else set())
-        at = {f: counts[f] / total if total else 0.0 for f in frames}
-        scores = {f: (1 - w) * at[f] + w * parser.get(f, 0.0) for f in frames}
+        frames = {f for f, p in at.items() if p > 0} | (set(parser) if w > 0 else set())
+        scores = {f: (1 - w) * at.get(f, 0.0) + w * parser.get(f, 0.0) for f in frames}
         freq = self.frequency
         order = sorted(frames, key=lambda f: (-round(scores[f], 9), -parser.get(f, 0.0), -freq[f], f))
         ranked = [Ranked(f, scores[f]) for f in order]
         if self.relax:
             ranked += [Ranked(f, 0.0) for f in self._relaxed(at_p, excluded | set(order))]
         return ranked
+
+    def support(self, at_p: Iterable[str], excluded: set[str]) -> dict[str, float]:
+        """P_AT: the paper's normalised counts of instances containing AT_P, over the task types left."""
+        counts = self.counts(self.supported_roles(at_p))
+        counts = Counter({f: n for f, n in counts.items() if f not in excluded})
+        total = sum(counts.values())
+        return {f: n / total for f, n in counts.items()} if total else {}
+
+    def soft_support(self, soft: Sequence[Mapping[str, float]], excluded: set[str]) -> dict[str, float] | None:
+        """P_AT averaged over the role sets the spans' role distributions allow, each by its probability.
+
+        A role set holding a role that only refused task types have is
+        impossible once they are refused, so its weight goes to the others
+        ("the book" as Entity once grasping is refused leaves it a Theme).
+        None when every role set is impossible (the hard path then applies).
+        """
+        elsewhere = ({r for f, roles in self.instances if f not in excluded for r in roles}
+                     if self.generalise and excluded else None)
+        acc: Counter = Counter()
+        weight = 0.0
+        for roles, p in _assignments([d for d in soft if d]):
+            if elsewhere is not None and not roles <= elsewhere:
+                continue
+            for f, q in self.support(roles, excluded).items():
+                acc[f] += p * q
+            weight += p
+        if weight <= 0:
+            return None
+        return {f: v / weight for f, v in acc.items()}
 
     def without_refused_roles(self, at_p: Iterable[str], refused: set[str]) -> frozenset[str]:
         """AT_P without the roles only refused task types have.
@@ -178,6 +218,24 @@ class TaskRanker:
             if not roles:
                 return out
             roles = roles - {min(roles, key=lambda r: (role_freq[r], r))}
+
+
+def lexical_unit_lemmas(commands: Iterable[Command]) -> set[str]:
+    """The lemmas of every lexical unit of the corpus, as one lower-cased string each."""
+    out = set()
+    for c in commands:
+        lemma = {t.id: t.lemma.lower() for t in c.tokens}
+        for f in c.frames:
+            out.add(" ".join(lemma[i] for i in f.lexical_unit if i in lemma))
+    return out
+
+
+def _assignments(soft: Sequence[Mapping[str, float]]) -> list[tuple[frozenset[str], float]]:
+    """Every combination of one role per span, with its probability (spans independent)."""
+    out: list[tuple[frozenset[str], float]] = [(frozenset(), 1.0)]
+    for dist in soft:
+        out = [(roles | {r}, p * q) for roles, p in out for r, q in dist.items()]
+    return out
 
 
 def _normalised(dist: Mapping[str, float]) -> dict[str, float]:

@@ -52,9 +52,17 @@ class TaskUnderstanding:
     def __init__(self, parsed: ParsedInstruction, argument_types: Sequence[Argument], ranker: TaskRanker,
                  threshold: float, phrase: Callable[[Argument], str] | None = None,
                  offer_teaching: bool | None = None,
-                 suggester: Callable[[int, Sequence[str]], list[str]] | None = None):
+                 suggester: Callable[[int, Sequence[str]], list[str]] | None = None,
+                 roles: Sequence[Mapping[str, float]] | None = None,
+                 verb_frames: Mapping[str, float] | None = None, verify_new_verbs: bool = False):
         self.parsed = parsed
         self.argument_types = list(argument_types)
+        #: Role distribution per argument span (soft AT_P), when the parser gives them.
+        self.roles = list(roles) if roles is not None else None
+        #: The parser's frame distribution at the verb when it found no task there.
+        self.verb_frames = dict(verb_frames or {})
+        #: Also verify confident predictions at a verb the training corpus never has as a lexical unit.
+        self.verify_new_verbs = verify_new_verbs
         self.ranker = ranker
         self.threshold = threshold
         self.phrase = phrase or (lambda a: a.text)
@@ -74,7 +82,14 @@ class TaskUnderstanding:
         """Tasks to verify, in spoken order; with no task at all, one unknown task at index 0."""
         if not self.parsed.tasks:
             return [0]
-        return [i for i, t in enumerate(self.parsed.tasks) if t.confidence < self.threshold]
+        return [i for i, t in enumerate(self.parsed.tasks) if self._doubtful(t)]
+
+    def _doubtful(self, task) -> bool:
+        """Below the confidence threshold, or (``verify_new_verbs``) evoked by a verb no training frame has."""
+        if task.confidence < self.threshold:
+            return True
+        lemmas = self.parsed.lemmas[task.lu_start:task.lu_end] if task.lu_start >= 0 else []
+        return self.verify_new_verbs and bool(lemmas) and self.ranker.is_new_verb(lemmas)
 
     def start(self) -> Move:
         """The first question, or SETTLED when every task is certain enough."""
@@ -138,13 +153,13 @@ class TaskUnderstanding:
         return self._ask("suggest", frame)
 
     def suggestions(self, task: int, exclude: Sequence[str] = ()):
-        """T' for one task: the argument types' ranking with the parser's frame distribution for ties."""
+        """T' for one task: the argument types' ranking mixed with the parser's frame distribution."""
         at_p = {a.role for a in self.argument_types}
-        dist: dict[str, float] = {}
+        dist: dict[str, float] = dict(self.verb_frames)
         if task < len(self.parsed.tasks):
             t = self.parsed.tasks[task]
             dist = parser_distribution(t.frame, t.confidence, t.alternatives)
-        return self.ranker.rank(at_p, exclude=exclude, parser=dist)
+        return self.ranker.rank(at_p, exclude=exclude, parser=dist, soft=self.roles)
 
     def _clarify(self) -> Move:
         state = self._state

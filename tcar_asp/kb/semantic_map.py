@@ -3,7 +3,8 @@
 A map lists entities (atom, type, words, coordinates, HuRIC's contain/support
 flags) but no relations.  ``kb/huric-types.toml`` says which vocabulary
 classes each type becomes and what the converter adds (a robot when the map
-has none, the speaker, a room when there is none); the relations come from
+has none, the speaker unless a person of the map bears a speaker label, a room when
+there is none); the relations come from
 geometry: objects are on or in the nearest piece of furniture, everything
 else is in the nearest room.  Words become lower-cased labels, since the
 planner grounds argument heads to individuals by label.  IRIs are
@@ -43,6 +44,8 @@ class TypeMap:
     """``kb/huric-types.toml`` read and checked."""
 
     classes: dict[str, tuple[str, ...]]  # type key -> vocabulary class names
+    flags: dict[str, str]  # "support"/"contain" -> the class a flagged listed type also gets
+    add_grounded: bool  # add the atoms groundings name but the map lacks
     unlisted: dict[str, str]
     initial_state: tuple[tuple[str, str], ...]
     places: frozenset[str]
@@ -52,7 +55,11 @@ class TypeMap:
     def classes_of(self, entity: Entity) -> tuple[str, ...]:
         found = self.classes.get(_key(entity.type))
         if found:
-            return found
+            if {"Room", "Object"} & set(found):
+                return found
+            extra = [self.flags[f] for f in ("support", "contain")
+                     if getattr(entity, f) and f in self.flags and self.flags[f] not in found]
+            return found + tuple(dict.fromkeys(extra))
         flag = "support" if entity.support else "contain" if entity.contain else "other"
         return (self.unlisted.get(flag) or self.unlisted.get("other") or "Object",)
 
@@ -78,6 +85,7 @@ def type_map(path: Path | None = None) -> TypeMap:
         _check_class(cls, path)
         for t in types:
             classes.setdefault(_key(t), []).append(cls)
+    flags = {k: _check_class(v, path) for k, v in data.get("flags", {}).items()}
     unlisted = {k: _check_class(v, path) for k, v in data.get("unlisted", {}).items()}
     states = tuple((_check_class(c, path), str(s)) for c, s in data.get("initial_state", {}).items())
     places = frozenset(_check_class(c, path) for c in data.get("placement", {}).get("places", []))
@@ -85,7 +93,8 @@ def type_map(path: Path | None = None) -> TypeMap:
     for role in ("robot", "speaker", "room", "place"):
         if not added.get(role, {}).get("atom"):
             raise ConfigError(f"{path}: [added.{role}] needs an atom")
-    return TypeMap({k: tuple(v) for k, v in classes.items()}, unlisted, states, places, added, path)
+    return TypeMap({k: tuple(v) for k, v in classes.items()}, flags,
+                   bool(data.get("grounded", {}).get("add", False)), unlisted, states, places, added, path)
 
 
 @dataclass
@@ -124,8 +133,32 @@ class _Builder:
         self.types = types
         self.ns = Namespace(f"{HURIC_WORLDS}{urllib.parse.quote(command.id, safe='')}#")
         self.used = {e.atom for e in command.entities}
-        self.people: list[_Individual] = []
         self.all = [self._entity(e) for e in command.entities]
+        self.unmapped = self._grounded(command) if types.add_grounded else []
+        self.all.extend(self.unmapped)
+
+    def _grounded(self, command: Command) -> list[_Individual]:
+        """Atoms the command's groundings name but its map lacks, when the atom's type is listed.
+
+        The annotators grounded "the living room" to an atom of the house the
+        map forgot; a pronoun's atom ("it_3") has no listed type and stays out.
+        Labels: the grounded words together, and the type's words.
+        """
+        words = {t.id: t.surface for t in command.tokens}
+        tokens: dict[str, list[int]] = {}
+        for g in command.groundings:
+            if g.atom not in self.used and g.token in words:
+                tokens.setdefault(g.atom, []).append(g.token)
+        out = []
+        for atom, ids in sorted(tokens.items()):
+            type_ = re.sub(r"_\d+$", "", atom)
+            classes = self.types.classes.get(_key(type_))
+            if not classes:
+                continue
+            said = " ".join(words[i] for i in sorted(ids))
+            out.append(_Individual(self.ns[atom], classes, _labels([said, type_], type_)))
+            self.used.add(atom)
+        return out
 
     def _entity(self, e: Entity) -> _Individual:
         return _Individual(self.ns[e.atom], self.types.classes_of(e),
@@ -141,6 +174,15 @@ class _Builder:
     def of(self, cls: str) -> list[_Individual]:
         return [i for i in self.all if cls in i.classes]
 
+    def speaker(self, x: float, y: float) -> _Individual:
+        """The map's person bearing a speaker label (the first by atom), whom the groundings name; else one added."""
+        words = set(_labels(self.types.added["speaker"].get("labels", []), ""))
+        named = sorted((i for i in self.of("Person") if words & set(i.labels)), key=lambda i: str(i.iri))
+        if named:
+            named[0].classes = named[0].classes + ("Speaker",)
+            return named[0]
+        return self.add("speaker", "Speaker", x, y)
+
 
 def world_from_command(command: Command, types: TypeMap | None = None) -> World:
     """The world of ``command``'s semantic map, in the tcar vocabulary (no file; ``save(path)`` writes one)."""
@@ -149,7 +191,9 @@ def world_from_command(command: Command, types: TypeMap | None = None) -> World:
     rooms = b.of("Room") or [b.add("room", "Room")]
     robots = b.of("Robot")
     robot = robots[0] if robots else b.add("robot", "Robot", rooms[0].x, rooms[0].y)
-    b.add("speaker", "Speaker", robot.x, robot.y)
+    for ind in b.unmapped:  # no coordinates: where the robot is
+        ind.x, ind.y = robot.x, robot.y
+    b.speaker(robot.x, robot.y)
     places = [i for i in b.all if types.places & set(i.classes) and "Room" not in i.classes]
     if not places and b.of("Object"):
         places = [b.add("place", "Furniture", robot.x, robot.y)]
@@ -160,7 +204,7 @@ def world_from_command(command: Command, types: TypeMap | None = None) -> World:
         if "Room" in ind.classes:
             continue
         if "Object" in ind.classes:
-            graph.add((ind.iri, TCAR.at, ind.near(places).iri))
+            graph.add((ind.iri, TCAR.at, ind.near(p for p in places if p is not ind).iri))
             continue
         room = ind.near(rooms)
         graph.add((ind.iri, TCAR.inRoom, room.iri))

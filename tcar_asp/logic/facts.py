@@ -53,7 +53,7 @@ def words_of(text: str) -> list[str]:
 
 
 def ngrams(words: list[str], heads: set[str]) -> Iterator[tuple[str, int, int]]:
-    """Every contiguous n-gram, its length and whether it contains a head word.
+    """Every contiguous n-gram (also run together), its length and whether it contains a head word.
 
     With no head known (a reply typed in the dialogue), every n-gram counts as
     containing it, so the longest label match still wins.
@@ -63,6 +63,8 @@ def ngrams(words: list[str], heads: set[str]) -> Iterator[tuple[str, int, int]]:
             gram = words[i:j]
             has_head = not heads or any(w in heads for w in gram)
             yield " ".join(gram), j - i, int(has_head)
+            if j - i > 1:  # a compound written as one word ("cell phone" names a "cellphone")
+                yield "".join(gram), j - i, int(has_head)
 
 
 def _span_words(arg: Argument, parsed: ParsedInstruction) -> tuple[list[str], list[str]]:

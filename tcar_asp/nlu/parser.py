@@ -1,24 +1,27 @@
 """The frame-semantic parser: task types, their arguments, and argument types without tasks.
 
-Three CRFs as in the paper, plus one classifier:
+Three CRFs as in the paper, each helped by a classifier where the CRF alone
+was weakest on HuRIC:
 
 1. the task-type predictor tags the frame-evoking tokens (IOB over frame
-   names); its spans are kept, and
-2. each span's frame is then chosen by a classifier over the whole sentence
-   combined with the CRF's marginals, because the verb alone does not tell
-   "take it to me" (Bringing) from "take it from the table" (Taking);
-3. the argument extractor runs once per frame instance with features marking
+   names); each span's frame is then chosen by combining the CRF's marginals
+   with a classifier over the whole sentence, because the verb alone does not
+   tell "take it to me" (Bringing) from "take it from the table" (Taking);
+2. the argument extractor runs once per frame instance with features marking
    that target (the SRL setup), so each frame element belongs to one frame
-   even when a sentence has several;
-4. the argument-type predictor tags frame elements with no frame given, for
-   the dialogue strategy.
+   even when a sentence has several; it finds the spans, and a classifier
+   given the frame names their roles;
+3. the argument-type predictor does the same with no frame given (the
+   governing verb stands in for it), for the dialogue strategy.
+
+The classifiers are crfsuite models on one-item sequences (maximum entropy).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Sequence
 
 from ..corpus.model import Command
 from ..errors import InputError
@@ -26,7 +29,7 @@ from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
 from .gold import gold_frames, sentence_elements
 from .pipeline import doc_from_text, docs_from_words
-from .tagging import OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf
+from .tagging import DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf
 
 #: Alternatives below this probability are not worth offering to the logic program.
 MIN_ALTERNATIVE = 0.01
@@ -120,8 +123,6 @@ class Parser:
     def train(cls, commands: Sequence[Command], progress: bool = False, tune: bool = True,
               seed: int = 0) -> "Parser":
         """Train on the given commands in memory (no cache); c1/c2 tuned on these commands only."""
-        from .tagging import GRID
-
         commands = list(commands)
         if not commands:
             raise InputError("no training commands")
@@ -135,7 +136,7 @@ class Parser:
         def fit(xs, ys, groups):
             if tune:
                 return tune_crf(xs, ys, groups, seed=seed, tick=lambda: bar.update(1))
-            return fit_crf(xs, ys, *_default_c())
+            return fit_crf(xs, ys, *DEFAULT_C)
 
         task_y = [to_iob(len(d), [(f.start, f.end, f.name) for f in g]) for d, g in zip(docs, golds)]
         task_tagger = fit(bases, task_y, None)
@@ -293,12 +294,6 @@ class Parser:
                               lu_start=p.start, lu_end=p.end, alternatives=p.alternatives))
         return ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
                                  lemmas=[t.lemma_.lower() for t in doc])
-
-
-def _default_c() -> tuple[float, float]:
-    from .tagging import DEFAULT_C
-
-    return DEFAULT_C
 
 
 def _trimmed(doc, spans):

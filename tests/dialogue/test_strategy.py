@@ -86,3 +86,23 @@ def test_parser_weight_brings_in_the_parsers_alternatives():
                        parser_weight=0.5)
     assert _order(mixed.rank({"Goal"}, exclude=["Placing"], parser=parser)) == ["Motion", "Change_operational_state"]
     assert _order(mixed.rank({"Goal"}, exclude=["Motion"], parser=parser))[0] == "Change_operational_state"
+
+
+def test_soft_roles_shift_to_the_second_choice_once_its_only_frame_is_refused():
+    # one span, Entity (only frame A has it) likelier than Theme (frames B and C)
+    instances = ((("A", frozenset({"Entity"})),) * 5 + (("B", frozenset({"Theme"})),) * 3
+                 + (("C", frozenset({"Theme", "Goal"})),) * 1 + (("D", frozenset({"Goal"})),) * 4)
+    ranker = TaskRanker(instances, parser_weight=0.0, relax=False)
+    soft = [{"Entity": 0.8, "Theme": 0.2}]
+    assert _order(ranker.rank({"Entity"}, parser={}, soft=soft))[0] == "A"
+    after = ranker.rank({"Entity"}, exclude=["A"], parser={}, soft=soft)
+    # the hard path drops Entity and falls back to frequency (D first); the soft one keeps the Theme
+    assert _order(after) == ["B", "C"]
+    assert _order(TaskRanker(instances, parser_weight=0.0, relax=False, soft_roles=False)
+                  .rank({"Entity"}, exclude=["A"], parser={}))[0] == "D"
+
+
+def test_new_verbs_are_the_lexical_units_the_corpus_lacks():
+    ranker = default_ranker()
+    assert ranker.units and not ranker.is_new_verb(sorted(ranker.units)[:1])
+    assert ranker.is_new_verb(["zzz-not-a-verb"])

@@ -1,0 +1,140 @@
+"""What the parser knows beyond its best parse, for ranking task types: soft roles and frames at any verb.
+
+The paper's T' uses the argument-type predictor's best role per span.  On a
+novel verb that best role is often the one the verb's likeliest frame would
+give ("the book" of "grasp the book" is Manipulation's Entity, with Theme a
+close second); once that frame is refused, the second choice is the
+evidence that is left.  Likewise a verb the task tagger left untagged ("keep
+the same pace as he has") still has a frame distribution under the parser's
+frame classifier and CRF marginals.
+
+The parser has no public call for either yet (proposed: ``Parser.element_roles(doc)``
+and ``Parser.frames_at(doc, span)``); until it has, they are computed here
+from the CRF objects the parser exposes, and anything missing (a stand-in
+parser in tests) falls back to the hard argument types and no distribution.
+"""
+
+from __future__ import annotations
+
+from collections import Counter, defaultdict
+from functools import lru_cache
+from typing import Iterable, Mapping, Sequence
+
+#: Roles of a span kept in its soft distribution: the best few, each at least this likely.
+SOFT_ROLES = 3
+MIN_ROLE = 0.01
+#: Weight of the verb-free role counts of a span's head against the argument-type predictor's roles
+#: (chosen with ``tcar-asp eval dialogue --validate``; 0 turns them off).
+HEAD_WEIGHT = 0.5
+
+RoleDistribution = Mapping[str, float]
+
+
+def _doc(text: str):
+    from ..nlu.pipeline import doc_from_text
+
+    doc, _ = doc_from_text(text.strip())
+    return doc
+
+
+def _has(parser, *names: str) -> bool:
+    return all(hasattr(parser, n) for n in names)
+
+
+def head_roles(commands: Iterable) -> dict[str, Counter]:
+    """Role counts per lemma of a frame element's semantic head in the corpus, whatever the frame.
+
+    The argument-type predictor's roles depend on the verb ("the book" of
+    "grasp" is an Entity); what a head word usually is regardless of the
+    verb is the evidence left once the verb's frame has been refused.
+    """
+    out: dict[str, Counter] = defaultdict(Counter)
+    for c in commands:
+        lemma = {t.id: t.lemma.lower() for t in c.tokens}
+        for f in c.frames:
+            for e in f.elements:
+                head = e.head if e.head is not None else (e.tokens[-1] if e.tokens else None)
+                if head in lemma:
+                    out[lemma[head]][e.role] += 1
+    return dict(out)
+
+
+@lru_cache(maxsize=1)
+def corpus_head_roles() -> dict[str, Counter]:
+    from ..corpus import load_corpus
+
+    return head_roles(load_corpus())
+
+
+def role_distributions(parser, text: str, doc=None, heads: Mapping[str, Counter] | None = None,
+                       head_weight: float | None = None) -> list[dict[str, float]] | None:
+    """Per argument span of the argument-type predictor: its role distribution (best few, renormalised).
+
+    The predictor's distribution is mixed with the corpus role counts of the
+    span's head lemma (``heads``, the bundled corpus's by default) with weight
+    ``head_weight``.  None when the parser does not expose its argument-type CRFs.
+    """
+    heads = corpus_head_roles() if heads is None else heads
+    w = HEAD_WEIGHT if head_weight is None else head_weight
+    if not _has(parser, "type_tagger", "type_classifier"):
+        return None
+    from ..nlu import features as F
+    from ..nlu.parser import _trimmed
+    from ..nlu.tagging import from_iob
+
+    doc = doc if doc is not None else _doc(text)
+    if doc is None or not len(doc):
+        return []
+    base = F.token_features(doc)
+    spans = _trimmed(doc, from_iob(parser.type_tagger.tags(F.argument_type_features(doc, base))))
+    out = []
+    for s, e, _ in spans:
+        verb, _ = F.governing_verb(F.span_root(doc, s, e))
+        dist = parser.type_classifier.distribution(F.role_features(doc, base, s, e, (verb.i, verb.i + 1)))
+        counts = heads.get(base[F.semantic_head(doc, s, e)]["lemma"], Counter()) if w > 0 else Counter()
+        total = sum(counts.values())
+        if total:
+            dist = {r: (1 - w) * dist.get(r, 0.0) + w * counts[r] / total for r in set(dist) | set(counts)}
+        out.append(top_roles(dist))
+    return out
+
+
+def top_roles(dist: Mapping[str, float], k: int = SOFT_ROLES, floor: float = MIN_ROLE) -> dict[str, float]:
+    """The best ``k`` roles of at least ``floor`` (always the best one), renormalised."""
+    ranked = sorted(dist.items(), key=lambda kv: -kv[1])
+    kept = [ranked[0]] + [(r, p) for r, p in ranked[1:k] if p >= floor] if ranked else []
+    total = sum(p for _, p in kept) or 1.0
+    return {r: p / total for r, p in kept}
+
+
+def frames_at(parser, text: str, span: tuple[int, int] | None = None, doc=None) -> dict[str, float]:
+    """The parser's frame distribution at a verb the task tagger did not tag (the first verb by default).
+
+    The same mixture the parser uses for tagged spans (CRF marginals of the
+    span's frame labels, and the sentence classifier), without the tagger's
+    detection probability, since the span is known to evoke some task here.
+    """
+    if not _has(parser, "task_tagger", "frame_classifier"):
+        return {}
+    from ..nlu import features as F
+    from ..nlu.parser import _mix, _normalize
+    from ..nlu.tagging import OUTSIDE, span_probability
+
+    doc = doc if doc is not None else _doc(text)
+    if doc is None or not len(doc):
+        return {}
+    if span is None:
+        verbs = [t.i for t in doc if t.pos_ == "VERB"]
+        span = (verbs[0], verbs[0] + 1) if verbs else (0, 1)
+    base = F.token_features(doc)
+    marginals = parser.task_tagger.marginals(base)
+    labels = sorted({t[2:] for t in parser.task_tagger.crf.classes_ if t != OUTSIDE})
+    crf = _normalize({lab: span_probability(marginals, span[0], span[1], lab) for lab in labels})
+    clf = parser.frame_classifier.distribution(F.sentence_features(doc, base, span, [span]))
+    weight = getattr(parser, "classifier_weight", 0.5)
+    return dict(sorted(_mix(crf, clf, weight).items(), key=lambda kv: -kv[1]))
+
+
+def hard_roles(distributions: Sequence[RoleDistribution]) -> set[str]:
+    """The best role of every span: the paper's AT_P."""
+    return {max(d.items(), key=lambda kv: kv[1])[0] for d in distributions if d}
