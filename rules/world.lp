@@ -11,7 +11,7 @@
 %   confidence(K, Role, W)       the argument's confidence (permille)
 %   hint_ref(K, Role, E), hint_frame(K, Frame)   what the dialogue settled
 %   option(world_context), option(coreference)   the configuration
-% World facts: kb/fluents/*.rq (isa, label, in_room, connected, person_at, init(F)).
+% World facts: kb/fluents/*.rq (isa, label, name, in_room, connected, person_at, init(F)).
 % =============================================================================
 
 #program base.
@@ -89,7 +89,13 @@ cand0(K, F, S, E) :- ante_slot(K, F, S, K2, S2), chosen_value(K2, S2, E).
 resolved(K, F, S, K2) :- ante_slot(K, F, S, K2, _).
 
 % ---- which candidates fit: the slot's classes, then the rest of the instruction and the world ----
-ok_cand(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C).
+fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C).
+% the words are the primary name of some fitting candidate: those only
+by_name(K, F, S, E) :- fitting(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
+                       slot_ngram(K, F, S, W, N, 1), name(E, W).
+some_by_name(K, F, S) :- by_name(K, F, S, _).
+ok_cand(K, F, S, E) :- fitting(K, F, S, E), not some_by_name(K, F, S).
+ok_cand(K, F, S, E) :- by_name(K, F, S, _), by_name(K, F, S, E).
 some_ok(K, F, S) :- ok_cand(K, F, S, _).
 type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S).
 

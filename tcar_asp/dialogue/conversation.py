@@ -123,7 +123,8 @@ def understanding_for(parser: ParserLike, parsed: ParsedInstruction, ranker: Tas
     text = parsed.text.strip()
     doc = _analysis(text) if text else None
     roles = evidence.role_distributions(parser, text, doc) if text else None
-    verb_frames = evidence.frames_at(parser, text, doc=doc) if text and not parsed.tasks else {}
+    verb_frames = (evidence.frames_at(parser, text, _first_verb(doc), doc)
+                   if text and not parsed.tasks else {})
     return TaskUnderstanding(parsed, parser.argument_types(parsed.text) if text else [],
                              ranker or default_ranker(),
                              confidence_threshold() if threshold is None else threshold,

@@ -107,8 +107,8 @@ def top_roles(dist: Mapping[str, float], k: int = SOFT_ROLES, floor: float = MIN
     return {r: p / total for r, p in kept}
 
 
-def frames_at(parser, text: str, span: tuple[int, int] | None = None, doc=None) -> dict[str, float]:
-    """The parser's frame distribution at a verb the task tagger did not tag (the first verb by default).
+def frames_at(parser, text: str, span: tuple[int, int], doc=None) -> dict[str, float]:
+    """The parser's frame distribution at a verb (``span``) the task tagger did not tag.
 
     The same mixture the parser uses for tagged spans (CRF marginals of the
     span's frame labels, and the sentence classifier), without the tagger's
@@ -123,9 +123,6 @@ def frames_at(parser, text: str, span: tuple[int, int] | None = None, doc=None) 
     doc = doc if doc is not None else _doc(text)
     if doc is None or not len(doc):
         return {}
-    if span is None:
-        verbs = [t.i for t in doc if t.pos_ == "VERB"]
-        span = (verbs[0], verbs[0] + 1) if verbs else (0, 1)
     base = F.token_features(doc)
     marginals = parser.task_tagger.marginals(base)
     labels = sorted({t[2:] for t in parser.task_tagger.crf.classes_ if t != OUTSIDE})

@@ -76,7 +76,6 @@ def test_complete_commands_are_planned_without_questions(parser):
     assert _questions(parser, sample) == []
 
 
-@pytest.mark.xfail(reason="logic program: Motion with only a Direction asks for a Goal", strict=True)
 def test_a_bare_direction_needs_no_question(parser):
     sample = list(_sample(parser, keep=_only_a_direction))
     assert sample and _questions(parser, sample) == []

@@ -93,18 +93,27 @@ def test_placing_and_releasing(parser, house):
 # ---- the other acceptance cases ----
 
 def test_take_the_mug_and_bring_it_to_me(parser, house):
-    # the house has three mugs ("mug", and the red and blue ones also called "mug"): asked, then planned
+    # the house has three mugs, but only one is named "mug" (the red and blue ones are only also
+    # called so): the one named is meant, with no question
     parsed = parser.parse("take the mug and bring it to me")
-    out = solve(parsed, house)
+    out = solve_checked(parsed, house)
     assert parsed_frames(out) == ["Taking", "Bringing"]
-    assert out.status == "needs_input" and out.question.kind == "which"
-    assert W + "mug" in out.question.candidates
-    out = solve_checked(parsed, house, Hints(referents={(out.question.task, out.question.role): W + "mug"}))
-    assert out.status == "planned"
-    assert out.tasks[1].entities["Theme"] == W + "mug"
+    assert out.status == "planned" and out.question is None
+    assert out.tasks[0].entities["Theme"] == W + "mug" and out.tasks[1].entities["Theme"] == W + "mug"
     assert acts(out)[:2] == [("move", "kitchen_table"), ("pick", "mug", "kitchen_table")]
     assert acts(out)[-1] == ("hand", "mug", "user")
     assert fl("hasobject", "user", "mug") in out.final_state
+
+
+def test_a_phrase_naming_no_one_in_particular_asks_which(parser, house):
+    # "cup" is only an alternative label, of all three mugs: asked, then planned
+    parsed = parser.parse("take the cup and bring it to me")
+    out = solve(parsed, house)
+    assert out.status == "needs_input" and out.question.kind == "which"
+    assert {W + "mug", W + "red_mug", W + "blue_mug"} <= set(out.question.candidates)
+    out = solve_checked(parsed, house, Hints(referents={(out.question.task, out.question.role): W + "red_mug"}))
+    assert out.status == "planned" and out.tasks[1].entities["Theme"] == W + "red_mug"
+    assert acts(out)[-1] == ("hand", "red_mug", "user")
 
 
 def test_bring_me_the_coke_opens_the_closed_fridge(parser, house):
