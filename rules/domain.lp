@@ -27,8 +27,8 @@ isa(E, person)    :- isa(E, speaker).
 % Places the robot can be next to.
 place(P) :- isa(P, room).
 place(P) :- isa(P, furniture).
-place(P) :- isa(P, device).
-place(P) :- isa(P, openable).
+place(P) :- isa(P, device), not isa(P, object).
+place(P) :- isa(P, openable), not isa(P, object).
 place(P) :- isa(P, person).
 
 % Holders: where an object can be, besides the robot's hand.  Objects are put
@@ -41,8 +41,6 @@ support(H) :- isa(H, person).
 % The room of a place; a person is in the room they are in, or by the place they are at.
 room_of(R, R) :- isa(R, room).
 room_of(P, R) :- in_room(P, R), place(P), not isa(P, room).
-% a place that is also an object (a kettle) is in the room of what it is on
-room_of(P, R) :- place(P), isa(P, object), not in_room(P, _), init(hasobject(H, P)), H != P, in_room(H, R).
 room_of(H, R) :- isa(H, person), not in_room(H, _), person_at(H, P), P != H, in_room(P, R).
 room_of(H, R) :- isa(H, person), not in_room(H, _), person_at(H, R), isa(R, room).
 
@@ -66,10 +64,13 @@ action(move(P))        :- rel_place(P).
 action(pick(O, H))     :- rel_obj(O), rel_place(H), support(H).
 action(put(O, H))      :- rel_obj(O), rel_place(H), surface(H).
 action(hand(O, H))     :- rel_obj(O), rel_place(H), isa(H, person).
-action(open(D))        :- rel_place(D), isa(D, openable).
-action(close(D))       :- rel_place(D), isa(D, openable).
-action(switch_on(D))   :- rel_place(D), isa(D, device).
-action(switch_off(D))  :- rel_place(D), isa(D, device).
+% things one opens or switches: places, and objects (a bottle, a laptop) the robot is near
+rel_thing(X) :- rel_place(X).
+rel_thing(X) :- rel_obj(X).
+action(open(D))        :- rel_thing(D), isa(D, openable).
+action(close(D))       :- rel_thing(D), isa(D, openable).
+action(switch_on(D))   :- rel_thing(D), isa(D, device).
+action(switch_off(D))  :- rel_thing(D), isa(D, device).
 action(find(X))        :- rel_target(X).
 action(look_at(X))     :- rel_target(X).
 action(inspect(X))     :- rel_target(X).
@@ -101,10 +102,10 @@ poss(pick(O, H), t)    :- action(pick(O, H)), holds(at_robot(H), t-1), holds(has
 poss(put(O, H), t)     :- action(put(O, H)), holds(at_robot(H), t-1), holds(holds(O), t-1),
                           not closed_at(H, t-1).
 poss(hand(O, H), t)    :- action(hand(O, H)), holds(at_robot(H), t-1), holds(holds(O), t-1).
-poss(open(D), t)       :- action(open(D)), holds(at_robot(D), t-1), not holds(current_state(D, "open"), t-1).
-poss(close(D), t)      :- action(close(D)), holds(at_robot(D), t-1), holds(current_state(D, "open"), t-1).
-poss(switch_on(D), t)  :- action(switch_on(D)), holds(at_robot(D), t-1), not holds(current_state(D, "on"), t-1).
-poss(switch_off(D), t) :- action(switch_off(D)), holds(at_robot(D), t-1), holds(current_state(D, "on"), t-1).
+poss(open(D), t)       :- action(open(D)), near(D, t-1), not holds(current_state(D, "open"), t-1).
+poss(close(D), t)      :- action(close(D)), near(D, t-1), holds(current_state(D, "open"), t-1).
+poss(switch_on(D), t)  :- action(switch_on(D)), near(D, t-1), not holds(current_state(D, "on"), t-1).
+poss(switch_off(D), t) :- action(switch_off(D)), near(D, t-1), holds(current_state(D, "on"), t-1).
 poss(find(X), t)       :- action(find(X)), near(X, t-1).
 poss(look_at(X), t)    :- action(look_at(X)), near(X, t-1).
 poss(inspect(X), t)    :- action(inspect(X)), near(X, t-1).

@@ -5,6 +5,8 @@
 ; the ASP arguments are, in order, a subsequence of the PDDL parameters.
 ; Helper fluents that ASP derives instead of storing: handempty (no holds),
 ; accessible/inaccessible (an openable is open or not), not_on (a device is not on).
+; Opening and switching, like finding, need the robot near the thing: next to it
+; (__here), next to what it is on (__at) or holding it (__held).
 (define (domain tcar-home)
   (:requirements :strips)
   (:constants s_on s_off s_open s_closed)
@@ -35,26 +37,62 @@
     :precondition (and (is_object ?o) (is_person ?h) (at_robot ?h) (holds ?o))
     :effect (and (hasobject ?h ?o) (not (holds ?o)) (handempty)))
 
-  (:action open
+  (:action open__here
     :parameters (?d)
     :precondition (and (is_openable ?d) (at_robot ?d) (inaccessible ?d))
     :effect (and (accessible ?d) (not (inaccessible ?d))
                  (current_state ?d s_open) (not (current_state ?d s_closed))))
+  (:action open__at
+    :parameters (?d ?h)
+    :precondition (and (is_openable ?d) (at_robot ?h) (hasobject ?h ?d) (inaccessible ?d))
+    :effect (and (accessible ?d) (not (inaccessible ?d))
+                 (current_state ?d s_open) (not (current_state ?d s_closed))))
+  (:action open__held
+    :parameters (?d)
+    :precondition (and (is_openable ?d) (holds ?d) (inaccessible ?d))
+    :effect (and (accessible ?d) (not (inaccessible ?d))
+                 (current_state ?d s_open) (not (current_state ?d s_closed))))
 
-  (:action close
+  (:action close__here
     :parameters (?d)
     :precondition (and (is_openable ?d) (at_robot ?d) (accessible ?d))
     :effect (and (inaccessible ?d) (not (accessible ?d))
                  (current_state ?d s_closed) (not (current_state ?d s_open))))
+  (:action close__at
+    :parameters (?d ?h)
+    :precondition (and (is_openable ?d) (at_robot ?h) (hasobject ?h ?d) (accessible ?d))
+    :effect (and (inaccessible ?d) (not (accessible ?d))
+                 (current_state ?d s_closed) (not (current_state ?d s_open))))
+  (:action close__held
+    :parameters (?d)
+    :precondition (and (is_openable ?d) (holds ?d) (accessible ?d))
+    :effect (and (inaccessible ?d) (not (accessible ?d))
+                 (current_state ?d s_closed) (not (current_state ?d s_open))))
 
-  (:action switch_on
+  (:action switch_on__here
     :parameters (?d)
     :precondition (and (is_device ?d) (at_robot ?d) (not_on ?d))
     :effect (and (current_state ?d s_on) (not (current_state ?d s_off)) (not (not_on ?d))))
+  (:action switch_on__at
+    :parameters (?d ?h)
+    :precondition (and (is_device ?d) (at_robot ?h) (hasobject ?h ?d) (not_on ?d))
+    :effect (and (current_state ?d s_on) (not (current_state ?d s_off)) (not (not_on ?d))))
+  (:action switch_on__held
+    :parameters (?d)
+    :precondition (and (is_device ?d) (holds ?d) (not_on ?d))
+    :effect (and (current_state ?d s_on) (not (current_state ?d s_off)) (not (not_on ?d))))
 
-  (:action switch_off
+  (:action switch_off__here
     :parameters (?d)
     :precondition (and (is_device ?d) (at_robot ?d) (current_state ?d s_on))
+    :effect (and (current_state ?d s_off) (not (current_state ?d s_on)) (not_on ?d)))
+  (:action switch_off__at
+    :parameters (?d ?h)
+    :precondition (and (is_device ?d) (at_robot ?h) (hasobject ?h ?d) (current_state ?d s_on))
+    :effect (and (current_state ?d s_off) (not (current_state ?d s_on)) (not_on ?d)))
+  (:action switch_off__held
+    :parameters (?d)
+    :precondition (and (is_device ?d) (holds ?d) (current_state ?d s_on))
     :effect (and (current_state ?d s_off) (not (current_state ?d s_on)) (not_on ?d)))
 
   (:action find__here

@@ -8,7 +8,8 @@
 pronoun("it", thing).    pronoun("them", thing).   pronoun("one", thing).
 pronoun("this", thing).  pronoun("that", thing).   pronoun("these", thing).
 pronoun("those", thing). pronoun("its", thing).    pronoun("ones", thing).
-pronoun("there", place). pronoun("thither", place).
+pronoun("they", thing).  pronoun("which", thing).  pronoun("some", thing).
+pronoun("there", place). pronoun("thither", place). pronoun("where", place).
 pronoun("him", person).  pronoun("her", person).
 
 % Words for the speaker (the world labels the speaker "me" as well).

@@ -23,18 +23,18 @@ pddl_time(T) :- holds(_, T).
 pddl_fact(T, N, A) :- holds(F, T), pddl_of(F, N, A).
 pddl_fact(T, handempty, ()) :- pddl_time(T), not holding(T).
 pddl_fact(T, accessible, (H,)) :- pddl_time(T), rel_place(H), support(H), not isa(H, openable).
-pddl_fact(T, accessible, (H,)) :- pddl_time(T), rel_place(H), isa(H, openable), holds(current_state(H, "open"), T).
-pddl_fact(T, inaccessible, (H,)) :- pddl_time(T), rel_place(H), isa(H, openable),
+pddl_fact(T, accessible, (H,)) :- pddl_time(T), rel_thing(H), isa(H, openable), holds(current_state(H, "open"), T).
+pddl_fact(T, inaccessible, (H,)) :- pddl_time(T), rel_thing(H), isa(H, openable),
                                     not holds(current_state(H, "open"), T).
-pddl_fact(T, not_on, (D,)) :- pddl_time(T), rel_place(D), isa(D, device), not holds(current_state(D, "on"), T).
+pddl_fact(T, not_on, (D,)) :- pddl_time(T), rel_thing(D), isa(D, device), not holds(current_state(D, "on"), T).
 
 pddl_static(reach, (P, Q)) :- reach(P, Q).
 pddl_static(is_object, (O,)) :- rel_obj(O).
 pddl_static(is_support, (H,)) :- rel_place(H), support(H).
 pddl_static(is_surface, (H,)) :- rel_place(H), surface(H).
 pddl_static(is_person, (H,)) :- rel_place(H), isa(H, person).
-pddl_static(is_openable, (D,)) :- rel_place(D), isa(D, openable).
-pddl_static(is_device, (D,)) :- rel_place(D), isa(D, device).
+pddl_static(is_openable, (D,)) :- rel_thing(D), isa(D, openable).
+pddl_static(is_device, (D,)) :- rel_thing(D), isa(D, device).
 pddl_static(is_target, (X,)) :- rel_target(X).
 pddl_static(is_direction, (D,)) :- rel_direction(D).
 pddl_static(is_heading, (D,)) :- rel_heading(D).

@@ -103,8 +103,12 @@ answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
 category_item(K, E, C) :- chosen(K, "Being_in_category"), chosen_value(K, item, E), chosen_value(K, category, C).
 in_category(K) :- category_item(K, E, C), label(E, C).
 in_category(K) :- category_item(K, E, C), isa(E, Cl), class_word(C, Cl).
-answer(K, is_a, (e(E), w(C))) :- category_item(K, E, C), in_category(K).
-answer(K, is_not_a, (e(E), w(C))) :- category_item(K, E, C), not in_category(K).
+in_category(K) :- category_item(K, E, E).
+% the category said as words, or the name of the individual it is
+category_word(K, C) :- category_item(K, _, C), not label(C, _).
+category_word(K, W) :- category_item(K, _, C), label(C, _), W = #min { L : label(C, L) }.
+answer(K, is_a, (e(E), w(W))) :- category_item(K, E, _), in_category(K), category_word(K, W).
+answer(K, is_not_a, (e(E), w(W))) :- category_item(K, E, _), not in_category(K), category_word(K, W).
 
 % ---- how to name individuals the messages mention ----
 name_class(E, speaker) :- isa(E, speaker).

@@ -9,6 +9,7 @@
 %   slot_ok(Frame, Slot, Class)              an individual of Class may fill Slot
 %   slot_kind(Frame, Slot, thing|place|person)  what a pronoun in Slot may refer back to
 %   literal(Frame, Slot, Kind)               Slot holds a literal (language.lp literal_word/3)
+%   word_fallback(Frame, Slot)               Slot's head word is its value when it names no individual
 %   required(Frame, Slot)                    a plan needs Slot: missing -> a question
 %   instead(Frame, Slot, Other)              ... unless Other has a value ("go forward": no goal needed)
 %   infer_holder(Frame, Slot, Theme)         Slot is where the world has Theme (world context)
@@ -85,12 +86,14 @@ frame_kind("Motion", action).
 slot_role("Motion", goal, "Goal", 1).
 slot_role("Motion", goal, "Path", 2).
 slot_role("Motion", direction, "Direction", 1).
-slot_ok("Motion", goal, (room; furniture; device; openable; person)).
+slot_ok("Motion", goal, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", goal, (place; person)).
 literal("Motion", direction, direction).
 required("Motion", goal).
 instead("Motion", goal, direction).
-goal(K, "Motion", at_robot(G)) :- value(K, "Motion", goal, G).
+goal(K, "Motion", at_robot(G)) :- value(K, "Motion", goal, G), place(G).
+% "go to the poster": to where it is
+goal(K, "Motion", at_robot(H)) :- value(K, "Motion", goal, G), not place(G), init(hasobject(H, G)).
 % "go forward": a move in that direction
 goal(K, "Motion", done(moved, D)) :- value(K, "Motion", direction, D), not value(K, "Motion", goal, _).
 
@@ -98,10 +101,11 @@ goal(K, "Motion", done(moved, D)) :- value(K, "Motion", direction, D), not value
 frame_kind("Arriving", action).
 slot_role("Arriving", goal, "Goal", 1).
 slot_role("Arriving", goal, "Path", 2).
-slot_ok("Arriving", goal, (room; furniture; device; openable; person)).
+slot_ok("Arriving", goal, (room; furniture; device; openable; person; object)).
 slot_kind("Arriving", goal, place).
 required("Arriving", goal).
-goal(K, "Arriving", at_robot(G)) :- value(K, "Arriving", goal, G).
+goal(K, "Arriving", at_robot(G)) :- value(K, "Arriving", goal, G), place(G).
+goal(K, "Arriving", at_robot(H)) :- value(K, "Arriving", goal, G), not place(G), init(hasobject(H, G)).
 
 % ---- Change_operational_state(Device, Operational_state): near_device(device) -> current_state(device, state)
 frame_kind("Change_operational_state", action).
@@ -112,7 +116,7 @@ slot_kind("Change_operational_state", device, (thing; place)).
 literal("Change_operational_state", state, state).
 required("Change_operational_state", (device; state)).
 state_ok("Change_operational_state", ("on"; "off")).
-assume(K, "Change_operational_state", at_robot(D)) :- value(K, "Change_operational_state", device, D).
+assume(K, "Change_operational_state", at_robot(D)) :- value(K, "Change_operational_state", device, D), place(D).
 goal(K, "Change_operational_state", current_state(D, S)) :-
     value(K, "Change_operational_state", device, D), value(K, "Change_operational_state", state, S).
 
@@ -181,6 +185,7 @@ goal(K, "Locating", done(found, X)) :- value(K, "Locating", sought, X).
 % ---- Inspecting(Ground, Desired_state): {} -> done(inspected, ground)
 frame_kind("Inspecting", action).
 slot_role("Inspecting", ground, "Ground", 1).
+slot_role("Inspecting", ground, "Unwanted_entity", 2).
 slot_ok("Inspecting", ground, (room; furniture; device; openable; person; object)).
 slot_kind("Inspecting", ground, (place; thing)).
 required("Inspecting", ground).
@@ -226,8 +231,10 @@ required("Being_located", theme).
 frame_kind("Being_in_category", informational).
 slot_role("Being_in_category", item, "Item", 1).
 slot_role("Being_in_category", category, "Category", 1).
-literal("Being_in_category", category, words).
+% the category is an individual ("this is the bedroom") or, naming none, words ("is the mug an object?")
 slot_ok("Being_in_category", item, (object; person; furniture; device; openable; room)).
+slot_ok("Being_in_category", category, (object; person; furniture; device; openable; room)).
+word_fallback("Being_in_category", category).
 slot_kind("Being_in_category", item, (thing; person)).
 required("Being_in_category", (item; category)).
 infer_here("Being_in_category", item).

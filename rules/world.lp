@@ -116,12 +116,14 @@ cand(K, F, S, E) :- ok_cand(K, F, S, E), not best_fit(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
 val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
 ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
-nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _).
+nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S).
+word_value(K, F, S, W) :- word_fallback(F, S), lexical(K, F, S), not cand0(K, F, S, _), main_head(K, F, S, W).
 
 % ---- values, and what the world infers (use_world_context) ----
 value(K, F, S, E) :- val(K, F, S, E).
 value(K, F, S, V) :- lit_value(K, F, S, V).
 value(K, F, S, V) :- lu_value(K, F, S, V).
+value(K, F, S, W) :- word_value(K, F, S, W).
 spoken(K, F, S) :- fills(K, F, S, _), not pron(K, F, S, _).
 spoken(K, F, S) :- resolved(K, F, S, _).
 absent(K, F, S) :- rd(K, F), slot(F, S), not spoken(K, F, S).
@@ -238,4 +240,4 @@ rel_place(P) :- init_state(at_robot(P)).
 rel_fluent(at_robot(P)) :- init_state(at_robot(P)).
 rel_fluent(holds(O)) :- init_state(holds(O)).
 rel_fluent(hasobject(H, O)) :- init_state(hasobject(H, O)), rel_obj(O).
-rel_fluent(current_state(D, S)) :- init_state(current_state(D, S)), rel_place(D).
+rel_fluent(current_state(D, S)) :- init_state(current_state(D, S)), rel_thing(D).

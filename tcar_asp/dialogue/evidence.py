@@ -125,7 +125,7 @@ def frames_at(parser, text: str, span: tuple[int, int], doc=None) -> dict[str, f
         return {}
     base = F.token_features(doc)
     marginals = parser.task_tagger.marginals(base)
-    labels = sorted({t[2:] for t in parser.task_tagger.crf.classes_ if t != OUTSIDE})
+    labels = sorted({t[2:] for t in parser.task_tagger.labels if t != OUTSIDE})
     crf = _normalize({lab: span_probability(marginals, span[0], span[1], lab) for lab in labels})
     clf = parser.frame_classifier.distribution(F.sentence_features(doc, base, span, [span]))
     weight = getattr(parser, "classifier_weight", 0.5)

@@ -57,15 +57,15 @@ def format_table(report: dict, systems: Sequence[SystemConfig], groups: Sequence
         lines.append(f"== {PROTOCOL_LABELS.get(protocol, protocol)} ({how}) ==")
         lines.append(f"{'system':<11}{'group':<11}{'cmds':>5}{'tasks':>6}{'identified':>17}"
                      f"{'planned':>17}{'correct':>17}")
-        for sys in systems:
-            if sys.key not in per_system:
+        for system in systems:
+            if system.key not in per_system:
                 continue
             for g in (*groups, ALL):
-                c = per_system[sys.key].get(g)
+                c = per_system[system.key].get(g)
                 if not c or not c["tasks"]:
                     continue
                 cell = lambda k: f"{c[k]:>5} {pct(c[k], c['tasks']):>7}"  # noqa: E731
-                lines.append(f"{sys.label:<11}{g:<11}{c['commands']:>5}{c['tasks']:>6}    {cell('identified')}"
+                lines.append(f"{system.label:<11}{g:<11}{c['commands']:>5}{c['tasks']:>6}    {cell('identified')}"
                              f"    {cell('planned')}    {cell('correct')}")
             lines.append("")
         lines += _gains(per_system, systems)
@@ -108,21 +108,22 @@ def plot(report: dict, systems: Sequence[SystemConfig], groups: Sequence[str], p
     width = 0.8 / max(1, len(systems))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for ax, protocol in zip(axes[:, 0], protocols):
-        for n, sys in enumerate(systems):
-            if sys.key not in report[protocol]:
+        for n, system in enumerate(systems):
+            if system.key not in report[protocol]:
                 continue
-            rows = [report[protocol][sys.key].get(g, {}) for g in cols]
+            rows = [report[protocol][system.key].get(g, {}) for g in cols]
             xs = [i + (n - (len(systems) - 1) / 2) * width for i in range(len(cols))]
             share = lambda k: [100.0 * r.get(k, 0) / r["tasks"] if r.get("tasks") else 0 for r in rows]  # noqa: E731
             colour = colours[n % len(colours)]
             ax.bar(xs, share("planned"), width, color=colour, alpha=0.3)
-            ax.bar(xs, share("correct"), width, color=colour, label=sys.label)
+            ax.bar(xs, share("correct"), width, color=colour, label=system.label)
         ax.set_xticks(range(len(cols)), cols)
-        ax.set_ylim(0, 100)
+        ax.set_ylim(0, 112)
+        ax.set_yticks(range(0, 101, 20))
         ax.set_ylabel("% of tasks")
         ax.set_title(f"Correct plans (solid) and plans (light), {PROTOCOL_LABELS.get(protocol, protocol)}")
         ax.grid(axis="y", alpha=0.3)
-        ax.legend(loc="lower left", fontsize=8, ncol=len(systems))
+        ax.legend(loc="upper left", fontsize=8, ncol=len(systems), frameon=False)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=120)

@@ -196,7 +196,7 @@ class Parser:
         base = F.token_features(doc)
         marginals = self.task_tagger.marginals(base)
         spans = _unlabelled_spans(self.task_tagger.tags(base))
-        labels = sorted({t[2:] for t in self.task_tagger.crf.classes_ if t != OUTSIDE})
+        labels = sorted({t[2:] for t in self.task_tagger.labels if t != OUTSIDE})
         lemmas = [b["lemma"] for b in base]
         out = []
         for start, end in spans:

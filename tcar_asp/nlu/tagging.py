@@ -9,10 +9,9 @@ from __future__ import annotations
 
 import random
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
-import sklearn_crfsuite
 
 Span = tuple[int, int, str]  # start, end (exclusive), label
 OUTSIDE = "O"
@@ -71,27 +70,56 @@ def span_f1(gold: Sequence[Sequence[str]], predicted: Sequence[Sequence[str]]) -
 
 @dataclass
 class Tagger:
-    """A trained CRF and the regularization it was trained with."""
+    """A trained CRF (crfsuite's model bytes) and the regularization it was trained with.
 
-    crf: Any
+    Prediction goes straight to crfsuite's tagger, so loading a model does not
+    import scikit-learn (about 1.5 s of every cold start); sklearn-crfsuite is
+    needed only to train.
+    """
+
+    model: bytes
+    labels: tuple[str, ...]
     c1: float
     c2: float
+    _tagger: Any = field(default=None, init=False, repr=False, compare=False)
+
+    def __getstate__(self) -> dict:
+        return {"model": self.model, "labels": self.labels, "c1": self.c1, "c2": self.c2}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state, _tagger=None)
+
+    def _open(self):
+        if self._tagger is None:
+            import pycrfsuite
+
+            self._tagger = pycrfsuite.Tagger()
+            self._tagger.open_inmemory(self.model)
+        return self._tagger
 
     def tags(self, x: list[dict]) -> list[str]:
-        return list(self.crf.predict_single(x)) if x else []
+        return list(self._open().tag(x)) if x else []
 
     def marginals(self, x: list[dict]) -> list[dict[str, float]]:
-        return list(self.crf.predict_marginals_single(x)) if x else []
+        if not x:
+            return []
+        tagger = self._open()
+        tagger.set(x)
+        return [{y: tagger.marginal(y, i) for y in self.labels} for i in range(len(x))]
 
 
 def fit_crf(xs: list[list[dict]], ys: list[list[str]], c1: float, c2: float,
             iterations: int = MAX_ITERATIONS) -> Tagger:
+    import sklearn_crfsuite
+
     crf = sklearn_crfsuite.CRF(algorithm="lbfgs", c1=c1, c2=c2, max_iterations=iterations,
                                all_possible_transitions=True)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         crf.fit(xs, ys)
-    return Tagger(crf, c1, c2)
+    with open(crf.modelfile.name, "rb") as fh:
+        model = fh.read()
+    return Tagger(model, tuple(crf.classes_), c1, c2)
 
 
 def folds(n: int, k: int, seed: int, groups: Sequence[Any] | None = None) -> list[list[int]]:
