@@ -35,6 +35,7 @@ lu_state("Closure", "shut", "closed").
 lu_state("Closure", "lower", "closed").
 lu_state("Change_operational_state", "activate", "on").
 lu_state("Change_operational_state", "start", "on").
+lu_state("Change_operational_state", "restart", "on").
 lu_state("Change_operational_state", "deactivate", "off").
 lu_state("Change_operational_state", "stop", "off").
 lu_state("Change_operational_state", "shut", "off").

@@ -86,6 +86,7 @@ frame_kind("Motion", action).
 slot_role("Motion", goal, "Goal", 1).
 slot_role("Motion", goal, "Path", 2).
 slot_role("Motion", direction, "Direction", 1).
+slot_role("Motion", direction, "Area", 2).    % "move a little bit to the right"
 slot_ok("Motion", goal, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", goal, (place; person)).
 literal("Motion", direction, direction).

@@ -6,7 +6,7 @@ classes each type becomes and what the converter adds (a robot when the map
 has none, the speaker unless a person of the map bears a speaker label, a room when
 there is none); the relations come from
 geometry: objects are on or in the nearest piece of furniture, everything
-else is in the nearest room.  Words become lower-cased labels, since the
+else is in the nearest room (furniture one can carry, a chair, stands in it).  Words become lower-cased labels, since the
 planner grounds argument heads to individuals by label.  IRIs are
 ``https://w3id.org/tcar-asp/world/huric/<command id>#<atom>``: the same map
 always gives the same world.
@@ -46,6 +46,7 @@ class TypeMap:
     classes: dict[str, tuple[str, ...]]  # type key -> vocabulary class names
     flags: dict[str, str]  # "support"/"contain" -> the class a flagged listed type also gets
     add_grounded: bool  # add the atoms groundings name but the map lacks
+    words: dict[str, tuple[str, ...]]  # type key -> words for every individual of the type
     unlisted: dict[str, str]
     initial_state: tuple[tuple[str, str], ...]
     places: frozenset[str]
@@ -94,7 +95,8 @@ def type_map(path: Path | None = None) -> TypeMap:
         if not added.get(role, {}).get("atom"):
             raise ConfigError(f"{path}: [added.{role}] needs an atom")
     return TypeMap({k: tuple(v) for k, v in classes.items()}, flags,
-                   bool(data.get("grounded", {}).get("add", False)), unlisted, states, places, added, path)
+                   bool(data.get("grounded", {}).get("add", False)),
+                   {_key(t): tuple(ws) for t, ws in data.get("words", {}).items()}, unlisted, states, places, added, path)
 
 
 @dataclass
@@ -156,13 +158,15 @@ class _Builder:
             if not classes:
                 continue
             said = " ".join(words[i] for i in sorted(ids))
-            out.append(_Individual(self.ns[atom], classes, _labels([said, type_], type_)))
+            out.append(_Individual(self.ns[atom], classes,
+                                   _labels([said, type_, *self.types.words.get(_key(type_), ())], type_)))
             self.used.add(atom)
         return out
 
     def _entity(self, e: Entity) -> _Individual:
+        words = [*e.lexical_references, *self.types.words.get(_key(e.type), ())]
         return _Individual(self.ns[e.atom], self.types.classes_of(e),
-                           _labels(e.lexical_references, _labels([e.type], "thing")[0]), e.x, e.y)
+                           _labels(words, _labels([e.type], "thing")[0]), e.x, e.y)
 
     def add(self, role: str, cls: str, x: float = 0.0, y: float = 0.0) -> _Individual:
         spec = self.types.added[role]
@@ -171,8 +175,9 @@ class _Builder:
         self.all.append(ind)
         return ind
 
-    def of(self, cls: str) -> list[_Individual]:
-        return [i for i in self.all if cls in i.classes]
+    def of(self, cls: str, mapped: bool = False) -> list[_Individual]:
+        """Individuals of ``cls``; ``mapped``: only those with a place on the map (not added from groundings)."""
+        return [i for i in self.all if cls in i.classes and not (mapped and i in self.unmapped)]
 
     def speaker(self, x: float, y: float) -> _Individual:
         """The map's person bearing a speaker label (the first by atom), whom the groundings name; else one added."""
@@ -188,13 +193,15 @@ def world_from_command(command: Command, types: TypeMap | None = None) -> World:
     """The world of ``command``'s semantic map, in the tcar vocabulary (no file; ``save(path)`` writes one)."""
     types = types or type_map()
     b = _Builder(command, types)
-    rooms = b.of("Room") or [b.add("room", "Room")]
+    rooms = b.of("Room", mapped=True) or [b.add("room", "Room")]
     robots = b.of("Robot")
     robot = robots[0] if robots else b.add("robot", "Robot", rooms[0].x, rooms[0].y)
     for ind in b.unmapped:  # no coordinates: where the robot is
         ind.x, ind.y = robot.x, robot.y
     b.speaker(robot.x, robot.y)
-    places = [i for i in b.all if types.places & set(i.classes) and "Room" not in i.classes]
+    # furniture one can carry (a chair, a bin) holds things but is not where the map's objects are put
+    places = [i for i in b.all if types.places & set(i.classes) and not {"Room", "Object"} & set(i.classes)
+              and i not in b.unmapped]
     if not places and b.of("Object"):
         places = [b.add("place", "Furniture", robot.x, robot.y)]
     graph = new_graph({"w": str(b.ns)})
@@ -203,11 +210,14 @@ def world_from_command(command: Command, types: TypeMap | None = None) -> World:
         _describe(graph, ind, states)
         if "Room" in ind.classes:
             continue
-        if "Object" in ind.classes:
-            graph.add((ind.iri, TCAR.at, ind.near(p for p in places if p is not ind).iri))
+        carried_place = "Object" in ind.classes and types.places & set(ind.classes)
+        if "Object" in ind.classes and not carried_place:
+            graph.add((ind.iri, TCAR.at, ind.near(places).iri))
             continue
         room = ind.near(rooms)
         graph.add((ind.iri, TCAR.inRoom, room.iri))
+        if carried_place:  # a chair stands in its room
+            graph.add((ind.iri, TCAR.at, room.iri))
         if {"Robot", "Person", "Speaker"} & set(ind.classes):
             graph.add((ind.iri, TCAR.at, room.iri))
     prefixes = {"w": str(b.ns), **{p: str(DEFAULT_PREFIXES[p]) for p in ("tcar", "rdfs", "skos")}}

@@ -331,6 +331,14 @@ def role_features(doc, base: list[Features], start: int, end: int, anchor_span: 
         "anchor|const": f"{alemma}|{cdep}", "anchor|head": f"{alemma}|{lemmas[head]}",
         "first|head": f"{first}|{lemmas[head]}",
     }
+    if not frame:  # with no frame, the span's words and the verb's other dependents stand in for it
+        for k in range(start, end):
+            f[f"bow:{lemmas[k]}"] = 1.0
+        for ch in anchor.children:
+            if not start <= ch.i < end:
+                f[f"sibling:{ch.dep_}"] = 1.0
+        f["anchor|first|head"] = f"{alemma}|{first}|{lemmas[head]}"
+        f["anchor|root.dep"] = f"{alemma}|{root.dep_}"
     if start > 0:
         f["prev"] = lemmas[start - 1]
     if end < len(doc):
@@ -341,4 +349,47 @@ def role_features(doc, base: list[Features], start: int, end: int, anchor_span: 
             f[f"{fr}|{key}"] = f[key]
         f[f"{fr}|rel|first"] = f"{rel}|{first}"
         f[f"{fr}|rel|const"] = f"{rel}|{cdep}"
+    return f
+
+
+def phrase_boundaries(doc, anchor_span: tuple[int, int], start: int, end: int) -> list[int]:
+    """Tokens of start+1..end-1 that open another dependent of the predicate than the token before them."""
+    anchor = span_root(doc, *anchor_span)
+    out = []
+    for b in range(start + 1, end):
+        c = constituent(doc[b], anchor)
+        if c is not None and b == c.left_edge.i:
+            prev = constituent(doc[b - 1], anchor)
+            if prev is not None and prev.i != c.i:
+                out.append(b)
+    return out
+
+
+def boundary_features(doc, base: list[Features], b: int, anchor_span: tuple[int, int], frame: str) -> Features:
+    """Features of a point between two phrases of a predicate, for telling one argument from two.
+
+    "follow [me] [very fast]" and "bring [the book] [on the table in the kitchen]"
+    split where "take [the box on the table]" does not: what decides is the
+    frame, the two phrases' dependencies and first words, and what each
+    preposition attaches to.
+    """
+    lemmas = [x["lemma"] for x in base]
+    anchor = span_root(doc, *anchor_span)
+    left, right = constituent(doc[b - 1], anchor), constituent(doc[b], anchor)
+    alemma = " ".join(lemmas[anchor_span[0]:anchor_span[1]])
+    lfirst, rfirst = lemmas[left.left_edge.i], lemmas[b]
+    f: Features = {
+        "bias": 1.0, "deps": f"{left.dep_}>{right.dep_}", "l.first": lfirst, "r.first": rfirst,
+        "l.head": lemmas[left.i], "r.head": lemmas[right.i], "r.pos": doc[b].pos_, "l.last.pos": doc[b - 1].pos_,
+        "firsts": f"{lfirst}>{rfirst}", "deps|r.first": f"{left.dep_}>{right.dep_}|{rfirst}",
+        "frame": frame, "frame|deps": f"{frame}|{left.dep_}>{right.dep_}", "frame|r.first": f"{frame}|{rfirst}",
+        "frame|deps|r.first": f"{frame}|{left.dep_}>{right.dep_}|{rfirst}", "frame|l.first": f"{frame}|{lfirst}",
+        "anchor|r.first": f"{alemma}|{rfirst}", "anchor|deps": f"{alemma}|{left.dep_}>{right.dep_}",
+        "side": "before" if b <= anchor_span[0] else "after",
+        "l.len": _bucket(left.right_edge.i - left.left_edge.i + 1),
+        "r.len": _bucket(right.right_edge.i - right.left_edge.i + 1),
+    }
+    earlier = sum(1 for ch in anchor.children if ch.dep_ == right.dep_ and anchor.i < ch.i < right.i)
+    f["r.earlier_same"] = str(min(earlier, 2))
+    f["frame|r.first|earlier"] = f"{frame}|{rfirst}|{min(earlier, 2)}"
     return f

@@ -14,6 +14,11 @@ was weakest on HuRIC:
 3. the argument-type predictor does the same with no frame given (the
    governing verb stands in for it), for the dialogue strategy.
 
+Where the CRF's spans run over a point at which two dependents of the
+predicate meet (spaCy's subtrees), a boundary classifier mixed with the CRF
+decides whether the point cuts two arguments or lies inside one: the CRF
+alone tends to merge a second phrase into the object ("follow [me very fast]").
+
 The classifiers are crfsuite models on one-item sequences (maximum entropy).
 """
 
@@ -116,6 +121,8 @@ class Parser:
     roles: dict[str, frozenset[str]]  # the roles each frame takes in the training data
     classifier_weight: float = CLASSIFIER_WEIGHT
     info: dict = field(default_factory=dict)
+    boundary_classifier: Classifier | None = None  # one argument or two, where a predicate's phrases meet
+    type_boundary_classifier: Classifier | None = None  # the same with no frame given
 
     # --- training -----------------------------------------------------------------------------
 
@@ -157,6 +164,7 @@ class Parser:
                     ry.append(e.role)
                     roles.setdefault(frame.name, set()).add(e.role)
         frame_classifier = Classifier.fit(sx, sy)
+        boundary_classifier = _fit_boundaries(docs, bases, [[(f.lu, f.name, f.elements) for f in g] for g in golds])
         role_classifier = Classifier.fit(rx, ry)
         bar.update(1)
         kept = _segment_labels(ry)
@@ -170,6 +178,9 @@ class Parser:
             ty.append(_segments(len(doc), [(e.start, e.end, e.role) for e in elements], kept))
             for e in elements:
                 tx.append(F.role_features(doc, base, e.start, e.end, _anchor(doc, e.start, e.end)))
+        type_boundaries = _fit_boundaries(docs, bases, [[(_anchor(doc, el.start, el.end), "", [el, *_next(el, g)])
+                                                          for el in sentence_elements(g)]
+                                                         for doc, g in zip(docs, golds)])
         type_classifier = Classifier.fit(tx, [e.role for g in golds for e in sentence_elements(g)])
         type_tagger = fit([F.argument_type_features(d, b) for d, b in zip(docs, bases)], ty, None)
         bar.update(1)
@@ -178,7 +189,8 @@ class Parser:
                                                  "argument": [argument_tagger.c1, argument_tagger.c2],
                                                  "argument_type": [type_tagger.c1, type_tagger.c2]}}
         return cls(task_tagger, frame_classifier, argument_tagger, role_classifier, type_tagger,
-                   type_classifier, {k: frozenset(v) for k, v in roles.items()}, info=info)
+                   type_classifier, {k: frozenset(v) for k, v in roles.items()}, info=info,
+                   boundary_classifier=boundary_classifier, type_boundary_classifier=type_boundaries)
 
     @classmethod
     def load(cls, progress: bool = True) -> "Parser":
@@ -224,9 +236,10 @@ class Parser:
             return []
         marginals = self.argument_tagger.marginals(x)
         out = []
-        for s, e, label in spans:
+        for s, e, p_span in _resegmented(doc, base, spans, marginals, self.boundary_classifier,
+                                         lambda s, e: frame, name):
             role, p = self.role_classifier.best(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
-            out.append((s, e, role, p * span_probability(marginals, s, e, label)))
+            out.append((s, e, role, p * p_span))
         return out
 
     def element_spans(self, doc) -> list[tuple[int, int, str, float]]:
@@ -240,9 +253,10 @@ class Parser:
             return []
         marginals = self.type_tagger.marginals(x)
         out = []
-        for s, e, label in spans:
+        for s, e, p_span in _resegmented(doc, base, spans, marginals, self.type_boundary_classifier,
+                                         lambda s, e: _anchor(doc, s, e), ""):
             role, p = self.type_classifier.best(F.role_features(doc, base, s, e, _anchor(doc, s, e)))
-            out.append((s, e, role, p * span_probability(marginals, s, e, label)))
+            out.append((s, e, role, p * p_span))
         return out
 
     # --- public parsing -------------------------------------------------------------------------
@@ -294,6 +308,81 @@ class Parser:
                               lu_start=p.start, lu_end=p.end, alternatives=p.alternatives))
         return ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
                                  lemmas=[t.lemma_.lower() for t in doc])
+
+
+#: Weight of the boundary classifier against the argument tagger when deciding a cut between two phrases.
+BOUNDARY_WEIGHT = 0.5
+
+
+def _detected(marginals, start: int, end: int) -> float:
+    """Mean probability that the tokens of a span belong to some argument."""
+    return sum(1.0 - marginals[k].get(OUTSIDE, 0.0) for k in range(start, end)) / (end - start)
+
+
+def _fit_boundaries(docs, bases, instances) -> Classifier | None:
+    """Train the split/join classifier on the phrase boundaries inside gold arguments and between adjacent ones.
+
+    ``instances`` holds, per sentence, (predicate span, frame name, elements) triples.
+    """
+    xs, ys = [], []
+    for doc, base, sentence in zip(docs, bases, instances):
+        for lu, name, elements in sentence:
+            els = [el for el in elements if el.end <= lu[0] or el.start >= lu[1]]
+            for el in els[:1] if not name else els:
+                for b in F.phrase_boundaries(doc, lu, el.start, el.end):
+                    xs.append(F.boundary_features(doc, base, b, lu, name))
+                    ys.append("join")
+            for b in {el.start for el in els} & {el.end for el in els}:
+                if F.phrase_boundaries(doc, lu, b - 1, b + 1):
+                    xs.append(F.boundary_features(doc, base, b, lu, name))
+                    ys.append("split")
+    if len(set(ys)) < 2:
+        return None
+    return Classifier.fit(xs, ys)
+
+
+def _next(el, frames):
+    """The element that follows ``el`` right after it, if any (a pair the type predictor must cut between)."""
+    return [o for o in sentence_elements(frames) if o.start == el.end][:1]
+
+
+def _resegmented(doc, base, spans, marginals, classifier, anchor_of, name: str):
+    """The tagger's spans, cut or joined where two phrases of the predicate meet as the boundary classifier says.
+
+    Each run of adjacent spans keeps the tagger's cuts that are not between two
+    phrases of its predicate (``anchor_of`` the run); at those that are, a cut
+    is made where the classifier, mixed with the tagger's belief that an
+    argument begins there, puts one.
+    """
+    probs = {(s, e): span_probability(marginals, s, e, label) for s, e, label in spans}
+    if classifier is None:
+        return [(s, e, probs[(s, e)]) for s, e, _ in spans]
+    out, run = [], []
+    for s, e, _ in spans + [(-1, -1, "")]:
+        if run and s == run[-1][1]:
+            run.append((s, e))
+            continue
+        if run:
+            out += _recut(doc, base, run, probs, marginals, classifier, anchor_of(*run[0]), name)
+        run = [(s, e)]
+    return out
+
+
+def _recut(doc, base, run, probs, marginals, classifier, anchor, name):
+    start, end = run[0][0], run[-1][1]
+    cuts = {s for s, _ in run[1:]}
+    points = set(F.phrase_boundaries(doc, anchor, start, end))
+    keep = {c for c in cuts if c not in points}
+    for b in points:
+        clf = classifier.distribution(F.boundary_features(doc, base, b, anchor, name))
+        begin = sum(v for k, v in marginals[b].items() if k.startswith("B-"))
+        crf = begin / max(1.0 - marginals[b].get(OUTSIDE, 0.0), 1e-6)
+        if _mix({"split": crf, "join": 1.0 - crf}, clf, BOUNDARY_WEIGHT)["split"] > 0.5:
+            keep.add(b)
+    if keep == cuts:
+        return [(s, e, probs[(s, e)]) for s, e in run]
+    edges = [start, *sorted(keep), end]
+    return [(s, e, _detected(marginals, s, e)) for s, e in zip(edges, edges[1:])]
 
 
 def _trimmed(doc, spans):

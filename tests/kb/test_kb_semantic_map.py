@@ -37,7 +37,10 @@ def test_every_map_becomes_a_lawful_world(worlds):
             places = list(g.objects(o, TCAR.at))
             assert len(places) == 1, (cmd.id, o)
             kinds = set(g.objects(places[0], RDF.type))
-            assert kinds & {TCAR.Furniture, TCAR.Container}, (cmd.id, o, places[0])
+            if (o, RDF.type, TCAR.Furniture) in g:  # furniture one can carry stands in its room
+                assert kinds == {TCAR.Room} and (o, TCAR.inRoom, places[0]) in g, (cmd.id, o)
+            else:
+                assert kinds & {TCAR.Furniture, TCAR.Container}, (cmd.id, o, places[0])
         for s in set(g.subjects(TCAR.inRoom, None)):
             rooms = list(g.objects(s, TCAR.inRoom))
             assert len(rooms) == 1 and (rooms[0], RDF.type, TCAR.Room) in g, (cmd.id, s)
@@ -120,3 +123,18 @@ def test_converted_worlds_translate_into_facts(corpus):
         assert any(f.startswith("init(at_robot(") for f in facts), cmd.id
         for e in cmd.entities:
             assert f'label("{ns}{e.atom}","{e.lexical_references[0].replace("_", " ").lower()}")' in facts
+
+
+def test_flagged_holders_hold_and_the_maps_me_is_the_speaker():
+    mapping = type_map()
+    # a device HuRIC flags as containing things can also hold them; an object never becomes a holder
+    assert set(mapping.classes_of(entity("x", "Boiler", 0, 0, contain=True))) == {"Device", "Furniture"}
+    assert mapping.classes_of(entity("x", "Radio", 0, 0)) == ("Device",)
+    assert "Furniture" not in mapping.classes_of(entity("x", "Cup", 0, 0, contain=True))
+    world = world_from_command(command([
+        entity("kitchen_1", "Kitchen", 0, 0), entity("table_1", "Table", 1, 1, support=True),
+        entity("anna_1", "Person", 5, 5, ["person", "anna"]), entity("me_1", "Person", 2, 2, ["person", "me"]),
+    ], "t3"))
+    g, w = world.graph, world.prefixes["w"]
+    assert set(g.subjects(RDF.type, TCAR.Speaker)) == {URIRef(w + "me_1")}
+    assert (URIRef(w + "speaker"), None, None) not in g  # no second speaker added

@@ -47,7 +47,7 @@ def parsed_frames(out) -> list[str]:
 
 # ---- one task of each supported frame, on the bundled house ----
 
-SINGLE = [  # instruction, frame, plan, a fluent true afterwards (None: a marker action only)
+SINGLE = [  # instruction, frame, plan (or the equally short plans), a fluent true afterwards (None: a marker action only)
     ("Take the red mug.", "Taking", [("move", "kitchen"), ("move", "dining_table"), ("pick", "red_mug", "dining_table")],
      fl("holds", "red_mug")),
     ("Bring me the book.", "Bringing", [("move", "coffee_table"), ("pick", "book", "coffee_table"), ("move", "user"),
@@ -58,8 +58,11 @@ SINGLE = [  # instruction, frame, plan, a fluent true afterwards (None: a marker
     ("Open the fridge.", "Closure", [("move", "fridge"), ("open", "fridge")], fl("current_state", "fridge", "open")),
     ("Close the bedroom door.", "Closure", [("move", "bedroom_door"), ("close", "bedroom_door")],
      fl("current_state", "bedroom_door", "closed")),
-    ("Give the remote to Alice.", "Giving", [("move", "sofa"), ("pick", "remote", "sofa"), ("move", "dining_room"),
-                                             ("move", "alice"), ("hand", "remote", "alice")],
+    # the living room and the kitchen are linked both through the dining room and through the
+    # hallway: either shortest route
+    ("Give the remote to Alice.", "Giving", [[("move", "sofa"), ("pick", "remote", "sofa"), ("move", room),
+                                              ("move", "alice"), ("hand", "remote", "alice")]
+                                             for room in ("dining_room", "hallway")],
      fl("hasobject", "alice", "remote")),
     ("Grasp the apple.", "Manipulation", [("move", "counter"), ("pick", "apple", "counter")], fl("holds", "apple")),
     ("Find the keys.", "Locating", [("move", "nightstand"), ("find", "keys")], fl("at_robot", "nightstand")),
@@ -75,7 +78,7 @@ def test_single_task_of_each_frame(parser, house, text, frame, plan, fluent):
     out = solve(parser.parse(text), house)
     assert parsed_frames(out) == [frame]
     assert out.status == "planned", (out.explanation, out.question)
-    assert acts(out) == plan
+    assert acts(out) in plan if isinstance(plan[0], list) else acts(out) == plan
     if fluent:
         assert fluent in out.final_state
 
