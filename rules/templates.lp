@@ -10,6 +10,7 @@
 %   slot_kind(Frame, Slot, thing|place|person)  what a pronoun in Slot may refer back to
 %   literal(Frame, Slot, Kind)               Slot holds a literal (language.lp literal_word/3)
 %   word_fallback(Frame, Slot)               Slot's head word is its value when it names no individual
+%   room_last(Frame, Slot)                   a room said with a place in it means the place ("the bathroom sink")
 %   required(Frame, Slot)                    a plan needs Slot: missing -> a question
 %   instead(Frame, Slot, Other)              ... unless Other has a value ("go forward": no goal needed)
 %   infer_holder(Frame, Slot, Theme)         Slot is where the world has Theme (world context)
@@ -75,6 +76,7 @@ slot_role("Placing", theme, "Theme", 1).
 slot_role("Placing", goal, "Goal", 1).
 slot_ok("Placing", theme, object).
 slot_ok("Placing", goal, (furniture; room)).
+room_last("Placing", goal).
 slot_kind("Placing", theme, thing).
 slot_kind("Placing", goal, place).
 required("Placing", (theme; goal)).
@@ -154,6 +156,7 @@ slot_role("Releasing", theme, "Theme", 1).
 slot_role("Releasing", goal, "Goal", 1).
 slot_ok("Releasing", theme, object).
 slot_ok("Releasing", goal, (furniture; room)).
+room_last("Releasing", goal).
 slot_kind("Releasing", theme, thing).
 slot_kind("Releasing", goal, place).
 required("Releasing", theme).

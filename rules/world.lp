@@ -61,9 +61,10 @@ lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _
 match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W).
 best_match(K, F, S, N) :- match(K, F, S, _, _), N = #max { N2 : match(K, F, S, _, N2) }.
 cand0(K, F, S, E) :- match(K, F, S, E, N), best_match(K, F, S, N), not in_room_side(K, F, S).
-% the head names only a room and other words a place in it that suits the slot ("the bathroom
-% sink"): that place
-room_head(K, F, S) :- best_match(K, F, S, N), #count { E : match(K, F, S, E, N), not isa(E, room) } = 0.
+% the head names only a room and other words a place in it that suits the slot ("put it on the
+% bathroom sink"), in a slot where a room is the rarer reading (templates.lp room_last/2): that place
+room_head(K, F, S) :- room_last(F, S), best_match(K, F, S, N),
+                      #count { E : match(K, F, S, E, N), not isa(E, room) } = 0.
 in_room_match(K, F, S, E, N) :- room_head(K, F, S), slot_ngram(K, F, S, W, N, 0), label(E, W), not isa(E, room),
                                 slot_ok(F, S, C), isa(E, C), in_room(E, R), match(K, F, S, R, _).
 in_room_side(K, F, S) :- in_room_match(K, F, S, _, _).

@@ -195,6 +195,8 @@ def classify(command: Command, ti: int, g: Task, kind: str, identified: bool, pl
         return MISPARSE, f"arguments: {', '.join(diffs)} -> {outcome.status} but wrong"
     if not planned:
         return NO_PLAN, f"status {outcome.status}"
+    if kind == "informational":
+        return WRONG_PLAN, f"{outcome.status} about other individuals than the annotation's"
     return WRONG_PLAN, _goal_difference(ti, g, run, gold_run)
 
 

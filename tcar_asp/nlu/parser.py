@@ -12,12 +12,11 @@ was weakest on HuRIC:
    even when a sentence has several; it finds the spans, and a classifier
    given the frame names their roles;
 3. the argument-type predictor does the same with no frame given (the
-   governing verb stands in for it), for the dialogue strategy.
-
-Where the CRF's spans run over a point at which two dependents of the
-predicate meet (spaCy's subtrees), a boundary classifier mixed with the CRF
-decides whether the point cuts two arguments or lies inside one: the CRF
-alone tends to merge a second phrase into the object ("follow [me very fast]").
+   governing verb stands in for it), for the dialogue strategy; where its
+   spans run over a point at which two dependents of the verb meet (spaCy's
+   subtrees), a boundary classifier mixed with the CRF decides whether the
+   point cuts two arguments or lies inside one, since the CRF alone tends to
+   merge a second phrase into the object ("follow [me very fast]").
 
 The classifiers are crfsuite models on one-item sequences (maximum entropy).
 """
@@ -121,8 +120,7 @@ class Parser:
     roles: dict[str, frozenset[str]]  # the roles each frame takes in the training data
     classifier_weight: float = CLASSIFIER_WEIGHT
     info: dict = field(default_factory=dict)
-    boundary_classifier: Classifier | None = None  # one argument or two, where a predicate's phrases meet
-    type_boundary_classifier: Classifier | None = None  # the same with no frame given
+    type_boundary_classifier: Classifier | None = None  # one argument type or two, where a verb's phrases meet
 
     # --- training -----------------------------------------------------------------------------
 
@@ -164,7 +162,6 @@ class Parser:
                     ry.append(e.role)
                     roles.setdefault(frame.name, set()).add(e.role)
         frame_classifier = Classifier.fit(sx, sy)
-        boundary_classifier = _fit_boundaries(docs, bases, [[(f.lu, f.name, f.elements) for f in g] for g in golds])
         role_classifier = Classifier.fit(rx, ry)
         bar.update(1)
         kept = _segment_labels(ry)
@@ -190,7 +187,7 @@ class Parser:
                                                  "argument_type": [type_tagger.c1, type_tagger.c2]}}
         return cls(task_tagger, frame_classifier, argument_tagger, role_classifier, type_tagger,
                    type_classifier, {k: frozenset(v) for k, v in roles.items()}, info=info,
-                   boundary_classifier=boundary_classifier, type_boundary_classifier=type_boundaries)
+                   type_boundary_classifier=type_boundaries)
 
     @classmethod
     def load(cls, progress: bool = True) -> "Parser":
@@ -236,10 +233,9 @@ class Parser:
             return []
         marginals = self.argument_tagger.marginals(x)
         out = []
-        for s, e, p_span in _resegmented(doc, base, spans, marginals, self.boundary_classifier,
-                                         lambda s, e: frame, name):
+        for s, e, label in spans:
             role, p = self.role_classifier.best(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
-            out.append((s, e, role, p * p_span))
+            out.append((s, e, role, p * span_probability(marginals, s, e, label)))
         return out
 
     def element_spans(self, doc) -> list[tuple[int, int, str, float]]:
@@ -310,7 +306,7 @@ class Parser:
                                  lemmas=[t.lemma_.lower() for t in doc])
 
 
-#: Weight of the boundary classifier against the argument tagger when deciding a cut between two phrases.
+#: Weight of the boundary classifier against the argument-type tagger when deciding a cut between two phrases.
 BOUNDARY_WEIGHT = 0.5
 
 
@@ -322,7 +318,10 @@ def _detected(marginals, start: int, end: int) -> float:
 def _fit_boundaries(docs, bases, instances) -> Classifier | None:
     """Train the split/join classifier on the phrase boundaries inside gold arguments and between adjacent ones.
 
-    ``instances`` holds, per sentence, (predicate span, frame name, elements) triples.
+    ``instances`` holds, per sentence, (predicate span, frame name, elements)
+    triples; with no frame name only the first element is looked inside (the
+    second is there to give the cut after it).  Tried on the argument
+    extractor too (with its frames), it did not improve 10-fold CV there.
     """
     xs, ys = [], []
     for doc, base, sentence in zip(docs, bases, instances):

@@ -184,3 +184,14 @@ def test_a_chair_is_furniture_one_can_carry():
     out = solve_checked(I("put the pen on the chair", ("Placing", "put", {
         "Theme": ("the pen", "pen"), "Goal": ("on the chair", "chair")})), world)
     assert out.status == "planned" and acts(out)[-1] == ("put", "pen_1", "chair_1")
+
+
+def test_a_room_said_before_a_place_in_it_means_the_place(world):
+    # a parser's head "kitchen" in "on the kitchen table": the table, for a place to put things
+    out = solve_checked(I("put the pen on the kitchen table", ("Placing", "put", {
+        "Theme": ("the pen", "pen"), "Goal": ("on the kitchen table", "kitchen")})), world)
+    assert out.status == "planned" and acts(out)[-1] == ("put", "pen_1", "table_1")
+    # where a room is as good a reading, the room said stays the room
+    out = solve_checked(I("go to the kitchen table", ("Motion", "go", {"Goal": ("to the kitchen table", "kitchen")})),
+                        world)
+    assert out.status == "planned" and out.tasks[0].entities["Goal"] == NS + "kitchen_1"

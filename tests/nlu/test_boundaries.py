@@ -58,9 +58,8 @@ def test_adjacent_spans_are_joined_when_the_classifier_says_one_argument():
     assert [(s, e) for s, e, _ in untouched] == [(1, 2), (2, 4)]
 
 
-def test_the_trained_parser_has_both_boundary_classifiers(parser):
+def test_the_trained_parser_cuts_argument_types_with_its_boundary_classifier(parser):
     doc = _doc("follow the woman slowly")
     base = F.token_features(doc)
-    for clf, name in ((parser.boundary_classifier, "Cotheme"), (parser.type_boundary_classifier, "")):
-        dist = clf.distribution(F.boundary_features(doc, base, 3, (0, 1), name))
-        assert set(dist) == {"split", "join"} and abs(sum(dist.values()) - 1.0) < 1e-6
+    dist = parser.type_boundary_classifier.distribution(F.boundary_features(doc, base, 3, (0, 1), ""))
+    assert set(dist) == {"split", "join"} and abs(sum(dist.values()) - 1.0) < 1e-6
