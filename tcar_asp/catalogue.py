@@ -7,7 +7,7 @@ robot-facing wording live, so the engine stays free of domain words.
 from __future__ import annotations
 
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import Any

@@ -7,13 +7,12 @@ from __future__ import annotations
 
 import gzip
 import json
-import os
-import tempfile
 from functools import lru_cache
 from pathlib import Path
 from typing import Iterable
 
 from .. import config
+from ..atomic import write_atomic
 from ..errors import InputError
 from .model import Command
 
@@ -22,22 +21,9 @@ def write_corpus(commands: Iterable[Command], path: Path | None = None) -> int:
     """Write the records atomically; returns how many were written."""
     path = path or config.corpus_file()
     path.parent.mkdir(parents=True, exist_ok=True)
-    n = 0
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".corpus-", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as raw:
-            with gzip.GzipFile(fileobj=raw, mode="wb", mtime=0) as gz:
-                for cmd in commands:
-                    gz.write((json.dumps(cmd.to_record(), separators=(",", ":"), ensure_ascii=False) + "\n").encode())
-                    n += 1
-            raw.flush()
-            os.fsync(raw.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return n
+    lines = [json.dumps(cmd.to_record(), separators=(",", ":"), ensure_ascii=False) + "\n" for cmd in commands]
+    write_atomic(path, gzip.compress("".join(lines).encode(), mtime=0))
+    return len(lines)
 
 
 @lru_cache(maxsize=4)

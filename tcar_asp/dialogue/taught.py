@@ -24,7 +24,7 @@ import clingo
 
 from .. import config
 from ..errors import ConfigError
-from ..kb.atomic import write_atomic
+from ..atomic import write_atomic
 from ..tasks import Task
 from .answers import normalise
 from .templates import section

@@ -11,10 +11,8 @@ Each command is parsed once per protocol; all systems reuse that parse.
 from __future__ import annotations
 
 import hashlib
-import os
 import pickle
 import random
-import tempfile
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +20,7 @@ from typing import Sequence
 
 from tqdm import tqdm
 
+from ..atomic import write_atomic
 from ..corpus.model import Command
 from ..tasks import ParsedInstruction
 
@@ -117,13 +116,4 @@ def _read_cache(path: Path) -> dict[str, ParsedInstruction]:
 def _write_cache(path: Path, parses: dict[str, ParsedInstruction]) -> None:
     """Atomically: a run stopped half-way leaves the previous file whole."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".parses-", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            pickle.dump(parses, fh)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, pickle.dumps(parses))

@@ -23,7 +23,7 @@ from rdflib.plugins.stores.memory import Memory
 
 from .. import config
 from ..errors import InputError
-from .atomic import write_atomic
+from ..atomic import write_atomic
 from .laws import Change, settle
 from .view import Triple, View, default_prefixes, make_view, paused_gc
 

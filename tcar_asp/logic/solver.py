@@ -20,7 +20,6 @@ from typing import Sequence
 import clingo
 from clingo import ast
 
-from .. import config
 from ..errors import ConfigError, TcarError
 from ..kb.world import World
 from ..outcome import Hints, Outcome, Question

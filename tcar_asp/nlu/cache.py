@@ -9,13 +9,12 @@ atomically and a lock file keeps two processes from training at once.
 from __future__ import annotations
 
 import hashlib
-import os
 import pickle
 import sys
-import tempfile
 from pathlib import Path
 
 from .. import config
+from ..atomic import write_atomic
 from ..errors import ConfigError
 
 NLU_DIR = Path(__file__).resolve().parent
@@ -39,16 +38,7 @@ def model_path(key: str | None = None) -> Path:
 
 def save(parser, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".parser-", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            pickle.dump(parser, fh, protocol=pickle.HIGHEST_PROTOCOL)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, pickle.dumps(parser, protocol=pickle.HIGHEST_PROTOCOL))
 
 
 def _read(path: Path):

@@ -65,7 +65,9 @@ def test_chat_in_a_real_terminal(tmp_path):
     session = f"tcar-chat-test-{os.getpid()}"
     env = (f"TCAR_ASP_CHAT_HISTORY={shlex.quote(str(tmp_path / 'history'))} "
            f"TCAR_ASP_USER_RULES={shlex.quote(str(tmp_path / 'rules'))}")
-    command = f"env {env} {shlex.quote(shutil.which('tcar-asp'))} chat --world {shlex.quote(str(world))}"
+    chat = f"env {env} {shlex.quote(shutil.which('tcar-asp'))} chat --world {shlex.quote(str(world))}"
+    # Keep the pane open a while after chat exits, so its last words can still be read.
+    command = f"sh -c {shlex.quote(chat + '; sleep 30')}"
     tmux = shutil.which("tmux")
 
     def screen() -> str:

@@ -14,7 +14,7 @@ import rdflib
 from rdflib import Literal, URIRef
 from rdflib.compare import isomorphic
 
-from tcar_asp.kb.atomic import write_atomic
+from tcar_asp.atomic import write_atomic
 from tcar_asp.kb.world import TCAR, load_world
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "kb"
