@@ -74,7 +74,7 @@ def timed(fn, repeat: int) -> tuple[float, object]:
 
 def grow(world, n: int, seed: int = 0):
     rng = random.Random(seed)
-    furniture = [s for s in world.graph.subjects(RDF.type, TCAR.Furniture)]
+    furniture = sorted(world.graph.subjects(RDF.type, TCAR.Furniture))
     for i in range(n):
         o = HOUSE[f"bench_thing{i}"]
         world.graph.add((o, RDF.type, TCAR.Object))

@@ -32,7 +32,6 @@ import argparse
 import datetime
 import os
 import platform
-import random
 import statistics
 import subprocess
 import sys
@@ -41,7 +40,7 @@ import time
 from collections import Counter
 from pathlib import Path
 
-from rdflib import RDF, RDFS, Literal, Namespace
+from rdflib import Namespace
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests" / "logic"))
@@ -50,6 +49,9 @@ from build import EXAMPLE_WORLD, instruction as I  # noqa: E402
 from tcar_asp.kb.world import load_world  # noqa: E402
 from tcar_asp.logic import pddl  # noqa: E402
 from tcar_asp.logic.solver import solve  # noqa: E402
+
+sys.path.insert(0, str(HERE))
+from logic_bench import grow, timed  # noqa: E402  (one way to grow a world and time a call)
 
 TCAR = Namespace("https://w3id.org/tcar-asp/vocab#")
 HOUSE = Namespace("https://w3id.org/tcar-asp/world/house#")
@@ -151,27 +153,6 @@ def cold(out: Report, runs: int) -> None:
     out("|---|---|---|---|---|---|")
     out(f"| {runs} | {statistics.median(times):.2f} | {min(times):.2f} | {max(times):.2f} | "
         f"{sorted(codes)} | <= 2.5 s |")
-
-
-def grow(world, n: int, seed: int = 0):
-    rng = random.Random(seed)
-    furniture = sorted(world.graph.subjects(RDF.type, TCAR.Furniture))
-    for i in range(n):
-        o = HOUSE[f"bench_thing{i}"]
-        world.graph.add((o, RDF.type, TCAR.Object))
-        world.graph.add((o, RDFS.label, Literal(f"thing{i}")))
-        world.graph.add((o, TCAR.at, rng.choice(furniture)))
-    return world
-
-
-def timed(fn, repeat: int) -> tuple[float, object]:
-    result = fn()  # warm-up
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        result = fn()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times), result
 
 
 def _fd(problem, alias: str = "lama-first"):
