@@ -20,6 +20,8 @@ parts, never about what the rules mean.
 
 from __future__ import annotations
 
+import hashlib
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
@@ -28,7 +30,8 @@ import clingo
 from clingo import ast
 
 from .. import config
-from ..errors import ConfigError
+from ..atomic import write_atomic
+from ..errors import ConfigError, TcarError
 from ..kb.fluents import world_facts
 from ..kb.world import World
 from . import plans
@@ -72,10 +75,37 @@ def program(files: Sequence[Path]) -> Program:
         statements = _parse(files)
         blocks = _Blocks()
         statements = [out for s in statements for out in blocks.program(s)]
-        static, dynamic, preds = _split(statements)
+        moved, preds = _remembered_split(files, statements)
+        static = [ast.Program(_LOC, "base", [])] + [statements[i] for i in sorted(moved)]
+        dynamic = [st for i, st in enumerate(statements) if i not in moved]
         _PROGRAMS.clear()
         _PROGRAMS[stamp] = Program(stamp, dynamic, static, preds)
     return _PROGRAMS[stamp]
+
+
+def _remembered_split(files: Sequence[Path], statements: list) -> tuple[set[int], frozenset[Signature]]:
+    """The static/dynamic split, kept in the cache folder per version of the rules and of this code.
+
+    The dependency analysis walks every rule in Python (about 0.4 s); a cold
+    ``tcar-asp solve`` reads its answer instead.
+    """
+    digest = hashlib.sha256(Path(__file__).read_bytes())
+    digest.update(repr(sorted(INPUT_PREDICATES)).encode())
+    for path in files:
+        digest.update(str(path).encode() + b"\0" + path.read_bytes() + b"\0")
+    cached = config.cache_dir() / "rules" / f"split-{digest.hexdigest()[:20]}.json"
+    try:
+        data = json.loads(cached.read_text())
+        return set(data["static"]), frozenset((n, a) for n, a in data["predicates"])
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
+    moved, preds = _split(statements)
+    try:
+        cached.parent.mkdir(parents=True, exist_ok=True)
+        write_atomic(cached, json.dumps({"static": sorted(moved), "predicates": sorted(preds)}).encode())
+    except (OSError, TcarError):
+        pass  # a read-only cache only costs the analysis next time
+    return moved, preds
 
 
 def _parse(files: Sequence[Path]) -> list:
@@ -117,8 +147,8 @@ def _atoms(nodes: Iterable[ast.AST]) -> tuple[set[Signature], bool]:
     return collect.found, collect.opaque
 
 
-def _split(statements: list) -> tuple[list, list, frozenset[Signature]]:
-    """(static base rules, the other statements, the static predicates).
+def _split(statements: list) -> tuple[set[int], frozenset[Signature]]:
+    """(indices of the static base rules, the static predicates).
 
     A predicate is static when every rule defining it is a normal base rule whose
     body uses static predicates only; the instruction's facts (facts.py) and
@@ -157,9 +187,7 @@ def _split(statements: list) -> tuple[list, list, frozenset[Signature]]:
                 changed = True
     moved = {i for i, head, _ in rules if head not in dynamic}
     static_preds = frozenset(head for _i, head, _ in rules if head not in dynamic)
-    static = [ast.Program(_LOC, "base", [])] + [statements[i] for i in sorted(moved)]
-    rest = [s for i, s in enumerate(statements) if i not in moved]
-    return static, rest, static_preds
+    return moved, static_preds
 
 
 # ---- parts over blocks of steps ----
