@@ -106,11 +106,67 @@ def world_rows(world: "World", directory: Path | None = None) -> dict[str, tuple
     return {mp.name: _select(view, mp) for mp in mappings(directory)}
 
 
+class _Builder:
+    """Makes clingo symbols through clingo's C API, reusing one argument buffer.
+
+    A world of 10,000 objects is about 75,000 symbols, and clingo's Python
+    constructors spend most of their time allocating a fresh C buffer for each
+    one; calling the same C functions with one reused buffer is about six
+    times faster.  The C API is reached through clingo's own cffi module, so
+    the builder checks at start that it makes exactly the symbols the public
+    constructors make, and falls back to those if anything is different.
+    """
+
+    def __init__(self) -> None:
+        from clingo._internal import _ffi, _lib  # clingo's own cffi binding (clingo >= 5.5)
+        from clingo.symbol import Symbol
+
+        self._lib, self._wrap = _lib, Symbol
+        self._args = _ffi.new("clingo_symbol_t[]", 16)
+        self._out = _ffi.new("clingo_symbol_t*")
+        self._create = _lib.clingo_symbol_create_function
+        self._names: dict[str, bytes] = {}
+        probe = clingo.Function("f", [clingo.String("a\"b"), clingo.Number(3), clingo.Function("c")])
+        if self.function("f", [self.string("a\"b"), clingo.Number(3), self.function("c", ())]) != probe:
+            raise ImportError("clingo's C API does not behave as expected")
+
+    def function(self, name: str, args: Sequence[clingo.Symbol]) -> clingo.Symbol:
+        if len(args) > 16:
+            return clingo.Function(name, args)
+        buf = self._args
+        for i, arg in enumerate(args):
+            buf[i] = arg._rep
+        encoded = self._names.get(name) or self._names.setdefault(name, name.encode())
+        if not self._create(encoded, buf, len(args), True, self._out):
+            return clingo.Function(name, args)  # let clingo raise its own error
+        return self._wrap(self._out[0])
+
+    def string(self, text: str) -> clingo.Symbol:
+        if not self._lib.clingo_symbol_create_string(text.encode(), self._out):
+            return clingo.String(text)
+        return self._wrap(self._out[0])
+
+
+class _PublicBuilder:
+    """The same through clingo's public constructors, where its C API cannot be reached."""
+
+    function = staticmethod(clingo.Function)
+    string = staticmethod(clingo.String)
+
+
+def _builder() -> _Builder | _PublicBuilder:
+    try:
+        return _Builder()
+    except Exception:  # any other clingo build: the public way is always right
+        return _PublicBuilder()
+
+
 class _Symbols:
     """Engine terms to clingo symbols, each distinct term converted once (a big world repeats most terms)."""
 
-    def __init__(self, describe) -> None:
+    def __init__(self, describe, build: _Builder | _PublicBuilder) -> None:
         self._describe = describe
+        self._build = build
         self._cache: tuple[dict, dict] = ({}, {})
 
     def rows(self, rows: Iterable[tuple], flags: Sequence[bool]) -> list[list[clingo.Symbol]]:
@@ -124,24 +180,23 @@ class _Symbols:
                 if sym is None:
                     if value is None:
                         break
-                    sym = cache[value] = _symbol(*describe(value), as_const)
+                    sym = cache[value] = self._symbol(*describe(value), as_const)
                 args.append(sym)
             else:
                 out.append(args)
         return out
 
-
-def _symbol(text: str, is_iri: bool, datatype: str | None, as_const: bool) -> clingo.Symbol:
-    if as_const:
-        name = (local_name(text) if is_iri else text).lower()
-        if _CONST.match(name):
-            return clingo.Function(name)
-    if datatype in _INTEGERS:
-        try:
-            return clingo.Number(int(text))
-        except ValueError:
-            pass
-    return clingo.String(text)
+    def _symbol(self, text: str, is_iri: bool, datatype: str | None, as_const: bool) -> clingo.Symbol:
+        if as_const:
+            name = (local_name(text) if is_iri else text).lower()
+            if _CONST.match(name):
+                return self._build.function(name, ())
+        if datatype in _INTEGERS:
+            try:
+                return clingo.Number(int(text))
+            except ValueError:
+                pass
+        return self._build.string(text)
 
 
 def world_facts(world: "World", directory: Path | None = None) -> list[clingo.Symbol]:
@@ -163,17 +218,17 @@ def world_facts(world: "World", directory: Path | None = None) -> list[clingo.Sy
 def _translate(world: "World", directory: Path | None) -> list[clingo.Symbol]:
     facts: list[clingo.Symbol] = []
     view = world.view()
-    function = clingo.Function
+    build = _builder()
     symbols = None
     for mp in mappings(directory):
         try:
             names, rows, describe = view.select_native(mp.query)
         except InputError as err:
             raise ConfigError(f"{mp.path}: {err}") from None
-        symbols = symbols or _Symbols(describe)
-        atoms = [function(mp.name, args) for args in
+        symbols = symbols or _Symbols(describe, build)
+        atoms = [build.function(mp.name, args) for args in
                  symbols.rows(dict.fromkeys(rows), [name in mp.consts for name in names])]
-        facts.extend([function("init", (a,)) for a in atoms] if mp.kind == "fluent" else atoms)
+        facts.extend([build.function("init", (a,)) for a in atoms] if mp.kind == "fluent" else atoms)
     return facts
 
 

@@ -151,3 +151,24 @@ def test_every_mapping_declares_its_kind_and_fluents_can_be_written_back():
 
 def test_empty_world_gives_no_facts():
     assert world_facts(World(new_graph())) == []
+
+
+@pytest.mark.parametrize("text", ['a "quoted" word', "back\\slash", "two\nlines", "période ☕", "", "x. :- #show p."])
+def test_the_fast_symbol_builder_makes_what_clingo_makes(text):
+    from tcar_asp.kb.fluents import _Builder
+
+    build = _Builder()
+    arg = build.string(text)
+    assert arg == clingo.String(text) and arg.string == text
+    made = build.function("label", [build.function("mug", ()), arg, clingo.Number(-3)])
+    assert made == clingo.Function("label", [clingo.Function("mug"), clingo.String(text), clingo.Number(-3)])
+    assert build.function("f", [arg] * 20) == clingo.Function("f", [clingo.String(text)] * 20)  # beyond its buffer
+
+
+def test_a_world_label_full_of_asp_syntax_is_a_string_fact(engine):
+    g = new_graph()
+    thing = rdflib.URIRef(H + "odd")
+    g.add((thing, rdflib.RDF.type, TCAR.Object))
+    g.add((thing, rdflib.RDFS.label, rdflib.Literal('a "b". :- c\\')))
+    facts = set(world_facts(World(g, None, {})))
+    assert clingo.Function("name", [clingo.String(H + "odd"), clingo.String('a "b". :- c\\')]) in facts
