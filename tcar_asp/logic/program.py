@@ -34,7 +34,7 @@ from ..atomic import write_atomic
 from ..errors import ConfigError, TcarError
 from ..kb.fluents import world_facts
 from ..kb.world import World
-from . import plans
+from . import plans, prune
 from .facts import INPUT_PREDICATES
 
 Signature = tuple[str, int]
@@ -63,6 +63,8 @@ class Program:
     #: base rules whose predicates depend on the world and the rule files only
     static: list
     static_predicates: frozenset[Signature] = frozenset()
+    #: which dynamic rules may fire, read per instruction (None: keep them all)
+    analysis: prune.Analysis | None = None
 
 
 _PROGRAMS: dict[tuple, Program] = {}
@@ -75,37 +77,57 @@ def program(files: Sequence[Path]) -> Program:
         statements = _parse(files)
         blocks = _Blocks()
         statements = [out for s in statements for out in blocks.program(s)]
-        moved, preds = _remembered_split(files, statements)
-        static = [ast.Program(_LOC, "base", [])] + [statements[i] for i in sorted(moved)]
-        dynamic = [st for i, st in enumerate(statements) if i not in moved]
         _PROGRAMS.clear()
-        _PROGRAMS[stamp] = Program(stamp, dynamic, static, preds)
+        _PROGRAMS[stamp] = _remembered(files, statements, stamp)
     return _PROGRAMS[stamp]
 
 
-def _remembered_split(files: Sequence[Path], statements: list) -> tuple[set[int], frozenset[Signature]]:
-    """The static/dynamic split, kept in the cache folder per version of the rules and of this code.
+#: the parts whose rules are left out when they cannot fire (``pddl`` is grounded later, by others)
+_PRUNED_PARTS = ("base", "step", "check")
 
-    The dependency analysis walks every rule in Python (about 0.4 s); a cold
-    ``tcar-asp solve`` reads its answer instead.
+
+def _remembered(files: Sequence[Path], statements: list, stamp: tuple) -> Program:
+    """The split program, its analyses kept in the cache folder per version of the rules and of this code.
+
+    Both analyses walk every rule in Python (about 0.4 s each); a cold
+    ``tcar-asp solve`` reads their answers instead.
     """
-    digest = hashlib.sha256(Path(__file__).read_bytes())
+    digest = hashlib.sha256(Path(__file__).read_bytes() + Path(prune.__file__).read_bytes())
     digest.update(repr(sorted(INPUT_PREDICATES)).encode())
     for path in files:
         digest.update(str(path).encode() + b"\0" + path.read_bytes() + b"\0")
     cached = config.cache_dir() / "rules" / f"split-{digest.hexdigest()[:20]}.json"
     try:
         data = json.loads(cached.read_text())
-        return set(data["static"]), frozenset((n, a) for n, a in data["predicates"])
-    except (OSError, ValueError, KeyError, TypeError):
+        return _program(statements, stamp, set(data["static"]), frozenset((n, a) for n, a in data["predicates"]),
+                        prune.decode(data["prune"]))
+    except (OSError, ValueError, KeyError, TypeError, IndexError):
         pass
     moved, preds = _split(statements)
+    prog = _program(statements, stamp, moved, preds, None)
+    prog.analysis = prune.analyse(prog.dynamic, _PRUNED_PARTS)
     try:
         cached.parent.mkdir(parents=True, exist_ok=True)
-        write_atomic(cached, json.dumps({"static": sorted(moved), "predicates": sorted(preds)}).encode())
+        write_atomic(cached, json.dumps({"static": sorted(moved), "predicates": sorted(preds),
+                                         "prune": prune.encode(prog.analysis)}).encode())
     except (OSError, TcarError):
         pass  # a read-only cache only costs the analysis next time
-    return moved, preds
+    return prog
+
+
+def _program(statements: list, stamp: tuple, moved: set[int], preds: frozenset[Signature],
+             analysis: prune.Analysis | None) -> Program:
+    static = [ast.Program(_LOC, "base", [])] + [statements[i] for i in sorted(moved)]
+    dynamic = [st for i, st in enumerate(statements) if i not in moved]
+    return Program(stamp, dynamic, static, preds, analysis)
+
+
+def statements_for(prog: Program, world: "Knowledge", facts: Sequence[clingo.Symbol]) -> list:
+    """The dynamic statements an instruction's Control needs: the rest cannot fire on these facts."""
+    if prog.analysis is None:
+        return prog.dynamic
+    keep = prune.live(prog.analysis, prune.values_of(facts, prune.copy_values(world.values)))
+    return [st for i, st in enumerate(prog.dynamic) if i in keep]
 
 
 def _parse(files: Sequence[Path]) -> list:
@@ -293,6 +315,8 @@ class Knowledge:
     #: the initial fluents, as the Outcome gives fluents
     fluents: dict[clingo.Symbol, plans.Fluent]
     facts: Facts
+    #: the facts' values per predicate and position, as prune.py reads them
+    values: dict = field(default_factory=dict)
 
 
 _KNOWLEDGE: dict[int, tuple[object, World, Knowledge]] = {}
@@ -311,7 +335,8 @@ def knowledge(world: World, prog: Program) -> Knowledge:
         return cached[2]
     syms = world_facts(world)
     fluents = {f.arguments[0]: plans.as_fluent(f.arguments[0]) for f in syms if f.match("init", 1)}
-    known = Knowledge(fluents, Facts.of(_static_model(syms, prog)))
+    model = _static_model(syms, prog)
+    known = Knowledge(fluents, Facts.of(model), prune.values_of(model))
     if len(_KNOWLEDGE) > 8:
         _KNOWLEDGE.clear()
     _KNOWLEDGE[id(world)] = (stamp, world, known)

@@ -26,7 +26,7 @@ from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
 from . import plans
 from .facts import add_facts, fact, instruction_facts
-from .program import Knowledge, block, knowledge, program, rule_files
+from .program import Knowledge, block, knowledge, program, rule_files, statements_for
 from .messages import Speaker, text_of
 
 
@@ -81,12 +81,12 @@ class Run:
         try:
             prog = program(rule_files(options.rules_dirs))
             self.world_facts: Knowledge = knowledge(world, prog)
+            facts = instruction_facts(parsed, hints, options.use_world_context, options.resolve_pronouns)
             with ast.ProgramBuilder(self.ctl) as builder:
-                for statement in prog.dynamic:
+                for statement in statements_for(prog, self.world_facts, facts):
                     builder.add(statement)
                 self.world_facts.facts.load(self.ctl, builder)
-            add_facts(self.ctl, instruction_facts(parsed, hints, options.use_world_context,
-                                                  options.resolve_pronouns))
+            add_facts(self.ctl, facts)
             self.ctl.ground([("base", []), ("check", block(0, 0))], context=self.world_facts.facts)
         except RuntimeError as err:
             detail = self.errors[0].strip().splitlines()[0] if self.errors else str(err)

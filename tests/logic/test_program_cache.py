@@ -1,6 +1,7 @@
-"""The remembered static/dynamic split of the rules is the analysis's own answer, and survives damage."""
+"""The remembered analyses of the rules (static/dynamic split, pruning) are their own answers, and survive damage."""
 
 from tcar_asp.logic import program as P
+from tcar_asp.logic import prune
 
 
 def _fresh(files):
@@ -9,15 +10,23 @@ def _fresh(files):
     return [out for s in statements for out in blocks.program(s)]
 
 
-def test_remembered_split_equals_the_analysis(tmp_path, monkeypatch):
+def _answers(prog: P.Program) -> tuple:
+    return ([str(s) for s in prog.static], [str(s) for s in prog.dynamic], prog.static_predicates,
+            prune.encode(prog.analysis))
+
+
+def test_remembered_analyses_equal_the_analyses(tmp_path, monkeypatch):
     monkeypatch.setenv("TCAR_ASP_CACHE", str(tmp_path))
     files = P.rule_files([])
     statements = _fresh(files)
-    expected = P._split(statements)
-    assert expected[0] and expected[1]  # the bundled rules do have world-only parts
-    first = P._remembered_split(files, statements)  # computed and written
+    moved, preds = P._split(statements)
+    assert moved and preds  # the bundled rules do have world-only parts
+    expected = P._program(statements, (), moved, preds, None)
+    expected.analysis = prune.analyse(expected.dynamic, P._PRUNED_PARTS)
+    assert expected.analysis is not None and expected.analysis.rules
+    first = P._remembered(files, statements, ())  # computed and written
     (cached,) = (tmp_path / "rules").glob("split-*.json")
-    second = P._remembered_split(files, statements)  # read back
-    assert first == second == expected
+    second = P._remembered(files, statements, ())  # read back
+    assert _answers(first) == _answers(second) == _answers(expected)
     cached.write_text("{not json")
-    assert P._remembered_split(files, statements) == expected  # damaged: analysed again
+    assert _answers(P._remembered(files, statements, ())) == _answers(expected)  # damaged: analysed again

@@ -1,0 +1,411 @@
+"""Which rules can fire for one instruction: the rest are left out of its Control.
+
+Why: clingo prepares every rule of a part at each ``ground`` call, tens of
+microseconds a rule even when no fact matches it, and that fixed cost is most of
+a solve on a small world.  Most rules concern a frame, a pronoun, a hint or a
+problem the instruction does not have, so most have no ground instance.
+
+How: an over-approximation of the atoms the grounder can make, per predicate
+and argument position the set of values there (constants, and ``name/arity`` of
+compound terms), or any value.  Starting from the actual facts, each rule is
+evaluated once its body's predicates are final (predicate SCCs in dependency
+order; recursive SCCs to a fixpoint): a positive body literal whose constant or
+whose variable's values meet nothing there means no ground instance.  Negation,
+aggregates, conditions and comparisons never rule a rule out, so a rule left out
+would have grounded to nothing: the ground program, and every answer, is the
+same.  Nothing here knows what the rules mean.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Iterable, Optional, Sequence
+
+import clingo
+from clingo import ast
+
+Signature = tuple[str, int]
+#: a constant symbol, or (name, arity) of a compound term
+Key = object
+#: per argument position the possible keys, None for any value
+Values = list[Optional[set]]
+
+_CONST, _VAR, _ANY = 0, 1, 2
+_ANY_ARG = (_ANY, None)
+
+
+def key(sym: clingo.Symbol) -> Key:
+    """The abstraction of a value as plain Python: a string, a number, or a function's name and arity.
+
+    Plain values because clingo's symbols compare and hash through a foreign call each.
+    """
+    kind = sym.type
+    if kind == clingo.SymbolType.String:
+        return sym.string
+    if kind == clingo.SymbolType.Number:
+        return sym.number
+    if kind == clingo.SymbolType.Function:
+        return ("-" if sym.negative else "") + sym.name, len(sym.arguments)
+    return str(sym), 0  # #inf, #sup
+
+
+_TOKEN = re.compile(r'"(?:[^"\\]|\\.)*"|-?\d+|#inf|#sup|-?[_\']*[a-z][A-Za-z0-9_\']*|[(),]')
+_ESCAPE = re.compile(r"\\(.)")
+
+
+def _unescape(text: str) -> str:
+    return _ESCAPE.sub(lambda m: "\n" if m.group(1) == "n" else m.group(1), text[1:-1])
+
+
+def _parse(tokens: list[str], i: int) -> tuple[object, int]:
+    """One term from the tokens at ``i``: a str, an int or (name, [arguments]); and the next index."""
+    tok = tokens[i]
+    if tok[0] == '"':
+        return _unescape(tok), i + 1
+    if tok[0].isdigit() or (tok[0] == "-" and tok[1:2].isdigit()):
+        return int(tok), i + 1
+    name = "" if tok == "(" else tok
+    if tok != "(":
+        if i + 1 >= len(tokens) or tokens[i + 1] != "(":
+            return (name, []), i + 1
+        i += 1
+    args, i = [], i + 1
+    while tokens[i] != ")":
+        arg, i = _parse(tokens, i)
+        args.append(arg)
+        if tokens[i] == ",":
+            i += 1
+    return (name, args), i + 1
+
+
+def _key_of(term: object) -> Key:
+    return term if not isinstance(term, tuple) else (term[0], len(term[1]))
+
+
+@dataclass
+class _Atom:
+    sig: Signature
+    args: tuple  # (kind, value) per position
+
+
+@dataclass
+class _Head:
+    atom: _Atom
+    condition: list[_Atom]  # of a choice's or disjunction's element: binds its local variables
+
+
+@dataclass
+class _Rule:
+    index: int  # statement index in the program
+    body: list[_Atom]
+    heads: list[_Head]
+
+
+class Unsupported(Exception):
+    """A statement the analysis cannot bound (theory atoms, #const, scripts): prune nothing."""
+
+
+class _Compiler:
+    """Syntax trees to _Rule, per part; parameters of a part are values unknown until grounding."""
+
+    def __init__(self) -> None:
+        self.params: set[str] = set()
+
+    def arg(self, term: ast.AST) -> tuple:
+        kind = term.ast_type
+        if kind == ast.ASTType.Variable:
+            return _ANY_ARG if term.name == "_" else (_VAR, term.name)
+        if kind == ast.ASTType.SymbolicTerm:
+            sym = term.symbol
+            if sym.type == clingo.SymbolType.Function and not sym.arguments and sym.name in self.params:
+                return _ANY_ARG
+            return _CONST, key(sym)
+        if kind == ast.ASTType.Function and not term.external:
+            if not term.arguments and term.name in self.params:
+                return _ANY_ARG
+            return _CONST, (term.name, len(term.arguments))
+        return _ANY_ARG
+
+    def atom(self, atom: ast.AST) -> _Atom | None:
+        """A symbolic atom's predicate and arguments (None: not a plain predicate atom)."""
+        if atom.ast_type != ast.ASTType.SymbolicAtom:
+            return None
+        term = atom.symbol
+        if term.ast_type == ast.ASTType.Function and not term.external:
+            return _Atom((term.name, len(term.arguments)), tuple(self.arg(a) for a in term.arguments))
+        if term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:
+            sym = term.symbol
+            return _Atom((sym.name, len(sym.arguments)), tuple((_CONST, key(a)) for a in sym.arguments))
+        raise Unsupported("an atom whose predicate cannot be read")
+
+    def body(self, literals: Sequence[ast.AST]) -> list[_Atom]:
+        out = []
+        for lit in literals:
+            if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.NoSign:
+                found = self.atom(lit.atom)
+                if found is not None:
+                    out.append(found)
+        return out
+
+    def heads(self, head: ast.AST) -> list[_Head]:
+        kind = head.ast_type
+        if kind == ast.ASTType.Literal:
+            found = self.atom(head.atom) if head.sign == ast.Sign.NoSign else None
+            return [_Head(found, [])] if found is not None else []
+        if kind in (ast.ASTType.Disjunction, ast.ASTType.Aggregate, ast.ASTType.HeadAggregate):
+            out = []
+            for elem in head.elements:
+                cond = elem.condition if kind == ast.ASTType.HeadAggregate else elem
+                lit = cond.literal
+                found = self.atom(lit.atom) if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.NoSign else None
+                if found is not None:
+                    out.append(_Head(found, self.body(cond.condition)))
+            return out
+        raise Unsupported(f"a head of kind {kind}")
+
+
+@dataclass
+class Analysis:
+    """The rules of a program as the pruning reads them, in the order to evaluate them."""
+
+    #: the compiled rules (kept as they are for :func:`encode`)
+    rules: list[_Rule]
+    #: indices of statements never left out (not rules, or rules of other parts)
+    kept: frozenset[int]
+    #: groups of rules to evaluate together (one predicate SCC each), dependencies first, with
+    #: for a recursive group the rules using each predicate (None: not recursive)
+    groups: list = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.groups = _ordered(self.rules)
+
+
+def analyse(statements: Sequence[ast.AST], parts: Iterable[str]) -> Analysis | None:
+    """The analysis of the rules of ``parts`` (None if some statement defeats it).
+
+    Walks every syntax tree through clingo's API (tenths of a second): remember it with
+    :func:`encode`.
+    """
+    parts = frozenset(parts)
+    comp = _Compiler()
+    rules: list[_Rule] = []
+    kept: set[int] = set()
+    part: str | None = "base"
+    try:
+        for i, stmt in enumerate(statements):
+            kind = stmt.ast_type
+            if kind == ast.ASTType.Program:
+                part = stmt.name
+                comp.params = {p.name for p in stmt.parameters}
+                kept.add(i)
+            elif kind in (ast.ASTType.Definition, ast.ASTType.Script, ast.ASTType.TheoryDefinition):
+                return None
+            elif kind == ast.ASTType.Rule and part in parts:
+                rules.append(_Rule(i, comp.body(stmt.body), comp.heads(stmt.head)))
+            elif kind == ast.ASTType.External and part in parts:
+                kept.add(i)  # an external always exists; its atoms come from its condition
+                head = comp.atom(stmt.atom)
+                rules.append(_Rule(-1, comp.body(stmt.body), [_Head(head, [])] if head else []))
+            else:
+                kept.add(i)
+    except Unsupported:
+        return None
+    return Analysis(rules, frozenset(kept))
+
+
+def encode(analysis: Analysis | None) -> object:
+    """The analysis as JSON values (None stays None)."""
+    if analysis is None:
+        return None
+
+    def atom(a: _Atom) -> list:
+        return [a.sig[0], a.sig[1], [[k, list(v) if isinstance(v, tuple) else v] for k, v in a.args]]
+    return {"kept": sorted(analysis.kept),
+            "rules": [[r.index, [atom(b) for b in r.body], [[atom(h.atom), [atom(c) for c in h.condition]]
+                                                            for h in r.heads]] for r in analysis.rules]}
+
+
+def decode(data: object) -> Analysis | None:
+    """:func:`encode`'s inverse (raises KeyError, TypeError or ValueError on a broken file)."""
+    if data is None:
+        return None
+
+    def atom(a: list) -> _Atom:
+        return _Atom((a[0], a[1]), tuple((k, tuple(v) if isinstance(v, list) else v) for k, v in a[2]))
+    rules = [_Rule(i, [atom(b) for b in body], [_Head(atom(h), [atom(c) for c in cond]) for h, cond in heads])
+             for i, body, heads in data["rules"]]
+    return Analysis(rules, frozenset(data["kept"]))
+
+
+def _ordered(rules: list[_Rule]) -> list:
+    """Rules grouped by the SCC of their head predicates, in dependency order (Tarjan)."""
+    defined: dict[Signature, list[_Rule]] = {}
+    for rule in rules:
+        for h in rule.heads:
+            defined.setdefault(h.atom.sig, []).append(rule)
+    deps = {sig: {b.sig for r in rs for b in r.body if b.sig in defined} for sig, rs in defined.items()}
+    order: list[list[Signature]] = []
+    index: dict[Signature, int] = {}
+    low: dict[Signature, int] = {}
+    stack: list[Signature] = []
+    on_stack: set[Signature] = set()
+
+    def visit(v: Signature) -> None:  # recursion depth is bounded by the predicates' chain length
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in deps[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            order.append(comp)
+
+    for sig in defined:
+        if sig not in index:
+            visit(sig)
+    groups, placed = [], set()
+    for comp in order:  # Tarjan emits an SCC after all it depends on
+        # a rule with several heads goes with the first of their SCCs: before every user of any
+        group = [r for s in comp for r in defined[s] if id(r) not in placed]
+        placed.update(id(r) for r in group)
+        recursive = len(comp) > 1 or any(s in deps[s] for s in comp)
+        groups.append((group, _users(group) if recursive else None))
+    headless = [r for r in rules if not r.heads]  # constraints: fire after everything
+    if headless:
+        groups.append((headless, None))
+    return groups
+
+
+def _users(group: list[_Rule]) -> dict[Signature, list[_Rule]]:
+    """In a recursive group: the rules whose body (or heads' conditions) use each predicate."""
+    out: dict[Signature, list[_Rule]] = {}
+    for rule in group:
+        sigs = {a.sig for a in rule.body} | {a.sig for h in rule.heads for a in h.condition}
+        for sig in sigs:
+            out.setdefault(sig, []).append(rule)
+    return out
+
+
+# ---- the abstract facts ----
+
+def values_of(symbols: Sequence[clingo.Symbol], into: dict[Signature, Values] | None = None) -> dict[Signature, Values]:
+    """The per-position values of actual facts.
+
+    Read from the text of all of them at once: one foreign call instead of several per symbol.
+    """
+    out = into if into is not None else {}
+    if not symbols:
+        return out
+    facts, _ = _parse(_TOKEN.findall(str(clingo.Tuple_(list(symbols)))), 0)
+    for name, args in facts[1]:
+        sig = (name, len(args))
+        slots = out.get(sig)
+        if slots is None:
+            slots = out[sig] = [set() for _ in args]
+        for slot, a in zip(slots, args):
+            if slot is not None:
+                slot.add(_key_of(a))
+    return out
+
+
+def copy_values(values: dict[Signature, Values]) -> dict[Signature, Values]:
+    return {sig: [None if s is None else set(s) for s in slots] for sig, slots in values.items()}
+
+
+def live(analysis: Analysis, facts: dict[Signature, Values]) -> set[int]:
+    """Indices of the statements to keep: those that are not rules, and the rules that may fire.
+
+    ``facts`` (the per-position values of the facts) is extended in place.
+    """
+    keep = set(analysis.kept)
+    for group, users in analysis.groups:
+        if users is None:  # not recursive: every body predicate is final, one pass
+            for rule in group:
+                _fire(rule, facts, keep)
+            continue
+        queue, queued = list(reversed(group)), set(range(len(group)))
+        position = {id(r): i for i, r in enumerate(group)}
+        while queue:  # a worklist: a rule again only when a predicate of its body grew
+            rule = queue.pop()
+            queued.discard(position[id(rule)])
+            for sig in _fire(rule, facts, keep):
+                for other in users.get(sig, ()):
+                    if position[id(other)] not in queued:
+                        queued.add(position[id(other)])
+                        queue.append(other)
+    return keep
+
+
+def _fire(rule: _Rule, facts: dict[Signature, Values], keep: set[int]) -> list[Signature]:
+    """Evaluate one rule: keep it if it may fire, and return the head predicates that grew."""
+    bound = _match(rule.body, facts)
+    if bound is None:
+        return []
+    if rule.index >= 0:
+        keep.add(rule.index)
+    grown = []
+    for head in rule.heads:
+        local = _match(head.condition, facts, bound) if head.condition else bound
+        if local is not None and _derive(head.atom, local, facts):
+            grown.append(head.atom.sig)
+    return grown
+
+
+def _match(body: list[_Atom], facts: dict[Signature, Values],
+           outer: dict[str, set] | None = None) -> dict[str, set] | None:
+    """The variables' possible values (absent: any), or None if some body atom can match nothing."""
+    bound: dict[str, set] = dict(outer) if outer else {}
+    for atom in body:
+        slots = facts.get(atom.sig)
+        if slots is None:
+            return None
+        for (kind, value), slot in zip(atom.args, slots):
+            if slot is None or kind == _ANY:
+                continue
+            if kind == _CONST:
+                if value not in slot:
+                    return None
+            else:
+                have = bound.get(value)
+                new = slot if have is None else have & slot
+                if not new:
+                    return None
+                bound[value] = new
+    return bound
+
+
+def _derive(head: _Atom, bound: dict[str, set], facts: dict[Signature, Values]) -> bool:
+    """Add the head's possible values; whether anything new came."""
+    slots = facts.get(head.sig)
+    changed = False
+    if slots is None:
+        slots = facts[head.sig] = [set() for _ in head.args]
+        changed = True
+    for i, (kind, value) in enumerate(head.args):
+        slot = slots[i]
+        if slot is None:
+            continue
+        if kind == _CONST:
+            new = {value}
+        elif kind == _VAR:
+            new = bound.get(value)
+        else:
+            new = None
+        if new is None:
+            slots[i] = None
+            changed = True
+        elif not new <= slot:
+            slot |= new
+            changed = True
+    return changed

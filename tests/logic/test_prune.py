@@ -1,0 +1,57 @@
+"""Leaving out the rules that cannot fire changes nothing: the same outcome, with fewer rules grounded."""
+
+from __future__ import annotations
+
+import clingo
+import pytest
+
+from build import instruction as I
+from tcar_asp.logic import program as P
+from tcar_asp.logic import prune
+from tcar_asp.logic.facts import instruction_facts
+from tcar_asp.logic.solver import solve
+from tcar_asp.outcome import Hints
+
+CASES = [
+    (I("Bring me the coke.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"), "Theme": ("the coke", "coke")})), None),
+    (I("Take the mug and bring it to me.", ("Taking", "Take", {"Theme": ("the mug", "mug")}),
+       ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("to me", "me")})), None),
+    (I("Put it on the bookshelf.", ("Placing", "Put", {"Theme": ("it", "it"), "Goal": ("on the bookshelf", "bookshelf")})),
+     Hints(arguments={(0, "Theme"): "the keys"})),
+    (I("Where is the remote?", ("Being_located", "is", {"Theme": ("the remote", "remote")})), None),
+    (I("Bring me the umbrella.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"), "Theme": ("the umbrella", "umbrella")})),
+     None),
+    (I("Turn on the tv.", ("Change_operational_state", "Turn", {"Operational_state": ("on", "on"),
+                                                                "Device": ("the tv", "tv")})), None),
+]
+
+
+@pytest.mark.parametrize("parsed,hints", CASES, ids=[c[0].text for c in CASES])
+def test_pruned_program_gives_the_same_outcome(parsed, hints, world, monkeypatch):
+    pruned = solve(parsed, world, hints)
+    prog = P.program(P.rule_files([]))
+    assert prog.analysis is not None
+    kept = P.statements_for(prog, P.knowledge(world, prog), instruction_facts(parsed, hints))
+    assert len(kept) < len(prog.dynamic)  # it does leave rules out
+    monkeypatch.setattr(prog, "analysis", None)
+    assert solve(parsed, world, hints) == pruned
+
+
+def test_values_are_read_from_the_facts_text():
+    tricky = clingo.String('a "quoted" \\ word\nnext')
+    facts = [clingo.Function("f", [tricky, clingo.Number(-3), clingo.Function("g", [clingo.Number(1)]),
+                                   clingo.Function("c"), clingo.Tuple_([clingo.Number(1)])]),
+             clingo.Function("h")]
+    values = prune.values_of(facts)
+    assert values == {("f", 5): [{tricky.string}, {-3}, {("g", 1)}, {("c", 0)}, {("", 1)}], ("h", 0): []}
+    assert [prune.key(a) for a in facts[0].arguments] == [next(iter(v)) for v in values[("f", 5)]]
+
+
+def test_a_rule_whose_body_meets_no_fact_is_left_out():
+    statements: list = []
+    clingo.ast.parse_string('p(X) :- q(X, "a").  r(X) :- q(X, "b").  s(X) :- r(X).  t :- not r(1).',
+                            statements.append)
+    analysis = prune.analyse(statements, ["base"])
+    keep = prune.live(analysis, prune.values_of([clingo.Function("q", [clingo.Number(1), clingo.String("a")])]))
+    assert [str(s) for i, s in enumerate(statements) if i in keep] == [
+        "#program base.", 'p(X) :- q(X,"a").', "t :- not r(1)."]
