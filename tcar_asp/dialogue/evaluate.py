@@ -52,6 +52,8 @@ class Item:
     instruction: str
     intended: str
     paper_prediction: str | None = None
+    #: The verb the paper marks as novel: kept out of the parser's training data (see held_out_parser).
+    verb: str | None = None
 
 
 @dataclass
@@ -81,10 +83,46 @@ def eval_world(path: Path | None = None) -> Path:
 def load_sets(path: Path | None = None) -> dict[str, list[Item]]:
     data = read_toml(path or eval_file())
     try:
-        return {name: [Item(e["instruction"], e["intended"], e.get("paper_prediction"))
+        return {name: [Item(e["instruction"], e["intended"], e.get("paper_prediction"), e.get("verb"))
                        for e in data.get(name, [])] for name in SETS}
     except (KeyError, TypeError) as err:
         raise InputError(f"dialogue-eval.toml: every entry needs instruction and intended ({err})") from None
+
+
+def evoked_by(command, verbs: set[str]) -> bool:
+    """Whether one of ``verbs`` (lemmas) is the lexical unit of a frame of the corpus command."""
+    lemma = {t.id: t.lemma.lower() for t in command.tokens}
+    return any(" ".join(lemma.get(i, "") for i in f.lexical_unit) in verbs for f in command.frames)
+
+
+def held_out_parser(verbs: set[str], progress: bool = True) -> tuple[object, TaskRanker, int]:
+    """A parser and a T' that never saw ``verbs`` evoke a frame, and how many commands that left out.
+
+    The paper's novel verbs are novel to its parser; HuRIC 2.1 has some of them
+    (drop, release, grasp), so a parser trained on all of it is not in the
+    condition the table tests.  Trained like the cached parser (c1/c2 tuned on
+    its own training commands) and cached beside it, keyed by the parser's
+    model key and the verbs.
+    """
+    import hashlib
+
+    from ..corpus import load_corpus
+    from ..nlu import cache
+    from ..nlu.parser import Parser
+
+    corpus = load_corpus()
+    train = [c for c in corpus if not evoked_by(c, verbs)]
+    digest = hashlib.sha256(" ".join(sorted(verbs)).encode()).hexdigest()[:12]
+    path = config.cache_dir() / "eval-dialogue" / f"parser-{cache.model_key()}-{digest}.pkl"
+    parser = cache._read(path) if path.is_file() else None
+    if parser is None:
+        if progress:
+            print(f"tcar-asp: training a parser without the verbs {', '.join(sorted(verbs))} "
+                  "(once; about a minute)", file=sys.stderr)
+        parser = Parser.train(train, progress=progress)
+        parser.info["held_out_verbs"] = sorted(verbs)
+        cache.save(parser, path)
+    return parser, TaskRanker.from_commands(train), len(corpus) - len(train)
 
 
 def run_dialogue(understanding: TaskUnderstanding, participant: SimulatedParticipant,
@@ -180,7 +218,7 @@ def evaluate(parser, items: Sequence[Item], ranker: TaskRanker, wordnet=None, wo
                     "tcar_settled": real.settled, "tcar_status": real.status,
                     "tcar_other_questions": real.other_questions}
         if wordnet is not None:
-            verb = _verb(parsed)
+            verb = item.verb or _verb(parsed)
             base = TaskUnderstanding(parsed, [], ranker, VERIFY_ALL, offer_teaching=False,
                                      suggester=_wordnet_suggester(wordnet, verb))
             wn = run_dialogue(base, SimulatedParticipant(gold), parsed, item.intended)
@@ -188,7 +226,7 @@ def evaluate(parser, items: Sequence[Item], ranker: TaskRanker, wordnet=None, wo
                     "wordnet_resolved_always_verify": wn.resolved, "wordnet_asked_always_verify": wn.asked}
             if world is not None:
                 wreal = real_dialogue(parser, item, ranker, world,
-                                      suggester=lambda p: _wordnet_suggester(wordnet, _verb(p)))
+                                      suggester=lambda p: _wordnet_suggester(wordnet, item.verb or _verb(p)))
                 row |= {"wordnet_questions": wreal.questions, "wordnet_resolved": wreal.resolved,
                         "wordnet_settled": wreal.settled}
         rows.append(row)
@@ -349,12 +387,18 @@ def run(args: argparse.Namespace) -> int:
     world = load_world(eval_world())
     parser = Parser.load(progress=not args.json)
     ranker = default_ranker()
+    verbs = {i.verb.lower() for i in sets["novel"] if i.verb}
+    held_out = held_out_parser(verbs, progress=not args.json) if verbs else None
     wordnet, note = _wordnet()
+    runs = {name: (parser, ranker) for name in SETS}
+    if held_out is not None:
+        runs = {"novel": held_out[:2], "ambiguous": (parser, ranker), "novel_verbs_seen": (parser, ranker)}
     results: dict = {}
-    with tqdm(total=sum(map(len, sets.values())), desc="dialogues", unit="instruction",
-              leave=False, disable=args.json or not sys.stderr.isatty()) as bar:
-        for name, items in sets.items():
-            results[name] = evaluate(parser, items, ranker, wordnet, world, progress=bar.update)
+    with tqdm(total=sum(len(sets[n.removesuffix("_verbs_seen")]) for n in runs), desc="dialogues",
+              unit="instruction", leave=False, disable=args.json or not sys.stderr.isatty()) as bar:
+        for name, (p, r) in runs.items():
+            results[name] = evaluate(p, sets[name.removesuffix("_verbs_seen")], r, wordnet, world,
+                                     progress=bar.update)
     from .conversation import confidence_threshold, verify_new_verbs_setting
 
     results["protocol"] = {
@@ -373,12 +417,18 @@ def run(args: argparse.Namespace) -> int:
         "counted": "verification and each suggestion one question; clarifications none; the logic program's "
                    "questions apart (tcar_other_questions)",
         "participant": "simulated; yes only to the intended task type; no other words",
+        "novel_parser": None if held_out is None else
+            f"the novel set (key novel) is run with a parser and T' trained without the {held_out[2]} corpus "
+            f"commands in which one of its verbs ({', '.join(sorted(verbs))}) evokes a frame, so that every "
+            "verb is new to the parser, as in the paper; key novel_verbs_seen: the same set with the parser "
+            "trained on the whole corpus",
         "tcar_ranking": f"argument types AT_P against AT_D, relation {ranker.relation}, backoff {ranker.backoff}, "
                         f"parser weight {ranker.parser_weight}, soft roles {ranker.soft_roles}, generalise "
                         f"{ranker.generalise}",
         "wordnet": None if wordnet is None else f"{wordnet.measure} similarity, best over senses, "
                                                 "to each task's 3 commonest training verbs",
         "parser": parser.info,
+        "novel_parser_info": None if held_out is None else held_out[0].info,
     }
     if note:
         results["note"] = note
@@ -399,7 +449,7 @@ def run(args: argparse.Namespace) -> int:
 
 def report(results: dict) -> str:
     lines = []
-    for name in SETS:
+    for name in [n for n in ("novel", "novel_verbs_seen", "ambiguous") if n in results]:
         r = results[name]
         n = r["instructions"]
         lines.append(f"{name}: real policy: tcar {r['tcar_questions']} questions, {r['resolved']}/{n} resolved"

@@ -6,7 +6,8 @@ import json
 
 from tcar_asp import cli
 from tcar_asp.dialogue import wordnet_baseline
-from tcar_asp.dialogue.evaluate import load_sets
+from tcar_asp.corpus import load_corpus
+from tcar_asp.dialogue.evaluate import evoked_by, load_sets
 
 
 def test_eval_dialogue_json_and_plot(parser, capsys, tmp_path):
@@ -38,4 +39,20 @@ def test_eval_dialogue_json_and_plot(parser, capsys, tmp_path):
         else:
             assert r["wordnet_questions"] is None and "skipped" in results["note"]
     assert "acceptance" in results["protocol"]
+    # the novel set ran with a parser that never saw its verbs; the same set with the full parser beside it
+    verbs = sorted({i.verb for i in sets["novel"]})
+    assert results["protocol"]["novel_parser_info"]["held_out_verbs"] == verbs
+    assert results["protocol"]["novel_parser_info"]["commands"] == results["protocol"]["parser"]["commands"] - 11
+    assert [r["instruction"] for r in results["novel_verbs_seen"]["per_instruction"]] == \
+        [i.instruction for i in sets["novel"]]
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_novel_verbs_of_the_paper_that_huric_has_are_found_as_lexical_units():
+    sets = load_sets()
+    verbs = {i.verb for i in sets["novel"]}
+    assert len(verbs) == len(sets["novel"]) == 10
+    held = [c for c in load_corpus() if evoked_by(c, verbs)]
+    lemmas = {t.lemma.lower() for c in held for f in c.frames for t in c.tokens if t.id in f.lexical_unit}
+    assert len(held) == 11 and {"drop", "release", "grasp"} <= lemmas
+    assert not evoked_by(held[0], {"frobnicate"})
