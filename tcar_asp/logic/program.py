@@ -126,7 +126,7 @@ def statements_for(prog: Program, world: "Knowledge", facts: Sequence[clingo.Sym
     """The dynamic statements an instruction's Control needs: the rest cannot fire on these facts."""
     if prog.analysis is None:
         return prog.dynamic
-    keep = prune.live(prog.analysis, prune.values_of(facts, prune.copy_values(world.values)))
+    keep = prune.live(prog.analysis, world.known.plus(prune.Known.of(facts)))
     return [st for i, st in enumerate(prog.dynamic) if i in keep]
 
 
@@ -315,8 +315,8 @@ class Knowledge:
     #: the initial fluents, as the Outcome gives fluents
     fluents: dict[clingo.Symbol, plans.Fluent]
     facts: Facts
-    #: the facts' values per predicate and position, as prune.py reads them
-    values: dict = field(default_factory=dict)
+    #: the facts as prune.py reads them
+    known: prune.Known = field(default_factory=prune.Known)
 
 
 _KNOWLEDGE: dict[int, tuple[object, World, Knowledge]] = {}
@@ -336,7 +336,7 @@ def knowledge(world: World, prog: Program) -> Knowledge:
     syms = world_facts(world)
     fluents = {f.arguments[0]: plans.as_fluent(f.arguments[0]) for f in syms if f.match("init", 1)}
     model = _static_model(syms, prog)
-    known = Knowledge(fluents, Facts.of(model), prune.values_of(model))
+    known = Knowledge(fluents, Facts.of(model), prune.Known.of(model))
     if len(_KNOWLEDGE) > 8:
         _KNOWLEDGE.clear()
     _KNOWLEDGE[id(world)] = (stamp, world, known)

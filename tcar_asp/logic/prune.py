@@ -79,6 +79,11 @@ def _parse(tokens: list[str], i: int) -> tuple[object, int]:
     return (name, args), i + 1
 
 
+def _exact(value: Key) -> bool:
+    """Whether a key is the value itself (not the name and arity of a compound term)."""
+    return not isinstance(value, tuple) or value[1] == 0
+
+
 def _key_of(term: object) -> Key:
     return term if not isinstance(term, tuple) else (term[0], len(term[1]))
 
@@ -100,6 +105,10 @@ class _Rule:
     index: int  # statement index in the program
     body: list[_Atom]
     heads: list[_Head]
+    #: negative body literals without variables (but ``_``): a fact among them means no instance
+    absent: list[_Atom] = field(default_factory=list)
+    #: ``V = #min/#max { X : condition }``: V is one of X's values (or #inf, #sup); one entry per element
+    assigns: list[tuple[str, list[tuple[str, list[_Atom]]]]] = field(default_factory=list)
 
 
 class Unsupported(Exception):
@@ -148,6 +157,30 @@ class _Compiler:
                     out.append(found)
         return out
 
+    def absent(self, literals: Sequence[ast.AST]) -> list[_Atom]:
+        out = []
+        for lit in literals:
+            if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.Negation:
+                found = self.atom(lit.atom)
+                if found is not None and all(k == _ANY or (k == _CONST and _exact(v)) for k, v in found.args):
+                    out.append(found)
+        return out
+
+    def assigns(self, literals: Sequence[ast.AST]) -> list[tuple[str, list[tuple[str, list[_Atom]]]]]:
+        out = []
+        for lit in literals:
+            agg = lit.atom if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.NoSign else None
+            if (agg is None or agg.ast_type != ast.ASTType.BodyAggregate or agg.right_guard is not None
+                    or agg.function not in (ast.AggregateFunction.Min, ast.AggregateFunction.Max)
+                    or agg.left_guard is None or agg.left_guard.comparison != ast.ComparisonOperator.Equal
+                    or agg.left_guard.term.ast_type != ast.ASTType.Variable):
+                continue
+            elements = [(e.terms[0].name, self.body(e.condition)) for e in agg.elements
+                        if e.terms and e.terms[0].ast_type == ast.ASTType.Variable]
+            if len(elements) == len(agg.elements):
+                out.append((agg.left_guard.term.name, elements))
+        return out
+
     def heads(self, head: ast.AST) -> list[_Head]:
         kind = head.ast_type
         if kind == ast.ASTType.Literal:
@@ -176,9 +209,12 @@ class Analysis:
     #: groups of rules to evaluate together (one predicate SCC each), dependencies first, with
     #: for a recursive group the rules using each predicate (None: not recursive)
     groups: list = field(default_factory=list)
+    #: the predicates some rule (or external) defines; the others are facts only, matched row by row
+    derived: frozenset[Signature] = frozenset()
 
     def __post_init__(self) -> None:
         self.groups = _ordered(self.rules)
+        self.derived = frozenset(h.atom.sig for r in self.rules for h in r.heads)
 
 
 def analyse(statements: Sequence[ast.AST], parts: Iterable[str]) -> Analysis | None:
@@ -202,7 +238,8 @@ def analyse(statements: Sequence[ast.AST], parts: Iterable[str]) -> Analysis | N
             elif kind in (ast.ASTType.Definition, ast.ASTType.Script, ast.ASTType.TheoryDefinition):
                 return None
             elif kind == ast.ASTType.Rule and part in parts:
-                rules.append(_Rule(i, comp.body(stmt.body), comp.heads(stmt.head)))
+                rules.append(_Rule(i, comp.body(stmt.body), comp.heads(stmt.head), comp.absent(stmt.body),
+                                   comp.assigns(stmt.body)))
             elif kind == ast.ASTType.External and part in parts:
                 kept.add(i)  # an external always exists; its atoms come from its condition
                 head = comp.atom(stmt.atom)
@@ -223,7 +260,9 @@ def encode(analysis: Analysis | None) -> object:
         return [a.sig[0], a.sig[1], [[k, list(v) if isinstance(v, tuple) else v] for k, v in a.args]]
     return {"kept": sorted(analysis.kept),
             "rules": [[r.index, [atom(b) for b in r.body], [[atom(h.atom), [atom(c) for c in h.condition]]
-                                                            for h in r.heads]] for r in analysis.rules]}
+                                                            for h in r.heads], [atom(a) for a in r.absent],
+                       [[v, [[x, [atom(c) for c in cond]] for x, cond in elems]] for v, elems in r.assigns]]
+                      for r in analysis.rules]}
 
 
 def decode(data: object) -> Analysis | None:
@@ -233,8 +272,10 @@ def decode(data: object) -> Analysis | None:
 
     def atom(a: list) -> _Atom:
         return _Atom((a[0], a[1]), tuple((k, tuple(v) if isinstance(v, list) else v) for k, v in a[2]))
-    rules = [_Rule(i, [atom(b) for b in body], [_Head(atom(h), [atom(c) for c in cond]) for h, cond in heads])
-             for i, body, heads in data["rules"]]
+    rules = [_Rule(i, [atom(b) for b in body], [_Head(atom(h), [atom(c) for c in cond]) for h, cond in heads],
+                   [atom(a) for a in absent], [(v, [(x, [atom(c) for c in cond]) for x, cond in elems])
+                                               for v, elems in assigns])
+             for i, body, heads, absent, assigns in data["rules"]]
     return Analysis(rules, frozenset(data["kept"]))
 
 
@@ -244,7 +285,7 @@ def _ordered(rules: list[_Rule]) -> list:
     for rule in rules:
         for h in rule.heads:
             defined.setdefault(h.atom.sig, []).append(rule)
-    deps = {sig: {b.sig for r in rs for b in r.body if b.sig in defined} for sig, rs in defined.items()}
+    deps = {sig: {b for r in rs for b in _uses(r) if b in defined} for sig, rs in defined.items()}
     order: list[list[Signature]] = []
     index: dict[Signature, int] = {}
     low: dict[Signature, int] = {}
@@ -287,48 +328,81 @@ def _ordered(rules: list[_Rule]) -> list:
     return groups
 
 
+def _uses(rule: _Rule) -> set[Signature]:
+    """The predicates whose values a rule's evaluation reads (body, heads' and aggregates' conditions)."""
+    return ({a.sig for a in rule.body} | {a.sig for h in rule.heads for a in h.condition}
+            | {a.sig for _v, elems in rule.assigns for _x, cond in elems for a in cond})
+
+
 def _users(group: list[_Rule]) -> dict[Signature, list[_Rule]]:
     """In a recursive group: the rules whose body (or heads' conditions) use each predicate."""
     out: dict[Signature, list[_Rule]] = {}
     for rule in group:
-        sigs = {a.sig for a in rule.body} | {a.sig for h in rule.heads for a in h.condition}
-        for sig in sigs:
+        for sig in _uses(rule):
             out.setdefault(sig, []).append(rule)
     return out
 
 
 # ---- the abstract facts ----
 
-def values_of(symbols: Sequence[clingo.Symbol], into: dict[Signature, Values] | None = None) -> dict[Signature, Values]:
-    """The per-position values of actual facts.
-
-    Read from the text of all of them at once: one foreign call instead of several per symbol.
-    """
-    out = into if into is not None else {}
-    if not symbols:
-        return out
-    facts, _ = _parse(_TOKEN.findall(str(clingo.Tuple_(list(symbols)))), 0)
-    for name, args in facts[1]:
-        sig = (name, len(args))
-        slots = out.get(sig)
-        if slots is None:
-            slots = out[sig] = [set() for _ in args]
-        for slot, a in zip(slots, args):
-            if slot is not None:
-                slot.add(_key_of(a))
-    return out
+Row = tuple  # the keys of one fact's arguments
 
 
-def copy_values(values: dict[Signature, Values]) -> dict[Signature, Values]:
-    return {sig: [None if s is None else set(s) for s in slots] for sig, slots in values.items()}
+@dataclass
+class Known:
+    """What is known of a set of facts: the values per position, and the facts themselves as rows."""
+
+    values: dict[Signature, Values] = field(default_factory=dict)
+    rows: dict[Signature, list[Row]] = field(default_factory=dict)
+    #: (predicate, position) -> key -> rows, built on demand (a world's facts are matched many times)
+    index: dict = field(default_factory=dict)
+    #: the facts these extend: their index serves the predicates these add no facts to
+    parent: "Known | None" = None
+
+    @classmethod
+    def of(cls, symbols: Sequence[clingo.Symbol]) -> "Known":
+        """Read from the text of all the facts at once: one foreign call instead of several per symbol."""
+        known = cls()
+        if symbols:
+            facts, _ = _parse(_TOKEN.findall(str(clingo.Tuple_(list(symbols)))), 0)
+            for name, args in facts[1]:
+                known.rows.setdefault((name, len(args)), []).append(tuple(_key_of(a) for a in args))
+        for sig, rows in known.rows.items():
+            known.values[sig] = [set(col) for col in zip(*rows)] if sig[1] else []
+        return known
+
+    def plus(self, other: "Known") -> "Known":
+        """Both sets of facts (``self``'s index kept for the predicates ``other`` has no facts of)."""
+        values = {sig: [None if s is None else set(s) for s in slots] for sig, slots in self.values.items()}
+        rows = dict(self.rows)
+        for sig, more in other.rows.items():
+            rows[sig] = rows[sig] + more if sig in rows else more
+            slots = values.get(sig)
+            if slots is None:
+                values[sig] = [set(s) for s in other.values[sig]]
+            else:
+                for slot, new in zip(slots, other.values[sig]):
+                    slot |= new
+        return Known(values, rows, parent=self)
+
+    def rows_with(self, sig: Signature, position: int, value: Key) -> list[Row]:
+        if self.parent is not None and self.rows[sig] is self.parent.rows.get(sig):
+            return self.parent.rows_with(sig, position, value)
+        found = self.index.get((sig, position))
+        if found is None:
+            found = self.index[(sig, position)] = {}
+            for row in self.rows[sig]:
+                found.setdefault(row[position], []).append(row)
+        return found.get(value, [])
 
 
-def live(analysis: Analysis, facts: dict[Signature, Values]) -> set[int]:
+def live(analysis: Analysis, known: Known) -> set[int]:
     """Indices of the statements to keep: those that are not rules, and the rules that may fire.
 
-    ``facts`` (the per-position values of the facts) is extended in place.
+    ``known`` (the facts) gains the values the rules may derive.
     """
     keep = set(analysis.kept)
+    facts = [known, {sig: rows for sig, rows in known.rows.items() if sig not in analysis.derived}]
     for group, users in analysis.groups:
         if users is None:  # not recursive: every body predicate is final, one pass
             for rule in group:
@@ -347,28 +421,65 @@ def live(analysis: Analysis, facts: dict[Signature, Values]) -> set[int]:
     return keep
 
 
-def _fire(rule: _Rule, facts: dict[Signature, Values], keep: set[int]) -> list[Signature]:
+def _fire(rule: _Rule, facts: list, keep: set[int]) -> list[Signature]:
     """Evaluate one rule: keep it if it may fire, and return the head predicates that grew."""
     bound = _match(rule.body, facts)
-    if bound is None:
+    if bound is None or (rule.absent and _some_fact(rule.absent, facts[1])):
         return []
+    for var, elements in rule.assigns:
+        if not _assign(var, elements, facts, bound):
+            return []
     if rule.index >= 0:
         keep.add(rule.index)
+    values = facts[0].values
     grown = []
     for head in rule.heads:
         local = _match(head.condition, facts, bound) if head.condition else bound
-        if local is not None and _derive(head.atom, local, facts):
+        if local is not None and _derive(head.atom, local, values):
             grown.append(head.atom.sig)
     return grown
 
 
-def _match(body: list[_Atom], facts: dict[Signature, Values],
-           outer: dict[str, set] | None = None) -> dict[str, set] | None:
+#: what #min and #max give for no element
+_BOUNDS_OF_EMPTY = frozenset({("#inf", 0), ("#sup", 0)})
+
+
+def _assign(var: str, elements: list[tuple[str, list[_Atom]]], facts: list, bound: dict[str, set]) -> bool:
+    """Narrow ``var`` to the values a #min/#max can give it; False if none can be."""
+    found: set = set(_BOUNDS_OF_EMPTY)
+    for term, condition in elements:
+        local = _match(condition, facts, bound)
+        if local is None:
+            continue
+        if term not in local:
+            return True  # any value: no narrowing
+        found |= local[term]
+    have = bound.get(var)
+    found = found if have is None else found & have
+    bound[var] = found
+    return bool(found)
+
+
+def _some_fact(atoms: list[_Atom], only_facts: dict[Signature, list[Row]]) -> bool:
+    """Whether some atom (constants and ``_`` only) is certainly a fact: its negation is false."""
+    for atom in atoms:
+        rows = only_facts.get(atom.sig)
+        if rows and any(all(k == _ANY or v == x for (k, v), x in zip(atom.args, row)) for row in rows):
+            return True
+    return False
+
+
+def _match(body: list[_Atom], facts: list, outer: dict[str, set] | None = None) -> dict[str, set] | None:
     """The variables' possible values (absent: any), or None if some body atom can match nothing."""
+    known, only_facts = facts
+    values = known.values
     bound: dict[str, set] = dict(outer) if outer else {}
     for atom in body:
-        slots = facts.get(atom.sig)
+        slots = values.get(atom.sig)
         if slots is None:
+            return None
+        rows = only_facts.get(atom.sig)
+        if rows is not None and not _rows_match(atom, known, bound):
             return None
         for (kind, value), slot in zip(atom.args, slots):
             if slot is None or kind == _ANY:
@@ -385,12 +496,62 @@ def _match(body: list[_Atom], facts: dict[Signature, Values],
     return bound
 
 
-def _derive(head: _Atom, bound: dict[str, set], facts: dict[Signature, Values]) -> bool:
+#: the most facts one literal is matched against row by row (beyond, the per-position values do)
+_ROWS_CAP = 64
+
+
+def _rows_match(atom: _Atom, known: Known, bound: dict[str, set]) -> bool:
+    """Match a literal of a facts-only predicate against the facts; narrow its variables to what matched.
+
+    Only through the most selective constrained position (a constant, or a variable already
+    bound) and when that leaves few facts: else the per-position values say as much, cheaper.
+    """
+    best, best_size = None, _ROWS_CAP + 1
+    for i, (kind, value) in enumerate(atom.args):
+        if kind == _CONST:
+            wanted = (value,)
+        elif kind == _VAR and value in bound and len(bound[value]) <= _ROWS_CAP:
+            wanted = bound[value]
+        else:
+            continue
+        size = 0
+        for w in wanted:
+            size += len(known.rows_with(atom.sig, i, w))
+            if size >= best_size:
+                break
+        if size < best_size:
+            best, best_size = (i, wanted), size
+    if best is None:
+        return True
+    position, wanted = best
+    narrowed: dict[str, set] = {}
+    matched = False
+    args = atom.args
+    for w in wanted:
+        for row in known.rows_with(atom.sig, position, w):
+            here: dict[str, Key] = {}
+            for (kind, value), x in zip(args, row):
+                if kind == _CONST:
+                    if x != value:
+                        break
+                elif kind == _VAR:
+                    if (value in here and here[value] != x) or (value in bound and x not in bound[value]):
+                        break
+                    here[value] = x
+            else:
+                matched = True
+                for var, x in here.items():
+                    narrowed.setdefault(var, set()).add(x)
+    bound.update(narrowed)
+    return matched
+
+
+def _derive(head: _Atom, bound: dict[str, set], values: dict[Signature, Values]) -> bool:
     """Add the head's possible values; whether anything new came."""
-    slots = facts.get(head.sig)
+    slots = values.get(head.sig)
     changed = False
     if slots is None:
-        slots = facts[head.sig] = [set() for _ in head.args]
+        slots = values[head.sig] = [set() for _ in head.args]
         changed = True
     for i, (kind, value) in enumerate(head.args):
         slot = slots[i]

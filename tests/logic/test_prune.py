@@ -42,16 +42,19 @@ def test_values_are_read_from_the_facts_text():
     facts = [clingo.Function("f", [tricky, clingo.Number(-3), clingo.Function("g", [clingo.Number(1)]),
                                    clingo.Function("c"), clingo.Tuple_([clingo.Number(1)])]),
              clingo.Function("h")]
-    values = prune.values_of(facts)
+    values = prune.Known.of(facts).values
     assert values == {("f", 5): [{tricky.string}, {-3}, {("g", 1)}, {("c", 0)}, {("", 1)}], ("h", 0): []}
     assert [prune.key(a) for a in facts[0].arguments] == [next(iter(v)) for v in values[("f", 5)]]
 
 
 def test_a_rule_whose_body_meets_no_fact_is_left_out():
     statements: list = []
-    clingo.ast.parse_string('p(X) :- q(X, "a").  r(X) :- q(X, "b").  s(X) :- r(X).  t :- not r(1).',
-                            statements.append)
+    clingo.ast.parse_string("""
+        p(X) :- q(X, "a").  r(X) :- q(X, "b").  s(X) :- r(X).  t :- not r(1).  u :- not q(1, "a").
+        z(X) :- q(X, "c").  y :- z(1).  x :- z(2).""", statements.append)
     analysis = prune.analyse(statements, ["base"])
-    keep = prune.live(analysis, prune.values_of([clingo.Function("q", [clingo.Number(1), clingo.String("a")])]))
+    facts = [clingo.Function("q", [clingo.Number(n), clingo.String(w)]) for n, w in ((1, "a"), (2, "c"))]
+    keep = prune.live(analysis, prune.Known.of(facts))
+    # r has no fact with "b"; q(1, "a") is a fact; the facts q(_, "c") say z(2) only
     assert [str(s) for i, s in enumerate(statements) if i in keep] == [
-        "#program base.", 'p(X) :- q(X,"a").', "t :- not r(1)."]
+        "#program base.", 'p(X) :- q(X,"a").', "t :- not r(1).", 'z(X) :- q(X,"c").', "x :- z(2)."]
