@@ -65,6 +65,8 @@ class Program:
     static_predicates: frozenset[Signature] = frozenset()
     #: which dynamic rules may fire, read per instruction (None: keep them all)
     analysis: prune.Analysis | None = None
+    #: per dynamic statement, the predicates it mentions (the world's facts of no other are loaded)
+    mentions: list[frozenset[Signature]] = field(default_factory=list)
 
 
 _PROGRAMS: dict[tuple, Program] = {}
@@ -99,17 +101,22 @@ def _remembered(files: Sequence[Path], statements: list, stamp: tuple) -> Progra
     cached = config.cache_dir() / "rules" / f"split-{digest.hexdigest()[:20]}.json"
     try:
         data = json.loads(cached.read_text())
-        return _program(statements, stamp, set(data["static"]), frozenset((n, a) for n, a in data["predicates"]),
+        prog = _program(statements, stamp, set(data["static"]), frozenset((n, a) for n, a in data["predicates"]),
                         prune.decode(data["prune"]))
+        prog.mentions = [frozenset((n, a) for n, a in sigs) for sigs in data["mentions"]]
+        if len(prog.mentions) == len(prog.dynamic):
+            return prog
     except (OSError, ValueError, KeyError, TypeError, IndexError):
         pass
     moved, preds = _split(statements)
     prog = _program(statements, stamp, moved, preds, None)
     prog.analysis = prune.analyse(prog.dynamic, _PRUNED_PARTS)
+    prog.mentions = [_mentioned(st) for st in prog.dynamic]
     try:
         cached.parent.mkdir(parents=True, exist_ok=True)
         write_atomic(cached, json.dumps({"static": sorted(moved), "predicates": sorted(preds),
-                                         "prune": prune.encode(prog.analysis)}).encode())
+                                         "prune": prune.encode(prog.analysis),
+                                         "mentions": [sorted(m) for m in prog.mentions]}).encode())
     except (OSError, TcarError):
         pass  # a read-only cache only costs the analysis next time
     return prog
@@ -122,12 +129,32 @@ def _program(statements: list, stamp: tuple, moved: set[int], preds: frozenset[S
     return Program(stamp, dynamic, static, preds, analysis)
 
 
-def statements_for(prog: Program, world: "Knowledge", facts: Sequence[clingo.Symbol]) -> list:
-    """The dynamic statements an instruction's Control needs: the rest cannot fire on these facts."""
+#: what a statement with an atom whose predicate cannot be read mentions
+_ANY_PREDICATE = ("", -1)
+
+
+def _mentioned(statement: ast.AST) -> frozenset[Signature]:
+    """The predicates a statement mentions anywhere (``#show p/n`` mentions p/n)."""
+    if statement.ast_type == ast.ASTType.ShowSignature:
+        return frozenset({(statement.name, statement.arity)})
+    found, opaque = _atoms([statement])
+    return frozenset(found | {_ANY_PREDICATE}) if opaque else frozenset(found)
+
+
+def statements_for(prog: Program, world: "Knowledge",
+                   facts: Sequence[clingo.Symbol]) -> tuple[list, set[Signature] | None]:
+    """The dynamic statements an instruction's Control needs, and the predicates they mention.
+
+    The rest cannot fire on these facts; the world's facts of predicates no statement
+    left mentions need not be loaded (None: load them all).
+    """
     if prog.analysis is None:
-        return prog.dynamic
+        return prog.dynamic, None
     keep = prune.live(prog.analysis, world.known.plus(prune.Known.of(facts)))
-    return [st for i, st in enumerate(prog.dynamic) if i in keep]
+    used: set[Signature] = set()
+    for i in keep:
+        used |= prog.mentions[i]
+    return [st for i, st in enumerate(prog.dynamic) if i in keep], None if _ANY_PREDICATE in used else used
 
 
 def _parse(files: Sequence[Path]) -> list:
@@ -280,6 +307,8 @@ class Facts:
     by_signature: dict[Signature, list[clingo.Symbol]] = field(default_factory=dict)
     constants: list[clingo.Symbol] = field(default_factory=list)  # facts without arguments
     rules: list = field(default_factory=list)
+    #: the grounding callback rule of each predicate
+    by_rule: dict[Signature, ast.AST] = field(default_factory=dict)
 
     @classmethod
     def of(cls, symbols: Iterable[clingo.Symbol]) -> "Facts":
@@ -292,16 +321,21 @@ class Facts:
             else:
                 groups.setdefault((sym.name, len(args)), []).append(
                     args[0] if len(args) == 1 else clingo.Tuple_(args))
-        return cls(groups, constants, [ast.Program(_LOC, "base", [])]
-                   + [_fact_rule(n, a) for n, a in sorted(groups)])
+        return cls(groups, constants, [ast.Program(_LOC, "base", [])],
+                   {(n, a): _fact_rule(n, a) for n, a in sorted(groups)})
 
     def facts(self, name: clingo.Symbol, arity: clingo.Symbol) -> list[clingo.Symbol]:
         """The grounding callback of :func:`_fact_rule`."""
         return self.by_signature.get((name.string, arity.number), [])
 
-    def load(self, ctl: clingo.Control, builder: ast.ProgramBuilder) -> None:
+    def load(self, ctl: clingo.Control, builder: ast.ProgramBuilder,
+             only: set[Signature] | None = None) -> None:
+        """Add the facts (those of the predicates ``only``, if given) to a Control."""
         for rule in self.rules:
             builder.add(rule)
+        for sig, rule in self.by_rule.items():
+            if only is None or sig in only:
+                builder.add(rule)
         if self.constants:
             with ctl.backend() as backend:
                 for sym in self.constants:

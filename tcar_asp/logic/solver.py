@@ -82,10 +82,11 @@ class Run:
             prog = program(rule_files(options.rules_dirs))
             self.world_facts: Knowledge = knowledge(world, prog)
             facts = instruction_facts(parsed, hints, options.use_world_context, options.resolve_pronouns)
+            statements, used = statements_for(prog, self.world_facts, facts)
             with ast.ProgramBuilder(self.ctl) as builder:
-                for statement in statements_for(prog, self.world_facts, facts):
+                for statement in statements:
                     builder.add(statement)
-                self.world_facts.facts.load(self.ctl, builder)
+                self.world_facts.facts.load(self.ctl, builder, used)
             add_facts(self.ctl, facts)
             self.ctl.ground([("base", []), ("check", block(0, 0))], context=self.world_facts.facts)
         except RuntimeError as err:

@@ -12,7 +12,7 @@ def _fresh(files):
 
 def _answers(prog: P.Program) -> tuple:
     return ([str(s) for s in prog.static], [str(s) for s in prog.dynamic], prog.static_predicates,
-            prune.encode(prog.analysis))
+            prune.encode(prog.analysis), prog.mentions)
 
 
 def test_remembered_analyses_equal_the_analyses(tmp_path, monkeypatch):
@@ -23,6 +23,7 @@ def test_remembered_analyses_equal_the_analyses(tmp_path, monkeypatch):
     assert moved and preds  # the bundled rules do have world-only parts
     expected = P._program(statements, (), moved, preds, None)
     expected.analysis = prune.analyse(expected.dynamic, P._PRUNED_PARTS)
+    expected.mentions = [P._mentioned(st) for st in expected.dynamic]
     assert expected.analysis is not None and expected.analysis.rules
     first = P._remembered(files, statements, ())  # computed and written
     (cached,) = (tmp_path / "rules").glob("split-*.json")

@@ -31,8 +31,9 @@ def test_pruned_program_gives_the_same_outcome(parsed, hints, world, monkeypatch
     pruned = solve(parsed, world, hints)
     prog = P.program(P.rule_files([]))
     assert prog.analysis is not None
-    kept = P.statements_for(prog, P.knowledge(world, prog), instruction_facts(parsed, hints))
+    kept, used = P.statements_for(prog, P.knowledge(world, prog), instruction_facts(parsed, hints))
     assert len(kept) < len(prog.dynamic)  # it does leave rules out
+    assert used is not None and ("isa", 2) in used
     monkeypatch.setattr(prog, "analysis", None)
     assert solve(parsed, world, hints) == pruned
 
