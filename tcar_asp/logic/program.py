@@ -141,20 +141,20 @@ def _mentioned(statement: ast.AST) -> frozenset[Signature]:
     return frozenset(found | {_ANY_PREDICATE}) if opaque else frozenset(found)
 
 
-def statements_for(prog: Program, world: "Knowledge",
-                   facts: Sequence[clingo.Symbol]) -> tuple[list, set[Signature] | None]:
-    """The dynamic statements an instruction's Control needs, and the predicates they mention.
+def statements_for(prog: Program, world: "Knowledge", facts: Sequence[clingo.Symbol]) -> tuple[list, "Facts"]:
+    """The dynamic statements an instruction's Control needs, and the world's facts they may use.
 
-    The rest cannot fire on these facts; the world's facts of predicates no statement
-    left mentions need not be loaded (None: load them all).
+    The rest cannot fire on these facts, or be matched by what is left.
     """
     if prog.analysis is None:
-        return prog.dynamic, None
-    keep = prune.live(prog.analysis, world.known.plus(prune.Known.of(facts)))
-    used: set[Signature] = set()
-    for i in keep:
-        used |= prog.mentions[i]
-    return [st for i, st in enumerate(prog.dynamic) if i in keep], None if _ANY_PREDICATE in used else used
+        return prog.dynamic, world.facts
+    keep, demand = prune.live(prog.analysis, world.known.plus(prune.Known.of(facts)))
+    for i in keep - prog.analysis.rule_indices:
+        for sig in prog.mentions[i]:
+            demand[sig] = prune.ALL
+    if _ANY_PREDICATE in demand:
+        return [st for i, st in enumerate(prog.dynamic) if i in keep], world.facts
+    return [st for i, st in enumerate(prog.dynamic) if i in keep], world.facts.select(demand)
 
 
 def _parse(files: Sequence[Path]) -> list:
@@ -171,29 +171,10 @@ def _parse(files: Sequence[Path]) -> list:
 
 # ---- static / dynamic split by predicate dependencies ----
 
-class _Atoms(ast.Transformer):
-    """Collects the predicate signatures of the symbolic atoms in a syntax tree."""
-
-    def __init__(self) -> None:
-        self.found: set[Signature] = set()
-        self.opaque = False  # an atom whose predicate cannot be read (classical negation, pools)
-
-    def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:
-        term = atom.symbol
-        if term.ast_type == ast.ASTType.Function:
-            self.found.add((term.name, len(term.arguments)))
-        elif term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:
-            self.found.add((term.symbol.name, len(term.symbol.arguments)))
-        else:
-            self.opaque = True
-        return atom
-
-
 def _atoms(nodes: Iterable[ast.AST]) -> tuple[set[Signature], bool]:
-    collect = _Atoms()
-    for node in nodes:
-        collect(node)
-    return collect.found, collect.opaque
+    """The predicates of the symbolic atoms in syntax trees, and whether some atom's cannot be read."""
+    found, opaque = prune.atom_counts(nodes)
+    return set(found), opaque
 
 
 def _split(statements: list) -> tuple[set[int], frozenset[Signature]]:
@@ -328,14 +309,21 @@ class Facts:
         """The grounding callback of :func:`_fact_rule`."""
         return self.by_signature.get((name.string, arity.number), [])
 
-    def load(self, ctl: clingo.Control, builder: ast.ProgramBuilder,
-             only: set[Signature] | None = None) -> None:
-        """Add the facts (those of the predicates ``only``, if given) to a Control."""
+    def select(self, rows: dict[Signature, set[int] | None]) -> "Facts":
+        """Only the facts of the predicates in ``rows``: all of them (None) or those numbered so."""
+        chosen = {}
+        for sig, facts in self.by_signature.items():
+            if sig in rows:
+                numbers = rows[sig]
+                chosen[sig] = facts if numbers is None else [facts[n] for n in sorted(numbers) if n < len(facts)]
+        return Facts(chosen, self.constants, self.rules, {sig: self.by_rule[sig] for sig in chosen})
+
+    def load(self, ctl: clingo.Control, builder: ast.ProgramBuilder) -> None:
+        """Add the facts to a Control (their grounding callback is :meth:`facts`)."""
         for rule in self.rules:
             builder.add(rule)
-        for sig, rule in self.by_rule.items():
-            if only is None or sig in only:
-                builder.add(rule)
+        for rule in self.by_rule.values():
+            builder.add(rule)
         if self.constants:
             with ctl.backend() as backend:
                 for sym in self.constants:

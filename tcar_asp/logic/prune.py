@@ -19,6 +19,7 @@ same.  Nothing here knows what the rules mean.
 from __future__ import annotations
 
 import re
+from collections import Counter
 from dataclasses import dataclass, field
 from typing import Iterable, Optional, Sequence
 
@@ -109,6 +110,36 @@ class _Rule:
     absent: list[_Atom] = field(default_factory=list)
     #: ``V = #min/#max { X : condition }``: V is one of X's values (or #inf, #sup); one entry per element
     assigns: list[tuple[str, list[tuple[str, list[_Atom]]]]] = field(default_factory=list)
+    #: atoms the rule looks up without binding by them (negated, in aggregates and conditions)
+    lookups: list[_Atom] = field(default_factory=list)
+    #: predicates the rule mentions in yet other ways (all their facts may matter)
+    loose: list[Signature] = field(default_factory=list)
+
+
+class _Atoms(ast.Transformer):
+    """Counts the predicate signatures of the symbolic atoms in a syntax tree."""
+
+    def __init__(self) -> None:
+        self.found: Counter[Signature] = Counter()
+        self.opaque = False  # an atom whose predicate cannot be read (classical negation, pools)
+
+    def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:
+        term = atom.symbol
+        if term.ast_type == ast.ASTType.Function:
+            self.found[(term.name, len(term.arguments))] += 1
+        elif term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:
+            self.found[(term.symbol.name, len(term.symbol.arguments))] += 1
+        else:
+            self.opaque = True
+        return atom
+
+
+def atom_counts(nodes: Iterable[ast.AST]) -> tuple[Counter[Signature], bool]:
+    """How often each predicate occurs in syntax trees, and whether some atom's cannot be read."""
+    collect = _Atoms()
+    for node in nodes:
+        collect(node)
+    return collect.found, collect.opaque
 
 
 class Unsupported(Exception):
@@ -181,6 +212,42 @@ class _Compiler:
                 out.append((agg.left_guard.term.name, elements))
         return out
 
+    def lookups(self, rule: ast.AST) -> list[_Atom]:
+        """The atoms of negated literals, aggregates' and conditional literals' elements, heads' conditions."""
+        out: list[_Atom] = []
+
+        def literal(lit: ast.AST, positive_binds: bool) -> None:
+            if lit.ast_type == ast.ASTType.ConditionalLiteral:
+                literal(lit.literal, False)
+                for cond in lit.condition:
+                    literal(cond, False)
+                return
+            if lit.ast_type != ast.ASTType.Literal:
+                return
+            atom = lit.atom
+            if atom.ast_type == ast.ASTType.SymbolicAtom:
+                if lit.sign != ast.Sign.NoSign or not positive_binds:
+                    found = self.atom(atom)
+                    if found is not None:
+                        out.append(found)
+            elif atom.ast_type in (ast.ASTType.BodyAggregate, ast.ASTType.Aggregate):
+                for elem in atom.elements:
+                    if elem.ast_type == ast.ASTType.ConditionalLiteral:
+                        literal(elem, False)
+                    else:
+                        for cond in elem.condition:
+                            literal(cond, False)
+
+        for lit in rule.body:
+            literal(lit, True)
+        head = rule.head
+        if head.ast_type in (ast.ASTType.Disjunction, ast.ASTType.Aggregate, ast.ASTType.HeadAggregate):
+            for elem in head.elements:
+                cond = elem.condition if head.ast_type == ast.ASTType.HeadAggregate else elem
+                for c in cond.condition:
+                    literal(c, False)
+        return out
+
     def heads(self, head: ast.AST) -> list[_Head]:
         kind = head.ast_type
         if kind == ast.ASTType.Literal:
@@ -212,9 +279,13 @@ class Analysis:
     #: the predicates some rule (or external) defines; the others are facts only, matched row by row
     derived: frozenset[Signature] = frozenset()
 
+    #: the statements that are rules analysed here (what the others mention, they may need all of)
+    rule_indices: frozenset[int] = frozenset()
+
     def __post_init__(self) -> None:
         self.groups = _ordered(self.rules)
         self.derived = frozenset(h.atom.sig for r in self.rules for h in r.heads)
+        self.rule_indices = frozenset(r.index for r in self.rules if r.index >= 0)
 
 
 def analyse(statements: Sequence[ast.AST], parts: Iterable[str]) -> Analysis | None:
@@ -238,8 +309,11 @@ def analyse(statements: Sequence[ast.AST], parts: Iterable[str]) -> Analysis | N
             elif kind in (ast.ASTType.Definition, ast.ASTType.Script, ast.ASTType.TheoryDefinition):
                 return None
             elif kind == ast.ASTType.Rule and part in parts:
-                rules.append(_Rule(i, comp.body(stmt.body), comp.heads(stmt.head), comp.absent(stmt.body),
-                                   comp.assigns(stmt.body)))
+                body, heads, lookups = comp.body(stmt.body), comp.heads(stmt.head), comp.lookups(stmt)
+                counts, _ = atom_counts([stmt])
+                counts.subtract([a.sig for a in body] + [a.sig for a in lookups] + [h.atom.sig for h in heads])
+                rules.append(_Rule(i, body, heads, comp.absent(stmt.body), comp.assigns(stmt.body), lookups,
+                                   sorted(sig for sig, n in counts.items() if n > 0)))
             elif kind == ast.ASTType.External and part in parts:
                 kept.add(i)  # an external always exists; its atoms come from its condition
                 head = comp.atom(stmt.atom)
@@ -261,7 +335,8 @@ def encode(analysis: Analysis | None) -> object:
     return {"kept": sorted(analysis.kept),
             "rules": [[r.index, [atom(b) for b in r.body], [[atom(h.atom), [atom(c) for c in h.condition]]
                                                             for h in r.heads], [atom(a) for a in r.absent],
-                       [[v, [[x, [atom(c) for c in cond]] for x, cond in elems]] for v, elems in r.assigns]]
+                       [[v, [[x, [atom(c) for c in cond]] for x, cond in elems]] for v, elems in r.assigns],
+                       [atom(a) for a in r.lookups], [list(sig) for sig in r.loose]]
                       for r in analysis.rules]}
 
 
@@ -274,8 +349,9 @@ def decode(data: object) -> Analysis | None:
         return _Atom((a[0], a[1]), tuple((k, tuple(v) if isinstance(v, list) else v) for k, v in a[2]))
     rules = [_Rule(i, [atom(b) for b in body], [_Head(atom(h), [atom(c) for c in cond]) for h, cond in heads],
                    [atom(a) for a in absent], [(v, [(x, [atom(c) for c in cond]) for x, cond in elems])
-                                               for v, elems in assigns])
-             for i, body, heads, absent, assigns in data["rules"]]
+                                               for v, elems in assigns], [atom(a) for a in lookups],
+                   [(n, a) for n, a in loose])
+             for i, body, heads, absent, assigns, lookups, loose in data["rules"]]
     return Analysis(rules, frozenset(data["kept"]))
 
 
@@ -385,45 +461,54 @@ class Known:
                     slot |= new
         return Known(values, rows, parent=self)
 
-    def rows_with(self, sig: Signature, position: int, value: Key) -> list[Row]:
+    def rows_with(self, sig: Signature, position: int, value: Key) -> list[int]:
+        """The numbers of the rows of ``sig`` with ``value`` at ``position``."""
         if self.parent is not None and self.rows[sig] is self.parent.rows.get(sig):
             return self.parent.rows_with(sig, position, value)
         found = self.index.get((sig, position))
         if found is None:
             found = self.index[(sig, position)] = {}
-            for row in self.rows[sig]:
-                found.setdefault(row[position], []).append(row)
+            for n, row in enumerate(self.rows[sig]):
+                found.setdefault(row[position], []).append(n)
         return found.get(value, [])
 
 
-def live(analysis: Analysis, known: Known) -> set[int]:
-    """Indices of the statements to keep: those that are not rules, and the rules that may fire.
+#: the demand for every fact of a predicate
+ALL = None
 
-    ``known`` (the facts) gains the values the rules may derive.
+
+def live(analysis: Analysis, known: Known) -> tuple[set[int], dict[Signature, set[int] | None]]:
+    """The statements to keep (those that are not rules, and the rules that may fire), and the facts they need.
+
+    The facts needed: per facts-only predicate, the numbers of its rows the kept rules'
+    positive literals may match (``ALL`` when any may).  ``known`` gains the values the
+    rules may derive.
     """
     keep = set(analysis.kept)
+    demand: dict[Signature, set[int] | None] = {}
     facts = [known, {sig: rows for sig, rows in known.rows.items() if sig not in analysis.derived}]
     for group, users in analysis.groups:
         if users is None:  # not recursive: every body predicate is final, one pass
             for rule in group:
-                _fire(rule, facts, keep)
+                _fire(rule, facts, keep, demand)
             continue
         queue, queued = list(reversed(group)), set(range(len(group)))
         position = {id(r): i for i, r in enumerate(group)}
         while queue:  # a worklist: a rule again only when a predicate of its body grew
             rule = queue.pop()
             queued.discard(position[id(rule)])
-            for sig in _fire(rule, facts, keep):
+            for sig in _fire(rule, facts, keep, demand):
                 for other in users.get(sig, ()):
                     if position[id(other)] not in queued:
                         queued.add(position[id(other)])
                         queue.append(other)
-    return keep
+    return keep, demand
 
 
-def _fire(rule: _Rule, facts: list, keep: set[int]) -> list[Signature]:
-    """Evaluate one rule: keep it if it may fire, and return the head predicates that grew."""
-    bound = _match(rule.body, facts)
+def _fire(rule: _Rule, facts: list, keep: set[int], demand: dict[Signature, set[int] | None]) -> list[Signature]:
+    """Evaluate one rule: keep it if it may fire (with the facts it needs); the head predicates that grew."""
+    needs: dict[Signature, set[int] | None] = {}
+    bound = _match(rule.body, facts, None, needs)
     if bound is None or (rule.absent and _some_fact(rule.absent, facts[1])):
         return []
     for var, elements in rule.assigns:
@@ -431,6 +516,22 @@ def _fire(rule: _Rule, facts: list, keep: set[int]) -> list[Signature]:
             return []
     if rule.index >= 0:
         keep.add(rule.index)
+    for sig in rule.loose:
+        needs[sig] = ALL
+    only_facts = facts[1]
+    for atom in rule.lookups:
+        if atom.sig in only_facts:
+            rows = _rows_match(atom, facts[0], dict(bound))
+            have = needs.get(atom.sig, ())
+            needs[atom.sig] = ALL if rows is None or have is None else set(rows) | set(have)
+    for sig, rows in needs.items():
+        if sig not in demand:
+            demand[sig] = None if rows is None else set(rows)
+        elif demand[sig] is not None:
+            if rows is None:
+                demand[sig] = None
+            else:
+                demand[sig] |= rows
     values = facts[0].values
     grown = []
     for head in rule.heads:
@@ -469,8 +570,12 @@ def _some_fact(atoms: list[_Atom], only_facts: dict[Signature, list[Row]]) -> bo
     return False
 
 
-def _match(body: list[_Atom], facts: list, outer: dict[str, set] | None = None) -> dict[str, set] | None:
-    """The variables' possible values (absent: any), or None if some body atom can match nothing."""
+def _match(body: list[_Atom], facts: list, outer: dict[str, set] | None = None,
+           needs: dict[Signature, set[int] | None] | None = None) -> dict[str, set] | None:
+    """The variables' possible values (absent: any), or None if some body atom can match nothing.
+
+    ``needs`` gains the rows of facts-only predicates the atoms may match.
+    """
     known, only_facts = facts
     values = known.values
     bound: dict[str, set] = dict(outer) if outer else {}
@@ -479,8 +584,16 @@ def _match(body: list[_Atom], facts: list, outer: dict[str, set] | None = None) 
         if slots is None:
             return None
         rows = only_facts.get(atom.sig)
-        if rows is not None and not _rows_match(atom, known, bound):
-            return None
+        if rows is not None:
+            matched = _rows_match(atom, known, bound)
+            if matched is not None and not matched:
+                return None
+            if needs is not None:
+                have = needs.get(atom.sig, ())
+                if matched is None or have is None:
+                    needs[atom.sig] = ALL
+                else:
+                    needs[atom.sig] = set(matched) | set(have)
         for (kind, value), slot in zip(atom.args, slots):
             if slot is None or kind == _ANY:
                 continue
@@ -500,11 +613,12 @@ def _match(body: list[_Atom], facts: list, outer: dict[str, set] | None = None) 
 _ROWS_CAP = 64
 
 
-def _rows_match(atom: _Atom, known: Known, bound: dict[str, set]) -> bool:
+def _rows_match(atom: _Atom, known: Known, bound: dict[str, set]) -> list[int] | None:
     """Match a literal of a facts-only predicate against the facts; narrow its variables to what matched.
 
-    Only through the most selective constrained position (a constant, or a variable already
-    bound) and when that leaves few facts: else the per-position values say as much, cheaper.
+    The numbers of the rows it may match; None (any row) unless some position is constrained
+    (a constant, or a variable already bound) and the most selective leaves few rows: else the
+    per-position values say as much, cheaper.
     """
     best, best_size = None, _ROWS_CAP + 1
     for i, (kind, value) in enumerate(atom.args):
@@ -522,15 +636,15 @@ def _rows_match(atom: _Atom, known: Known, bound: dict[str, set]) -> bool:
         if size < best_size:
             best, best_size = (i, wanted), size
     if best is None:
-        return True
+        return None
     position, wanted = best
     narrowed: dict[str, set] = {}
-    matched = False
-    args = atom.args
+    matched = []
+    args, rows = atom.args, known.rows[atom.sig]
     for w in wanted:
-        for row in known.rows_with(atom.sig, position, w):
+        for n in known.rows_with(atom.sig, position, w):
             here: dict[str, Key] = {}
-            for (kind, value), x in zip(args, row):
+            for (kind, value), x in zip(args, rows[n]):
                 if kind == _CONST:
                     if x != value:
                         break
@@ -539,7 +653,7 @@ def _rows_match(atom: _Atom, known: Known, bound: dict[str, set]) -> bool:
                         break
                     here[value] = x
             else:
-                matched = True
+                matched.append(n)
                 for var, x in here.items():
                     narrowed.setdefault(var, set()).add(x)
     bound.update(narrowed)

@@ -86,9 +86,9 @@ class Run:
             with ast.ProgramBuilder(self.ctl) as builder:
                 for statement in statements:
                     builder.add(statement)
-                self.world_facts.facts.load(self.ctl, builder, used)
+                used.load(self.ctl, builder)
             add_facts(self.ctl, facts)
-            self.ctl.ground([("base", []), ("check", block(0, 0))], context=self.world_facts.facts)
+            self.ctl.ground([("base", []), ("check", block(0, 0))], context=used)
         except RuntimeError as err:
             detail = self.errors[0].strip().splitlines()[0] if self.errors else str(err)
             raise ConfigError(f"the rules do not load: {detail}") from None

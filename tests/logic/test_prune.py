@@ -31,9 +31,11 @@ def test_pruned_program_gives_the_same_outcome(parsed, hints, world, monkeypatch
     pruned = solve(parsed, world, hints)
     prog = P.program(P.rule_files([]))
     assert prog.analysis is not None
-    kept, used = P.statements_for(prog, P.knowledge(world, prog), instruction_facts(parsed, hints))
+    known = P.knowledge(world, prog)
+    kept, used = P.statements_for(prog, known, instruction_facts(parsed, hints))
     assert len(kept) < len(prog.dynamic)  # it does leave rules out
-    assert used is not None and ("isa", 2) in used
+    assert any(0 < len(used.by_signature.get(sig, ())) < len(rows)  # and facts no rule left can match
+               for sig, rows in known.facts.by_signature.items())
     monkeypatch.setattr(prog, "analysis", None)
     assert solve(parsed, world, hints) == pruned
 
@@ -54,8 +56,9 @@ def test_a_rule_whose_body_meets_no_fact_is_left_out():
         p(X) :- q(X, "a").  r(X) :- q(X, "b").  s(X) :- r(X).  t :- not r(1).  u :- not q(1, "a").
         z(X) :- q(X, "c").  y :- z(1).  x :- z(2).""", statements.append)
     analysis = prune.analyse(statements, ["base"])
-    facts = [clingo.Function("q", [clingo.Number(n), clingo.String(w)]) for n, w in ((1, "a"), (2, "c"))]
-    keep = prune.live(analysis, prune.Known.of(facts))
+    facts = [clingo.Function("q", [clingo.Number(n), clingo.String(w)]) for n, w in ((1, "a"), (2, "c"), (3, "d"))]
+    keep, demand = prune.live(analysis, prune.Known.of(facts))
     # r has no fact with "b"; q(1, "a") is a fact; the facts q(_, "c") say z(2) only
     assert [str(s) for i, s in enumerate(statements) if i in keep] == [
         "#program base.", 'p(X) :- q(X,"a").', "t :- not r(1).", 'z(X) :- q(X,"c").', "x :- z(2)."]
+    assert demand[("q", 2)] == {0, 1}  # no rule left can match q(3, "d")
