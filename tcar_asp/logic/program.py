@@ -148,7 +148,7 @@ def statements_for(prog: Program, world: "Knowledge", facts: Sequence[clingo.Sym
     """
     if prog.analysis is None:
         return prog.dynamic, world.facts
-    keep, demand = prune.live(prog.analysis, world.known.plus(prune.Known.of(facts)))
+    keep, demand = prune.live(prog.analysis, world.known.plus(prune.Known.of(facts)), world.facts.by_signature)
     for i in keep - prog.analysis.rule_indices:
         for sig in prog.mentions[i]:
             demand[sig] = prune.ALL

@@ -477,27 +477,29 @@ class Known:
 ALL = None
 
 
-def live(analysis: Analysis, known: Known) -> tuple[set[int], dict[Signature, set[int] | None]]:
+def live(analysis: Analysis, known: Known,
+         tracked: Iterable[Signature] = ()) -> tuple[set[int], dict[Signature, set[int] | None]]:
     """The statements to keep (those that are not rules, and the rules that may fire), and the facts they need.
 
-    The facts needed: per facts-only predicate, the numbers of its rows the kept rules'
-    positive literals may match (``ALL`` when any may).  ``known`` gains the values the
-    rules may derive.
+    The facts needed: per facts-only predicate among ``tracked``, the numbers of its rows the
+    rules may match (``ALL`` when any may; rules found not to fire may add some: harmless).
+    ``known`` gains the values the rules may derive.
     """
     keep = set(analysis.kept)
     demand: dict[Signature, set[int] | None] = {}
-    facts = [known, {sig: rows for sig, rows in known.rows.items() if sig not in analysis.derived}]
+    only_facts = {sig: rows for sig, rows in known.rows.items() if sig not in analysis.derived}
+    facts = (known, only_facts, demand, frozenset(tracked) & only_facts.keys())
     for group, users in analysis.groups:
         if users is None:  # not recursive: every body predicate is final, one pass
             for rule in group:
-                _fire(rule, facts, keep, demand)
+                _fire(rule, facts, keep)
             continue
         queue, queued = list(reversed(group)), set(range(len(group)))
         position = {id(r): i for i, r in enumerate(group)}
         while queue:  # a worklist: a rule again only when a predicate of its body grew
             rule = queue.pop()
             queued.discard(position[id(rule)])
-            for sig in _fire(rule, facts, keep, demand):
+            for sig in _fire(rule, facts, keep):
                 for other in users.get(sig, ()):
                     if position[id(other)] not in queued:
                         queued.add(position[id(other)])
@@ -505,10 +507,19 @@ def live(analysis: Analysis, known: Known) -> tuple[set[int], dict[Signature, se
     return keep, demand
 
 
-def _fire(rule: _Rule, facts: list, keep: set[int], demand: dict[Signature, set[int] | None]) -> list[Signature]:
+def _need(demand: dict[Signature, set[int] | None], sig: Signature, rows: list[int] | None) -> None:
+    """Record that the rows numbered ``rows`` (None: any) of ``sig`` may be matched."""
+    if rows is None:
+        demand[sig] = ALL
+    elif sig not in demand:
+        demand[sig] = set(rows)
+    elif demand[sig] is not None:
+        demand[sig].update(rows)
+
+
+def _fire(rule: _Rule, facts: tuple, keep: set[int]) -> list[Signature]:
     """Evaluate one rule: keep it if it may fire (with the facts it needs); the head predicates that grew."""
-    needs: dict[Signature, set[int] | None] = {}
-    bound = _match(rule.body, facts, None, needs)
+    bound = _match(rule.body, facts)
     if bound is None or (rule.absent and _some_fact(rule.absent, facts[1])):
         return []
     for var, elements in rule.assigns:
@@ -516,23 +527,14 @@ def _fire(rule: _Rule, facts: list, keep: set[int], demand: dict[Signature, set[
             return []
     if rule.index >= 0:
         keep.add(rule.index)
+    known, _only, demand, tracked = facts
     for sig in rule.loose:
-        needs[sig] = ALL
-    only_facts = facts[1]
+        if sig in tracked:
+            demand[sig] = ALL
     for atom in rule.lookups:
-        if atom.sig in only_facts:
-            rows = _rows_match(atom, facts[0], dict(bound))
-            have = needs.get(atom.sig, ())
-            needs[atom.sig] = ALL if rows is None or have is None else set(rows) | set(have)
-    for sig, rows in needs.items():
-        if sig not in demand:
-            demand[sig] = None if rows is None else set(rows)
-        elif demand[sig] is not None:
-            if rows is None:
-                demand[sig] = None
-            else:
-                demand[sig] |= rows
-    values = facts[0].values
+        if atom.sig in tracked and demand.get(atom.sig, ()) is not None:
+            _need(demand, atom.sig, _rows_match(atom, known, dict(bound)))
+    values = known.values
     grown = []
     for head in rule.heads:
         local = _match(head.condition, facts, bound) if head.condition else bound
@@ -545,7 +547,7 @@ def _fire(rule: _Rule, facts: list, keep: set[int], demand: dict[Signature, set[
 _BOUNDS_OF_EMPTY = frozenset({("#inf", 0), ("#sup", 0)})
 
 
-def _assign(var: str, elements: list[tuple[str, list[_Atom]]], facts: list, bound: dict[str, set]) -> bool:
+def _assign(var: str, elements: list[tuple[str, list[_Atom]]], facts: tuple, bound: dict[str, set]) -> bool:
     """Narrow ``var`` to the values a #min/#max can give it; False if none can be."""
     found: set = set(_BOUNDS_OF_EMPTY)
     for term, condition in elements:
@@ -570,13 +572,12 @@ def _some_fact(atoms: list[_Atom], only_facts: dict[Signature, list[Row]]) -> bo
     return False
 
 
-def _match(body: list[_Atom], facts: list, outer: dict[str, set] | None = None,
-           needs: dict[Signature, set[int] | None] | None = None) -> dict[str, set] | None:
+def _match(body: list[_Atom], facts: tuple, outer: dict[str, set] | None = None) -> dict[str, set] | None:
     """The variables' possible values (absent: any), or None if some body atom can match nothing.
 
-    ``needs`` gains the rows of facts-only predicates the atoms may match.
+    The demand gains the rows of the tracked facts-only predicates the atoms may match.
     """
-    known, only_facts = facts
+    known, only_facts, demand, tracked = facts
     values = known.values
     bound: dict[str, set] = dict(outer) if outer else {}
     for atom in body:
@@ -588,12 +589,8 @@ def _match(body: list[_Atom], facts: list, outer: dict[str, set] | None = None,
             matched = _rows_match(atom, known, bound)
             if matched is not None and not matched:
                 return None
-            if needs is not None:
-                have = needs.get(atom.sig, ())
-                if matched is None or have is None:
-                    needs[atom.sig] = ALL
-                else:
-                    needs[atom.sig] = set(matched) | set(have)
+            if atom.sig in tracked:
+                _need(demand, atom.sig, matched)
         for (kind, value), slot in zip(atom.args, slots):
             if slot is None or kind == _ANY:
                 continue

@@ -21,6 +21,7 @@ import clingo
 from clingo import ast
 
 from ..errors import ConfigError, TcarError
+from ..kb.view import paused_gc
 from ..kb.world import World
 from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
@@ -76,8 +77,9 @@ class Run:
 
     def __init__(self, parsed: ParsedInstruction, world: World, hints: Hints | None, options: SolveOptions):
         self.parsed, self.world, self.hints, self.options = parsed, world, hints or Hints(), options
-        self.errors: list[str] = []
-        self.ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: self.errors.append(msg))
+        errors: list[str] = []  # the logger keeps no reference to the Run: no cycle to collect
+        self.errors = errors
+        self.ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: errors.append(msg))
         try:
             prog = program(rule_files(options.rules_dirs))
             self.world_facts: Knowledge = knowledge(world, prog)
@@ -200,8 +202,18 @@ def solve(parsed: ParsedInstruction, world: World, hints: Hints | None = None,
 
 def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = None,
               options: SolveOptions | None = None) -> tuple[Outcome, "Run"]:
-    """:func:`solve`, also handing back the Control (the PDDL export reads more from it)."""
-    options = options or SolveOptions()
+    """:func:`solve`, also handing back the Control (the PDDL export reads more from it).
+
+    Python's cyclic collector is paused meanwhile: a solve makes thousands of short-lived
+    objects, and each collection they trigger walks every object alive (the world graphs,
+    the parser's models): about 2 ms of a 30 ms solve; a solve makes no cyclic garbage.
+    """
+    with paused_gc():
+        return _solve_run(parsed, world, hints, options or SolveOptions())
+
+
+def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
+               options: SolveOptions) -> tuple[Outcome, "Run"]:
     run = Run(parsed, world, hints, options)
     base_syms = run.solve()
     if base_syms is None:

@@ -57,7 +57,7 @@ def test_a_rule_whose_body_meets_no_fact_is_left_out():
         z(X) :- q(X, "c").  y :- z(1).  x :- z(2).""", statements.append)
     analysis = prune.analyse(statements, ["base"])
     facts = [clingo.Function("q", [clingo.Number(n), clingo.String(w)]) for n, w in ((1, "a"), (2, "c"), (3, "d"))]
-    keep, demand = prune.live(analysis, prune.Known.of(facts))
+    keep, demand = prune.live(analysis, prune.Known.of(facts), [("q", 2)])
     # r has no fact with "b"; q(1, "a") is a fact; the facts q(_, "c") say z(2) only
     assert [str(s) for i, s in enumerate(statements) if i in keep] == [
         "#program base.", 'p(X) :- q(X,"a").', "t :- not r(1).", 'z(X) :- q(X,"c").', "x :- z(2)."]
