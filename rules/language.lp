@@ -12,6 +12,12 @@ pronoun("they", thing).  pronoun("which", thing).  pronoun("some", thing).
 pronoun("there", place). pronoun("thither", place). pronoun("where", place).
 pronoun("him", person).  pronoun("her", person).
 
+% Function words that are also some thing's name ("can you ...", a can of coke): never an antecedent
+% said outside the tasks' arguments (world.lp mention/3).
+function_word("can").   function_word("could").  function_word("will").  function_word("would").
+function_word("may").   function_word("might").  function_word("must").  function_word("should").
+function_word("please").
+
 % Words for the speaker (the world labels the speaker "me" as well).
 speaker_word("me").  speaker_word("i").  speaker_word("myself").
 speaker_word("us").  speaker_word("my").  speaker_word("here").
@@ -27,6 +33,7 @@ literal_word(direction, "backwards", "around"). literal_word(direction, "round",
 literal_word(direction, "forward", "forward").  literal_word(direction, "forwards", "forward").
 literal_word(direction, "ahead", "forward").    literal_word(direction, "straight", "forward").
 literal_word(direction, "backward", "around").
+literal_word(area, "down", "down").
 
 % Lexical units that say which state a task sets (Closure: "open"/"close").
 lu_state("Closure", "open", "open").
@@ -39,6 +46,9 @@ lu_state("Change_operational_state", "restart", "on").
 lu_state("Change_operational_state", "deactivate", "off").
 lu_state("Change_operational_state", "stop", "off").
 lu_state("Change_operational_state", "shut", "off").
+% a tap, and the water it lets run, is opened and closed ("open the cold water")
+lu_state("Change_operational_state", "open", "on").
+lu_state("Change_operational_state", "close", "off").
 
 % Kinds of slot a pronoun kind can stand for.
 pronoun_fits(thing, thing).

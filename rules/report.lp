@@ -18,7 +18,8 @@ problem(K, wrong_kind, (e(E), w(W), frame(F))) :- chosen(K, F), error(K, F, wron
                                       not kind_message(F, S, _), kind_word(K, F, S, W).
 % "a table cannot be grasped": the word said, or for a pronoun a name of what it refers to
 kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, _)), lexical(K, F, S), main_head(K, F, S, W).
-kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, E)), not lexical(K, F, S), W = #min { L : label(E, L) }.
+kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, E)), not lexical(K, F, S), name(E, _), W = #min { L : name(E, L) }.
+kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, E)), not lexical(K, F, S), not name(E, _), W = #min { L : label(E, L) }.
 problem(K, unsupported, (frame(F), reason(F))) :- chosen(K, F), error(K, F, unsupported).
 problem(K, unlocated, (e(O),)) :- act(K), goal(K, G), mentions(G, O), isa(O, object),
                                   not init_state(hasobject(_, O)), not init_state(holds(O)).

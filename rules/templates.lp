@@ -10,6 +10,7 @@
 %   slot_kind(Frame, Slot, thing|place|person)  what a pronoun in Slot may refer back to
 %   literal(Frame, Slot, Kind)               Slot holds a literal (language.lp literal_word/3)
 %   word_fallback(Frame, Slot)               Slot's head word is its value when it names no individual
+%   literal_fallback(Frame, Slot, Kind)      Slot holds a literal of Kind when its words name no individual
 %   room_last(Frame, Slot)                   a room said with a place in it means the place ("the bathroom sink")
 %   required(Frame, Slot)                    a plan needs Slot: missing -> a question
 %   instead(Frame, Slot, Other)              ... unless Other has a value ("go forward": no goal needed)
@@ -75,13 +76,22 @@ frame_kind("Placing", action).
 slot_role("Placing", theme, "Theme", 1).
 slot_role("Placing", goal, "Goal", 1).
 slot_ok("Placing", theme, object).
-slot_ok("Placing", goal, (furniture; room)).
+% "place the mug to the head of the table", "put it next to the glass": an object is where it goes too
+slot_ok("Placing", goal, (furniture; room; object)).
+slot_role("Placing", area, "Area", 1).   % "put down the newspaper": let go of it here
+literal("Placing", area, area).
+instead("Placing", goal, area).
 room_last("Placing", goal).
 slot_kind("Placing", theme, thing).
 slot_kind("Placing", goal, place).
 required("Placing", (theme; goal)).
 assume(K, "Placing", holds(O)) :- value(K, "Placing", theme, O).
-goal(K, "Placing", hasobject(G, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G).
+goal(K, "Placing", hasobject(G, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G), surface(G).
+goal_not(K, "Placing", holds(O)) :- value(K, "Placing", theme, O), value(K, "Placing", area, "down"),
+                                    not value(K, "Placing", goal, _).
+% put by another object: where that object is
+goal(K, "Placing", hasobject(H, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G),
+                                       not surface(G), init(hasobject(H, G)), O != G.
 
 % ---- Motion(Goal, Direction, Path, Theme): {} -> at_robot(goal)
 frame_kind("Motion", action).
@@ -91,14 +101,23 @@ slot_role("Motion", direction, "Direction", 1).
 slot_role("Motion", direction, "Area", 2).    % "move a little bit to the right"
 slot_ok("Motion", goal, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", goal, (place; person)).
+slot_role("Motion", source, "Source", 1).   % "move away from the oven"
+slot_ok("Motion", source, (room; furniture; device; openable; person; object)).
+slot_kind("Motion", source, (place; person)).
 literal("Motion", direction, direction).
 required("Motion", goal).
 instead("Motion", goal, direction).
+instead("Motion", goal, source).
 goal(K, "Motion", at_robot(G)) :- value(K, "Motion", goal, G), place(G).
 % "go to the poster": to where it is
 goal(K, "Motion", at_robot(H)) :- value(K, "Motion", goal, G), not place(G), init(hasobject(H, G)).
 % "go forward": a move in that direction
 goal(K, "Motion", done(moved, D)) :- value(K, "Motion", direction, D), not value(K, "Motion", goal, _).
+% "move away from the oven": anywhere but there
+goal_not(K, "Motion", at_robot(P)) :- value(K, "Motion", source, P), place(P), not value(K, "Motion", goal, _),
+                                      not value(K, "Motion", direction, _).
+goal_not(K, "Motion", at_robot(H)) :- value(K, "Motion", source, O), not place(O), init(hasobject(H, O)),
+                                      not value(K, "Motion", goal, _), not value(K, "Motion", direction, _).
 
 % ---- Arriving(Goal, Path): {} -> at_robot(goal)
 frame_kind("Arriving", action).
@@ -155,14 +174,16 @@ frame_kind("Releasing", action).
 slot_role("Releasing", theme, "Theme", 1).
 slot_role("Releasing", goal, "Goal", 1).
 slot_ok("Releasing", theme, object).
-slot_ok("Releasing", goal, (furniture; room)).
+slot_ok("Releasing", goal, (furniture; room; object)).
 room_last("Releasing", goal).
 slot_kind("Releasing", theme, thing).
 slot_kind("Releasing", goal, place).
 required("Releasing", theme).
 infer_held("Releasing", theme).
 assume(K, "Releasing", holds(O)) :- value(K, "Releasing", theme, O).
-goal(K, "Releasing", hasobject(G, O)) :- value(K, "Releasing", theme, O), value(K, "Releasing", goal, G).
+goal(K, "Releasing", hasobject(G, O)) :- value(K, "Releasing", theme, O), value(K, "Releasing", goal, G), surface(G).
+goal(K, "Releasing", hasobject(H, O)) :- value(K, "Releasing", theme, O), value(K, "Releasing", goal, G),
+                                         not surface(G), init(hasobject(H, G)), O != G.
 goal_not(K, "Releasing", holds(O)) :- value(K, "Releasing", theme, O), not value(K, "Releasing", goal, _).
 
 % ---- Manipulation(Entity): hasobject(_, entity) -> holds(entity)
@@ -229,6 +250,8 @@ slot_role("Being_located", location, "Location", 1).
 slot_ok("Being_located", theme, (object; person; furniture; device; openable; room; robot)).
 slot_ok("Being_located", location, (object; person; furniture; device; openable; room; robot)).
 located_pair("Being_located", theme, location).
+% "the fridge is on the right": a side of the speaker or the robot, not an individual
+literal_fallback("Being_located", location, direction).
 slot_kind("Being_located", theme, (thing; person)).
 required("Being_located", theme).
 

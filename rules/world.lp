@@ -9,6 +9,8 @@
 %   head(K, Role, Src, "w")      its semantic head (and the head's lemma)
 %   ngram(K, Role, Src, "w..", N, H)  its N-word n-grams, H=1 if they contain the head
 %   confidence(K, Role, W)       the argument's confidence (permille)
+%   arg_at(K, Role, P)           the token position where an argument said in the instruction starts
+%   said(P, N, "w..")            the instruction's N-word n-grams (words and lemmas) from token P
 %   hint_ref(K, Role, E), hint_frame(K, Frame)   what the dialogue settled
 %   option(world_context), option(coreference)   the configuration
 % World facts: kb/fluents/*.rq (isa, label, name, in_room, connected, person_at, init(F)).
@@ -51,7 +53,11 @@ lu_full(K, F) :- rd(K, F), lu(K, W), lu_state(F, W, _).
 
 % ---- referring words: pronouns, the speaker, labels ----
 fixed_slot(K, F, S) :- fills(K, F, S, Role), hint_ref(K, Role, _), not literal(F, S, _).
-pron(K, F, S, Kind) :- slot_head(K, F, S, W), pronoun(W, Kind), not literal(F, S, _), not fixed_slot(K, F, S).
+pron(K, F, S, Kind) :- slot_head(K, F, S, W), pronoun(W, Kind), not literal(F, S, _), not fixed_slot(K, F, S),
+                       not self_named(K, F, S).
+% "in one of the drawers": the pronoun's own words name what it refers to, an individual suiting the slot
+self_named(K, F, S) :- slot_head(K, F, S, W), pronoun(W, _), slot_ngram(K, F, S, W2, _, 0), label(E, W2),
+                       slot_ok(F, S, C), isa(E, C), not literal(F, S, _).
 speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, S, _),
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
 lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
@@ -86,7 +92,7 @@ ante(K, F, S, K2, S2) :- pron(K, F, S, PK), option(coreference), chosen(K2, F2),
 ante_fits(K, F, S, K2, S2) :- ante(K, F, S, K2, S2), chosen_value(K2, S2, E), slot_ok(F, S, C), isa(E, C).
 some_fitting(K, F, S) :- ante_fits(K, F, S, _, _).
 ante_ok(K, F, S, K2, S2) :- ante_fits(K, F, S, K2, S2).
-ante_ok(K, F, S, K2, S2) :- ante(K, F, S, K2, S2), not some_fitting(K, F, S).
+ante_ok(K, F, S, K2, S2) :- ante(K, F, S, K2, S2), not some_fitting(K, F, S), not some_said(K, F, S).
 ante_task(K, F, S, KM) :- ante_ok(K, F, S, _, _), KM = #max { K2 : ante_ok(K, F, S, K2, _) }.
 ante_rank(K, F, S, K2, S2, 0) :- ante_ok(K, F, S, K2, S2), ante_task(K, F, S, K2), S2 = S.
 ante_rank(K, F, S, K2, S2, 1) :- ante_ok(K, F, S, K2, S2), ante_task(K, F, S, K2), S2 != S.
@@ -95,6 +101,26 @@ ante_slot(K, F, S, K2, SM) :- best_rank(K, F, S, R), ante_task(K, F, S, K2),
                               SM = #min { S2 : ante_rank(K, F, S, K2, S2, R) }.
 cand0(K, F, S, E) :- ante_slot(K, F, S, K2, S2), chosen_value(K2, S2, E).
 resolved(K, F, S, K2) :- ante_slot(K, F, S, K2, _).
+
+% no earlier task argument suits it: the nearest individual named before the pronoun anywhere in the
+% instruction that suits the slot ("i lost my ring ... can you search for it", "i need some cutlery
+% can you get me some", "i want to jump in the shower can you turn it on")
+mention(E, P, N) :- said(P, N, W), label(E, W), not not_a_mention(W), option(coreference).
+% the verbs of the tasks ("watch the tv"), and words language.lp says never name a thing ("can you")
+not_a_mention(W) :- lu_word(_, W).
+not_a_mention(W) :- function_word(W).
+inner_mention(P, N) :- mention(_, P, N), mention(_, P2, N2), P2 <= P, P + N <= P2 + N2, N2 > N.
+pron_at(K, F, S, At) :- pron(K, F, S, _), fills(K, F, S, Role), use(K, Role, instruction), arg_at(K, Role, At).
+ent_kind(E, thing)  :- isa(E, object).
+ent_kind(E, place)  :- place(E), not isa(E, person).
+ent_kind(E, person) :- isa(E, person).
+said_ante(K, F, S, E, P + N) :- pron_at(K, F, S, At), pron(K, F, S, PK), not some_fitting(K, F, S),
+                                mention(E, P, N), not inner_mention(P, N), P + N <= At,
+                                ent_kind(E, EK), pronoun_fits(PK, EK), slot_kind(F, S, EK),
+                                slot_ok(F, S, C), isa(E, C).
+some_said(K, F, S) :- said_ante(K, F, S, _, _).
+said_near(K, F, S, M) :- some_said(K, F, S), M = #max { End : said_ante(K, F, S, _, End) }.
+cand0(K, F, S, E) :- said_ante(K, F, S, E, M), said_near(K, F, S, M).
 
 % ---- which candidates fit: the slot's classes, then the rest of the instruction and the world ----
 fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C).
@@ -124,7 +150,12 @@ cand(K, F, S, E) :- ok_cand(K, F, S, E), not best_fit(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
 val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
 ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
-nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S).
+nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S), not lit_fallback(K, F, S).
+% words naming no individual but a literal of the kind the slot may also hold ("the bathtub is on the left side")
+lit_fallback(K, F, S) :- literal_fallback(F, S, Kind), lexical(K, F, S), not cand0(K, F, S, _),
+                         slot_ngram(K, F, S, W, _, _), literal_word(Kind, W, _).
+lit(K, F, S, V) :- lit_fallback(K, F, S), literal_fallback(F, S, Kind), slot_ngram(K, F, S, W, _, _),
+                   literal_word(Kind, W, V).
 word_value(K, F, S, W) :- word_fallback(F, S), lexical(K, F, S), not cand0(K, F, S, _), main_head(K, F, S, W).
 
 % ---- values, and what the world infers (use_world_context) ----
@@ -134,6 +165,7 @@ value(K, F, S, V) :- lu_value(K, F, S, V).
 value(K, F, S, W) :- word_value(K, F, S, W).
 spoken(K, F, S) :- fills(K, F, S, _), not pron(K, F, S, _).
 spoken(K, F, S) :- resolved(K, F, S, _).
+spoken(K, F, S) :- some_said(K, F, S).
 absent(K, F, S) :- rd(K, F), slot(F, S), not spoken(K, F, S).
 
 inferred(K, F, S, H) :- infer_holder(F, S, T), absent(K, F, S), value(K, F, T, O), init(hasobject(H, O)),
@@ -166,7 +198,13 @@ goal_key(K, F, Ky) :- goal_not(K, F, G), key(G, Ky).
 changed_before(K, F) :- goal_key(K, F, Ky), touched(K, Ky).
 pointless(K, F) :- has_goal(K, F), not unmet(K, F), not changed_before(K, F).
 
-% ---- the reading the world supports (the parser's weights break ties) ----
+% ---- the reading the world supports: the parser's frame, unless it cannot be carried out as it
+% stands and another reading can.  The world overrides the parser when its reading is ruled out (an
+% error); when it is already the case or needs a question, only a reading the parser can hardly tell
+% from it (at least half its weight: "take the mug to the kitchen table", 0.6 / 0.4) is tried, so
+% "drop the vase" (not held: already the case) stays a release and is not read as taking it.  A
+% reading that would only lead to a question is never tried ("reach the dining room" asked "What
+% should I take?"), and an unsupported frame is refused with its reason. ----
 tier(K, F, 0) :- rd(K, F), not known(F).
 tier(K, F, 0) :- rd(K, F), known(F), error(K, F, _), option(world_context).
 tier(K, F, 1) :- rd(K, F), known(F), not error(K, F, _), pointless(K, F), option(world_context).
@@ -175,11 +213,19 @@ tier(K, F, 3) :- rd(K, F), known(F), not error(K, F, _), not pointless(K, F), no
 tier(K, F, 3) :- rd(K, F), known(F), not option(world_context).
 weight(K, F, W) :- rd(K, F), W = #max { W2 : reading(K, F, W2); 0 }.
 forced(K) :- hint_frame(K, _).
-top_tier(K, T) :- task(K), not forced(K), T = #max { T2 : tier(K, _, T2) }, tier(K, _, _).
-top_weight(K, W) :- top_tier(K, T), W = #max { W2 : tier(K, F, T), weight(K, F, W2) }.
+best_weight(K, W) :- task(K), not forced(K), rd(K, _), W = #max { W2 : weight(K, _, W2) }.
+parser_frame(K, F) :- best_weight(K, W), F = #min { F2 : weight(K, F2, W) }.
+kept(K) :- parser_frame(K, F), tier(K, F, 3).
+kept(K) :- parser_frame(K, F), frame_kind(F, unsupported).
+ruled_out(K) :- parser_frame(K, F), tier(K, F, 0).
+close_reading(K, F) :- parser_frame(K, F0), weight(K, F0, W0), weight(K, F, W), F != F0, 2 * W >= W0.
+reread(K, F) :- parser_frame(K, F0), not kept(K), tier(K, F, 3), F != F0, ruled_out(K).
+reread(K, F) :- not kept(K), tier(K, F, 3), close_reading(K, F).
+some_reread(K) :- reread(K, _).
+reread_weight(K, W) :- some_reread(K), W = #max { W2 : reread(K, F), weight(K, F, W2) }.
 chosen(K, F) :- hint_frame(K, F).
-chosen(K, F) :- top_tier(K, T), top_weight(K, W), tier(K, F, T), weight(K, F, W),
-                F = #min { F2 : tier(K, F2, T), weight(K, F2, W) }.
+chosen(K, F) :- parser_frame(K, F), not some_reread(K).
+chosen(K, F) :- reread_weight(K, W), F = #min { F2 : reread(K, F2), weight(K, F2, W) }.
 
 chosen_value(K, S, V) :- chosen(K, F), value(K, F, S, V).
 kind(K, Kd) :- chosen(K, F), frame_kind(F, Kd).

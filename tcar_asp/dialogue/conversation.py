@@ -228,8 +228,20 @@ class Conversation:
         text = (instruction or "").strip()
         if not text:
             raise InputError("empty instruction")
+        if self._teaches_the_refused(text):
+            self._dialogue.append({"robot": self.outcome.explanation or "", "human": text})
+            return self._after(self._teaching().teach(0))
         self._reset(text)
         return self._begin(text)
+
+    def _teaches_the_refused(self, text: str) -> bool:
+        """"Let me teach you" right after a refusal: the robot did not know the request as meant, so the
+        person teaches that request (its steps are asked for) instead of starting a new one."""
+        out = self.outcome
+        if out is None or out.status not in ("infeasible", "not_understood") or self._composite is not None:
+            return False
+        reply = classify(text)
+        return reply.kind == "teach" and not reply.phrase
 
     def reply(self, text: str) -> Outcome:
         """Answer the pending question."""

@@ -21,7 +21,10 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: The predicates of the facts this module gives the program (whatever their arity): what
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "confidence",
-                              "hint_ref", "hint_frame", "option"})
+                              "hint_ref", "hint_frame", "option", "said", "arg_at"})
+
+#: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
+SAID_MAX = 4
 
 #: Where an argument's words came from (the ``Src`` column of ``words/4``).
 INSTRUCTION = clingo.Function("instruction")
@@ -65,6 +68,9 @@ def ngrams(words: list[str], heads: set[str]) -> Iterator[tuple[str, int, int]]:
             yield " ".join(gram), j - i, int(has_head)
             if j - i > 1:  # a compound written as one word ("cell phone" names a "cellphone")
                 yield "".join(gram), j - i, int(has_head)
+            joined = " ".join(gram)
+            if "-" in joined:  # ... or with a hyphen ("bath-tub" names a "bathtub")
+                yield joined.replace("-", ""), j - i, int(has_head)
 
 
 def _span_words(arg: Argument, parsed: ParsedInstruction) -> tuple[list[str], list[str]]:
@@ -111,6 +117,25 @@ def task_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo
         words, lemmas = _span_words(arg, parsed)
         src = DIALOGUE if arg.source == "dialogue" else INSTRUCTION
         yield from argument_facts(k, arg.role, src, arg.text, words, lemmas, arg.head, arg.confidence)
+        if arg.source == "instruction" and 0 <= arg.start < arg.end:
+            yield fact("arg_at", k, arg.role, arg.start)
+
+
+def said_facts(parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
+    """said(P, N, "w..") for the instruction's word and lemma n-grams: the antecedents a pronoun
+    may take beyond the tasks' arguments ("i lost my ring ... can you search for it")."""
+    rows = [[t.lower() for t in parsed.tokens]]
+    if len(parsed.lemmas) == len(parsed.tokens):
+        rows.append([l.lower() for l in parsed.lemmas])
+    grams = set()
+    for row in rows:
+        for i in range(len(row)):
+            for n in range(1, min(SAID_MAX, len(row) - i) + 1):
+                grams.add((i, n, " ".join(row[i:i + n])))
+                if n > 1:  # a compound written as one word, as in ngrams()
+                    grams.add((i, n, "".join(row[i:i + n])))
+    for i, n, gram in sorted(grams):
+        yield fact("said", i, n, gram)
 
 
 def hint_facts(hints: Hints) -> Iterator[clingo.Symbol]:
@@ -135,6 +160,8 @@ def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_cont
     out: list[clingo.Symbol] = []
     for k, task in enumerate(parsed.tasks):
         out.extend(task_facts(k, task, parsed))
+    if coreference:  # only pronoun resolution reads them
+        out.extend(said_facts(parsed))
     if hints:
         out.extend(hint_facts(hints))
     out.extend(option_facts(world_context, coreference))

@@ -48,7 +48,8 @@ def parsed_frames(out) -> list[str]:
 # ---- one task of each supported frame, on the bundled house ----
 
 SINGLE = [  # instruction, frame, plan (or the equally short plans), a fluent true afterwards (None: a marker action only)
-    ("Take the red mug.", "Taking", [("move", "kitchen"), ("move", "dining_table"), ("pick", "red_mug", "dining_table")],
+    ("Take the red mug.", "Taking", [[("move", room), ("move", "dining_table"), ("pick", "red_mug", "dining_table")]
+                                     for room in ("kitchen", "living_room")],  # the dining room is next to both
      fl("holds", "red_mug")),
     ("Bring me the book.", "Bringing", [("move", "coffee_table"), ("pick", "book", "coffee_table"), ("move", "user"),
                                         ("hand", "book", "user")], fl("hasobject", "user", "book")),

@@ -1,0 +1,90 @@
+"""Which frame reading the logic keeps, antecedents said outside the tasks' arguments, and the
+templates' smaller readings ("put down", "move away from", a side as a location).
+
+The parser's output is built by hand (build.instruction) on the bundled house.
+"""
+
+from __future__ import annotations
+
+from build import W, instruction as I
+from checking import solve_checked
+from tcar_asp.logic.solver import solve
+
+
+def acts(out) -> list[tuple[str, ...]]:
+    return [(s.action, *(a.split("#")[-1] for a in s.args)) for s in out.plan]
+
+
+def test_a_pronoun_takes_a_noun_said_outside_every_task(world):
+    # "the remote" is no argument of any task, yet it is what "it" means
+    text = I("I lost the remote, can you bring it to me?",
+             ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("to me", "me")}))
+    out = solve_checked(text, world)
+    assert out.status == "planned" and out.tasks[0].entities["Theme"] == W + "remote"
+    # the nearest noun before the pronoun that suits the slot: not the sofa (no object), nor the robot
+    text = I("The remote is on the sofa, you can bring it to me.",
+             ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("to me", "me")}))
+    assert solve(text, world).tasks[0].entities["Theme"] == W + "remote"
+
+
+def test_an_earlier_task_argument_still_comes_first(world):
+    text = I("The book is nice. Take the mug and bring it to me.", ("Taking", "Take", {"Theme": ("the mug", "mug")}),
+             ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("to me", "me")}))
+    assert solve(text, world).tasks[1].entities["Theme"] == W + "mug"
+
+
+def test_the_pronouns_own_words_name_its_referent(world):
+    text = I("Bring me the keys, they are on one of the nightstands.",
+             ("Bringing", "Bring", {"Beneficiary": ("me", "me"), "Theme": ("the keys", "keys")}),
+             ("Being_located", "are", {"Theme": ("they", "they"), "Location": ("on one of the nightstands", "one")}))
+    text.lemmas = [w[:-1] if w == "nightstands" else w for w in text.lemmas]
+    out = solve(text, world)
+    assert out.tasks[1].entities["Location"] == W + "nightstand"
+
+
+def test_a_confident_reading_is_not_traded_for_a_question(world):
+    # Placing into a device is refused; an unlikely Closure reading would only ask "What should I open?"
+    text = I("Put the book in the washing machine.", ("Placing", "Put", {
+        "Theme": ("the book", "book"), "Goal": ("in the washing machine", "machine")}),)
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.95, [("Closure", 0.03)]
+    out = solve(text, world)
+    assert out.tasks[0].frame == "Placing" and out.status == "infeasible"
+
+
+def test_a_reading_already_true_stays_unless_another_is_as_likely(world):
+    # the robot holds nothing: "drop the book" is already the case, not a reason to pick it up
+    text = I("Drop the book.", ("Releasing", "Drop", {"Theme": ("the book", "book")}))
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.88, [("Taking", 0.03)]
+    out = solve(text, world)
+    assert out.tasks[0].frame == "Releasing" and out.status == "planned" and out.plan == []
+
+
+def test_an_unsupported_frame_is_refused_with_its_reason(world):
+    text = I("Plug the lamp.", ("Attaching", "Plug", {"Item": ("the lamp", "lamp")}))
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.9, [("Bringing", 0.05)]
+    out = solve(text, world)
+    assert out.status == "infeasible" and "plug" in out.explanation
+
+
+def test_put_down_lets_go_of_the_theme(world):
+    text = I("Take the book and put it down.", ("Taking", "Take", {"Theme": ("the book", "book")}),
+             ("Placing", "put", {"Theme": ("it", "it"), "Area": ("down", "down")}))
+    out = solve_checked(text, world)
+    assert out.status == "planned" and acts(out)[-1][0] == "put"
+    assert not any(name == "holds" for name, _ in out.final_state)
+
+
+def test_moving_away_from_a_place(world):
+    text = I("Go to the fridge and move away from the fridge.",
+             ("Motion", "Go", {"Goal": ("to the fridge", "fridge")}),
+             ("Motion", "move", {"Source": ("away from the fridge", "fridge")}))
+    out = solve_checked(text, world)
+    assert out.status == "planned" and acts(out)[0] == ("move", "fridge") and len(out.plan) == 2
+    assert ("at_robot", (W + "fridge",)) not in out.final_state
+
+
+def test_a_side_is_a_location_said(world):
+    text = I("The sofa is on the left side.", ("Being_located", "is", {
+        "Theme": ("the sofa", "sofa"), "Location": ("on the left side", "side")}))
+    out = solve(text, world)
+    assert out.status == "answered" and out.tasks[0].entities["Location"] == "left"
