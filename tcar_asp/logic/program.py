@@ -76,11 +76,8 @@ def program(files: Sequence[Path]) -> Program:
     """The parsed, split rules, once per set of file versions."""
     stamp = tuple((str(p), p.stat().st_mtime) for p in files)
     if stamp not in _PROGRAMS:
-        statements = _parse(files)
-        blocks = _Blocks()
-        statements = [out for s in statements for out in blocks.program(s)]
         _PROGRAMS.clear()
-        _PROGRAMS[stamp] = _remembered(files, statements, stamp)
+        _PROGRAMS[stamp] = _remembered(files, _parse(files), stamp)
     return _PROGRAMS[stamp]
 
 
@@ -88,11 +85,12 @@ def program(files: Sequence[Path]) -> Program:
 _PRUNED_PARTS = ("base", "step", "check")
 
 
-def _remembered(files: Sequence[Path], statements: list, stamp: tuple) -> Program:
-    """The split program, its analyses kept in the cache folder per version of the rules and of this code.
+def _remembered(files: Sequence[Path], parsed: list, stamp: tuple) -> Program:
+    """The program split and analysed, the answers kept in the cache folder per version of the rules and of this code.
 
-    Both analyses walk every rule in Python (about 0.4 s each); a cold
-    ``tcar-asp solve`` reads their answers instead.
+    Rewriting the step parts into blocks, the split and the pruning analysis walk the
+    rules through clingo's syntax-tree API in Python (0.1 to 0.4 s each); a cold
+    ``tcar-asp solve`` reads their answers instead (the rewritten statements as text).
     """
     digest = hashlib.sha256(Path(__file__).read_bytes() + Path(prune.__file__).read_bytes())
     digest.update(repr(sorted(INPUT_PREDICATES)).encode())
@@ -101,25 +99,41 @@ def _remembered(files: Sequence[Path], statements: list, stamp: tuple) -> Progra
     cached = config.cache_dir() / "rules" / f"split-{digest.hexdigest()[:20]}.json"
     try:
         data = json.loads(cached.read_text())
+        statements = _unblocked(parsed, data["blocks"])
         prog = _program(statements, stamp, set(data["static"]), frozenset((n, a) for n, a in data["predicates"]),
                         prune.decode(data["prune"]))
         prog.mentions = [frozenset((n, a) for n, a in sigs) for sigs in data["mentions"]]
         if len(prog.mentions) == len(prog.dynamic):
             return prog
-    except (OSError, ValueError, KeyError, TypeError, IndexError):
+    except (OSError, ValueError, KeyError, TypeError, IndexError, RuntimeError):
         pass
+    blocks = _Blocks()
+    rewritten = [(i, out) for i, s in enumerate(parsed) for out in blocks.program(s)]
+    statements = [out for _i, out in rewritten]
     moved, preds = _split(statements)
     prog = _program(statements, stamp, moved, preds, None)
     prog.analysis = prune.analyse(prog.dynamic, _PRUNED_PARTS)
     prog.mentions = [_mentioned(st) for st in prog.dynamic]
     try:
         cached.parent.mkdir(parents=True, exist_ok=True)
-        write_atomic(cached, json.dumps({"static": sorted(moved), "predicates": sorted(preds),
-                                         "prune": prune.encode(prog.analysis),
-                                         "mentions": [sorted(m) for m in prog.mentions]}).encode())
+        write_atomic(cached, json.dumps({
+            "blocks": [i if out is parsed[i] else str(out) for i, out in rewritten],
+            "static": sorted(moved), "predicates": sorted(preds), "prune": prune.encode(prog.analysis),
+            "mentions": [sorted(m) for m in prog.mentions]}).encode())
     except (OSError, TcarError):
         pass  # a read-only cache only costs the analysis next time
     return prog
+
+
+def _unblocked(parsed: list, blocks: list) -> list:
+    """The rewritten statements from the cache: a number is a parsed statement kept as it is, a text a rewritten one."""
+    texts = [b for b in blocks if isinstance(b, str)]
+    again: list = []
+    ast.parse_string("\n".join(texts), again.append)
+    if len(again) != len(texts) + 1:  # parsing starts with an implicit "#program base."
+        raise ValueError("the remembered statements do not parse back one by one")
+    rest = iter(again[1:])
+    return [parsed[b] if isinstance(b, int) else next(rest) for b in blocks]
 
 
 def _program(statements: list, stamp: tuple, moved: set[int], preds: frozenset[Signature],

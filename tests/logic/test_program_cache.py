@@ -1,4 +1,4 @@
-"""The remembered analyses of the rules (static/dynamic split, pruning) are their own answers, and survive damage."""
+"""The remembered analyses of the rules (step blocks, static/dynamic split, pruning) are their own answers, and survive damage."""
 
 from tcar_asp.logic import program as P
 from tcar_asp.logic import prune
@@ -25,9 +25,9 @@ def test_remembered_analyses_equal_the_analyses(tmp_path, monkeypatch):
     expected.analysis = prune.analyse(expected.dynamic, P._PRUNED_PARTS)
     expected.mentions = [P._mentioned(st) for st in expected.dynamic]
     assert expected.analysis is not None and expected.analysis.rules
-    first = P._remembered(files, statements, ())  # computed and written
+    first = P._remembered(files, P._parse(files), ())  # computed and written
     (cached,) = (tmp_path / "rules").glob("split-*.json")
-    second = P._remembered(files, statements, ())  # read back
+    second = P._remembered(files, P._parse(files), ())  # read back
     assert _answers(first) == _answers(second) == _answers(expected)
     cached.write_text("{not json")
-    assert _answers(P._remembered(files, statements, ())) == _answers(expected)  # damaged: analysed again
+    assert _answers(P._remembered(files, P._parse(files), ())) == _answers(expected)  # damaged: analysed again
