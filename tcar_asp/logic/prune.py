@@ -434,6 +434,7 @@ class Known:
     index: dict = field(default_factory=dict)
     #: the facts these extend: their index serves the predicates these add no facts to
     parent: "Known | None" = None
+    inherited: frozenset[Signature] = frozenset()
 
     @classmethod
     def of(cls, symbols: Sequence[clingo.Symbol]) -> "Known":
@@ -459,11 +460,11 @@ class Known:
             else:
                 for slot, new in zip(slots, other.values[sig]):
                     slot |= new
-        return Known(values, rows, parent=self)
+        return Known(values, rows, parent=self, inherited=frozenset(self.rows.keys() - other.rows.keys()))
 
     def rows_with(self, sig: Signature, position: int, value: Key) -> list[int]:
         """The numbers of the rows of ``sig`` with ``value`` at ``position``."""
-        if self.parent is not None and self.rows[sig] is self.parent.rows.get(sig):
+        if sig in self.inherited:
             return self.parent.rows_with(sig, position, value)
         found = self.index.get((sig, position))
         if found is None:
