@@ -33,7 +33,8 @@ from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
 from .gold import gold_frames, sentence_elements
 from .pipeline import doc_from_text, docs_from_words
-from .tagging import DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf
+from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
+                      tune_crf_folds, untuned_folds)
 
 #: Alternatives below this probability are not worth offering to the logic program.
 MIN_ALTERNATIVE = 0.01
@@ -121,6 +122,7 @@ class Parser:
     classifier_weight: float = CLASSIFIER_WEIGHT
     info: dict = field(default_factory=dict)
     type_boundary_classifier: Classifier | None = None  # one argument type or two, where a verb's phrases meet
+    type_stacker: Classifier | None = None  # an argument's role with no frame, also from the task CRF's belief
 
     # --- training -----------------------------------------------------------------------------
 
@@ -144,7 +146,9 @@ class Parser:
             return fit_crf(xs, ys, *DEFAULT_C)
 
         task_y = [to_iob(len(d), [(f.start, f.end, f.name) for f in g]) for d, g in zip(docs, golds)]
-        task_tagger = fit(bases, task_y, None)
+        tuned = (tune_crf_folds(bases, task_y, seed=seed, tick=lambda: bar.update(1)) if tune
+                 else untuned_folds(bases, task_y, seed=seed))
+        task_tagger = tuned.tagger
         bar.update(1)
 
         sx, sy, ax, ay, rx, ry, groups = [], [], [], [], [], [], []
@@ -162,23 +166,27 @@ class Parser:
                     ry.append(e.role)
                     roles.setdefault(frame.name, set()).add(e.role)
         frame_classifier = Classifier.fit(sx, sy)
+        held_out = [tuned.held_out(n).marginals(b) for n, b in enumerate(bases)]
         role_classifier = Classifier.fit(rx, ry)
         bar.update(1)
         kept = _segment_labels(ry)
         argument_tagger = fit(ax, [_segments(len(x), y, kept) for x, y in zip(ax, ay)], groups)
         bar.update(1)
-        tx, ty = [], []
+        tx, ty, ttx = [], [], []
         kept = _segment_labels([e.role for g in golds for e in sentence_elements(g)])
-        for doc, gold in zip(docs, golds):
+        labels = _frame_labels(task_tagger.labels)
+        for doc, gold, verbs in zip(docs, golds, held_out):
             base = F.token_features(doc)
             elements = sentence_elements(gold)
             ty.append(_segments(len(doc), [(e.start, e.end, e.role) for e in elements], kept))
             for e in elements:
                 tx.append(F.role_features(doc, base, e.start, e.end, _anchor(doc, e.start, e.end)))
+                ttx.append(tx[-1] | _verb_frames(verbs, _anchor(doc, e.start, e.end), labels, tx[-1]))
         type_boundaries = _fit_boundaries(docs, bases, [[(_anchor(doc, el.start, el.end), "", [el, *_next(el, g)])
                                                           for el in sentence_elements(g)]
                                                          for doc, g in zip(docs, golds)])
         type_classifier = Classifier.fit(tx, [e.role for g in golds for e in sentence_elements(g)])
+        type_stacker = Classifier.fit(ttx, [e.role for g in golds for e in sentence_elements(g)])
         type_tagger = fit([F.argument_type_features(d, b) for d, b in zip(docs, bases)], ty, None)
         bar.update(1)
         bar.close()
@@ -187,7 +195,7 @@ class Parser:
                                                  "argument_type": [type_tagger.c1, type_tagger.c2]}}
         return cls(task_tagger, frame_classifier, argument_tagger, role_classifier, type_tagger,
                    type_classifier, {k: frozenset(v) for k, v in roles.items()}, info=info,
-                   type_boundary_classifier=type_boundaries)
+                   type_boundary_classifier=type_boundaries, type_stacker=type_stacker)
 
     @classmethod
     def load(cls, progress: bool = True) -> "Parser":
@@ -210,7 +218,7 @@ class Parser:
         out = []
         for start, end in spans:
             detected = sum(1.0 - marginals[k].get(OUTSIDE, 0.0) for k in range(start, end)) / (end - start)
-            crf = _normalize({lab: span_probability(marginals, start, end, lab) for lab in labels})
+            crf = _crf_frames(marginals, start, end, labels)
             clf = self.frame_classifier.distribution(F.sentence_features(doc, base, (start, end), spans))
             dist = _mix(crf, clf, self.classifier_weight)
             ranked = sorted(dist.items(), key=lambda kv: -kv[1])
@@ -248,10 +256,16 @@ class Parser:
         if not spans:
             return []
         marginals = self.type_tagger.marginals(x)
+        verbs = self.task_tagger.marginals(base) if self.type_stacker is not None else []
+        labels = _frame_labels(self.task_tagger.labels)
         out = []
         for s, e, p_span in _resegmented(doc, base, spans, marginals, self.type_boundary_classifier,
                                          lambda s, e: _anchor(doc, s, e), ""):
-            role, p = self.type_classifier.best(F.role_features(doc, base, s, e, _anchor(doc, s, e)))
+            x_role = F.role_features(doc, base, s, e, _anchor(doc, s, e))
+            if self.type_stacker is not None:
+                role, p = self.type_stacker.best(x_role | _verb_frames(verbs, _anchor(doc, s, e), labels, x_role))
+            else:
+                role, p = self.type_classifier.best(x_role)
             out.append((s, e, role, p * p_span))
         return out
 
@@ -308,6 +322,31 @@ class Parser:
 
 #: Weight of the boundary classifier against the argument-type tagger when deciding a cut between two phrases.
 BOUNDARY_WEIGHT = 0.5
+
+
+def _frame_labels(tags: Sequence[str]) -> list[str]:
+    return sorted({t[2:] for t in tags if t != OUTSIDE})
+
+
+def _verb_frames(marginals, anchor: tuple[int, int], labels: Sequence[str], role: dict) -> dict:
+    """What the task CRF believes the governing verb evokes, as features for an argument's role with no frame given.
+
+    The verb's lexicon frames alone leave "take" between bringing and taking;
+    the CRF has read the rest of the sentence.
+    """
+    crf = _crf_frames(marginals, *anchor, labels)
+    f = {f"tt:{lab}": p for lab, p in crf.items() if p >= MIN_ALTERNATIVE}
+    if _detected(marginals, *anchor) >= 0.5 and crf:
+        top = max(crf.items(), key=lambda kv: kv[1])[0]
+        f["tt.top"] = top
+        for key in ("first", "head", "rel", "const.dep|first", "root.dep", "path"):
+            f[f"tt.top|{key}"] = f"{top}|{role[key]}"
+    return f
+
+
+def _crf_frames(marginals, start: int, end: int, labels: Sequence[str]) -> dict[str, float]:
+    """The task CRF's distribution over the frame of one span."""
+    return _normalize({lab: span_probability(marginals, start, end, lab) for lab in labels})
 
 
 def _detected(marginals, start: int, end: int) -> float:

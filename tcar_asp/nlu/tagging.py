@@ -133,23 +133,57 @@ def folds(n: int, k: int, seed: int, groups: Sequence[Any] | None = None) -> lis
     return out
 
 
+def cross_fit(xs: list[list[dict]], ys: list[list[str]], parts: Sequence[Sequence[int]], c1: float, c2: float,
+              iterations: int = TUNING_ITERATIONS) -> list[Tagger]:
+    """One tagger per part, trained on the other parts: its predictions on that part are honest (out of fold)."""
+    out = []
+    for held in parts:
+        held_set = set(held)
+        train = [i for i in range(len(xs)) if i not in held_set]
+        out.append(fit_crf([xs[i] for i in train], [ys[i] for i in train], c1, c2, iterations))
+    return out
+
+
+@dataclass
+class Tuned:
+    """A tagger fitted on all the data, and the out-of-fold taggers of the setting chosen for it."""
+
+    tagger: Tagger
+    parts: list[list[int]]
+    fold_taggers: list[Tagger]
+
+    def held_out(self, i: int) -> Tagger:
+        """The tagger that did not see item ``i`` (for stacking a second model on honest predictions)."""
+        return next(t for part, t in zip(self.parts, self.fold_taggers) if i in part)
+
+
+def tune_crf_folds(xs: list[list[dict]], ys: list[list[str]], groups: Sequence[Any] | None = None,
+                   k: int = 2, seed: int = 0, grid: Sequence[tuple[float, float]] = GRID,
+                   score: Callable[[list, list], float] = span_f1, tick: Callable[[], None] | None = None) -> Tuned:
+    """Pick (c1, c2) by k-fold cross-validation on the given data, fit on all of it, keep the fold taggers."""
+    parts = folds(len(xs), k, seed, groups)
+    best, best_score, best_taggers = DEFAULT_C, -1.0, []
+    for c1, c2 in grid:
+        taggers = cross_fit(xs, ys, parts, c1, c2)
+        gold = [ys[i] for held in parts for i in held]
+        pred = [t.tags(xs[i]) for held, t in zip(parts, taggers) for i in held]
+        s = score(gold, pred)
+        if s > best_score + 1e-9:
+            best, best_score, best_taggers = (c1, c2), s, taggers
+        if tick:
+            tick()
+    return Tuned(fit_crf(xs, ys, *best), parts, best_taggers)
+
+
+def untuned_folds(xs: list[list[dict]], ys: list[list[str]], groups: Sequence[Any] | None = None,
+                  k: int = 2, seed: int = 0) -> Tuned:
+    """The default setting fitted on all the data, with its out-of-fold taggers."""
+    parts = folds(len(xs), k, seed, groups)
+    return Tuned(fit_crf(xs, ys, *DEFAULT_C), parts, cross_fit(xs, ys, parts, *DEFAULT_C))
+
+
 def tune_crf(xs: list[list[dict]], ys: list[list[str]], groups: Sequence[Any] | None = None,
              k: int = 2, seed: int = 0, grid: Sequence[tuple[float, float]] = GRID,
              score: Callable[[list, list], float] = span_f1, tick: Callable[[], None] | None = None) -> Tagger:
     """Pick (c1, c2) by k-fold cross-validation on the given data, then fit on all of it."""
-    parts = folds(len(xs), k, seed, groups)
-    best, best_score = DEFAULT_C, -1.0
-    for c1, c2 in grid:
-        gold, pred = [], []
-        for held in parts:
-            held_set = set(held)
-            train = [i for i in range(len(xs)) if i not in held_set]
-            tagger = fit_crf([xs[i] for i in train], [ys[i] for i in train], c1, c2, TUNING_ITERATIONS)
-            gold += [ys[i] for i in held]
-            pred += [tagger.tags(xs[i]) for i in held]
-        s = score(gold, pred)
-        if s > best_score + 1e-9:
-            best, best_score = (c1, c2), s
-        if tick:
-            tick()
-    return fit_crf(xs, ys, *best)
+    return tune_crf_folds(xs, ys, groups, k, seed, grid, score, tick).tagger
