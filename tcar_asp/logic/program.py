@@ -12,7 +12,10 @@ world's facts one by one through the backend costs a Python call each.  So:
   world's facts, as one grounding callback per predicate;
 - parts with one parameter (clingo's incmode ``#program step(t).``) are rewritten
   to parts over a block of values, so the planner grounds several steps in one
-  call instead of one call per step.
+  call instead of one call per step;
+- each instruction's Control gets only the rules that can fire on its facts and
+  the world's facts those rules can match (prune.py): the ground program is the
+  same, most of the fixed per-rule cost is gone.
 
 The rule files keep their plain form; everything here is about predicates and
 parts, never about what the rules mean.
