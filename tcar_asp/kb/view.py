@@ -126,6 +126,10 @@ class View(Protocol):
     def world_triples(self) -> set[Triple]: ...
 
 
+#: N-Triples string escapes (ECHAR): what a plain literal's text needs between its quotes.
+_NT_ESCAPES = str.maketrans({"\\": "\\\\", '"': '\\"', "\n": "\\n", "\r": "\\r"})
+
+
 def _query_error(err: Exception) -> InputError:
     first = str(err).splitlines()[0] if str(err) else type(err).__name__
     return InputError(f"bad SPARQL: {first}")
@@ -195,11 +199,13 @@ class OxView:
         return ox.Quad(self._ox(t[0]), self._ox(t[1]), self._ox(t[2]), ox.DefaultGraph())
 
     def _add_grouped(self, grouped: Groups) -> None:
-        """Add (subject, predicate, objects) groups as N-Triples text, each term written once.
+        """Add (subject, predicate, objects) groups as N-Triples text, each IRI written once.
 
         Text parsed by pyoxigraph is twice as fast as building its terms one by
         one; blank nodes go in as terms (its parser renames them), and typed
         literals are remembered so they come back as the very same terms.
+        Plain literals, nearly all distinct (labels), are written directly:
+        looking them up would cost rdflib's Python-level hash and equality.
         """
         text: dict[Node, str] = {}
         lines: list[str] = []
@@ -210,6 +216,9 @@ class OxView:
                 continue
             head = f"{text.get(s) or text.setdefault(s, s.n3())} {text.get(p) or text.setdefault(p, p.n3())} "
             for o in objects:
+                if type(o) is Literal and o.datatype is None and o.language is None:
+                    lines.append(f'{head}"{str.translate(o, _NT_ESCAPES)}" .\n')
+                    continue
                 word = text.get(o)
                 if word is None:
                     if isinstance(o, BNode):

@@ -172,3 +172,15 @@ def test_a_world_label_full_of_asp_syntax_is_a_string_fact(engine):
     g.add((thing, rdflib.RDFS.label, rdflib.Literal('a "b". :- c\\')))
     facts = set(world_facts(World(g, None, {})))
     assert clingo.Function("name", [clingo.String(H + "odd"), clingo.String('a "b". :- c\\')]) in facts
+
+
+def test_labels_with_escapes_reach_the_facts_unchanged(engine):
+    """The fast engine gets plain literals as N-Triples text written by the project: escapes must hold."""
+    odd = ['say "hi"', "back\\slash", "two\nlines", "cr\rhere", "tab\there", "período ☕ 𝄞"]
+    g = new_graph()
+    for n, text in enumerate(odd):
+        g.add((rdflib.URIRef(f"{H}o{n}"), rdflib.RDF.type, TCAR.Object))
+        g.add((rdflib.URIRef(f"{H}o{n}"), rdflib.RDFS.label, rdflib.Literal(text)))
+    facts = set(world_facts(World(g, None, {})))
+    for n, text in enumerate(odd):
+        assert clingo.Function("name", [clingo.String(f"{H}o{n}"), clingo.String(text.lower())]) in facts
