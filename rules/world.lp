@@ -199,12 +199,12 @@ changed_before(K, F) :- goal_key(K, F, Ky), touched(K, Ky).
 pointless(K, F) :- has_goal(K, F), not unmet(K, F), not changed_before(K, F).
 
 % ---- the reading the world supports: the parser's frame, unless it cannot be carried out as it
-% stands and another reading can.  The world overrides the parser when its reading is ruled out (an
-% error); when it is already the case or needs a question, only a reading the parser can hardly tell
-% from it (at least half its weight: "take the mug to the kitchen table", 0.6 / 0.4) is tried, so
-% "drop the vase" (not held: already the case) stays a release and is not read as taking it.  A
-% reading that would only lead to a question is never tried ("reach the dining room" asked "What
-% should I take?"), and an unsupported frame is refused with its reason. ----
+% stands.  When the world rules it out (an error), the alternative the world supports best is
+% taken ("put on the tv": a switch, not a placing on the tv).  When it is already the case or needs
+% a question, only a complete reading the parser can hardly tell from it (at least half its weight:
+% "take the mug to the kitchen table", 0.6 / 0.4) is taken, so "drop the vase" (not held: already
+% the case) stays a release, and "reach the dining room" is not asked "What should I take?".  An
+% unsupported frame is refused with its reason. ----
 tier(K, F, 0) :- rd(K, F), not known(F).
 tier(K, F, 0) :- rd(K, F), known(F), error(K, F, _), option(world_context).
 tier(K, F, 1) :- rd(K, F), known(F), not error(K, F, _), pointless(K, F), option(world_context).
@@ -219,7 +219,8 @@ kept(K) :- parser_frame(K, F), tier(K, F, 3).
 kept(K) :- parser_frame(K, F), frame_kind(F, unsupported).
 ruled_out(K) :- parser_frame(K, F), tier(K, F, 0).
 close_reading(K, F) :- parser_frame(K, F0), weight(K, F0, W0), weight(K, F, W), F != F0, 2 * W >= W0.
-reread(K, F) :- parser_frame(K, F0), not kept(K), tier(K, F, 3), F != F0, ruled_out(K).
+best_alternative(K, T) :- ruled_out(K), not kept(K), parser_frame(K, F0), T = #max { T2 : tier(K, F, T2), F != F0 }.
+reread(K, F) :- best_alternative(K, T), T > 0, tier(K, F, T), parser_frame(K, F0), F != F0.
 reread(K, F) :- not kept(K), tier(K, F, 3), close_reading(K, F).
 some_reread(K) :- reread(K, _).
 reread_weight(K, W) :- some_reread(K), W = #max { W2 : reread(K, F), weight(K, F, W2) }.

@@ -42,13 +42,17 @@ def test_the_pronouns_own_words_name_its_referent(world):
     assert out.tasks[1].entities["Location"] == W + "nightstand"
 
 
-def test_a_confident_reading_is_not_traded_for_a_question(world):
-    # Placing into a device is refused; an unlikely Closure reading would only ask "What should I open?"
-    text = I("Put the book in the washing machine.", ("Placing", "Put", {
-        "Theme": ("the book", "book"), "Goal": ("in the washing machine", "machine")}),)
-    text.tasks[0].confidence, text.tasks[0].alternatives = 0.95, [("Closure", 0.03)]
+def test_a_confident_reading_is_not_traded_for_an_unlikely_one(world):
+    # Placing needs a question (where?); an unlikely Taking reading could be done at once, but is not meant
+    text = I("Put the book.", ("Placing", "Put", {"Theme": ("the book", "book")}))
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.95, [("Taking", 0.03)]
     out = solve(text, world)
-    assert out.tasks[0].frame == "Placing" and out.status == "infeasible"
+    assert out.tasks[0].frame == "Placing" and out.status == "needs_input" and out.question.role == "Goal"
+    # ruled out by the world (a book does not go in a washing machine): the best other reading
+    text = I("Put the book in the washing machine.", ("Placing", "Put", {
+        "Theme": ("the book", "book"), "Goal": ("in the washing machine", "machine")}))
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.95, [("Taking", 0.03)]
+    assert solve(text, world).tasks[0].frame == "Taking"
 
 
 def test_a_reading_already_true_stays_unless_another_is_as_likely(world):
