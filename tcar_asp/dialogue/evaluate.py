@@ -30,7 +30,7 @@ import json
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Sequence
+from typing import Callable, NamedTuple, Sequence
 
 from .. import config
 from ..catalogue import read_toml
@@ -95,8 +95,16 @@ def evoked_by(command, verbs: set[str]) -> bool:
     return any(" ".join(lemma.get(i, "") for i in f.lexical_unit) in verbs for f in command.frames)
 
 
-def held_out_parser(verbs: set[str], progress: bool = True) -> tuple[object, TaskRanker, int]:
-    """A parser and a T' that never saw ``verbs`` evoke a frame, and how many commands that left out.
+class HeldOut(NamedTuple):
+    """The novel set's parser and T', and how many corpus commands their training left out."""
+
+    parser: object
+    ranker: TaskRanker
+    left_out: int
+
+
+def held_out_parser(verbs: set[str], progress: bool = True) -> HeldOut:
+    """A parser and a T' that never saw ``verbs`` evoke a frame.
 
     The paper's novel verbs are novel to its parser; HuRIC 2.1 has some of them
     (drop, release, grasp), so a parser trained on all of it is not in the
@@ -112,17 +120,18 @@ def held_out_parser(verbs: set[str], progress: bool = True) -> tuple[object, Tas
 
     corpus = load_corpus()
     train = [c for c in corpus if not evoked_by(c, verbs)]
+    named = ", ".join(sorted(verbs))
     digest = hashlib.sha256(" ".join(sorted(verbs)).encode()).hexdigest()[:12]
-    path = config.cache_dir() / "eval-dialogue" / f"parser-{cache.model_key()}-{digest}.pkl"
-    parser = cache._read(path) if path.is_file() else None
-    if parser is None:
-        if progress:
-            print(f"tcar-asp: training a parser without the verbs {', '.join(sorted(verbs))} "
-                  "(once; about a minute)", file=sys.stderr)
+
+    def build():
         parser = Parser.train(train, progress=progress)
         parser.info["held_out_verbs"] = sorted(verbs)
-        cache.save(parser, path)
-    return parser, TaskRanker.from_commands(train), len(corpus) - len(train)
+        return parser
+
+    parser = cache.load_or_build(
+        config.cache_dir() / "eval-dialogue" / f"parser-{cache.model_key()}-{digest}.pkl", build,
+        f"tcar-asp: training a parser without the verbs {named} (once; about a minute)" if progress else "")
+    return HeldOut(parser, TaskRanker.from_commands(train), len(corpus) - len(train))
 
 
 def run_dialogue(understanding: TaskUnderstanding, participant: SimulatedParticipant,
@@ -390,15 +399,16 @@ def run(args: argparse.Namespace) -> int:
     verbs = {i.verb.lower() for i in sets["novel"] if i.verb}
     held_out = held_out_parser(verbs, progress=not args.json) if verbs else None
     wordnet, note = _wordnet()
-    runs = {name: (parser, ranker) for name in SETS}
+    #: (result key, instruction set, parser, ranker)
+    runs = [(name, name, parser, ranker) for name in SETS]
     if held_out is not None:
-        runs = {"novel": held_out[:2], "ambiguous": (parser, ranker), "novel_verbs_seen": (parser, ranker)}
+        runs = [("novel", "novel", held_out.parser, held_out.ranker), ("ambiguous", "ambiguous", parser, ranker),
+                ("novel_verbs_seen", "novel", parser, ranker)]
     results: dict = {}
-    with tqdm(total=sum(len(sets[n.removesuffix("_verbs_seen")]) for n in runs), desc="dialogues",
-              unit="instruction", leave=False, disable=args.json or not sys.stderr.isatty()) as bar:
-        for name, (p, r) in runs.items():
-            results[name] = evaluate(p, sets[name.removesuffix("_verbs_seen")], r, wordnet, world,
-                                     progress=bar.update)
+    with tqdm(total=sum(len(sets[s]) for _, s, _, _ in runs), desc="dialogues", unit="instruction",
+              leave=False, disable=args.json or not sys.stderr.isatty()) as bar:
+        for key, set_name, p, r in runs:
+            results[key] = evaluate(p, sets[set_name], r, wordnet, world, progress=bar.update)
     from .conversation import confidence_threshold, verify_new_verbs_setting
 
     results["protocol"] = {
@@ -418,7 +428,7 @@ def run(args: argparse.Namespace) -> int:
                    "questions apart (tcar_other_questions)",
         "participant": "simulated; yes only to the intended task type; no other words",
         "novel_parser": None if held_out is None else
-            f"the novel set (key novel) is run with a parser and T' trained without the {held_out[2]} corpus "
+            f"the novel set (key novel) is run with a parser and T' trained without the {held_out.left_out} corpus "
             f"commands in which one of its verbs ({', '.join(sorted(verbs))}) evokes a frame, so that every "
             "verb is new to the parser, as in the paper; key novel_verbs_seen: the same set with the parser "
             "trained on the whole corpus",
@@ -428,7 +438,7 @@ def run(args: argparse.Namespace) -> int:
         "wordnet": None if wordnet is None else f"{wordnet.measure} similarity, best over senses, "
                                                 "to each task's 3 commonest training verbs",
         "parser": parser.info,
-        "novel_parser_info": None if held_out is None else held_out[0].info,
+        "novel_parser_info": None if held_out is None else held_out.parser.info,
     }
     if note:
         results["note"] = note

@@ -12,6 +12,7 @@ import hashlib
 import pickle
 import sys
 from pathlib import Path
+from typing import Callable
 
 from .. import config
 from ..atomic import write_atomic
@@ -49,34 +50,45 @@ def _read(path: Path):
         return None  # unreadable or from other code: retrain
 
 
-def train_and_save(progress: bool = True):
-    """Train on the bundled corpus and cache the result; returns the parser."""
+def _train(key: str, progress: bool):
     from ..corpus import load_corpus
     from .parser import Parser
 
-    key = model_key()
     parser = Parser.train(load_corpus(), progress=progress)
     parser.info["key"] = key
+    return parser
+
+
+def train_and_save(progress: bool = True):
+    """Train on the bundled corpus and cache the result; returns the parser."""
+    key = model_key()
+    parser = _train(key, progress)
     save(parser, model_path(key))
     _LOADED[key] = parser
     return parser
 
 
+def load_or_build(path: Path, build: Callable[[], object], notice: str = ""):
+    """The model pickled at ``path``, or ``build()``'s, saved there; under the file's lock, so that two
+    processes wanting the same model train it once.  ``notice`` is printed before a build."""
+    model = _read(path) if path.is_file() else None
+    if model is None:
+        with _lock(path.with_suffix(".lock")):
+            model = _read(path) if path.is_file() else None  # another process may have built it meanwhile
+            if model is None:
+                if notice:
+                    print(notice, file=sys.stderr)
+                model = build()
+                save(model, path)
+    return model
+
+
 def load_or_train(progress: bool = True):
     key = model_key()
-    if key in _LOADED:
-        return _LOADED[key]
-    path = model_path(key)
-    parser = _read(path) if path.is_file() else None
-    if parser is None:
-        with _lock(path.with_suffix(".lock")):
-            parser = _read(path) if path.is_file() else None  # another process may have trained it meanwhile
-            if parser is None:
-                if progress:
-                    print("tcar-asp: no trained parser cached; training it once (about a minute)", file=sys.stderr)
-                return train_and_save(progress)
-    _LOADED[key] = parser
-    return parser
+    if key not in _LOADED:
+        notice = "tcar-asp: no trained parser cached; training it once (about a minute)" if progress else ""
+        _LOADED[key] = load_or_build(model_path(key), lambda: _train(key, progress), notice)
+    return _LOADED[key]
 
 
 class _lock:
