@@ -18,6 +18,10 @@ function_word("can").   function_word("could").  function_word("will").  functio
 function_word("may").   function_word("might").  function_word("must").  function_word("should").
 function_word("please").
 
+% Prepositions whose object, a person, goes along with the one who moves ("come with me": HuRIC's
+% Cotheme; world.lp companion/3).
+companion_word("with").
+
 % Words for the speaker (the world labels the speaker "me" as well).
 speaker_word("me").  speaker_word("i").  speaker_word("myself").
 speaker_word("us").  speaker_word("my").  speaker_word("here").

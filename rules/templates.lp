@@ -21,6 +21,8 @@
 %   located_pair(Frame, Theme, Where)        Theme is said to be at Where (Algorithm 1 checks it)
 %   assume(K, Frame, Atom)                   assumed initial atom of task K read as Frame
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
+%   carried_reading(Frame, Role, Other)      Role naming a carryable thing makes a Frame reading an Other one
+%   accompanied_reading(Frame, Other)        a companion ("come with me") makes a Frame reading an Other one
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
 % A new task type: a block here, its frame in frames/catalogue.toml, its
 % questions in frames/questions.toml.
@@ -118,6 +120,14 @@ goal_not(K, "Motion", at_robot(P)) :- value(K, "Motion", source, P), place(P), n
                                       not value(K, "Motion", direction, _).
 goal_not(K, "Motion", at_robot(H)) :- value(K, "Motion", source, O), not place(O), init(hasobject(H, O)),
                                       not value(K, "Motion", goal, _), not value(K, "Motion", direction, _).
+
+% caused motion: Motion's Theme is whoever moves, in HuRIC always the robot ("you"); a Theme naming a
+% thing the robot can carry is moved by the robot, which is FrameNet's Bringing (an Agent moves a Theme
+% to a Goal).  world.lp carried/3: the Motion reading is wrong and a Bringing one is implied.
+carried_reading("Motion", "Theme", "Bringing").
+% company: a person said after a companion word ("come with me", language.lp companion_word/1) is a
+% Cotheme, which Motion cannot hold: the reading becomes a Cotheme (world.lp accompanied/3).
+accompanied_reading("Motion", "Cotheme").
 
 % ---- Arriving(Goal, Path): {} -> at_robot(goal)
 frame_kind("Arriving", action).
@@ -227,6 +237,7 @@ goal(K, "Perception_active", done(seen, X)) :- value(K, "Perception_active", phe
 % ---- Cotheme(Cotheme, Goal, Manner): {} -> done(following, cotheme) [and at_robot(goal)]
 frame_kind("Cotheme", action).
 slot_role("Cotheme", cotheme, "Cotheme", 1).
+slot_role("Cotheme", cotheme, "Companion", 2).   % the companion world.lp finds ("come with me")
 slot_role("Cotheme", goal, "Goal", 1).
 slot_ok("Cotheme", cotheme, person).
 slot_ok("Cotheme", goal, (room; furniture; device; openable)).

@@ -21,6 +21,7 @@
 % ---- readings and the frame element filling each slot ----
 rd(K, F) :- reading(K, F, _).
 rd(K, F) :- hint_frame(K, F), task(K).
+rd(K, F) :- implied(K, F, _).
 known(F) :- frame_kind(F, _).
 slot(F, S) :- slot_role(F, S, _, _).
 
@@ -36,6 +37,35 @@ slot_head(K, F, S, W)          :- fills(K, F, S, Role), use(K, Role, Src), head(
 slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src), ngram(K, Role, Src, W, N, H).
 slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src), words(K, Role, Src, W).
 main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W2) }, slot_head(K, F, S, _).
+
+% ---- readings a frame implies (templates.lp carried_reading/3, accompanied_reading/2), each with a
+% permille less than the parser's reading it comes from, the parser's own reading ruled out ----
+carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src),
+                     ngram(K, Role, Src, W, _, 1), label(E, W), isa(E, object), not isa(E, robot).
+% a companion: a person word right after a companion word outside the task's other arguments ("come to
+% the studio with me")
+arg_span(K, At, At + N) :- arg_at(K, Role, At), Role != "Companion", use(K, Role, instruction),
+                           N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
+inside_arg(K, P) :- arg_span(K, A, B), said(P, 1, _), A <= P, P < B.
+person_word(W) :- pronoun(W, person).
+person_word(W) :- speaker_word(W).
+person_word(W) :- label(E, W), isa(E, person).
+% ... of the task whose argument was said last before it ("come to the studio with me and open the door")
+arg_start(K, At) :- arg_at(K, Role, At), Role != "Companion".
+companion_at(P) :- said(P, 1, M), companion_word(M), said(P + 1, 1, W), person_word(W).
+last_start(P, A) :- companion_at(P), A = #max { At : arg_start(_, At), At < P }, arg_start(_, A), A < P.
+companion(K, P + 1, W) :- companion_at(P), last_start(P, A), arg_start(K, A), said(P + 1, 1, W), person_word(W),
+                          not inside_arg(K, P).
+accompanied(K, F, F2) :- accompanied_reading(F, F2), reading(K, F, _), companion(K, _, _).
+implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
+implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
+error(K, F, carried) :- carried(K, F, _).
+error(K, F, accompanied) :- accompanied(K, F, _).
+% the companion's words, as a frame element the implied frame's slots take ("Companion")
+words(K, "Companion", instruction, W) :- companion(K, _, W).
+head(K, "Companion", instruction, W) :- companion(K, _, W).
+ngram(K, "Companion", instruction, W, 1, 1) :- companion(K, _, W).
+arg_at(K, "Companion", P) :- companion(K, P, _).
 
 % ---- literal slots (states, directions, words) ----
 state_checked(F) :- state_ok(F, _).
@@ -211,7 +241,7 @@ tier(K, F, 1) :- rd(K, F), known(F), not error(K, F, _), pointless(K, F), option
 tier(K, F, 2) :- rd(K, F), known(F), not error(K, F, _), not pointless(K, F), incomplete(K, F), option(world_context).
 tier(K, F, 3) :- rd(K, F), known(F), not error(K, F, _), not pointless(K, F), not incomplete(K, F), option(world_context).
 tier(K, F, 3) :- rd(K, F), known(F), not option(world_context).
-weight(K, F, W) :- rd(K, F), W = #max { W2 : reading(K, F, W2); 0 }.
+weight(K, F, W) :- rd(K, F), W = #max { W2 : reading(K, F, W2); W3 : implied(K, F, W3); 0 }.
 forced(K) :- hint_frame(K, _).
 best_weight(K, W) :- task(K), not forced(K), rd(K, _), W = #max { W2 : weight(K, _, W2) }.
 parser_frame(K, F) :- best_weight(K, W), F = #min { F2 : weight(K, F2, W) }.

@@ -115,10 +115,12 @@ def phrase_function(parsed: ParsedInstruction) -> Callable[[Argument], str]:
 
 def understanding_for(parser: ParserLike, parsed: ParsedInstruction, ranker: TaskRanker | None = None,
                       threshold: float | None = None, suggester: Suggester | None = None,
-                      verify_new_verbs: bool | None = None) -> TaskUnderstanding:
+                      verify_new_verbs: bool | None = None,
+                      ruled_out: dict[int, list[str]] | None = None) -> TaskUnderstanding:
     """The task-type dialogue for one parsed instruction (shared by the conversation and the evaluation).
 
-    ``suggester`` replaces tcar's ranking by another (parsed instruction -> ranking), e.g. WordNet's.
+    ``suggester`` replaces tcar's ranking by another (parsed instruction -> ranking), e.g. WordNet's;
+    ``ruled_out`` (task -> frames the world ruled out) verifies only those tasks, without those frames.
     """
     text = parsed.text.strip()
     doc = _analysis(text) if text else None
@@ -132,7 +134,8 @@ def understanding_for(parser: ParserLike, parsed: ParsedInstruction, ranker: Tas
                              suggester=suggester(parsed) if suggester is not None else None,
                              roles=roles, verb_frames=verb_frames,
                              verify_new_verbs=(verify_new_verbs_setting() if verify_new_verbs is None
-                                               else verify_new_verbs))
+                                               else verify_new_verbs),
+                             ruled_out=ruled_out)
 
 
 def reframe(parser: ParserLike, parsed: ParsedInstruction, settled: dict[int, str],
@@ -356,12 +359,50 @@ class Conversation:
         assert self._parsed is not None
         self._repeats = 0
         out = solve(self._parsed, self.world, self._hints, self.options)
+        doubtful = self._doubtful_reading(out)
+        if doubtful is not None:
+            return self._verify_reading(doubtful, out)
         if out.status == "needs_input" and out.question is not None:
             question = self._described(out.question, out)
             return self._finish(dataclasses.replace(out, question=question))
         if out.status == "planned" and self.execute and out.final_state:
             self.world.apply_state(out.final_state)
         return self._finish(out)
+
+    def _doubtful_reading(self, out: Outcome) -> int | None:
+        """A task the world read otherwise than the parser, as a frame the parser gave little weight that
+        still needs a question: the world ruled the parser's frame out without confirming its own choice.
+
+        Its question would be about a frame element of a guess the person may not mean, so the guess is
+        verified first, as the paper verifies any low-confidence prediction.
+        """
+        question, parsed = out.question, self._parsed
+        if out.status != "needs_input" or question is None or question.task is None or parsed is None:
+            return None
+        k = question.task
+        if k in self._hints.frames or k >= len(parsed.tasks) or k >= len(out.tasks):
+            return None
+        old, frame = parsed.tasks[k], out.tasks[k].frame
+        if frame == old.frame or _reading_confidence(old, frame) >= self.threshold:
+            return None
+        return k
+
+    def _verify_reading(self, k: int, out: Outcome) -> Outcome:
+        """The task-type dialogue for task ``k`` as the world read it, the parser's ruled-out frame never suggested."""
+        assert self._parsed is not None
+        old, frame = self._parsed.tasks[k], out.tasks[k].frame
+        task = dataclasses.replace(old, frame=frame, confidence=_reading_confidence(old, frame),
+                                   alternatives=[(f, p) for f, p in old.alternatives if f != frame]
+                                   + [(old.frame, old.confidence)])
+        tasks = list(self._parsed.tasks)
+        tasks[k] = task
+        # the understanding asks about the world's reading; the parse itself stays as it was, so the
+        # frame settled is read again with its own arguments (reframe)
+        as_read = dataclasses.replace(self._parsed, tasks=tasks)
+        self._understanding = understanding_for(self.parser, as_read, self.ranker, self.threshold,
+                                                self.suggester, self.verify_new_verbs,
+                                                ruled_out={k: [old.frame]})
+        return self._after(self._understanding.start())
 
     def _described(self, question: Question, out: Outcome) -> Question:
         """A [which] question names its candidates with where they are, so they can be told apart."""
@@ -429,6 +470,12 @@ class Conversation:
         out = dataclasses.replace(out, instruction=self._request, dialogue=list(self._dialogue), notes=notes)
         self.outcome = out
         return out
+
+
+def _reading_confidence(task: Task, frame: str) -> float:
+    """The parser's confidence in a reading of ``task``; a frame it did not give at all is one the world
+    derived from its reading (rules/world.lp implied/3), as sure as that."""
+    return dict(task.alternatives).get(frame, task.confidence)
 
 
 def _joined(steps: Sequence[str]) -> str:

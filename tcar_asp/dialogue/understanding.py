@@ -54,7 +54,8 @@ class TaskUnderstanding:
                  offer_teaching: bool | None = None,
                  suggester: Callable[[int, Sequence[str]], list[str]] | None = None,
                  roles: Sequence[Mapping[str, float]] | None = None,
-                 verb_frames: Mapping[str, float] | None = None, verify_new_verbs: bool = False):
+                 verb_frames: Mapping[str, float] | None = None, verify_new_verbs: bool = False,
+                 ruled_out: Mapping[int, Sequence[str]] | None = None):
         self.parsed = parsed
         self.argument_types = list(argument_types)
         #: Role distribution per argument span (soft AT_P), when the parser gives them.
@@ -70,9 +71,11 @@ class TaskUnderstanding:
         self.suggester = suggester
         self.offer_teaching = (bool(section("teaching").get("offer_after_suggestions", True))
                                if offer_teaching is None else offer_teaching)
+        #: Task index -> frames the world ruled out: verify only these tasks, and never suggest those frames.
+        self.ruled_out = {k: list(v) for k, v in (ruled_out or {}).items()}
         #: Task index -> the frame the person agreed to.
         self.settled: dict[int, str] = {}
-        self._queue = self._uncertain()
+        self._queue = sorted(self.ruled_out) if ruled_out is not None else self._uncertain()
         self._state: _State | None = None
         self.question: Question | None = None
 
@@ -101,7 +104,7 @@ class TaskUnderstanding:
             return Move(SETTLED)
         index = self._queue.pop(0)
         frame = self.parsed.tasks[index].frame if index < len(self.parsed.tasks) else None
-        self._state = _State(index, "confirm", frame)
+        self._state = _State(index, "confirm", frame, refused=list(self.ruled_out.get(index, [])))
         if frame is None:
             return self._suggest_next()
         return self._ask("confirm", frame)
