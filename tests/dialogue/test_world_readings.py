@@ -92,14 +92,13 @@ def test_a_low_confidence_reading_the_world_fell_back_to_is_verified_first():
     conv = Conversation(_house(), parser, threshold=0.4, execute=False)
     out = conv.start("switch to the left")
     assert out.question.kind == "confirm" and out.question.frame == "Change_direction"
-    asked = []
-    while out.question is not None and out.question.kind == "suggest" or not asked:
-        asked.append(out.question.frame)
+    suggested = []
+    while out.question is not None and out.question.kind in ("confirm", "suggest"):
         out = conv.reply("no")
-        if out.question is None or out.question.kind not in ("suggest", "confirm"):
-            break
-    # what the world ruled out is never suggested
-    assert "Change_operational_state" not in asked[1:] + [out.question.frame if out.question else None]
+        if out.question is not None and out.question.kind == "suggest":
+            suggested.append(out.question.frame)
+    # every other known type is suggested, but never the one the world ruled out
+    assert "Motion" in suggested and "Change_operational_state" not in suggested
 
 
 def test_the_verified_fallback_is_planned_with_its_own_arguments():
