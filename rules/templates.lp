@@ -237,7 +237,6 @@ goal(K, "Perception_active", done(seen, X)) :- value(K, "Perception_active", phe
 % ---- Cotheme(Cotheme, Goal, Manner): {} -> done(following, cotheme) [and at_robot(goal)]
 frame_kind("Cotheme", action).
 slot_role("Cotheme", cotheme, "Cotheme", 1).
-slot_role("Cotheme", cotheme, "Companion", 2).   % the companion world.lp finds ("come with me")
 slot_role("Cotheme", goal, "Goal", 1).
 slot_ok("Cotheme", cotheme, person).
 slot_ok("Cotheme", goal, (room; furniture; device; openable)).

@@ -44,14 +44,14 @@ carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role
                      ngram(K, Role, Src, W, _, 1), label(E, W), isa(E, object), not isa(E, robot).
 % a companion: a person word right after a companion word outside the task's other arguments ("come to
 % the studio with me")
-arg_span(K, At, At + N) :- arg_at(K, Role, At), Role != "Companion", use(K, Role, instruction),
+arg_span(K, At, At + N) :- arg_at(K, Role, At), Role != "Cotheme", use(K, Role, instruction),
                            N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
 inside_arg(K, P) :- arg_span(K, A, B), said(P, 1, _), A <= P, P < B.
 person_word(W) :- pronoun(W, person).
 person_word(W) :- speaker_word(W).
 person_word(W) :- label(E, W), isa(E, person).
 % ... of the task whose argument was said last before it ("come to the studio with me and open the door")
-arg_start(K, At) :- arg_at(K, Role, At), Role != "Companion".
+arg_start(K, At) :- arg_at(K, Role, At), Role != "Cotheme".
 companion_at(P) :- said(P, 1, M), companion_word(M), said(P + 1, 1, W), person_word(W).
 last_start(P, A) :- companion_at(P), A = #max { At : arg_start(_, At), At < P }, arg_start(_, A), A < P.
 companion(K, P + 1, W) :- companion_at(P), last_start(P, A), arg_start(K, A), said(P + 1, 1, W), person_word(W),
@@ -61,11 +61,12 @@ implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
 implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
 error(K, F, carried) :- carried(K, F, _).
 error(K, F, accompanied) :- accompanied(K, F, _).
-% the companion's words, as a frame element the implied frame's slots take ("Companion")
-words(K, "Companion", instruction, W) :- companion(K, _, W).
-head(K, "Companion", instruction, W) :- companion(K, _, W).
-ngram(K, "Companion", instruction, W, 1, 1) :- companion(K, _, W).
-arg_at(K, "Companion", P) :- companion(K, P, _).
+% the companion's words, as the frame element FrameNet names Cotheme (HuRIC: "come with me" has the
+% Cotheme "with me"), which the Cotheme template's slot takes
+words(K, "Cotheme", instruction, W) :- companion(K, _, W).
+head(K, "Cotheme", instruction, W) :- companion(K, _, W).
+ngram(K, "Cotheme", instruction, W, 1, 1) :- companion(K, _, W).
+arg_at(K, "Cotheme", P) :- companion(K, P, _).
 
 % ---- literal slots (states, directions, words) ----
 state_checked(F) :- state_ok(F, _).

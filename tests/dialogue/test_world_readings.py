@@ -56,7 +56,7 @@ def test_the_robot_as_the_theme_of_a_motion_stays_a_motion():
 def test_a_person_after_with_makes_a_motion_a_following():
     parsed = _parse("go to the kitchen with alice", "Motion", "go", {"Goal": "to the kitchen"})
     out = solve(parsed, _house())
-    assert out.tasks[0].frame == "Cotheme"
+    assert out.tasks[0].frame == "Cotheme" and out.tasks[0].entities["Cotheme"] == W + "alice"
     assert any(s.action == "follow" and s.args[-1] == W + "alice" for s in out.plan)
 
 
