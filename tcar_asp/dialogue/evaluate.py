@@ -485,6 +485,15 @@ def report(results: dict) -> str:
     return "\n".join(lines)
 
 
+def _mark_unresolved(ax, rows: Sequence[dict], suffix: str) -> None:
+    """An x over each unresolved bar: a confident wrong reading asks nothing, so its bar has no height."""
+    for offset, prefix in ((-0.2, "tcar"), (0.2, "wordnet")):
+        marks = [(x + offset, r[f"{prefix}_questions{suffix}"] + 0.3) for x, r in enumerate(rows)
+                 if r.get(f"{prefix}_questions{suffix}") is not None and not r.get(f"{prefix}_resolved{suffix}")]
+        if marks:
+            ax.scatter([x for x, _ in marks], [y for _, y in marks], marker="x", color="black", zorder=3)
+
+
 def plot(results: dict, path: Path) -> None:
     """Two panels as in the paper: questions per instruction, tcar beside WordNet."""
     import matplotlib
@@ -504,10 +513,11 @@ def plot(results: dict, path: Path) -> None:
                 wn = [r[f"wordnet_questions{suffix}"] for r in rows]
                 ax.bar([x + 0.2 for x in xs], wn, width=0.4, label=f"WordNet baseline ({sum(wn)})",
                        hatch=[("" if r.get(f"wordnet_resolved{suffix}") else "//") for r in rows])
+            _mark_unresolved(ax, rows, suffix)
             ax.set_xticks(list(xs))
             ax.set_xticklabels([r["instruction"] for r in rows], rotation=60, ha="right", fontsize=8)
             ax.set_ylabel("task-type questions")
-            ax.set_title(f"{name} instructions, {title} (hatched: unresolved)", fontsize=10)
+            ax.set_title(f"{name} instructions, {title} (hatched or x: unresolved)", fontsize=10)
             ax.legend(fontsize=8)
     fig.tight_layout()
     try:
