@@ -168,6 +168,8 @@ class _Symbols:
         self._describe = describe
         self._build = build
         self._cache: tuple[dict, dict] = ({}, {})
+        #: the texts of the IRIs made strings: the world's individuals (a label is a literal, never one)
+        self.iris: set[str] = set()
 
     def rows(self, rows: Iterable[tuple], flags: Sequence[bool]) -> list[list[clingo.Symbol]]:
         """Each row's symbols, leaving out rows with an unbound column (no fact)."""
@@ -196,6 +198,8 @@ class _Symbols:
                 return clingo.Number(int(text))
             except ValueError:
                 pass
+        if is_iri:
+            self.iris.add(text)
         return self._build.string(text)
 
 
@@ -205,17 +209,31 @@ def world_facts(world: "World", directory: Path | None = None) -> list[clingo.Sy
     Remembered until the world changes, so a conversation planning task after
     task on an unchanged world translates it once.
     """
+    return list(_translated(world, directory)[0])
+
+
+def world_individuals(world: "World", directory: Path | None = None) -> frozenset[str]:
+    """The strings of :func:`world_facts` that are IRIs (individuals), not literals (words).
+
+    Why: both are clingo strings in the facts, and the logic's relevance closure
+    (tcar_asp/logic/relevance.py) must tell a thing from a word naming it.
+    """
+    return _translated(world, directory)[1]
+
+
+def _translated(world: "World", directory: Path | None) -> tuple[list[clingo.Symbol], frozenset[str]]:
+    """The facts and individuals, remembered until the world changes (one translation for both)."""
     key = (world.generation, directory)
     if key[0] is not None and world._facts is not None and world._facts[0] == key:
-        return list(world._facts[1])
+        return world._facts[1], world._facts[2]
     with paused_gc():
-        facts = _translate(world, directory)
+        facts, iris = _translate(world, directory)
     if key[0] is not None:
-        world._facts = (key, facts)
-    return list(facts)
+        world._facts = (key, facts, iris)
+    return facts, iris
 
 
-def _translate(world: "World", directory: Path | None) -> list[clingo.Symbol]:
+def _translate(world: "World", directory: Path | None) -> tuple[list[clingo.Symbol], frozenset[str]]:
     facts: list[clingo.Symbol] = []
     view = world.view()
     build = _builder()
@@ -229,7 +247,7 @@ def _translate(world: "World", directory: Path | None) -> list[clingo.Symbol]:
         atoms = [build.function(mp.name, args) for args in
                  symbols.rows(dict.fromkeys(rows), [name in mp.consts for name in names])]
         facts.extend([build.function("init", (a,)) for a in atoms] if mp.kind == "fluent" else atoms)
-    return facts
+    return facts, frozenset(symbols.iris if symbols else ())
 
 
 def _fluent_mappings(directory: Path | None) -> dict[str, FluentMapping]:

@@ -24,6 +24,7 @@ parts, never about what the rules mean.
 from __future__ import annotations
 
 import hashlib
+import sys
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,9 +36,9 @@ from clingo import ast
 from .. import config
 from ..atomic import write_atomic
 from ..errors import ConfigError, TcarError
-from ..kb.fluents import world_facts
+from ..kb.fluents import world_facts, world_individuals
 from ..kb.world import World
-from . import plans, prune
+from . import plans, prune, relevance
 from .facts import INPUT_PREDICATES
 
 Signature = tuple[str, int]
@@ -70,6 +71,8 @@ class Program:
     analysis: prune.Analysis | None = None
     #: per dynamic statement, the predicates it mentions (the world's facts of no other are loaded)
     mentions: list[frozenset[Signature]] = field(default_factory=list)
+    #: the rules' literals ranging over every world fact matching their constants (relevance.py)
+    enumerations: list[relevance.Enumeration] = field(default_factory=list)
 
 
 _PROGRAMS: dict[tuple, Program] = {}
@@ -95,7 +98,7 @@ def _remembered(files: Sequence[Path], parsed: list, stamp: tuple) -> Program:
     rules through clingo's syntax-tree API in Python (0.1 to 0.4 s each); a cold
     ``tcar-asp solve`` reads their answers instead (the rewritten statements as text).
     """
-    digest = hashlib.sha256(Path(__file__).read_bytes() + Path(prune.__file__).read_bytes())
+    digest = hashlib.sha256(b"".join(Path(m.__file__).read_bytes() for m in (sys.modules[__name__], prune, relevance)))
     digest.update(repr(sorted(INPUT_PREDICATES)).encode())
     for path in files:
         digest.update(str(path).encode() + b"\0" + path.read_bytes() + b"\0")
@@ -106,6 +109,8 @@ def _remembered(files: Sequence[Path], parsed: list, stamp: tuple) -> Program:
         prog = _program(statements, stamp, set(data["static"]), frozenset((n, a) for n, a in data["predicates"]),
                         prune.decode(data["prune"]))
         prog.mentions = [frozenset((n, a) for n, a in sigs) for sigs in data["mentions"]]
+        prog.enumerations = [(n, a, tuple(tuple(v) if isinstance(v, list) else v for v in pattern))
+                             for n, a, pattern in data["enumerations"]]
         if len(prog.mentions) == len(prog.dynamic):
             return prog
     except (OSError, ValueError, KeyError, TypeError, IndexError, RuntimeError):
@@ -117,12 +122,15 @@ def _remembered(files: Sequence[Path], parsed: list, stamp: tuple) -> Program:
     prog = _program(statements, stamp, moved, preds, None)
     prog.analysis = prune.analyse(prog.dynamic, _PRUNED_PARTS)
     prog.mentions = [_mentioned(st) for st in prog.dynamic]
+    prog.enumerations = relevance.enumerations(prog.dynamic, INPUT_PREDICATES)
     try:
         cached.parent.mkdir(parents=True, exist_ok=True)
         write_atomic(cached, json.dumps({
             "blocks": [i if out is parsed[i] else str(out) for i, out in rewritten],
             "static": sorted(moved), "predicates": sorted(preds), "prune": prune.encode(prog.analysis),
-            "mentions": [sorted(m) for m in prog.mentions]}).encode())
+            "mentions": [sorted(m) for m in prog.mentions],
+            "enumerations": [[n, a, [list(v) if isinstance(v, tuple) else v for v in pattern]]
+                             for n, a, pattern in prog.enumerations]}).encode())
     except (OSError, TcarError):
         pass  # a read-only cache only costs the analysis next time
     return prog
@@ -161,17 +169,28 @@ def _mentioned(statement: ast.AST) -> frozenset[Signature]:
 def statements_for(prog: Program, world: "Knowledge", facts: Sequence[clingo.Symbol]) -> tuple[list, "Facts"]:
     """The dynamic statements an instruction's Control needs, and the world's facts they may use.
 
-    The rest cannot fire on these facts, or be matched by what is left.
+    The world's facts are first narrowed to the individuals the instruction can concern
+    (relevance.py); of those, the rules that cannot fire are left out, and the facts
+    no rule left can match.
     """
+    given = prune.Known.of(facts)
+    rows = world.relevant_rows(given)
     if prog.analysis is None:
-        return prog.dynamic, world.facts
-    keep, demand = prune.live(prog.analysis, world.known.plus(prune.Known.of(facts)), world.facts.by_signature)
+        return prog.dynamic, world.facts.select(rows)
+    known = world.known.subset(rows)
+    keep, demand = prune.live(prog.analysis, known.plus(given), world.facts.by_signature)
     for i in keep - prog.analysis.rule_indices:
         for sig in prog.mentions[i]:
             demand[sig] = prune.ALL
+    statements = [st for i, st in enumerate(prog.dynamic) if i in keep]
     if _ANY_PREDICATE in demand:
-        return [st for i, st in enumerate(prog.dynamic) if i in keep], world.facts
-    return [st for i, st in enumerate(prog.dynamic) if i in keep], world.facts.select(demand)
+        return statements, world.facts.select(rows)
+    chosen = {}
+    for sig, numbers in demand.items():
+        mine = rows.get(sig)
+        if mine:
+            chosen[sig] = mine if numbers is None else [mine[n] for n in sorted(numbers) if n < len(mine)]
+    return statements, world.facts.select(chosen)
 
 
 def _parse(files: Sequence[Path]) -> list:
@@ -326,13 +345,13 @@ class Facts:
         """The grounding callback of :func:`_fact_rule`."""
         return self.by_signature.get((name.string, arity.number), [])
 
-    def select(self, rows: dict[Signature, set[int] | None]) -> "Facts":
-        """Only the facts of the predicates in ``rows``: all of them (None) or those numbered so."""
+    def select(self, rows: dict[Signature, list[int]]) -> "Facts":
+        """Only the facts numbered so in ``rows`` (in order), per predicate."""
         chosen = {}
-        for sig, facts in self.by_signature.items():
-            if sig in rows:
-                numbers = rows[sig]
-                chosen[sig] = facts if numbers is None else [facts[n] for n in sorted(numbers) if n < len(facts)]
+        for sig, numbers in rows.items():
+            facts = self.by_signature.get(sig)
+            if facts and numbers:
+                chosen[sig] = [facts[n] for n in numbers]
         return Facts(chosen, self.constants, self.rules, {sig: self.by_rule[sig] for sig in chosen})
 
     def load(self, ctl: clingo.Control, builder: ast.ProgramBuilder) -> None:
@@ -356,6 +375,19 @@ class Knowledge:
     facts: Facts
     #: the facts as prune.py reads them
     known: prune.Known = field(default_factory=prune.Known)
+    #: the facts by the individuals in them (relevance.py)
+    index: relevance.WorldIndex = field(default_factory=relevance.WorldIndex)
+    #: the individuals every instruction may concern (the rules' enumerations, the robot's own state)
+    always: frozenset[str] = frozenset()
+
+    def relevant_rows(self, instruction: prune.Known) -> dict[Signature, list[int]]:
+        """Per predicate, the numbers of the facts about the individuals ``instruction``'s facts can concern."""
+        index = self.index
+        said = relevance.strings(instruction)
+        seeds = set(self.always) | {s for s in said if s in index.individuals}
+        for word in said:
+            seeds |= index.named.get(word, set())
+        return index.facts(index.closure(seeds))
 
 
 _KNOWLEDGE: dict[int, tuple[object, World, Knowledge]] = {}
@@ -375,7 +407,10 @@ def knowledge(world: World, prog: Program) -> Knowledge:
     syms = world_facts(world)
     fluents = {f.arguments[0]: plans.as_fluent(f.arguments[0]) for f in syms if f.match("init", 1)}
     model = _static_model(syms, prog)
-    known = Knowledge(fluents, Facts.of(model), prune.Known.of(model))
+    facts_known = prune.Known.of(model)
+    index = relevance.WorldIndex.of(model, world_individuals(world), syms, facts_known)
+    always = frozenset(index.closure(index.always | relevance.enumerated(index, prog.enumerations)))
+    known = Knowledge(fluents, Facts.of(model), facts_known, index, always)
     if len(_KNOWLEDGE) > 8:
         _KNOWLEDGE.clear()
     _KNOWLEDGE[id(world)] = (stamp, world, known)

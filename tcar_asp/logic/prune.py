@@ -440,13 +440,18 @@ class Known:
     def of(cls, symbols: Sequence[clingo.Symbol]) -> "Known":
         """Read from the text of all the facts at once: one foreign call instead of several per symbol."""
         known = cls()
-        if symbols:
-            facts, _ = _parse(_TOKEN.findall(str(clingo.Tuple_(list(symbols)))), 0)
-            for name, args in facts[1]:
-                known.rows.setdefault((name, len(args)), []).append(tuple(_key_of(a) for a in args))
+        for name, args in terms(symbols):
+            known.rows.setdefault((name, len(args)), []).append(tuple(_key_of(a) for a in args))
         for sig, rows in known.rows.items():
             known.values[sig] = [set(col) for col in zip(*rows)] if sig[1] else []
         return known
+
+    def subset(self, rows: dict[Signature, list[int]]) -> "Known":
+        """Only the facts numbered so (per predicate; those without arguments all kept)."""
+        chosen = {sig: [self.rows[sig][n] for n in ns] for sig, ns in rows.items() if ns and sig in self.rows}
+        chosen.update((sig, r) for sig, r in self.rows.items() if not sig[1])
+        values = {sig: [set(col) for col in zip(*r)] if sig[1] else [] for sig, r in chosen.items()}
+        return Known(values, chosen)
 
     def plus(self, other: "Known") -> "Known":
         """Both sets of facts (``self``'s index kept for the predicates ``other`` has no facts of)."""
@@ -472,6 +477,14 @@ class Known:
             for n, row in enumerate(self.rows[sig]):
                 found.setdefault(row[position], []).append(n)
         return found.get(value, [])
+
+
+def terms(symbols: Sequence[clingo.Symbol]) -> list[tuple[str, list]]:
+    """The symbols as plain Python terms, (name, [arguments]), read from their text at once as :meth:`Known.of` does."""
+    if not symbols:
+        return []
+    facts, _ = _parse(_TOKEN.findall(str(clingo.Tuple_(list(symbols)))), 0)
+    return facts[1]
 
 
 #: the demand for every fact of a predicate

@@ -1,0 +1,274 @@
+"""Which individuals of the world an instruction can concern: only their facts enter its Control.
+
+Why: a world of a thousand objects the instruction does not mention still gave
+the Control every fact about each of them (rules copy all of ``init/1``, range
+over every label, class and fluent), and grounding, loading and matching them
+grew with the world.  The individuals that can matter are few, and found from
+the facts' shapes, never from what they mean:
+
+- seeds: individuals the instruction names (an IRI among its facts' strings, as
+  a settled referent), or whose own facts hold one of its strings (its words,
+  n-grams, heads: a label or name said);
+- everyone of a class a rule ranges over on its own (a body literal over world
+  facts with a constant, sharing no variable with the rest of the body: every
+  speaker, every room);
+- what a one-argument fluent holds (the robot's own state: where it is, what it
+  carries), which every plan starts from;
+- closed over the facts that locate them: from an individual at a *key*
+  position of a predicate (one fact per value there in this world: an object
+  has one holder, a place one room), to the other individuals of that fact, so
+  an object brings its container, the container its room.
+
+A fact enters the Control when every individual in it is relevant.  Facts of
+the others (an unmentioned object on a table, its label, its class) do not:
+every outcome stays the same (tests/logic/test_relevance.py checks it against
+the whole world on the bundled corpus and on worlds built to defeat it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Sequence
+
+import clingo
+from clingo import ast
+
+from . import prune
+
+Signature = tuple[str, int]
+Row = tuple[Signature, int]  # a fact: its predicate and its number among that predicate's facts
+
+
+def _leaves(term: object, path: tuple = ()) -> Iterable[tuple[tuple, object]]:
+    """(shape, value) of each argument leaf of a parsed term (prune's text reading); shape names the position."""
+    if isinstance(term, tuple):
+        name, args = term
+        for i, arg in enumerate(args):
+            yield from _leaves(arg, (*path, name, len(args), i))
+    else:
+        yield path, term
+
+
+@dataclass
+class WorldIndex:
+    """The world's facts by the individuals in them, built once per world."""
+
+    #: per predicate, per fact number, the individuals in it
+    members: dict[Signature, list[tuple[str, ...]]] = field(default_factory=dict)
+    #: individual -> the facts it is in
+    facts_of: dict[str, list[Row]] = field(default_factory=dict)
+    #: individual -> the individuals its locating facts (it at a key position) bring along
+    follow: dict[str, set[str]] = field(default_factory=dict)
+    #: a string some world fact holds -> the individuals of those facts (what a word names)
+    named: dict[str, set[str]] = field(default_factory=dict)
+    #: individuals relevant to every instruction (one-argument fluents, and what they bring along)
+    always: frozenset[str] = frozenset()
+    #: per predicate, the numbers of its facts without individuals (always kept)
+    plain: dict[Signature, list[int]] = field(default_factory=dict)
+    #: individual -> its classes' rows, for the enumerations read per program
+    rows: dict[Signature, list[tuple]] = field(default_factory=dict)
+    individuals: frozenset[str] = frozenset()
+
+    @classmethod
+    def of(cls, model: Sequence[clingo.Symbol], individuals: frozenset[str],
+           given: Iterable[clingo.Symbol], known: prune.Known) -> "WorldIndex":
+        """``model``: the facts the Control may be given (world and static rules); ``given``: the world's own."""
+        index = cls(individuals=individuals, rows=known.rows)
+        terms = prune.terms(model)
+        counts: dict[Signature, int] = {}
+        shapes: dict[tuple, dict[object, int]] = {}  # (predicate, leaf shape) -> value -> facts with it there
+        leaves_of: list[tuple[Row, list[tuple[tuple, str]]]] = []
+        for name, args in terms:
+            sig = (name, len(args))
+            if not args:
+                continue
+            n = counts.get(sig, 0)
+            counts[sig] = n + 1
+            found = [(shape, v) for arg_i, arg in enumerate(args) for shape, v in _leaves(arg, (arg_i,))
+                     if isinstance(v, str) and v in individuals]
+            index.members.setdefault(sig, []).append(tuple(dict.fromkeys(v for _s, v in found)))
+            if not found:
+                index.plain.setdefault(sig, []).append(n)
+                continue
+            for _shape, v in found:
+                index.facts_of.setdefault(v, []).append((sig, n))
+            leaves_of.append(((sig, n), found))
+            for shape, v in found:
+                seen = shapes.setdefault((sig, shape), {})
+                seen[v] = seen.get(v, 0) + 1
+        for (sig, _n), found in leaves_of:
+            people = {v for _s, v in found}
+            if len(people) < 2:
+                continue
+            for shape, v in found:
+                if shapes[(sig, shape)][v] == 1:  # a key: this fact is the one locating v
+                    index.follow.setdefault(v, set()).update(people - {v})
+        index.named = _named(prune.terms(list(given)), individuals)
+        unary = {v for name, args in terms if name == _FLUENT_WRAPPER and len(args) == 1
+                 for v in _one_argument(args[0], individuals)}
+        index.always = frozenset(index.closure(unary))
+        return index
+
+    def closure(self, seeds: Iterable[str]) -> set[str]:
+        """The seeds and what their locating facts bring along, transitively."""
+        out: set[str] = set()
+        todo = [s for s in seeds if s in self.individuals]
+        while todo:
+            v = todo.pop()
+            if v in out:
+                continue
+            out.add(v)
+            todo.extend(self.follow.get(v, ()))
+        return out
+
+    def facts(self, relevant: set[str]) -> dict[Signature, list[int]]:
+        """Per predicate, the numbers of the facts whose individuals are all relevant (and those with none)."""
+        rows: dict[Signature, set[int]] = {sig: set(ns) for sig, ns in self.plain.items()}
+        members = self.members
+        for v in relevant:
+            for sig, n in self.facts_of.get(v, ()):
+                if all(m in relevant for m in members[sig][n]):
+                    rows.setdefault(sig, set()).add(n)
+        return {sig: sorted(ns) for sig, ns in rows.items()}
+
+
+#: the wrapper of initial-state fluents in the world's facts (kb/fluents: ``kind: fluent``)
+_FLUENT_WRAPPER = "init"
+
+
+def _one_argument(fluent: object, individuals: frozenset[str]) -> list[str]:
+    """The individual of a one-argument fluent (none for other fluents)."""
+    if isinstance(fluent, tuple) and len(fluent[1]) == 1 and fluent[1][0] in individuals:
+        return [fluent[1][0]]
+    return []
+
+
+def _named(terms: list, individuals: frozenset[str]) -> dict[str, set[str]]:
+    """Words (strings that are not individuals) -> the individuals of the static facts holding them."""
+    out: dict[str, set[str]] = {}
+    for name, args in terms:
+        if name == _FLUENT_WRAPPER:
+            continue
+        values = [v for arg_i, arg in enumerate(args) for _s, v in _leaves(arg, (arg_i,)) if isinstance(v, str)]
+        people = [v for v in values if v in individuals]
+        if len(people) != 1:
+            continue
+        for v in values:
+            if v not in individuals:
+                out.setdefault(v, set()).add(people[0])
+    return out
+
+
+class _Variables(ast.Transformer):
+    """The variables of a syntax tree (inside compound terms too)."""
+
+    def __init__(self) -> None:
+        self.names: set[str] = set()
+
+    def visit_Variable(self, var: ast.AST) -> ast.AST:
+        if var.name != "_":
+            self.names.add(var.name)
+        return var
+
+
+def _pattern(term: ast.AST) -> object:
+    """An argument as prune keys: a constant's key, a compound's (name, arity), None for anything."""
+    if term.ast_type == ast.ASTType.SymbolicTerm:
+        return prune.key(term.symbol)
+    if term.ast_type == ast.ASTType.Function and not term.external:
+        return (term.name, len(term.arguments))
+    return None
+
+
+#: an enumerating literal: its predicate and per argument the key it must have (None: any)
+Enumeration = tuple[str, int, tuple]
+
+
+def enumerations(statements: Sequence[ast.AST], anchored: Iterable[str]) -> list[Enumeration]:
+    """The body literals that range over every world fact matching their constants.
+
+    A positive literal over a predicate no rule defines, with some argument that is not
+    a variable, joined by no variable to a literal over a predicate a rule defines or
+    an instruction gives (``anchored``): ``isa(U, speaker)`` in a rule about the speaker
+    slot.  Each individual such a literal matches may be used whatever was said.
+    """
+    literals: list[list[tuple[str, int, ast.AST]]] = []
+    defined = set(anchored)
+    for st in statements:
+        if st.ast_type == ast.ASTType.External:
+            defined.update(_predicates([st.atom]))
+        if st.ast_type != ast.ASTType.Rule:
+            continue
+        defined.update(_predicates([st.head]))
+        body = []
+        for lit in st.body:
+            if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.NoSign \
+                    and lit.atom.ast_type == ast.ASTType.SymbolicAtom \
+                    and lit.atom.symbol.ast_type == ast.ASTType.Function:
+                term = lit.atom.symbol
+                body.append((term.name, len(term.arguments), term))
+        literals.append(body)
+    out: list[Enumeration] = []
+    for body in literals:
+        for group in _joined([_names_of(term) for _n, _a, term in body]):
+            atoms = [body[i] for i in group]
+            if any(name in defined or (name, arity) in defined for name, arity, _t in atoms):
+                continue
+            for name, arity, term in atoms:
+                pattern = tuple(_pattern(a) for a in term.arguments)
+                if any(p is not None for p in pattern):
+                    out.append((name, arity, pattern))
+    return sorted(set(out), key=repr)
+
+
+def _predicates(nodes: Iterable[ast.AST]) -> set[Signature]:
+    return set(prune.atom_counts(nodes)[0])
+
+
+def _names_of(term: ast.AST) -> set[str]:
+    found = _Variables()
+    found(term)
+    return found.names
+
+
+def _joined(variables: list[set[str]]) -> list[list[int]]:
+    """Literals (by their variables) grouped by shared variables: connected components."""
+    parent = list(range(len(variables)))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    owner: dict[str, int] = {}
+    for i, names in enumerate(variables):
+        for name in names:
+            if name in owner:
+                parent[find(i)] = find(owner[name])
+            else:
+                owner[name] = i
+    groups: dict[int, list[int]] = {}
+    for i in range(len(variables)):
+        groups.setdefault(find(i), []).append(i)
+    return list(groups.values())
+
+
+def enumerated(index: WorldIndex, found: Iterable[Enumeration]) -> set[str]:
+    """The individuals of the world's facts the enumerating literals match."""
+    out: set[str] = set()
+    for name, arity, pattern in found:
+        rows = index.rows.get((name, arity))
+        members = index.members.get((name, arity))
+        if not rows or not members:
+            continue
+        wanted = [(i, v) for i, v in enumerate(pattern) if v is not None]
+        for n, row in enumerate(rows):
+            if all(row[i] == v for i, v in wanted):
+                out.update(members[n])
+    return out
+
+
+def strings(known: prune.Known) -> set[str]:
+    """Every string among some facts (as prune reads them: compound terms' insides are not looked at)."""
+    return {v for rows in known.rows.values() for row in rows for v in row if isinstance(v, str)}
