@@ -139,7 +139,7 @@ def cold(out: Report, runs: int) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "instruction.txt"
         path.write_text("Bring me the coke.\n")
-        cmd = ["tcar-asp", "solve", str(path), "--json"]
+        cmd = [sys.executable, "-m", "tcar_asp", "solve", str(path), "--json"]  # this checkout's code (PYTHONPATH)
         subprocess.run(cmd, capture_output=True, check=False)  # fills the model caches
         times, codes = [], set()
         before = load()

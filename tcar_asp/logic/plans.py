@@ -6,6 +6,7 @@ The actions and fluents are whatever the rules show (``occurs/2``,
 
 from __future__ import annotations
 
+import heapq
 from typing import Iterable, Sequence
 
 import clingo
@@ -34,11 +35,19 @@ def steps(actions: dict[int, clingo.Symbol], first: int, last: int) -> list[Step
     return [as_step(actions[t]) for t in range(first, last + 1) if t in actions]
 
 
-def state_at(symbols: Iterable[clingo.Symbol], t: int, untouched: Iterable[Fluent] = ()) -> list[Fluent]:
-    """The fluents at step ``t`` the rules show, plus the ``untouched`` ones planning never carried."""
-    out = {as_fluent(s.arguments[0]) for s in symbols if s.match("state", 2) and s.arguments[1].number == t}
-    out.update(untouched)
-    return sorted(out)
+def state_at(symbols: Iterable[clingo.Symbol], t: int, untouched: Sequence[Fluent] = ()) -> list[Fluent]:
+    """The fluents at step ``t`` the rules show, plus the ``untouched`` ones planning never carried, sorted.
+
+    ``untouched`` comes sorted (the world's fluents are sorted once per world): merged with
+    the few shown ones instead of sorting a big world's every fluent at each solve.
+    """
+    shown = sorted({as_fluent(s.arguments[0]) for s in symbols
+                    if s.match("state", 2) and s.arguments[1].number == t})
+    out: list[Fluent] = []
+    for fl in heapq.merge(shown, untouched):
+        if not out or out[-1] != fl:
+            out.append(fl)
+    return out
 
 
 def fluent_strings(fluents: Sequence[Fluent]) -> set[str]:

@@ -370,14 +370,14 @@ class Facts:
 class Knowledge:
     """What a Control needs of one world: its fluents and the world's part of the program, solved."""
 
-    #: the initial fluents, as the Outcome gives fluents
+    #: the initial fluents, as the Outcome gives fluents, in their sorted order (plans.state_at)
     fluents: dict[clingo.Symbol, plans.Fluent]
     facts: Facts
     #: the facts as prune.py reads them
     known: prune.Known = field(default_factory=prune.Known)
     #: the facts by the individuals in them (relevance.py)
     index: relevance.WorldIndex = field(default_factory=relevance.WorldIndex)
-    #: the individuals every instruction may concern (the rules' enumerations, the robot's own state)
+    #: the individuals every instruction may concern (what the rules' enumerations match, closed)
     always: frozenset[str] = frozenset()
 
     def relevant_rows(self, instruction: prune.Known) -> dict[Signature, list[int]]:
@@ -405,11 +405,13 @@ def knowledge(world: World, prog: Program) -> Knowledge:
     if cached and cached[1] is world and cached[0] == stamp:
         return cached[2]
     syms = world_facts(world)
-    fluents = {f.arguments[0]: plans.as_fluent(f.arguments[0]) for f in syms if f.match("init", 1)}
+    fluents = dict(sorted(((f.arguments[0], plans.as_fluent(f.arguments[0])) for f in syms if f.match("init", 1)),
+                          key=lambda item: item[1]))
     model = _static_model(syms, prog)
     facts_known = prune.Known.of(model)
-    index = relevance.WorldIndex.of(model, world_individuals(world), syms, facts_known)
-    always = frozenset(index.closure(index.always | relevance.enumerated(index, prog.enumerations)))
+    static = [f for f in syms if not f.match("init", 1)]
+    index = relevance.WorldIndex.of(model, world_individuals(world), static, facts_known)
+    always = frozenset(index.closure(relevance.enumerated(index, prog.enumerations)))
     known = Knowledge(fluents, Facts.of(model), facts_known, index, always)
     if len(_KNOWLEDGE) > 8:
         _KNOWLEDGE.clear()

@@ -9,11 +9,10 @@ the facts' shapes, never from what they mean:
 - seeds: individuals the instruction names (an IRI among its facts' strings, as
   a settled referent), or whose own facts hold one of its strings (its words,
   n-grams, heads: a label or name said);
-- everyone of a class a rule ranges over on its own (a body literal over world
-  facts with a constant, sharing no variable with the rest of the body: every
-  speaker, every room);
-- what a one-argument fluent holds (the robot's own state: where it is, what it
-  carries), which every plan starts from;
+- everyone a rule ranges over on its own (a body literal over world facts with a
+  constant, sharing no variable with literals an instruction or a rule decides:
+  ``isa(U, speaker)`` for the speaker slot, ``init(holds(O))`` for what is put
+  down): every speaker, every room, what the robot holds and where it is;
 - closed over the facts that locate them: from an individual at a *key*
   position of a predicate (one fact per value there in this world: an object
   has one holder, a place one room), to the other individuals of that fact, so
@@ -22,7 +21,8 @@ the facts' shapes, never from what they mean:
 A fact enters the Control when every individual in it is relevant.  Facts of
 the others (an unmentioned object on a table, its label, its class) do not:
 every outcome stays the same (tests/logic/test_relevance.py checks it against
-the whole world on the bundled corpus and on worlds built to defeat it).
+the whole world on a sample of the bundled corpus and on crowded worlds where
+an unmentioned object matters).
 """
 
 from __future__ import annotations
@@ -55,24 +55,23 @@ class WorldIndex:
 
     #: per predicate, per fact number, the individuals in it
     members: dict[Signature, list[tuple[str, ...]]] = field(default_factory=dict)
-    #: individual -> the facts it is in
+    #: individual -> the facts it is in where it is in fewest facts of their individuals
     facts_of: dict[str, list[Row]] = field(default_factory=dict)
     #: individual -> the individuals its locating facts (it at a key position) bring along
     follow: dict[str, set[str]] = field(default_factory=dict)
     #: a string some world fact holds -> the individuals of those facts (what a word names)
     named: dict[str, set[str]] = field(default_factory=dict)
-    #: individuals relevant to every instruction (one-argument fluents, and what they bring along)
-    always: frozenset[str] = frozenset()
     #: per predicate, the numbers of its facts without individuals (always kept)
     plain: dict[Signature, list[int]] = field(default_factory=dict)
-    #: individual -> its classes' rows, for the enumerations read per program
+    #: the facts as prune reads them (per predicate, per fact, the keys of its arguments)
     rows: dict[Signature, list[tuple]] = field(default_factory=dict)
     individuals: frozenset[str] = frozenset()
 
     @classmethod
     def of(cls, model: Sequence[clingo.Symbol], individuals: frozenset[str],
            given: Iterable[clingo.Symbol], known: prune.Known) -> "WorldIndex":
-        """``model``: the facts the Control may be given (world and static rules); ``given``: the world's own."""
+        """``model``: the facts the Control may be given (world and static rules); ``given``: the world's
+        static facts, whose words name individuals (``known``: ``model`` as prune reads it)."""
         index = cls(individuals=individuals, rows=known.rows)
         terms = prune.terms(model)
         counts: dict[Signature, int] = {}
@@ -90,12 +89,11 @@ class WorldIndex:
             if not found:
                 index.plain.setdefault(sig, []).append(n)
                 continue
-            for _shape, v in found:
-                index.facts_of.setdefault(v, []).append((sig, n))
             leaves_of.append(((sig, n), found))
             for shape, v in found:
                 seen = shapes.setdefault((sig, shape), {})
                 seen[v] = seen.get(v, 0) + 1
+        index._file(leaves_of)
         for (sig, _n), found in leaves_of:
             people = {v for _s, v in found}
             if len(people) < 2:
@@ -104,10 +102,19 @@ class WorldIndex:
                 if shapes[(sig, shape)][v] == 1:  # a key: this fact is the one locating v
                     index.follow.setdefault(v, set()).update(people - {v})
         index.named = _named(prune.terms(list(given)), individuals)
-        unary = {v for name, args in terms if name == _FLUENT_WRAPPER and len(args) == 1
-                 for v in _one_argument(args[0], individuals)}
-        index.always = frozenset(index.closure(unary))
         return index
+
+    def _file(self, leaves_of: list[tuple[Row, list[tuple[tuple, str]]]]) -> None:
+        """Each fact under the one of its individuals in fewest facts: a fact is kept only when all
+        of them are relevant, so looking under that one finds it, and a room does not make
+        every fact locating something in it looked at."""
+        degree: dict[str, int] = {}
+        for _row, found in leaves_of:
+            for v in {v for _s, v in found}:
+                degree[v] = degree.get(v, 0) + 1
+        for row, found in leaves_of:
+            rarest = min({v for _s, v in found}, key=lambda v: (degree[v], v))
+            self.facts_of.setdefault(rarest, []).append(row)
 
     def closure(self, seeds: Iterable[str]) -> set[str]:
         """The seeds and what their locating facts bring along, transitively."""
@@ -132,23 +139,10 @@ class WorldIndex:
         return {sig: sorted(ns) for sig, ns in rows.items()}
 
 
-#: the wrapper of initial-state fluents in the world's facts (kb/fluents: ``kind: fluent``)
-_FLUENT_WRAPPER = "init"
-
-
-def _one_argument(fluent: object, individuals: frozenset[str]) -> list[str]:
-    """The individual of a one-argument fluent (none for other fluents)."""
-    if isinstance(fluent, tuple) and len(fluent[1]) == 1 and fluent[1][0] in individuals:
-        return [fluent[1][0]]
-    return []
-
-
 def _named(terms: list, individuals: frozenset[str]) -> dict[str, set[str]]:
-    """Words (strings that are not individuals) -> the individuals of the static facts holding them."""
+    """Words (strings that are not individuals) -> the individual of each fact holding them with one."""
     out: dict[str, set[str]] = {}
-    for name, args in terms:
-        if name == _FLUENT_WRAPPER:
-            continue
+    for _name, args in terms:
         values = [v for arg_i, arg in enumerate(args) for _s, v in _leaves(arg, (arg_i,)) if isinstance(v, str)]
         people = [v for v in values if v in individuals]
         if len(people) != 1:
