@@ -377,17 +377,14 @@ class Knowledge:
     known: prune.Known = field(default_factory=prune.Known)
     #: the facts by the individuals in them (relevance.py)
     index: relevance.WorldIndex = field(default_factory=relevance.WorldIndex)
-    #: the individuals every instruction may concern (what the rules' enumerations match, closed)
+    #: the individuals every instruction may concern (what the rules' enumerations match, what
+    #: the rule files' own words name; closed)
     always: frozenset[str] = frozenset()
 
     def relevant_rows(self, instruction: prune.Known) -> dict[Signature, list[int]]:
         """Per predicate, the numbers of the facts about the individuals ``instruction``'s facts can concern."""
         index = self.index
-        said = relevance.strings(instruction)
-        seeds = set(self.always) | {s for s in said if s in index.individuals}
-        for word in said:
-            seeds |= index.named.get(word, set())
-        return index.facts(index.closure(seeds))
+        return index.facts(index.closure(self.always | index.seeds(relevance.strings(instruction))))
 
 
 _KNOWLEDGE: dict[int, tuple[object, World, Knowledge]] = {}
@@ -411,7 +408,7 @@ def knowledge(world: World, prog: Program) -> Knowledge:
     facts_known = prune.Known.of(model)
     static = [f for f in syms if not f.match("init", 1)]
     index = relevance.WorldIndex.of(model, world_individuals(world), static, facts_known)
-    always = frozenset(index.closure(relevance.enumerated(index, prog.enumerations)))
+    always = frozenset(index.closure(relevance.enumerated(index, prog.enumerations) | index.seeds(index.own_words())))
     known = Knowledge(fluents, Facts.of(model), facts_known, index, always)
     if len(_KNOWLEDGE) > 8:
         _KNOWLEDGE.clear()

@@ -116,6 +116,19 @@ class WorldIndex:
             rarest = min({v for _s, v in found}, key=lambda v: (degree[v], v))
             self.facts_of.setdefault(rarest, []).append(row)
 
+    def seeds(self, words: Iterable[str]) -> set[str]:
+        """The individuals some strings are (IRIs) or name (the words of their facts)."""
+        out: set[str] = set()
+        for w in words:
+            if w in self.individuals:
+                out.add(w)
+            out |= self.named.get(w, set())
+        return out
+
+    def own_words(self) -> set[str]:
+        """The strings of the facts without individuals (the rule files' own: a rule may look a label up by one)."""
+        return {v for sig, ns in self.plain.items() for n in ns for v in self.rows[sig][n] if isinstance(v, str)}
+
     def closure(self, seeds: Iterable[str]) -> set[str]:
         """The seeds and what their locating facts bring along, transitively."""
         out: set[str] = set()
@@ -184,9 +197,12 @@ def enumerations(statements: Sequence[ast.AST], anchored: Iterable[str]) -> list
     A positive literal over a predicate no rule defines, with some argument that is not
     a variable, joined by no variable to a literal over a predicate a rule defines or
     an instruction gives (``anchored``): ``isa(U, speaker)`` in a rule about the speaker
-    slot.  Each individual such a literal matches may be used whatever was said.
+    slot; or such a literal inside an aggregate, a condition or a negation sharing no
+    variable with the rule's positive body.  Each individual it matches may be used
+    whatever was said.  (A literal of variables only, ``atom(A) :- init(A)``, copies
+    facts for other rules to join: those rules' literals are what is read.)
     """
-    literals: list[list[tuple[str, int, ast.AST]]] = []
+    literals: list[tuple[list[ast.AST], list[ast.AST]]] = []
     defined = set(anchored)
     for st in statements:
         if st.ast_type == ast.ASTType.External:
@@ -194,25 +210,40 @@ def enumerations(statements: Sequence[ast.AST], anchored: Iterable[str]) -> list
         if st.ast_type != ast.ASTType.Rule:
             continue
         defined.update(_predicates([st.head]))
-        body = []
-        for lit in st.body:
-            if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.NoSign \
-                    and lit.atom.ast_type == ast.ASTType.SymbolicAtom \
-                    and lit.atom.symbol.ast_type == ast.ASTType.Function:
-                term = lit.atom.symbol
-                body.append((term.name, len(term.arguments), term))
-        literals.append(body)
-    out: list[Enumeration] = []
-    for body in literals:
-        for group in _joined([_names_of(term) for _n, _a, term in body]):
+        body = [lit.atom.symbol for lit in st.body
+                if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.NoSign
+                and lit.atom.ast_type == ast.ASTType.SymbolicAtom
+                and lit.atom.symbol.ast_type == ast.ASTType.Function]
+        inner = _Atoms()
+        inner(st)
+        literals.append((body, [t for t in inner.terms if not any(t is b for b in body)]))
+
+    def world_only(term: ast.AST) -> bool:
+        return term.name not in defined and (term.name, len(term.arguments)) not in defined
+
+    out: list[ast.AST] = []
+    for body, inner in literals:
+        for group in _joined([_names_of(term) for term in body]):
             atoms = [body[i] for i in group]
-            if any(name in defined or (name, arity) in defined for name, arity, _t in atoms):
-                continue
-            for name, arity, term in atoms:
-                pattern = tuple(_pattern(a) for a in term.arguments)
-                if any(p is not None for p in pattern):
-                    out.append((name, arity, pattern))
-    return sorted(set(out), key=repr)
+            if all(world_only(t) for t in atoms):
+                out.extend(atoms)
+        # in an aggregate, a condition or under negation: ranging over the facts unless a body variable binds it
+        bound = set().union(*(_names_of(t) for t in body)) if body else set()
+        out.extend(t for t in inner if world_only(t) and not (_names_of(t) & bound))
+    found = {(t.name, len(t.arguments), tuple(_pattern(a) for a in t.arguments)) for t in out}
+    return sorted((e for e in found if any(p is not None for p in e[2])), key=repr)
+
+
+class _Atoms(ast.Transformer):
+    """The function terms of every symbolic atom in a syntax tree."""
+
+    def __init__(self) -> None:
+        self.terms: list[ast.AST] = []
+
+    def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:
+        if atom.symbol.ast_type == ast.ASTType.Function:
+            self.terms.append(atom.symbol)
+        return atom
 
 
 def _predicates(nodes: Iterable[ast.AST]) -> set[Signature]:
