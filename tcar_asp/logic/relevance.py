@@ -16,7 +16,9 @@ the facts' shapes, never from what they mean:
 - closed over the facts that locate them: from an individual at a *key*
   position of a predicate (one fact per value there in this world: an object
   has one holder, a place one room), to the other individuals of that fact, so
-  an object brings its container, the container its room.
+  an object brings its container, the container its room.  (In a small world a
+  table holding one object is a key of that fact too, and brings the object:
+  more facts than needed, never fewer.)
 
 A fact enters the Control when every individual in it is relevant.  Facts of
 the others (an unmentioned object on a table, its label, its class) do not:
