@@ -10,7 +10,8 @@ the machine load from ``os.getloadavg()`` is printed beside each part):
   (world_from_command); one untimed warm-up solve per world, then one timed
   ``parser.parse_tokens(c.words)`` + ``solve``; median and p95 over commands,
   and the share of each status;
-- cold CLI: ``tcar-asp solve FILE --json`` as a subprocess on "Bring me the coke."
+- cold CLI: ``python -m tcar_asp solve FILE --json`` (the code on PYTHONPATH, not
+  whatever the ``tcar-asp`` script points at) as a subprocess on "Bring me the coke."
   (bundled world), one untimed run to fill the caches, then the
   median of --cold runs;
 - world size: N objects no instruction mentions (label "thingI", on a random
