@@ -20,6 +20,15 @@ the facts' shapes, never from what they mean:
   table holding one object is a key of that fact too, and brings the object:
   more facts than needed, never fewer.)
 
+What this assumes (and the tests check, it is not derived): a rule that copies
+world facts wholesale into a predicate of its own (``atom(A) :- init(A)``,
+``init_state(A) :- init(A)``) and the rules mapping those copies on
+(``key/2``, ``mentions/2``) only feed rules that join them with what the
+instruction decided, so the copies of an unconcerned individual's facts derive
+nothing shown.  A new rule ranging over such a copy on its own (no variable the
+instruction binds) would see only the relevant individuals: such a rule needs
+its world literal written over the world's own predicate, where it is found.
+
 A fact enters the Control when every individual in it is relevant.  Facts of
 the others (an unmentioned object on a table, its label, its class) do not:
 every outcome stays the same (tests/logic/test_relevance.py checks it against
