@@ -204,6 +204,31 @@ def constituent_features(tok, anchor, lemmas: Sequence[str], prefix: str, frame:
     if frame:
         f[f"{prefix}.frame|dep|first"] = f"{frame}|{c.dep_}|{first}"
         f[f"{prefix}.frame|lemma"] = f"{frame}|{lemmas[c.i]}"
+    if tok.i == c.left_edge.i:
+        f.update(_junction_features(tok, c, anchor, lemmas, prefix, frame))
+    return f
+
+
+def _junction_features(tok, c, anchor, lemmas: Sequence[str], prefix: str, frame: str) -> Features:
+    """At the first word of a phrase of ``anchor``: which phrase it follows, and how many like it came before.
+
+    Whether "in the kitchen" after "the book on the table" is its own argument
+    or part of the one before depends on the pair of phrases meeting there
+    (object then preposition, preposition then preposition) and their first
+    words, more than on either phrase alone.
+    """
+    doc = tok.doc
+    prev = constituent(doc[tok.i - 1], anchor) if tok.i > 0 else None
+    left = f"{prev.dep_}|{lemmas[prev.left_edge.i]}" if prev is not None else (
+        "anchor" if tok.i > 0 and doc[tok.i - 1].i == anchor.i else "none")
+    same = sum(1 for ch in anchor.children if ch.dep_ == c.dep_ and ch.i < c.i and (ch.i > anchor.i) == (c.i > anchor.i))
+    join = f"{left.split('|')[0]}>{c.dep_}"
+    f: Features = {f"{prefix}.join": join, f"{prefix}.join|first": f"{join}|{lemmas[tok.i]}",
+                   f"{prefix}.firsts": f"{left}>{lemmas[tok.i]}", f"{prefix}.nth": str(min(same, 2))}
+    if frame:
+        f[f"{prefix}.frame|join|first"] = f"{frame}|{join}|{lemmas[tok.i]}"
+        f[f"{prefix}.frame|firsts"] = f"{frame}|{left}>{lemmas[tok.i]}"
+        f[f"{prefix}.frame|nth|first"] = f"{frame}|{min(same, 2)}|{lemmas[tok.i]}"
     return f
 
 

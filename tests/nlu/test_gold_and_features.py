@@ -107,3 +107,19 @@ def test_raw_text_keeps_its_case_but_is_analysed_lower_case():
     assert words == ["Bring", "me", "the", "Book", "."]
     assert [t.text for t in doc] == ["bring", "me", "the", "book", "."]
     assert load_spacy() is load_spacy()
+
+
+def test_phrase_junctions_name_the_two_phrases_that_meet():
+    doc = docs_from_words([["bring", "the", "book", "on", "the", "table", "in", "the", "kitchen"]])[0]
+    base = F.token_features(doc)
+    x = F.predicate_features(doc, base, (0, 1), "Bringing", [(0, 1)])
+    at = {i: {k: v for k, v in x[i].items() if k.startswith("const.") and ("join" in k or "firsts" in k
+                                                                           or "nth" in k)}
+          for i in range(1, len(doc))}
+    # only the first word of each phrase of the verb is a junction, and it says which phrase precedes it
+    assert [i for i, f in at.items() if f] == [1, 3, 6]
+    assert at[1]["const.join"] == "anchor>dobj"
+    assert at[3]["const.firsts"] == "dobj|the>on"
+    assert at[6]["const.join"] == "prep>prep" and at[6]["const.firsts"] == "prep|on>in"
+    assert (at[3]["const.nth"], at[6]["const.nth"]) == ("0", "1")  # the second prepositional phrase of the verb
+    assert at[6]["const.frame|join|first"] == "Bringing|prep>prep|in"

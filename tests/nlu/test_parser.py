@@ -106,3 +106,10 @@ def test_training_in_memory_learns_from_what_it_is_given():
     known = {f for c in corpus[:150] for f in c.frames for f in [f.name]}
     for task in small.parse("bring the book to the kitchen").tasks:
         assert task.frame in known
+
+
+def test_the_extractor_tags_every_role_and_keeps_a_rare_one_apart(parser):
+    roles = {r for rs in parser.roles.values() for r in rs}
+    assert {t[2:] for t in parser.argument_tagger.labels if t != "O"} == roles
+    follow = [t for t in parser.parse("follow me very fast").tasks if t.frame == "Cotheme"]
+    assert follow and _args(follow[0]).get("Cotheme") == "me"  # the manner is not merged into the followed one
