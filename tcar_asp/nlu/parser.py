@@ -86,6 +86,25 @@ class Classifier:
         return max(dist.items(), key=lambda kv: kv[1])
 
 
+#: The argument extractor tags a span with its role when the role is this frequent in training, else with
+#: SEGMENT; the role itself is chosen afterwards.  Frequent roles keep their label because whether a phrase
+#: continues an argument depends on its role ("take [the box on the table]" vs "bring [it] [on the table]");
+#: rare ones share one so that "to alice" after "give the remote" still opens an argument.
+MIN_SEGMENT_ROLE = 40
+SEGMENT = "ARG"
+
+
+def _segment_labels(roles: list[str]) -> frozenset[str]:
+    counts: dict[str, int] = {}
+    for r in roles:
+        counts[r] = counts.get(r, 0) + 1
+    return frozenset(r for r, n in counts.items() if n >= MIN_SEGMENT_ROLE)
+
+
+def _segments(length: int, spans, kept: frozenset[str]) -> list[str]:
+    return to_iob(length, [(s, e, role if role in kept else SEGMENT) for s, e, role in spans])
+
+
 def _anchor(doc, start: int, end: int) -> tuple[int, int]:
     """The governing verb of a span, standing in for its predicate when no frame is known."""
     verb, _ = F.governing_verb(F.span_root(doc, start, end))
@@ -151,16 +170,16 @@ class Parser:
         held_out = [tuned.held_out(n).marginals(b) for n, b in enumerate(bases)]
         role_classifier = Classifier.fit(rx, ry)
         bar.update(1)
-        # Both segmenters tag spans with their roles, rare ones too: with the rare roles lumped under one
-        # label they merged two phrases of rare roles ("follow [me] [very fast]").  The classifiers then
-        # choose the role (mixing in the segmenter's own label was tried, and lost F1).
-        argument_tagger = fit(ax, [to_iob(len(x), y) for x, y in zip(ax, ay)], groups)
+        kept = _segment_labels(ry)
+        argument_tagger = fit(ax, [_segments(len(x), y, kept) for x, y in zip(ax, ay)], groups)
         bar.update(1)
         tx, ty, ttx = [], [], []
         labels = _frame_labels(task_tagger.labels)
         for doc, gold, verbs in zip(docs, golds, held_out):
             base = F.token_features(doc)
             elements = sentence_elements(gold)
+            # every role its own label here, rare ones too (lumped, the type predictor merged "follow [me]
+            # [very fast]"); the stacker then chooses the role
             ty.append(to_iob(len(doc), [(e.start, e.end, e.role) for e in elements]))
             for e in elements:
                 tx.append(F.role_features(doc, base, e.start, e.end, _anchor(doc, e.start, e.end)))

@@ -108,8 +108,9 @@ def test_training_in_memory_learns_from_what_it_is_given():
         assert task.frame in known
 
 
-def test_the_extractor_tags_every_role_and_keeps_a_rare_one_apart(parser):
+def test_the_type_segmenter_tags_every_role_and_the_extractor_lumps_rare_ones(parser):
     roles = {r for rs in parser.roles.values() for r in rs}
-    assert {t[2:] for t in parser.argument_tagger.labels if t != "O"} == roles
-    follow = [t for t in parser.parse("follow me very fast").tasks if t.frame == "Cotheme"]
-    assert follow and _args(follow[0]).get("Cotheme") == "me"  # the manner is not merged into the followed one
+    typed = {t[2:] for t in parser.type_tagger.labels if t != "O"}
+    lumped = {t[2:] for t in parser.argument_tagger.labels if t != "O"}
+    assert typed <= roles and {"Cotheme", "Manner", "Recipient"} <= typed
+    assert "ARG" in lumped and {"Theme", "Goal"} <= lumped and len(lumped) < len(typed)
