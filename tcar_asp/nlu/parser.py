@@ -86,9 +86,10 @@ class Classifier:
         return max(dist.items(), key=lambda kv: kv[1])
 
 
-#: The segmenters tag a span with its role when the role is this frequent in training, else with SEGMENT;
-#: the role itself is chosen afterwards.  Frequent roles keep their label because whether a phrase
-#: continues an argument depends on its role ("take [the box on the table]" vs "bring [it] [on the table]").
+#: The argument extractor tags a span with its role when the role is this frequent in training, else with
+#: SEGMENT; the role itself is chosen afterwards.  Frequent roles keep their label because whether a phrase
+#: continues an argument depends on its role ("take [the box on the table]" vs "bring [it] [on the table]");
+#: rare ones share one so that "to alice" after "give the remote" still opens an argument.
 MIN_SEGMENT_ROLE = 40
 SEGMENT = "ARG"
 
@@ -173,12 +174,13 @@ class Parser:
         argument_tagger = fit(ax, [_segments(len(x), y, kept) for x, y in zip(ax, ay)], groups)
         bar.update(1)
         tx, ty, ttx = [], [], []
-        kept = _segment_labels([e.role for g in golds for e in sentence_elements(g)])
         labels = _frame_labels(task_tagger.labels)
         for doc, gold, verbs in zip(docs, golds, held_out):
             base = F.token_features(doc)
             elements = sentence_elements(gold)
-            ty.append(_segments(len(doc), [(e.start, e.end, e.role) for e in elements], kept))
+            # every role its own label here, rare ones too (lumped, the type predictor merged "follow [me]
+            # [very fast]"); the stacker then chooses the role
+            ty.append(to_iob(len(doc), [(e.start, e.end, e.role) for e in elements]))
             for e in elements:
                 tx.append(F.role_features(doc, base, e.start, e.end, _anchor(doc, e.start, e.end)))
                 ttx.append(tx[-1] | _verb_frames(verbs, _anchor(doc, e.start, e.end), labels, tx[-1]))

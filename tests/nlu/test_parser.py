@@ -106,3 +106,11 @@ def test_training_in_memory_learns_from_what_it_is_given():
     known = {f for c in corpus[:150] for f in c.frames for f in [f.name]}
     for task in small.parse("bring the book to the kitchen").tasks:
         assert task.frame in known
+
+
+def test_the_type_segmenter_tags_every_role_and_the_extractor_lumps_rare_ones(parser):
+    roles = {r for rs in parser.roles.values() for r in rs}
+    typed = {t[2:] for t in parser.type_tagger.labels if t != "O"}
+    lumped = {t[2:] for t in parser.argument_tagger.labels if t != "O"}
+    assert typed <= roles and {"Cotheme", "Manner", "Recipient"} <= typed
+    assert "ARG" in lumped and {"Theme", "Goal"} <= lumped and len(lumped) < len(typed)
