@@ -159,7 +159,8 @@ class World:
     read_only: bool = False
     backend: Backend | None = field(default=None, repr=False)
     _view: tuple[int, View] | None = field(default=None, init=False, repr=False, compare=False)
-    _facts: tuple[object, list] | None = field(default=None, init=False, repr=False, compare=False)
+    #: (cache key, the world's ASP facts, the strings among them that are IRIs): kb/fluents.py
+    _facts: tuple[object, list, frozenset] | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def generation(self) -> int | None:
