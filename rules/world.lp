@@ -246,13 +246,17 @@ weight(K, F, W) :- rd(K, F), W = #max { W2 : reading(K, F, W2); W3 : implied(K, 
 forced(K) :- hint_frame(K, _).
 best_weight(K, W) :- task(K), not forced(K), rd(K, _), W = #max { W2 : weight(K, _, W2) }.
 parser_frame(K, F) :- best_weight(K, W), F = #min { F2 : weight(K, F2, W) }.
-kept(K) :- parser_frame(K, F), tier(K, F, 3).
+% a reading that holds only by a default the instruction did not say (the recipient of "take the salt
+% box" taken to be the speaker) is kept only if no complete reading the parser can hardly tell from it
+% needs none: in HuRIC "take" with no goal is Taking, with one Bringing
+presumed(K, F) :- inferred(K, F, S, _), infer_speaker(F, S).
+kept(K) :- parser_frame(K, F), tier(K, F, 3), not presumed(K, F).
 kept(K) :- parser_frame(K, F), frame_kind(F, unsupported).
 ruled_out(K) :- parser_frame(K, F), tier(K, F, 0).
 close_reading(K, F) :- parser_frame(K, F0), weight(K, F0, W0), weight(K, F, W), F != F0, 2 * W >= W0.
 best_alternative(K, T) :- ruled_out(K), not kept(K), parser_frame(K, F0), T = #max { T2 : tier(K, F, T2), F != F0 }.
 reread(K, F) :- best_alternative(K, T), T > 0, tier(K, F, T), parser_frame(K, F0), F != F0.
-reread(K, F) :- not kept(K), tier(K, F, 3), close_reading(K, F).
+reread(K, F) :- not kept(K), tier(K, F, 3), close_reading(K, F), not presumed(K, F).
 some_reread(K) :- reread(K, _).
 reread_weight(K, W) :- some_reread(K), W = #max { W2 : reread(K, F), weight(K, F, W2) }.
 chosen(K, F) :- hint_frame(K, F).

@@ -16,7 +16,8 @@ from .scoring import CLASSES, TaskResult
 from .systems import SystemConfig
 
 ALL = "all"
-COUNTS = ("commands", "tasks", "identified", "planned", "correct", "unsupported", "unsupported_handled")
+COUNTS = ("commands", "tasks", "identified", "parser_identified", "planned", "correct", "unsupported",
+          "unsupported_handled")
 PROTOCOL_LABELS = {"cv": "cross-validation", "in_sample": "in-sample"}
 
 
@@ -30,6 +31,7 @@ def tally(results: Iterable[TaskResult], groups: Sequence[str]) -> dict[str, dic
             seen[g].add(r.command)
             t["tasks"] += 1
             t["identified"] += r.identified
+            t["parser_identified"] += r.parser_identified
             t["planned"] += r.planned
             t["correct"] += r.correct
             if r.kind == "unsupported":

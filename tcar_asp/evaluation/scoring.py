@@ -1,8 +1,11 @@
 """Scoring one run against its gold: identified, planned, correct, and why not.
 
 Counts are per gold task (frame instance), as in the paper's tables.  A task
-is identified when a predicted task has its frame and shares a token of its
-lexical unit; it has a plan when the run ends planned (answered or planned
+is identified when a task the run acts on has its frame and shares a token of
+its lexical unit: the parser's reading, or the one the world chose instead of
+it (a system with world context may re-read "take the salt box" as taking);
+``parser_identified`` is the parser's own reading alone, the paper's measure,
+the same in every system.  It has a plan when the run ends planned (answered or planned
 for an informational frame, which may be a question or a descriptive clause;
 refused with the catalogue's reason for an unsupported one) and the task was
 identified; it is correct when, in addition, the gold task's goal atoms hold
@@ -50,6 +53,7 @@ class TaskResult:
     status: str
     failure: str | None = None
     detail: str = ""
+    parser_identified: bool = False
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -134,7 +138,8 @@ def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction
     for ti, g in enumerate(gold.tasks):
         kind = frame_kind(g.frame)
         pi = match(g, parsed.tasks)
-        identified = pi is not None
+        # the reading acted on; with no task in the outcome (not understood) the parse is all there is
+        identified = match(g, outcome.tasks) is not None if outcome.tasks else pi is not None
         task = _outcome_task(g, pi, outcome) if identified else None
         detail = ""
         if kind == "unsupported":
@@ -154,7 +159,7 @@ def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction
                                     gold_run, blocker, unanswered)
             detail = "; ".join(x for x in (why, detail) if x)
         results.append(TaskResult(command.id, command.group, ti, g.frame, kind, identified, planned,
-                                  correct, outcome.status, failure, detail))
+                                  correct, outcome.status, failure, detail, parser_identified=pi is not None))
     return results
 
 
@@ -165,7 +170,7 @@ def classify(command: Command, ti: int, g: Task, kind: str, identified: bool, pl
     outcome = run.outcome
     if not identified:
         found = ", ".join(f"{p.frame} '{p.lexical_unit}'" for p in outcome.tasks) or "no task"
-        return MISPARSE, f"frame {g.frame} '{g.lexical_unit}' not identified (parser: {found})"
+        return MISPARSE, f"frame {g.frame} '{g.lexical_unit}' not identified (read as: {found})"
     if kind == "unsupported":
         return UNSUPPORTED, f"not refused with the catalogue's reason (status {outcome.status})"
     if blocker and blocker != g.frame:

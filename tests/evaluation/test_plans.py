@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import json
 from collections import Counter
 
@@ -98,6 +99,24 @@ def test_a_wrong_parse_is_not_correct(by_id):
     done = run_system(COMPLETE, no_tasks, world, participant=lambda q, o: None)
     results = score_command(command, gold, no_tasks, done.run)
     assert all(not r.identified and not r.correct and r.failure == MISPARSE for r in results)
+
+
+def test_a_frame_the_world_rereads_counts_as_identified_but_not_by_the_parser(by_id):
+    command = by_id["3381"]  # take the newspaper from the stand and put it on the coffee table
+    world = world_from_command(command)
+    gold = gold_run(command, world, COMPLETE.solve_options())
+    parsed = copy.deepcopy(gold.instruction)
+    # the parser hesitates: Bringing (no recipient said, so only by default the speaker) or Taking
+    parsed.tasks[0].frame, parsed.tasks[0].confidence = "Bringing", 0.53
+    parsed.tasks[0].alternatives = [("Taking", 0.46)]
+    done = run_system(COMPLETE, parsed, world, participant=lambda q, o: None)
+    assert done.run.outcome.tasks[0].frame == "Taking"
+    first = score_command(command, gold, parsed, done.run)[0]
+    assert first.identified and not first.parser_identified and first.correct
+    # without world context the parser's reading is what is acted on: not identified, not correct
+    baseline = run_system(SYSTEMS[0], parsed, world, participant=lambda q, o: None)
+    first = score_command(command, gold, parsed, baseline.run)[0]
+    assert not first.identified and not first.parser_identified and not first.correct
 
 
 def test_without_dialogue_a_missing_argument_stays_a_question(by_id):

@@ -63,6 +63,25 @@ def test_a_reading_already_true_stays_unless_another_is_as_likely(world):
     assert out.tasks[0].frame == "Releasing" and out.status == "planned" and out.plan == []
 
 
+def test_a_reading_that_holds_only_by_a_default_gives_way_to_a_close_complete_one(world):
+    # "take the mug", Bringing 0.53 / Taking 0.46: bringing it holds only if the speaker is taken as
+    # the recipient, which nobody said; taking it needs no default
+    text = I("Take the mug.", ("Bringing", "Take", {"Theme": ("the mug", "mug")}))
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.53, [("Taking", 0.46)]
+    out = solve_checked(text, world)
+    assert out.tasks[0].frame == "Taking" and out.status == "planned"
+    assert acts(out)[-1][0] == "pick" and ("holds", (W + "mug",)) in [(n, tuple(a)) for n, a in out.final_state]
+    # a far less likely Taking does not undo a confident Bringing: the mug is brought to the speaker
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.9, [("Taking", 0.08)]
+    out = solve_checked(text, world)
+    assert out.tasks[0].frame == "Bringing" and acts(out)[-1][0] == "hand"
+    # a recipient said is no default: the Bringing stays however close the Taking
+    text = I("Take the mug to me.", ("Bringing", "Take", {"Theme": ("the mug", "mug"), "Beneficiary": ("to me", "me")}))
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.53, [("Taking", 0.46)]
+    out = solve_checked(text, world)
+    assert out.tasks[0].frame == "Bringing" and acts(out)[-1][0] == "hand"
+
+
 def test_an_unsupported_frame_is_refused_with_its_reason(world):
     text = I("Plug the lamp.", ("Attaching", "Plug", {"Item": ("the lamp", "lamp")}))
     text.tasks[0].confidence, text.tasks[0].alternatives = 0.9, [("Bringing", 0.05)]
