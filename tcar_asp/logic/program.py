@@ -405,9 +405,10 @@ def knowledge(world: World, prog: Program) -> Knowledge:
     fluents = dict(sorted(((f.arguments[0], plans.as_fluent(f.arguments[0])) for f in syms if f.match("init", 1)),
                           key=lambda item: item[1]))
     model = _static_model(syms, prog)
-    facts_known = prune.Known.of(model)
+    terms = prune.terms(model)  # read once, for prune and for the relevance index
+    facts_known = prune.Known.of_terms(terms)
     static = [f for f in syms if not f.match("init", 1)]
-    index = relevance.WorldIndex.of(model, world_individuals(world), static, facts_known)
+    index = relevance.WorldIndex.of(terms, world_individuals(world), static, facts_known)
     always = frozenset(index.closure(relevance.enumerated(index, prog.enumerations) | index.seeds(index.own_words())))
     known = Knowledge(fluents, Facts.of(model), facts_known, index, always)
     if len(_KNOWLEDGE) > 8:

@@ -439,8 +439,13 @@ class Known:
     @classmethod
     def of(cls, symbols: Sequence[clingo.Symbol]) -> "Known":
         """Read from the text of all the facts at once: one foreign call instead of several per symbol."""
+        return cls.of_terms(terms(symbols))
+
+    @classmethod
+    def of_terms(cls, parsed: list[tuple[str, list]]) -> "Known":
+        """From facts already read by :func:`terms` (a world's are read once for this and its index)."""
         known = cls()
-        for name, args in terms(symbols):
+        for name, args in parsed:
             known.rows.setdefault((name, len(args)), []).append(tuple(_key_of(a) for a in args))
         for sig, rows in known.rows.items():
             known.values[sig] = [set(col) for col in zip(*rows)] if sig[1] else []

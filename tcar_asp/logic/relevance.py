@@ -79,12 +79,12 @@ class WorldIndex:
     individuals: frozenset[str] = frozenset()
 
     @classmethod
-    def of(cls, model: Sequence[clingo.Symbol], individuals: frozenset[str],
+    def of(cls, terms: list[tuple[str, list]], individuals: frozenset[str],
            given: Iterable[clingo.Symbol], known: prune.Known) -> "WorldIndex":
-        """``model``: the facts the Control may be given (world and static rules); ``given``: the world's
-        static facts, whose words name individuals (``known``: ``model`` as prune reads it)."""
+        """``terms``: the facts the Control may be given (world and static rules) as :func:`prune.terms`
+        reads them; ``given``: the world's static facts, whose words name individuals (``known``: the
+        same facts as :meth:`prune.Known.of_terms` reads them)."""
         index = cls(individuals=individuals, rows=known.rows)
-        terms = prune.terms(model)
         counts: dict[Signature, int] = {}
         shapes: dict[tuple, dict[object, int]] = {}  # (predicate, leaf shape) -> value -> facts with it there
         leaves_of: list[tuple[Row, list[tuple[tuple, str]]]] = []
