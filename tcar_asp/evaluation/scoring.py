@@ -104,16 +104,6 @@ def argument_differences(gold: Task, predicted: Task | None) -> list[str]:
     return diffs
 
 
-def _outcome_task(gold: Task, parsed_index: int | None, outcome: Outcome) -> Task | None:
-    """The outcome's version of a matched task (the run may add entities and dialogue arguments)."""
-    found = match(gold, outcome.tasks)
-    if found is not None:
-        return outcome.tasks[found]
-    if parsed_index is not None and parsed_index < len(outcome.tasks):
-        return outcome.tasks[parsed_index]
-    return None
-
-
 def _entities_right(ti: int, gold_run: GoldRun, task: Task | None) -> tuple[bool, str]:
     """For an informational task: does the predicted task denote the gold individuals?"""
     expected = {role: iri for (t, role), iri in gold_run.referents.items() if t == ti}
@@ -138,9 +128,11 @@ def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction
     for ti, g in enumerate(gold.tasks):
         kind = frame_kind(g.frame)
         pi = match(g, parsed.tasks)
+        oi = match(g, outcome.tasks)
         # the reading acted on; with no task in the outcome (not understood) the parse is all there is
-        identified = match(g, outcome.tasks) is not None if outcome.tasks else pi is not None
-        task = _outcome_task(g, pi, outcome) if identified else None
+        identified = oi is not None if outcome.tasks else pi is not None
+        # the outcome's version of the task (the run may add entities and dialogue arguments)
+        task = outcome.tasks[oi] if oi is not None else None
         detail = ""
         if kind == "unsupported":
             planned = correct = identified and refused_as_unsupported(outcome, g.frame)
@@ -151,8 +143,7 @@ def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction
         else:
             planned = identified and outcome.status == "planned"
             goal = gold_run.goal(ti)
-            j = match(g, outcome.tasks) if planned else None
-            correct = planned and goal is not None and goal <= run.state_after(j if j is not None else pi)
+            correct = planned and goal is not None and goal <= run.state_after(oi if oi is not None else pi)
         failure = None
         if not correct:
             failure, why = classify(command, ti, g, kind, identified, planned, task, run,
