@@ -215,11 +215,11 @@ class Parser:
         base = F.token_features(doc)
         marginals = self.task_tagger.marginals(base)
         spans = _unlabelled_spans(self.task_tagger.tags(base))
-        labels = sorted({t[2:] for t in self.task_tagger.labels if t != OUTSIDE})
+        labels = _frame_labels(self.task_tagger.labels)
         lemmas = [b["lemma"] for b in base]
         out = []
         for start, end in spans:
-            detected = sum(1.0 - marginals[k].get(OUTSIDE, 0.0) for k in range(start, end)) / (end - start)
+            detected = _detected(marginals, start, end)
             crf = _crf_frames(marginals, start, end, labels)
             clf = self.frame_classifier.distribution(F.sentence_features(doc, base, (start, end), spans))
             dist = _mix(crf, clf, self.classifier_weight)
