@@ -65,12 +65,20 @@ def ngrams(words: list[str], heads: set[str]) -> Iterator[tuple[str, int, int]]:
         for j in range(i + 1, len(words) + 1):
             gram = words[i:j]
             has_head = not heads or any(w in heads for w in gram)
-            yield " ".join(gram), j - i, int(has_head)
-            if j - i > 1:  # a compound written as one word ("cell phone" names a "cellphone")
-                yield "".join(gram), j - i, int(has_head)
-            joined = " ".join(gram)
-            if "-" in joined:  # ... or with a hyphen ("bath-tub" names a "bathtub")
-                yield joined.replace("-", ""), j - i, int(has_head)
+            for spelling in spellings(gram):
+                yield spelling, j - i, int(has_head)
+
+
+def spellings(gram: list[str]) -> Iterator[str]:
+    """The ways a label may be written for these words: as said, run together ("cell phone" names a
+    "cellphone") and without hyphens ("bath-tub" names a "bathtub").  One list for the tasks'
+    arguments and for the words said around them, so an antecedent matches the same labels either way."""
+    joined = " ".join(gram)
+    yield joined
+    if len(gram) > 1:
+        yield "".join(gram)
+    if "-" in joined:
+        yield joined.replace("-", "")
 
 
 def _span_words(arg: Argument, parsed: ParsedInstruction) -> tuple[list[str], list[str]]:
@@ -131,9 +139,7 @@ def said_facts(parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
     for row in rows:
         for i in range(len(row)):
             for n in range(1, min(SAID_MAX, len(row) - i) + 1):
-                grams.add((i, n, " ".join(row[i:i + n])))
-                if n > 1:  # a compound written as one word, as in ngrams()
-                    grams.add((i, n, "".join(row[i:i + n])))
+                grams.update((i, n, spelling) for spelling in spellings(row[i:i + n]))
     for i, n, gram in sorted(grams):
         yield fact("said", i, n, gram)
 

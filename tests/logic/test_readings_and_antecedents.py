@@ -27,6 +27,15 @@ def test_a_pronoun_takes_a_noun_said_outside_every_task(world):
     assert solve(text, world).tasks[0].entities["Theme"] == W + "remote"
 
 
+def test_an_antecedent_said_outside_the_tasks_is_spelled_as_an_argument_would_be(world):
+    # "night-stand" names the "nightstand" inside an argument; said before the task, it must as well
+    text = I("The nightstand is free, put the book there.",
+             ("Placing", "put", {"Theme": ("the book", "book"), "Goal": ("there", "there")}))
+    text.tokens[1] = text.lemmas[1] = "night-stand"
+    out = solve_checked(text, world)
+    assert out.status == "planned" and out.tasks[0].entities["Goal"] == W + "nightstand"
+
+
 def test_an_earlier_task_argument_still_comes_first(world):
     text = I("The book is nice. Take the mug and bring it to me.", ("Taking", "Take", {"Theme": ("the mug", "mug")}),
              ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("to me", "me")}))
