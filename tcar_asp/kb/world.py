@@ -292,7 +292,10 @@ class World:
     def save(self, path: Path | str | None = None) -> Path | None:
         """Write the world: atomically to its file (or ``path``), or flush its store.
 
-        Refuses to write the bundled default world.
+        The file is rewritten from the graph, so what the graph does not hold (the
+        user's comments, their layout) would be lost: the file it replaces is kept
+        beside it as ``NAME.bak`` (one generation, like ``sed -i.bak``).  Refuses to
+        write the bundled default world.
         """
         if path is None and self.backend is not None:
             self.backend.flush()
@@ -308,12 +311,29 @@ class World:
             data = turtle_bytes(graph, self.prefixes)
         else:
             data = graph.serialize(format=fmt, encoding="utf-8")
+        _keep_previous(target, data)
         write_atomic(target, data)
         return target
 
     def close(self) -> None:
         if self.backend is not None:
             self.backend.close()
+
+
+def backup_path(path: Path) -> Path:
+    return path.with_name(path.name + ".bak")
+
+
+def _keep_previous(target: Path, data: bytes) -> None:
+    """Copy the file about to be replaced to its backup, unless nothing would change."""
+    try:
+        previous = target.read_bytes()
+    except FileNotFoundError:
+        return
+    except OSError as err:
+        raise InputError(f"{target}: cannot read: {err.strerror or err}") from None
+    if previous != data:
+        write_atomic(backup_path(target), previous)
 
 
 def load_world(path: Path | str | None = None, store: str | None = None) -> World:

@@ -82,7 +82,25 @@ def test_save_keeps_the_file_mode_and_every_prefix(tmp_path):
     for prefix in ("ex", "w", "tcar", "rdfs", "skos"):
         assert f"@prefix {prefix}: " in text, prefix
     assert "w:keys" in text  # the world's own prefix is used, not a made-up one
-    assert [p.name for p in tmp_path.iterdir()] == ["world.ttl"]  # no temporary file left behind
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["world.ttl", "world.ttl.bak"]  # no temporary file
+
+
+def test_the_file_a_save_replaces_is_kept_with_its_comments(tmp_path):
+    path = tmp_path / "world.ttl"
+    mine = "# my house, drawn by hand\n" + (DATA / "example-world.ttl").read_text()
+    path.write_text(mine)
+    world = load_world(path)
+    world.add_facts([(URIRef(H + "keys"), TCAR.at, URIRef(H + "sofa"))])
+    world.save()
+    assert "# my house" not in path.read_text()  # the graph has no comments ...
+    assert (tmp_path / "world.ttl.bak").read_text() == mine  # ... the file they were in is kept
+    world.add_facts([(URIRef(H + "keys"), TCAR.at, URIRef(H + "nightstand"))])
+    committed = path.read_text()
+    world.save()
+    assert (tmp_path / "world.ttl.bak").read_text() == committed  # one generation
+    backup = (tmp_path / "world.ttl.bak").stat().st_mtime_ns
+    world.save()  # the same bytes again: the backup is left as it was
+    assert (tmp_path / "world.ttl.bak").stat().st_mtime_ns == backup
 
 
 def test_write_atomic_creates_a_file_and_reports_errors(tmp_path):
