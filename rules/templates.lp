@@ -175,6 +175,9 @@ slot_kind("Giving", theme, thing).
 slot_kind("Giving", recipient, person).
 required("Giving", (theme; recipient)).
 infer_speaker("Giving", recipient).
+% FrameNet's valence: the Recipient may follow "to" ("give the remote to Alice"); HuRIC says only "give
+% me the remote", so the parser seldom finds it there (world.lp marked/4)
+role_marker("Giving", "Recipient", "to").
 located_pair("Giving", theme, donor).
 assume(K, "Giving", hasobject(S, O)) :- value(K, "Giving", theme, O), value(K, "Giving", donor, S), support(S).
 goal(K, "Giving", hasobject(G, O)) :- value(K, "Giving", theme, O), value(K, "Giving", recipient, G).

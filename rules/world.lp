@@ -68,6 +68,21 @@ head(K, "Cotheme", instruction, W) :- companion(K, _, W).
 ngram(K, "Cotheme", instruction, W, 1, 1) :- companion(K, _, W).
 arg_at(K, "Cotheme", P) :- companion(K, P, _).
 
+% a frame element the parser did not give, introduced by its marker word (templates.lp role_marker/3) after
+% the task's own words: the person named right after it ("give the remote to Alice"); every argument the
+% parser or the dialogue gave has a confidence
+given_role(K, Role) :- confidence(K, Role, _).
+marker_at(P, M) :- said(P, 1, M), role_marker(_, _, M).
+marker_task(P, K) :- marker_at(P, _), A = #max { At : arg_start(_, At), At < P }, arg_start(K, A).
+marked(K, Role, P + 1, W) :- marker_task(P, K), marker_at(P, M), role_marker(F, Role, M), reading(K, F, _),
+                             not given_role(K, Role), said(P + 1, 1, W), person_word(W).
+words(K, Role, instruction, W) :- marked(K, Role, _, W).
+head(K, Role, instruction, W) :- marked(K, Role, _, W).
+ngram(K, Role, instruction, W, 1, 1) :- marked(K, Role, _, W).
+% where each argument said in the instruction starts (arg_at/3 holds the parser's, and the companion's)
+role_at(K, Role, At) :- arg_at(K, Role, At).
+role_at(K, Role, At) :- marked(K, Role, At, _).
+
 % ---- literal slots (states, directions, words) ----
 state_checked(F) :- state_ok(F, _).
 lit(K, F, S, V) :- literal(F, S, Kind), Kind != words, slot_ngram(K, F, S, W, _, _), literal_word(Kind, W, V),
@@ -141,7 +156,7 @@ mention(E, P, N) :- said(P, N, W), label(E, W), not not_a_mention(W), option(cor
 not_a_mention(W) :- lu_word(_, W).
 not_a_mention(W) :- function_word(W).
 inner_mention(P, N) :- mention(_, P, N), mention(_, P2, N2), P2 <= P, P + N <= P2 + N2, N2 > N.
-pron_at(K, F, S, At) :- pron(K, F, S, _), fills(K, F, S, Role), use(K, Role, instruction), arg_at(K, Role, At).
+pron_at(K, F, S, At) :- pron(K, F, S, _), fills(K, F, S, Role), use(K, Role, instruction), role_at(K, Role, At).
 ent_kind(E, thing)  :- isa(E, object).
 ent_kind(E, place)  :- place(E), not isa(E, person).
 ent_kind(E, person) :- isa(E, person).
@@ -201,7 +216,9 @@ absent(K, F, S) :- rd(K, F), slot(F, S), not spoken(K, F, S).
 
 inferred(K, F, S, H) :- infer_holder(F, S, T), absent(K, F, S), value(K, F, T, O), init(hasobject(H, O)),
                         option(world_context), not touched(K, obj(O)).
-inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), isa(U, speaker), option(world_context).
+% (not for a pronoun: "give it to her" with no one named before it is a question, not the speaker)
+inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), not pron(K, F, S, _), isa(U, speaker),
+                        option(world_context).
 inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).
 inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), option(world_context).
 value(K, F, S, V) :- inferred(K, F, S, V).

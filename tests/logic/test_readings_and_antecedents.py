@@ -120,3 +120,28 @@ def test_a_side_is_a_location_said(world):
         "Theme": ("the sofa", "sofa"), "Location": ("on the left side", "side")}))
     out = solve(text, world)
     assert out.status == "answered" and out.tasks[0].entities["Location"] == "left"
+
+
+def test_a_recipient_after_its_marker_word_that_the_parser_missed(world):
+    # HuRIC only says "give me the X": the parser gives no Recipient for "to Alice"
+    for theme in ("the remote", "the remote to Alice"):
+        text = I("Give the remote to Alice.", ("Giving", "Give", {"Theme": (theme, "remote")}))
+        out = solve_checked(text, world)
+        assert out.tasks[0].entities == {"Theme": W + "remote", "Recipient": W + "alice"}
+        assert acts(out)[-1] == ("hand", "remote", "alice")
+    # a Recipient the parser gave stays; a place after "to" is no recipient (the speaker default holds)
+    text = I("Give me the remote.", ("Giving", "Give", {"Recipient": ("me", "me"), "Theme": ("the remote", "remote")}))
+    assert solve(text, world).tasks[0].entities["Recipient"] == W + "user"
+    text = I("Give the remote to the kitchen.", ("Giving", "Give", {"Theme": ("the remote", "remote")}))
+    assert solve(text, world).tasks[0].entities["Recipient"] == W + "user"
+
+
+def test_a_person_pronoun_without_antecedent_is_asked_about_not_taken_for_the_speaker(world):
+    for text in (I("Give her the remote.", ("Giving", "Give", {"Recipient": ("her", "her"),
+                                                                "Theme": ("the remote", "remote")})),
+                 I("Give the remote to her.", ("Giving", "Give", {"Theme": ("the remote", "remote")}))):
+        out = solve(text, world)
+        assert out.status == "needs_input" and out.question.role == "Recipient"
+    # named before it, the person is the antecedent
+    text = I("Alice is tired, give the remote to her.", ("Giving", "give", {"Theme": ("the remote", "remote")}))
+    assert solve_checked(text, world).tasks[0].entities["Recipient"] == W + "alice"
