@@ -12,6 +12,11 @@ pronoun("they", thing).  pronoun("which", thing).  pronoun("some", thing).
 pronoun("there", place). pronoun("thither", place). pronoun("where", place).
 pronoun("him", person).  pronoun("her", person).
 
+% Words that name no particular thing and refer to none said before ("bring me something"): the slot is
+% asked about as if unsaid (world.lp vague/3).
+indefinite_word("something"). indefinite_word("anything"). indefinite_word("somebody").
+indefinite_word("someone").   indefinite_word("anybody").  indefinite_word("anyone").
+
 % Function words that are also some thing's name ("can you ...", a can of coke): never an antecedent
 % said outside the tasks' arguments (world.lp mention/3).
 function_word("can").   function_word("could").  function_word("will").  function_word("would").

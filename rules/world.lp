@@ -106,8 +106,10 @@ self_named(K, F, S) :- slot_head(K, F, S, W), pronoun(W, _), slot_ngram(K, F, S,
                        slot_ok(F, S, C), isa(E, C), not literal(F, S, _).
 speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, S, _),
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
+% "something": said, but naming nothing, so the slot is asked about (or inferred) as an unsaid one
+vague(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), not literal(F, S, _), not fixed_slot(K, F, S).
 lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
-                    not speaker_slot(K, F, S), not fixed_slot(K, F, S).
+                    not speaker_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S).
 
 % the longest n-gram containing the head that is some individual's label wins
 match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W).
@@ -209,7 +211,7 @@ value(K, F, S, E) :- val(K, F, S, E).
 value(K, F, S, V) :- lit_value(K, F, S, V).
 value(K, F, S, V) :- lu_value(K, F, S, V).
 value(K, F, S, W) :- word_value(K, F, S, W).
-spoken(K, F, S) :- fills(K, F, S, _), not pron(K, F, S, _).
+spoken(K, F, S) :- fills(K, F, S, _), not pron(K, F, S, _), not vague(K, F, S).
 spoken(K, F, S) :- resolved(K, F, S, _).
 spoken(K, F, S) :- some_said(K, F, S).
 absent(K, F, S) :- rd(K, F), slot(F, S), not spoken(K, F, S).

@@ -71,6 +71,14 @@ class Speaker:
         info = catalogue.frames().get(frame)
         return info.label if info else frame
 
+    def voiced(self, words: str, head: str, iri: str | None) -> str:
+        """The speaker's words as the robot repeats them: a head naming the speaker or the robot is said
+        as ``[names]`` says ("bring to me" is asked back as "bring to you")."""
+        if not iri or self.name_classes.get(iri) not in ("speaker", "self") or not head:
+            return words
+        name = self.name(iri)
+        return " ".join(name if w.lower() == head.lower() else w for w in words.split())
+
     def reason(self, frame: str) -> str:
         info = catalogue.frames().get(frame)
         return info.reason if info and info.reason else self.frame_name(frame)

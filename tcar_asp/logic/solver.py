@@ -185,7 +185,8 @@ class Report:
             return None
         k, kind, role = found[0].arguments[0].number, found[0].arguments[1].name, found[0].arguments[2].string
         task = tasks[k]
-        fields = {a.role: a.text for a in task.arguments} | {"lexical_unit": task.lexical_unit}
+        fields = {a.role: self.speaker.voiced(a.text, a.head, task.entities.get(a.role)) for a in task.arguments}
+        fields["lexical_unit"] = task.lexical_unit
         if kind == "which":
             cands = sorted(text_of(s.arguments[2]) for s in self.base.atoms("question_candidate", 3))
             arg = task.argument(role)

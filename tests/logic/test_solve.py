@@ -94,6 +94,20 @@ def test_pronoun_without_antecedent_asks_then_plans_with_the_answer(world):
     assert out.tasks[0].argument("Theme").text == "the keys"
 
 
+def test_something_is_asked_about_in_the_robots_voice(world):
+    # "something" names nothing: a question, not "There is no something"; the speaker's "me" is asked
+    # back as "you"
+    for said, words in (("Bring me something.", "me"), ("Bring something to me.", "to me")):
+        out = solve(I(said, ("Bringing", "Bring", {"Beneficiary": (words, "me"), "Theme": ("something", "something")})),
+                    world)
+        assert out.status == "needs_input" and (out.question.task, out.question.role) == (0, "Theme")
+        assert out.question.text == ("What should I bring you?" if words == "me" else "What should I bring to you?")
+    out = solve_checked(I("Bring me something.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
+                                                                      "Theme": ("something", "something")})),
+                        world, Hints(arguments={(0, "Theme"): "the keys"}))
+    assert out.status == "planned" and out.tasks[0].entities["Theme"] == W + "keys"
+
+
 # ---- Algorithm 1, grounding, readings ----
 
 def test_wrong_source_is_corrected_by_the_world(world):
