@@ -11,6 +11,9 @@ pronoun("those", thing). pronoun("its", thing).    pronoun("ones", thing).
 pronoun("they", thing).  pronoun("which", thing).  pronoun("some", thing).
 pronoun("there", place). pronoun("thither", place). pronoun("where", place).
 pronoun("him", person).  pronoun("her", person).
+% subject forms too ("keep the same pace as he has"): a person word for the companion rule and the
+% dialogue's person evidence (tcar_asp/dialogue/evidence.py Persons), an antecedent kind for coreference
+pronoun("he", person).   pronoun("she", person).
 
 % Function words that are also some thing's name ("can you ...", a can of coke): never an antecedent
 % said outside the tasks' arguments (world.lp mention/3).

@@ -33,16 +33,19 @@ from .answers import Reply, classify
 from .strategy import TaskRanker, default_ranker
 from .taught import Composite, TaughtTasks
 from .templates import say, section
-from .understanding import ASK, BEYOND, SETTLED, TEACH_STEPS, Move, TaskUnderstanding
+from .understanding import (ASK, BEYOND, NEW_VERB_POLICIES, SETTLED, TEACH_STEPS, Move, TaskUnderstanding,
+                            new_verb_policy)
 
 #: Below this confidence a task type is verified with the person (``TCAR_ASP_CONFIDENCE_THRESHOLD``).
 #: Chosen with ``tcar-asp eval dialogue --validate 3``: at 0.4 about 1% of the right predictions of
 #: held-out HuRIC commands are verified for nothing (0.6: 3%, 0.9: 18%); wrong predictions mostly
 #: come with high confidence, so a higher threshold buys few caught errors for many needless questions.
 DEFAULT_CONFIDENCE_THRESHOLD = 0.4
-#: Verify a confident prediction when its verb is no lexical unit of the training corpus
-#: (``TCAR_ASP_VERIFY_NEW_VERBS``, 1 or 0); see docs/dialogue-eval.md for the validation.
-DEFAULT_VERIFY_NEW_VERBS = False
+#: Verify a confident prediction when its verb is no lexical unit of the training corpus and the predicted
+#: frame's catalogue lexical units do not list it either: nothing then vouches for the verb's frame
+#: (``TCAR_ASP_VERIFY_NEW_VERBS``: off/0, all/1, unlisted).  On held-out HuRIC commands (``--validate 3``)
+#: it verifies no right prediction more than the threshold does ("all": 1.3% more); docs/dialogue-eval.md.
+DEFAULT_VERIFY_NEW_VERBS = "unlisted"
 #: A reply parsed as a task at least this sure is a new instruction (``TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE``).
 DEFAULT_NEW_INSTRUCTION_CONFIDENCE = 0.8
 #: How often a question is repeated after replies that do not answer it before the robot stops asking.
@@ -77,9 +80,17 @@ def confidence_threshold() -> float:
     return _setting("TCAR_ASP_CONFIDENCE_THRESHOLD", DEFAULT_CONFIDENCE_THRESHOLD)
 
 
-def verify_new_verbs_setting() -> bool:
-    """Whether a confident prediction at a verb no training frame has is verified all the same."""
-    return bool(_setting("TCAR_ASP_VERIFY_NEW_VERBS", float(DEFAULT_VERIFY_NEW_VERBS)))
+def verify_new_verbs_setting() -> str:
+    """Which confident predictions at a verb no training frame has are verified all the same
+    (understanding.NEW_VERB_POLICIES; ``TCAR_ASP_VERIFY_NEW_VERBS``: off/0, all/1 or unlisted)."""
+    raw = os.environ.get("TCAR_ASP_VERIFY_NEW_VERBS", "").strip().lower()
+    if not raw:
+        return new_verb_policy(DEFAULT_VERIFY_NEW_VERBS)
+    aliases = {"0": "off", "1": "all"}
+    value = aliases.get(raw, raw)
+    if value not in NEW_VERB_POLICIES:
+        raise TcarError(f"TCAR_ASP_VERIFY_NEW_VERBS={raw!r}: not one of 0, 1, {', '.join(NEW_VERB_POLICIES)}")
+    return value
 
 
 def new_instruction_confidence() -> float:
@@ -115,16 +126,18 @@ def phrase_function(parsed: ParsedInstruction) -> Callable[[Argument], str]:
 
 def understanding_for(parser: ParserLike, parsed: ParsedInstruction, ranker: TaskRanker | None = None,
                       threshold: float | None = None, suggester: Suggester | None = None,
-                      verify_new_verbs: bool | None = None,
-                      ruled_out: dict[int, list[str]] | None = None) -> TaskUnderstanding:
+                      verify_new_verbs: bool | str | None = None,
+                      ruled_out: dict[int, list[str]] | None = None, world: World | None = None) -> TaskUnderstanding:
     """The task-type dialogue for one parsed instruction (shared by the conversation and the evaluation).
 
     ``suggester`` replaces tcar's ranking by another (parsed instruction -> ranking), e.g. WordNet's;
-    ``ruled_out`` (task -> frames the world ruled out) verifies only those tasks, without those frames.
+    ``ruled_out`` (task -> frames the world ruled out) verifies only those tasks, without those frames;
+    ``world`` says which words name a person (the default world's when None), evidence for T'.
     """
     text = parsed.text.strip()
     doc = _analysis(text) if text else None
-    roles = evidence.role_distributions(parser, text, doc) if text else None
+    roles = (evidence.role_distributions(parser, text, doc, persons=evidence.Persons.of(world))
+             if text else None)
     verb_frames = (evidence.frames_at(parser, text, _first_verb(doc), doc)
                    if text and not parsed.tasks else {})
     return TaskUnderstanding(parsed, parser.argument_types(parsed.text) if text else [],
@@ -207,7 +220,7 @@ class Conversation:
                  threshold: float | None = None, options: SolveOptions | None = None,
                  taught: TaughtTasks | None = None, ranker: TaskRanker | None = None,
                  execute: bool = True, suggester: Suggester | None = None,
-                 verify_new_verbs: bool | None = None):
+                 verify_new_verbs: bool | str | None = None):
         self.world = world if world is not None else load_world(None)
         if parser is None:
             from ..nlu.parser import Parser
@@ -306,7 +319,7 @@ class Conversation:
             return self._run_composite(composite)
         self._parsed = self.parser.parse(text)
         self._understanding = understanding_for(self.parser, self._parsed, self.ranker, self.threshold,
-                                                self.suggester, self.verify_new_verbs)
+                                                self.suggester, self.verify_new_verbs, world=self.world)
         return self._after(self._understanding.start())
 
     def _run_composite(self, composite: Composite) -> Outcome:
@@ -401,7 +414,7 @@ class Conversation:
         as_read = dataclasses.replace(self._parsed, tasks=tasks)
         self._understanding = understanding_for(self.parser, as_read, self.ranker, self.threshold,
                                                 self.suggester, self.verify_new_verbs,
-                                                ruled_out={k: [old.frame]})
+                                                ruled_out={k: [old.frame]}, world=self.world)
         return self._after(self._understanding.start())
 
     def _described(self, question: Question, out: Outcome) -> Question:
@@ -435,7 +448,7 @@ class Conversation:
         if self._understanding is None:
             parsed = self._parsed or ParsedInstruction(self._request, self._request.split(), [])
             self._understanding = understanding_for(self.parser, parsed, self.ranker, self.threshold,
-                                                    self.suggester, self.verify_new_verbs)
+                                                    self.suggester, self.verify_new_verbs, world=self.world)
         return self._understanding
 
     def _reask(self, question: Question) -> Outcome:

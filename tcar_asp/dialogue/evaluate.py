@@ -40,7 +40,7 @@ from ..tasks import ParsedInstruction, Task
 from .answers import classify
 from .participant import SimulatedParticipant
 from .strategy import TaskRanker, default_ranker
-from .understanding import ASK, TaskUnderstanding
+from .understanding import ASK, TaskUnderstanding, listed_unit
 
 SETS = ("novel", "ambiguous")
 #: Every prediction is verified in the paper's protocol: a threshold no confidence reaches.
@@ -211,7 +211,7 @@ def evaluate(parser, items: Sequence[Item], ranker: TaskRanker, wordnet=None, wo
     for item in items:
         parsed = parser.parse(item.instruction)
         gold = [Task(item.intended, "", 1.0)]
-        always = run_dialogue(understanding_for(parser, parsed, ranker, VERIFY_ALL),
+        always = run_dialogue(understanding_for(parser, parsed, ranker, VERIFY_ALL, world=world),
                               SimulatedParticipant(gold), parsed, item.intended)
         row = {"instruction": item.instruction, "intended": item.intended,
                "paper_prediction": item.paper_prediction,
@@ -273,9 +273,11 @@ VARIANTS = {"paper": {"combine": "mix", "parser_weight": 0.0, "generalise": Fals
             "soft-h0.5-w0.3": {"parser_weight": 0.3, "head_weight": 0.5},
             "soft-h0.5-w0.7": {"parser_weight": 0.7, "head_weight": 0.5},
             "soft-h0.5+verb": {"parser_weight": 0.5, "head_weight": 0.5, "verb_frames": True},
-            "mix-0.5-generalised+verb": {"combine": "mix", "parser_weight": 0.5, "verb_frames": True} | HARD}
+            "mix-0.5-generalised+verb": {"combine": "mix", "parser_weight": 0.5, "verb_frames": True} | HARD,
+            "soft-h0.5+verb+persons": {"parser_weight": 0.5, "head_weight": 0.5, "verb_frames": True,
+                                       "persons": True}}
 #: Options of a variant that are not the ranker's.
-EVIDENCE_OPTIONS = ("head_weight", "verb_frames")
+EVIDENCE_OPTIONS = ("head_weight", "verb_frames", "persons")
 
 
 def questions_needed(ranker: TaskRanker, at_p: set[str], dist: dict[str, float], initial: str | None,
@@ -311,7 +313,8 @@ def validate(commands: Sequence, folds: int = 2, seed: int = 0, variants: dict[s
     variants = variants or VARIANTS
     totals = {name: [0, 0] for name in variants}  # questions, resolved
     trials = 0
-    confidences: list[tuple[float, bool, bool]] = []  # matched predictions: confidence, right frame, new verb
+    # matched predictions: confidence, right frame, new verb, new verb the frame's catalogue units do not list
+    confidences: list[tuple[float, bool, bool, bool]] = []
     for test in make_folds(len(commands), folds, seed):
         held = set(test)
         train = [c for i, c in enumerate(commands) if i not in held]
@@ -320,19 +323,23 @@ def validate(commands: Sequence, folds: int = 2, seed: int = 0, variants: dict[s
                                                             if k not in EVIDENCE_OPTIONS})
                    for name, kw in variants.items()}
         heads = evidence.head_roles(train)
+        persons = evidence.Persons.of(None, train)  # the default world's person words, the fold's roles
         units = lexical_unit_lemmas(train)
         known = {f for f, _ in next(iter(rankers.values())).instances}
         for i in test:
             doc = docs_from_words([commands[i].words])[0]
             predicted = parser.frames(doc)
             at_p = {role for _, _, role, _ in parser.element_spans(doc)}
-            soft = {hw: evidence.role_distributions(parser, "", doc, heads, hw)
-                    for hw in {kw["head_weight"] for kw in variants.values() if "head_weight" in kw}}
+            soft = {(hw, ps): evidence.role_distributions(parser, "", doc, heads, hw, persons if ps else None)
+                    for hw, ps in {(kw["head_weight"], bool(kw.get("persons")))
+                                   for kw in variants.values() if "head_weight" in kw}}
             for g in gold_frames(commands[i]):
                 p = next((x for x in predicted if x.start < g.end and g.start < x.end), None)
                 if p is not None:
-                    lu = " ".join(t.lemma_.lower() for t in doc[p.start:p.end])
-                    confidences.append((p.confidence, p.name == g.name, lu not in units))
+                    lemmas = [t.lemma_.lower() for t in doc[p.start:p.end]]
+                    new = " ".join(lemmas) not in units
+                    confidences.append((p.confidence, p.name == g.name, new,
+                                        new and not listed_unit(p.name, lemmas)))
                 if g.name not in known or (p is not None and p.name == g.name):
                     continue
                 trials += 1
@@ -341,7 +348,8 @@ def validate(commands: Sequence, folds: int = 2, seed: int = 0, variants: dict[s
                 for w, ranker in rankers.items():
                     kw = variants[w]
                     n = questions_needed(ranker, at_p, at_verb if kw.get("verb_frames") and p is None else dist,
-                                         p.name if p else None, g.name, soft.get(kw.get("head_weight")))
+                                         p.name if p else None, g.name,
+                                         soft.get((kw.get("head_weight"), bool(kw.get("persons")))))
                     if n is not None:
                         totals[w][0] += n
                         totals[w][1] += 1
@@ -349,10 +357,14 @@ def validate(commands: Sequence, folds: int = 2, seed: int = 0, variants: dict[s
     return {"folds": folds, "seed": seed, "trials": trials,
             "rankings": {name: {"questions": q, "resolved": r, "mean": round(q / r, 3) if r else None}
                          for name, (q, r) in totals.items()},
-            "thresholds": threshold_table([(c, ok) for c, ok, _ in confidences]),
-            "thresholds_or_new_verb": threshold_table([(0.0 if new else c, ok) for c, ok, new in confidences]),
-            "new_verbs": {"predictions": sum(new for _, _, new in confidences),
-                          "wrong": sum(new and not ok for _, ok, new in confidences)}}
+            "thresholds": threshold_table([(c, ok) for c, ok, _, _ in confidences]),
+            "thresholds_or_new_verb": threshold_table([(0.0 if new else c, ok) for c, ok, new, _ in confidences]),
+            "thresholds_or_unlisted_new_verb": threshold_table([(0.0 if unlisted else c, ok)
+                                                                for c, ok, _, unlisted in confidences]),
+            "new_verbs": {"predictions": sum(new for _, _, new, _ in confidences),
+                          "wrong": sum(new and not ok for _, ok, new, _ in confidences),
+                          "unlisted": sum(u for _, _, _, u in confidences),
+                          "unlisted_wrong": sum(u and not ok for _, ok, _, u in confidences)}}
 
 
 def threshold_table(confidences: Sequence[tuple[float, bool]],
@@ -415,8 +427,7 @@ def run(args: argparse.Namespace) -> int:
         "policies": {
             "real": "keys tcar_questions, wordnet_questions, resolved: the conversation as the robot runs it in "
                     f"the world {eval_world().name}; a prediction is verified only below confidence "
-                    f"{confidence_threshold()}" + (" or at a verb new to the corpus" if verify_new_verbs_setting()
-                                                   else "") +
+                    f"{confidence_threshold()}" + _new_verb_words(verify_new_verbs_setting()) +
                     "; otherwise the logic program chooses among the parser's readings; resolved = the frame "
                     "acted on is the intended one (a confident wrong reading is unresolved)",
             "always_verify": "keys *_always_verify: the paper's protocol, every initial prediction verified "
@@ -455,6 +466,13 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(report(results))
     return 0
+
+
+def _new_verb_words(policy: str) -> str:
+    """How the protocol says which confident predictions at a new verb are verified too."""
+    return {"all": " or at a verb new to the corpus",
+            "unlisted": " or at a verb new to the corpus that the predicted frame's catalogue lexical units "
+                        "do not list"}.get(policy, "")
 
 
 def report(results: dict) -> str:

@@ -17,6 +17,7 @@ parser in tests) falls back to the hard argument types and no distribution.
 from __future__ import annotations
 
 from collections import Counter, defaultdict
+from dataclasses import dataclass
 from functools import lru_cache
 from typing import Iterable, Mapping, Sequence
 
@@ -66,13 +67,72 @@ def corpus_head_roles() -> dict[str, Counter]:
     return head_roles(load_corpus())
 
 
+def person_words(world=None) -> frozenset[str]:
+    """The words the rules take for a person (world.lp ``person_word/1``: person pronouns, speaker words,
+    the world's persons' labels); the default world's when none is given."""
+    from ..kb.world import load_world
+    from ..logic.program import knowledge, program, rule_files
+
+    known = knowledge(world if world is not None else load_world(None), program(rule_files()))
+    return frozenset(s.string for s in known.facts.by_signature.get(("person_word", 1), []))
+
+
+def person_roles(commands: Iterable, words: frozenset[str]) -> Counter:
+    """Role counts of the corpus's frame elements whose head is a person word ("bring me": Beneficiary).
+
+    A person the argument-type predictor left out of every span ("keep the same pace as he has") is
+    still evidence: it fills the roles persons fill, whatever the verb.
+    """
+    out: Counter = Counter()
+    for c in commands:
+        tokens = {t.id: t for t in c.tokens}
+        for f in c.frames:
+            for e in f.elements:
+                head = tokens.get(e.head if e.head is not None else (e.tokens[-1] if e.tokens else None))
+                if head is not None and {head.surface.lower(), head.lemma.lower()} & words:
+                    out[e.role] += 1
+    return out
+
+
+@lru_cache(maxsize=4)
+def _corpus_person_roles(words: frozenset[str]) -> Counter:
+    from ..corpus import load_corpus
+
+    return person_roles(load_corpus(), words)
+
+
+@dataclass(frozen=True)
+class Persons:
+    """Person evidence for the soft roles: the words for a person and the roles persons fill."""
+
+    words: frozenset[str]
+    roles: Mapping[str, int]
+
+    @classmethod
+    def of(cls, world=None, commands: Iterable | None = None) -> "Persons":
+        words = person_words(world)
+        return cls(words, person_roles(commands, words) if commands is not None else _corpus_person_roles(words))
+
+    def spans(self, doc, spans: Sequence[tuple[int, int, str]]) -> list[dict[str, float]]:
+        """A role distribution for each person word outside every argument span."""
+        total = sum(self.roles.values())
+        if not total:
+            return []
+        inside = {i for s, e, _ in spans for i in range(s, e)}
+        dist = top_roles({r: n / total for r, n in self.roles.items()})
+        return [dict(dist) for t in doc if t.i not in inside and t.text.lower() in self.words]
+
+
 def role_distributions(parser, text: str, doc=None, heads: Mapping[str, Counter] | None = None,
-                       head_weight: float | None = None) -> list[dict[str, float]] | None:
+                       head_weight: float | None = None,
+                       persons: "Persons | None" = None) -> list[dict[str, float]] | None:
     """Per argument span of the argument-type predictor: its role distribution (best few, renormalised).
 
     The predictor's distribution is mixed with the corpus role counts of the
     span's head lemma (``heads``, the bundled corpus's by default) with weight
-    ``head_weight``.  None when the parser does not expose its argument-type CRFs.
+    ``head_weight``.  With ``persons``, every person word outside the spans adds
+    the roles persons fill (:class:`Persons`).  None when the parser does not
+    expose its argument-type CRFs.
     """
     heads = corpus_head_roles() if heads is None else heads
     w = HEAD_WEIGHT if head_weight is None else head_weight
@@ -96,7 +156,7 @@ def role_distributions(parser, text: str, doc=None, heads: Mapping[str, Counter]
         if total:
             dist = {r: (1 - w) * dist.get(r, 0.0) + w * counts[r] / total for r in set(dist) | set(counts)}
         out.append(top_roles(dist))
-    return out
+    return out + (persons.spans(doc, spans) if persons is not None else [])
 
 
 def top_roles(dist: Mapping[str, float], k: int = SOFT_ROLES, floor: float = MIN_ROLE) -> dict[str, float]:

@@ -17,11 +17,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable, Mapping, Sequence
 
+from .. import catalogue
+from ..errors import TcarError
 from ..outcome import Question
 from ..tasks import Argument, ParsedInstruction
 from .answers import Reply
 from .strategy import TaskRanker, parser_distribution
 from .templates import clarification, frame_name, say, section
+
+#: Which confident predictions at a verb no training frame has are verified: none, all, or only those whose
+#: verb the predicted frame's catalogue lexical units do not list either (``TCAR_ASP_VERIFY_NEW_VERBS``).
+NEW_VERB_POLICIES = ("off", "all", "unlisted")
 
 #: What answering a question leads to (``Move.event``).
 ASK, SETTLED, TEACH_STEPS, BEYOND = "ask", "settled", "teach_steps", "beyond"
@@ -54,7 +60,7 @@ class TaskUnderstanding:
                  offer_teaching: bool | None = None,
                  suggester: Callable[[int, Sequence[str]], list[str]] | None = None,
                  roles: Sequence[Mapping[str, float]] | None = None,
-                 verb_frames: Mapping[str, float] | None = None, verify_new_verbs: bool = False,
+                 verb_frames: Mapping[str, float] | None = None, verify_new_verbs: bool | str = False,
                  ruled_out: Mapping[int, Sequence[str]] | None = None):
         self.parsed = parsed
         self.argument_types = list(argument_types)
@@ -63,7 +69,7 @@ class TaskUnderstanding:
         #: The parser's frame distribution at the verb when it found no task there.
         self.verb_frames = dict(verb_frames or {})
         #: Also verify confident predictions at a verb the training corpus never has as a lexical unit.
-        self.verify_new_verbs = verify_new_verbs
+        self.verify_new_verbs = new_verb_policy(verify_new_verbs)
         self.ranker = ranker
         self.threshold = threshold
         self.phrase = phrase or (lambda a: a.text)
@@ -88,11 +94,14 @@ class TaskUnderstanding:
         return [i for i, t in enumerate(self.parsed.tasks) if self._doubtful(t)]
 
     def _doubtful(self, task) -> bool:
-        """Below the confidence threshold, or (``verify_new_verbs``) evoked by a verb no training frame has."""
+        """Below the confidence threshold, or (``verify_new_verbs``) evoked by a verb no training frame has
+        ("unlisted": and that the predicted frame's catalogue lexical units do not list either)."""
         if task.confidence < self.threshold:
             return True
         lemmas = self.parsed.lemmas[task.lu_start:task.lu_end] if task.lu_start >= 0 else []
-        return self.verify_new_verbs and bool(lemmas) and self.ranker.is_new_verb(lemmas)
+        if self.verify_new_verbs == "off" or not lemmas or not self.ranker.is_new_verb(lemmas):
+            return False
+        return self.verify_new_verbs == "all" or not listed_unit(task.frame, lemmas)
 
     def start(self) -> Move:
         """The first question, or SETTLED when every task is certain enough."""
@@ -212,3 +221,18 @@ class TaskUnderstanding:
         for arg in list(self.argument_types) + list(task_args):
             values.setdefault(arg.role, self.phrase(arg))
         return values
+
+
+def new_verb_policy(value: bool | str) -> str:
+    """One of NEW_VERB_POLICIES from a policy name or a flag (True: "all", False: "off")."""
+    if isinstance(value, bool):
+        return "all" if value else "off"
+    if value not in NEW_VERB_POLICIES:
+        raise TcarError(f"verify new verbs: {value!r} is none of {', '.join(NEW_VERB_POLICIES)}")
+    return value
+
+
+def listed_unit(frame: str | None, lemmas: Sequence[str]) -> bool:
+    """Whether the catalogue lists these lemmas among the frame's lexical units (frames/catalogue.toml)."""
+    info = catalogue.frames().get(frame or "")
+    return info is not None and " ".join(lemmas).lower() in {u.lower() for u in info.lexical_units}

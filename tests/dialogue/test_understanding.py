@@ -1,9 +1,15 @@
 """The task-type strategy on hand-built parser output (the real parser is in test_conversation)."""
 
+import dataclasses
+
+import pytest
+
+from tcar_asp import catalogue
 from tcar_asp.dialogue.answers import classify
 from tcar_asp.dialogue.conversation import phrase_function
 from tcar_asp.dialogue.strategy import default_ranker
-from tcar_asp.dialogue.understanding import ASK, BEYOND, SETTLED, TEACH_STEPS, TaskUnderstanding
+from tcar_asp.dialogue.understanding import ASK, BEYOND, SETTLED, TEACH_STEPS, TaskUnderstanding, listed_unit
+from tcar_asp.errors import TcarError
 from tcar_asp.tasks import Argument, ParsedInstruction, Task
 
 TEXT = "add some water to the bowl"
@@ -69,3 +75,32 @@ def test_an_unclear_reply_repeats_the_question():
     first = u.start().question
     again = u.answer(classify("the bowl")).question
     assert again.kind == first.kind and again.text.endswith(first.text) and again.text != first.text
+
+
+def _at_verb(verb: str, frame: str) -> ParsedInstruction:
+    """A confident task evoked by ``verb`` (one word)."""
+    task = Task(frame, verb, 0.95, list(AT_P), 0, 1)
+    return ParsedInstruction(f"{verb} some water to the bowl", [verb] + TOKENS[1:], [task], lemmas=[verb] + TOKENS[1:])
+
+
+def test_new_verb_policies_verify_a_confident_prediction_at_a_verb_the_corpus_lacks():
+    ranker = default_ranker()
+    new = "zzz-new-verb"
+    assert ranker.is_new_verb([new])
+    # one of placing's own words in frames/catalogue.toml
+    listed = next(u for u in catalogue.frames()["Placing"].lexical_units if " " not in u)
+    for policy, expected in (("off", SETTLED), ("all", ASK), ("unlisted", ASK)):
+        assert _dialogue(_at_verb(new, "Placing"), verify_new_verbs=policy).start().event == expected, policy
+    assert _dialogue(_at_verb(new, "Placing"), verify_new_verbs=True).start().event == ASK
+    # that word, new to a corpus that lacks it, is not verified under "unlisted", since the catalogue vouches
+    unlisted_ranker = dataclasses.replace(ranker, units=frozenset({"zzz-other"}))
+    u = TaskUnderstanding(_at_verb(listed, "Placing"), AT_P, unlisted_ranker, 0.6, verify_new_verbs="unlisted")
+    assert u.start().event == SETTLED
+    u = TaskUnderstanding(_at_verb(listed, "Placing"), AT_P, unlisted_ranker, 0.6, verify_new_verbs="all")
+    assert u.start().event == ASK
+    assert listed_unit("Placing", [listed]) and not listed_unit("Placing", [new])
+
+
+def test_an_unknown_new_verb_policy_is_an_error():
+    with pytest.raises(TcarError):
+        _dialogue(_parsed(), verify_new_verbs="sometimes")
