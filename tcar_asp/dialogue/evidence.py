@@ -70,11 +70,19 @@ def corpus_head_roles() -> dict[str, Counter]:
 def person_words(world=None) -> frozenset[str]:
     """The words the rules take for a person (world.lp ``person_word/1``: person pronouns, speaker words,
     the world's persons' labels); the default world's when none is given."""
-    from ..kb.world import load_world
     from ..logic.program import knowledge, program, rule_files
 
-    known = knowledge(world if world is not None else load_world(None), program(rule_files()))
+    if world is None:
+        return _default_person_words()
+    known = knowledge(world, program(rule_files()))
     return frozenset(s.string for s in known.facts.by_signature.get(("person_word", 1), []))
+
+
+@lru_cache(maxsize=1)
+def _default_person_words() -> frozenset[str]:
+    from ..kb.world import load_world
+
+    return person_words(load_world(None))
 
 
 def person_roles(commands: Iterable, words: frozenset[str]) -> Counter:
