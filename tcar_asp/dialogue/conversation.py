@@ -86,8 +86,10 @@ def verify_new_verbs_setting() -> str:
     raw = os.environ.get("TCAR_ASP_VERIFY_NEW_VERBS", "").strip().lower()
     if not raw:
         return new_verb_policy(DEFAULT_VERIFY_NEW_VERBS)
-    aliases = {"0": "off", "1": "all"}
-    value = aliases.get(raw, raw)
+    try:  # the flag it was before: a number, 0 for off
+        value = "all" if float(raw) else "off"
+    except ValueError:
+        value = raw
     if value not in NEW_VERB_POLICIES:
         raise TcarError(f"TCAR_ASP_VERIFY_NEW_VERBS={raw!r}: not one of 0, 1, {', '.join(NEW_VERB_POLICIES)}")
     return value

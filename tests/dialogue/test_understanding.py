@@ -104,3 +104,16 @@ def test_new_verb_policies_verify_a_confident_prediction_at_a_verb_the_corpus_la
 def test_an_unknown_new_verb_policy_is_an_error():
     with pytest.raises(TcarError):
         _dialogue(_parsed(), verify_new_verbs="sometimes")
+
+
+def test_the_new_verb_setting_takes_a_policy_or_the_old_flag(monkeypatch):
+    from tcar_asp.dialogue.conversation import DEFAULT_VERIFY_NEW_VERBS, verify_new_verbs_setting
+
+    for raw, policy in (("0", "off"), ("1", "all"), ("unlisted", "unlisted"), ("ALL", "all")):
+        monkeypatch.setenv("TCAR_ASP_VERIFY_NEW_VERBS", raw)
+        assert verify_new_verbs_setting() == policy
+    monkeypatch.setenv("TCAR_ASP_VERIFY_NEW_VERBS", "sometimes")
+    with pytest.raises(TcarError):
+        verify_new_verbs_setting()
+    monkeypatch.delenv("TCAR_ASP_VERIFY_NEW_VERBS")
+    assert verify_new_verbs_setting() == DEFAULT_VERIFY_NEW_VERBS
