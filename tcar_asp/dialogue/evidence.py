@@ -54,10 +54,15 @@ def head_roles(commands: Iterable) -> dict[str, Counter]:
         lemma = {t.id: t.lemma.lower() for t in c.tokens}
         for f in c.frames:
             for e in f.elements:
-                head = e.head if e.head is not None else (e.tokens[-1] if e.tokens else None)
+                head = _head_id(e)
                 if head in lemma:
                     out[lemma[head]][e.role] += 1
     return dict(out)
+
+
+def _head_id(element) -> int | None:
+    """The token id of a corpus frame element's semantic head (its last token when none is annotated)."""
+    return element.head if element.head is not None else (element.tokens[-1] if element.tokens else None)
 
 
 @lru_cache(maxsize=1)
@@ -96,7 +101,7 @@ def person_roles(commands: Iterable, words: frozenset[str]) -> Counter:
         tokens = {t.id: t for t in c.tokens}
         for f in c.frames:
             for e in f.elements:
-                head = tokens.get(e.head if e.head is not None else (e.tokens[-1] if e.tokens else None))
+                head = tokens.get(_head_id(e))
                 if head is not None and {head.surface.lower(), head.lemma.lower()} & words:
                     out[e.role] += 1
     return out
