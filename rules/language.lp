@@ -11,6 +11,9 @@ pronoun("those", thing). pronoun("its", thing).    pronoun("ones", thing).
 pronoun("they", thing).  pronoun("which", thing).  pronoun("some", thing).
 pronoun("there", place). pronoun("thither", place). pronoun("where", place).
 pronoun("him", person).  pronoun("her", person).
+% subject forms too ("keep the same pace as he has"): a person word for the companion rule and the
+% dialogue's person evidence (tcar_asp/dialogue/evidence.py Persons), an antecedent kind for coreference
+pronoun("he", person).   pronoun("she", person).
 
 % Words that name no particular thing and refer to none said before ("bring me something"): the slot is
 % asked about as if unsaid (world.lp vague/3).
