@@ -40,6 +40,9 @@ from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_
 MIN_ALTERNATIVE = 0.01
 #: Weight of the sentence classifier against the CRF marginals when choosing a span's frame.
 CLASSIFIER_WEIGHT = 0.5
+#: Confidence (role probability times span probability) below which an argument type is not reported: such
+#: spans were mostly wrong (a stray "'s", "[the trash needs] to go out"); 5-fold CV F1 0.887 -> 0.897.
+MIN_ARGUMENT_TYPE = 0.4
 
 
 @dataclass
@@ -268,7 +271,8 @@ class Parser:
                 role, p = self.type_stacker.best(x_role | _verb_frames(verbs, _anchor(doc, s, e), labels, x_role))
             else:
                 role, p = self.type_classifier.best(x_role)
-            out.append((s, e, role, p * p_span))
+            if p * p_span >= MIN_ARGUMENT_TYPE:
+                out.append((s, e, role, p * p_span))
         return out
 
     # --- public parsing -------------------------------------------------------------------------

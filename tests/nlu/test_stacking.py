@@ -34,3 +34,23 @@ def test_argument_roles_without_frames_read_the_task_crf_at_the_verb(parser):
     assert parser.type_stacker is not None
     roles = {r for _, _, r, _ in parser.element_spans(doc)}
     assert "Goal" in roles
+
+
+def test_argument_types_below_the_confidence_floor_are_not_reported(parser, monkeypatch):
+    from tcar_asp.nlu import parser as P
+
+    docs = docs_from_words([c.split() for c in ("take the book from the table and put it on the shelf",
+                                                "robot can you turn the electric oven on",
+                                                "the trash needs to go out could you take it out please")])
+
+    def spans(floor):
+        monkeypatch.setattr(P, "MIN_ARGUMENT_TYPE", floor)
+        return [parser.element_spans(d) for d in docs]
+
+    floor = P.MIN_ARGUMENT_TYPE
+    assert 0.0 < floor < 1.0
+    everything, kept, nothing = spans(0.0), spans(floor), spans(1.01)
+    assert any(kept) and not any(nothing)
+    for k, a in zip(kept, everything):
+        assert all(conf >= floor for *_, conf in k)
+        assert [x for x in a if x[3] >= floor] == k
