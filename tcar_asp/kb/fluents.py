@@ -25,6 +25,7 @@ into program text.  Adding a world property and a fluent is adding one
 from __future__ import annotations
 
 import re
+import threading
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -126,8 +127,8 @@ class _Builder:
         self._out = _ffi.new("clingo_symbol_t*")
         self._create = _lib.clingo_symbol_create_function
         self._names: dict[str, bytes] = {}
-        probe = clingo.Function("f", [clingo.String("a\"b"), clingo.Number(3), clingo.Function("c")])
-        if self.function("f", [self.string("a\"b"), clingo.Number(3), self.function("c", ())]) != probe:
+        probe = clingo.Function("f", [clingo.String("a\"b"), clingo.Number(-3), clingo.Function("c")])
+        if self.function("f", [self.string("a\"b"), self.number(-3), self.function("c", ())]) != probe:
             raise ImportError("clingo's C API does not behave as expected")
 
     def function(self, name: str, args: Sequence[clingo.Symbol]) -> clingo.Symbol:
@@ -146,12 +147,19 @@ class _Builder:
             return clingo.String(text)
         return self._wrap(self._out[0])
 
+    def number(self, value: int) -> clingo.Symbol:
+        if not -2**31 <= value < 2**31:
+            return clingo.Number(value)  # clingo's own range error
+        self._lib.clingo_symbol_create_number(value, self._out)
+        return self._wrap(self._out[0])
+
 
 class _PublicBuilder:
     """The same through clingo's public constructors, where its C API cannot be reached."""
 
     function = staticmethod(clingo.Function)
     string = staticmethod(clingo.String)
+    number = staticmethod(clingo.Number)
 
 
 def _builder() -> _Builder | _PublicBuilder:
@@ -159,6 +167,21 @@ def _builder() -> _Builder | _PublicBuilder:
         return _Builder()
     except Exception:  # any other clingo build: the public way is always right
         return _PublicBuilder()
+
+
+_LOCAL = threading.local()
+
+
+def symbol_builder() -> _Builder | _PublicBuilder:
+    """This thread's symbol builder, made once (its argument buffer is not shared between threads).
+
+    For code making many small symbols each time, as the facts of every instruction
+    (tcar_asp/logic/facts.py): clingo's public constructors cost a fresh C buffer each.
+    """
+    build = getattr(_LOCAL, "build", None)
+    if build is None:
+        build = _LOCAL.build = _builder()
+    return build
 
 
 class _Symbols:

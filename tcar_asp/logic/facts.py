@@ -13,6 +13,7 @@ from typing import Iterable, Iterator
 
 import clingo
 
+from ..kb.fluents import symbol_builder
 from ..outcome import Hints
 from ..tasks import Argument, ParsedInstruction, Task
 
@@ -32,18 +33,24 @@ DIALOGUE = clingo.Function("dialogue")
 
 
 def fact(name: str, *args: clingo.Symbol | str | int) -> clingo.Symbol:
-    """A fact whose Python ``str`` arguments become quoted clingo strings."""
-    return clingo.Function(name, [_term(a) for a in args])
+    """A fact whose Python ``str`` arguments become quoted clingo strings.
+
+    Built with the KB's C-API symbol builder: an instruction has hundreds of facts, and
+    clingo's public constructors were most of the time spent making them.
+    """
+    build = symbol_builder()
+    return build.function(name, [_term(a, build) for a in args])
 
 
-def _term(value: clingo.Symbol | str | int) -> clingo.Symbol:
+def _term(value: clingo.Symbol | str | int, build=None) -> clingo.Symbol:
+    build = build or symbol_builder()
     if isinstance(value, clingo.Symbol):
         return value
     if isinstance(value, bool):
         raise TypeError("booleans are not ASP terms")
     if isinstance(value, int):
-        return clingo.Number(value)
-    return clingo.String(value)
+        return build.number(value)
+    return build.string(value)
 
 
 def permille(p: float) -> int:

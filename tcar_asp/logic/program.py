@@ -178,7 +178,8 @@ def statements_for(prog: Program, world: "Knowledge", facts: Sequence[clingo.Sym
     if prog.analysis is None:
         return prog.dynamic, world.facts.select(rows)
     known = world.known.subset(rows)
-    keep, demand = prune.live(prog.analysis, known.plus(given), world.facts.by_signature)
+    keep, demand = prune.live(prog.analysis, known.plus(given), world.facts.by_signature,
+                              world.facts.by_signature.keys() - given.rows.keys())
     for i in keep - prog.analysis.rule_indices:
         for sig in prog.mentions[i]:
             demand[sig] = prune.ALL

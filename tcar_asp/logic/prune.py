@@ -114,6 +114,11 @@ class _Rule:
     lookups: list[_Atom] = field(default_factory=list)
     #: predicates the rule mentions in yet other ways (all their facts may matter)
     loose: list[Signature] = field(default_factory=list)
+    #: negative body literals with variables (constants, ``_`` and variables only): when each
+    #: instance the bound values allow is a fact, the body is false in every instance
+    negated: list[_Atom] = field(default_factory=list)
+    #: body comparisons between variables and constants, (operator, left, right)
+    tests: list[tuple[int, tuple, tuple]] = field(default_factory=list)
 
 
 class _Atoms(ast.Transformer):
@@ -144,6 +149,16 @@ def atom_counts(nodes: Iterable[ast.AST]) -> tuple[Counter[Signature], bool]:
 
 class Unsupported(Exception):
     """A statement the analysis cannot bound (theory atoms, #const, scripts): prune nothing."""
+
+
+_OP = ast.ComparisonOperator
+#: the operator of a negated comparison (``not X < Y`` is ``X >= Y``)
+_NEGATED = {int(_OP.Equal): int(_OP.NotEqual), int(_OP.NotEqual): int(_OP.Equal),
+            int(_OP.LessThan): int(_OP.GreaterEqual), int(_OP.GreaterEqual): int(_OP.LessThan),
+            int(_OP.GreaterThan): int(_OP.LessEqual), int(_OP.LessEqual): int(_OP.GreaterThan)}
+_COMPARE = {int(_OP.Equal): lambda a, b: a == b, int(_OP.NotEqual): lambda a, b: a != b,
+            int(_OP.LessThan): lambda a, b: a < b, int(_OP.LessEqual): lambda a, b: a <= b,
+            int(_OP.GreaterThan): lambda a, b: a > b, int(_OP.GreaterEqual): lambda a, b: a >= b}
 
 
 class _Compiler:
@@ -195,6 +210,33 @@ class _Compiler:
                 found = self.atom(lit.atom)
                 if found is not None and all(k == _ANY or (k == _CONST and _exact(v)) for k, v in found.args):
                     out.append(found)
+        return out
+
+    def negated(self, literals: Sequence[ast.AST]) -> list[_Atom]:
+        out = []
+        for lit in literals:
+            if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.Negation:
+                found = self.atom(lit.atom)
+                if (found is not None and any(k == _VAR for k, _v in found.args)
+                        and all(k != _CONST or _exact(v) for k, v in found.args)):
+                    out.append(found)
+        return out
+
+    def tests(self, literals: Sequence[ast.AST]) -> list[tuple[int, tuple, tuple]]:
+        out = []
+        for lit in literals:
+            if lit.ast_type != ast.ASTType.Literal or lit.atom.ast_type != ast.ASTType.Comparison:
+                continue
+            cmp = lit.atom
+            if len(cmp.guards) != 1 or not all(
+                    t.ast_type in (ast.ASTType.Variable, ast.ASTType.SymbolicTerm) for t in (cmp.term, cmp.guards[0].term)):
+                continue
+            op = int(cmp.guards[0].comparison)
+            if lit.sign == ast.Sign.Negation:
+                op = _NEGATED[op]
+            elif lit.sign != ast.Sign.NoSign:
+                continue
+            out.append((op, self.arg(cmp.term), self.arg(cmp.guards[0].term)))
         return out
 
     def assigns(self, literals: Sequence[ast.AST]) -> list[tuple[str, list[tuple[str, list[_Atom]]]]]:
@@ -313,7 +355,8 @@ def analyse(statements: Sequence[ast.AST], parts: Iterable[str]) -> Analysis | N
                 counts, _ = atom_counts([stmt])
                 counts.subtract([a.sig for a in body] + [a.sig for a in lookups] + [h.atom.sig for h in heads])
                 rules.append(_Rule(i, body, heads, comp.absent(stmt.body), comp.assigns(stmt.body), lookups,
-                                   sorted(sig for sig, n in counts.items() if n > 0)))
+                                   sorted(sig for sig, n in counts.items() if n > 0), comp.negated(stmt.body),
+                                   comp.tests(stmt.body)))
             elif kind == ast.ASTType.External and part in parts:
                 kept.add(i)  # an external always exists; its atoms come from its condition
                 head = comp.atom(stmt.atom)
@@ -330,13 +373,17 @@ def encode(analysis: Analysis | None) -> object:
     if analysis is None:
         return None
 
+    def arg(x: tuple) -> list:
+        return [x[0], list(x[1]) if isinstance(x[1], tuple) else x[1]]
+
     def atom(a: _Atom) -> list:
-        return [a.sig[0], a.sig[1], [[k, list(v) if isinstance(v, tuple) else v] for k, v in a.args]]
+        return [a.sig[0], a.sig[1], [arg(x) for x in a.args]]
     return {"kept": sorted(analysis.kept),
             "rules": [[r.index, [atom(b) for b in r.body], [[atom(h.atom), [atom(c) for c in h.condition]]
                                                             for h in r.heads], [atom(a) for a in r.absent],
                        [[v, [[x, [atom(c) for c in cond]] for x, cond in elems]] for v, elems in r.assigns],
-                       [atom(a) for a in r.lookups], [list(sig) for sig in r.loose]]
+                       [atom(a) for a in r.lookups], [list(sig) for sig in r.loose], [atom(a) for a in r.negated],
+                       [[op, arg(x), arg(y)] for op, x, y in r.tests]]
                       for r in analysis.rules]}
 
 
@@ -345,13 +392,16 @@ def decode(data: object) -> Analysis | None:
     if data is None:
         return None
 
+    def arg(x: list) -> tuple:
+        return x[0], tuple(x[1]) if isinstance(x[1], list) else x[1]
+
     def atom(a: list) -> _Atom:
-        return _Atom((a[0], a[1]), tuple((k, tuple(v) if isinstance(v, list) else v) for k, v in a[2]))
+        return _Atom((a[0], a[1]), tuple(arg(x) for x in a[2]))
     rules = [_Rule(i, [atom(b) for b in body], [_Head(atom(h), [atom(c) for c in cond]) for h, cond in heads],
                    [atom(a) for a in absent], [(v, [(x, [atom(c) for c in cond]) for x, cond in elems])
                                                for v, elems in assigns], [atom(a) for a in lookups],
-                   [(n, a) for n, a in loose])
-             for i, body, heads, absent, assigns, lookups, loose in data["rules"]]
+                   [(n, a) for n, a in loose], [atom(a) for a in negated], [(op, arg(x), arg(y)) for op, x, y in tests])
+             for i, body, heads, absent, assigns, lookups, loose, negated, tests in data["rules"]]
     return Analysis(rules, frozenset(data["kept"]))
 
 
@@ -496,18 +546,21 @@ def terms(symbols: Sequence[clingo.Symbol]) -> list[tuple[str, list]]:
 ALL = None
 
 
-def live(analysis: Analysis, known: Known,
-         tracked: Iterable[Signature] = ()) -> tuple[set[int], dict[Signature, set[int] | None]]:
+def live(analysis: Analysis, known: Known, tracked: Iterable[Signature] = (),
+         certain: Iterable[Signature] = ()) -> tuple[set[int], dict[Signature, set[int] | None]]:
     """The statements to keep (those that are not rules, and the rules that may fire), and the facts they need.
 
     The facts needed: per facts-only predicate among ``tracked``, the numbers of its rows the
     rules may match (``ALL`` when any may; rules found not to fire may add some: harmless).
-    ``known`` gains the values the rules may derive.
+    ``known`` gains the values the rules may derive.  ``certain``: the facts-only predicates
+    whose facts the grounder reads as facts (a negated literal over one of them is false
+    where its atom is one of them, so it leaves no instance): the world's, not the
+    instruction's (handed over through the backend).
     """
     keep = set(analysis.kept)
     demand: dict[Signature, set[int] | None] = {}
     only_facts = {sig: rows for sig, rows in known.rows.items() if sig not in analysis.derived}
-    facts = (known, only_facts, demand, frozenset(tracked) & only_facts.keys())
+    facts = (known, only_facts, demand, frozenset(tracked) & only_facts.keys(), frozenset(certain) & only_facts.keys())
     for group, users in analysis.groups:
         if users is None:  # not recursive: every body predicate is final, one pass
             for rule in group:
@@ -544,9 +597,13 @@ def _fire(rule: _Rule, facts: tuple, keep: set[int]) -> list[Signature]:
     for var, elements in rule.assigns:
         if not _assign(var, elements, facts, bound):
             return []
+    if rule.tests and not all(_may_hold(test, bound) for test in rule.tests):
+        return []
+    if rule.negated and any(_all_facts(atom, facts, bound) for atom in rule.negated):
+        return []
     if rule.index >= 0:
         keep.add(rule.index)
-    known, _only, demand, tracked = facts
+    known, _only, demand, tracked, _certain = facts
     for sig in rule.loose:
         if sig in tracked:
             demand[sig] = ALL
@@ -582,6 +639,73 @@ def _assign(var: str, elements: list[tuple[str, list[_Atom]]], facts: tuple, bou
     return bool(found)
 
 
+#: the most value combinations a comparison or a negated literal is checked for
+_COMBINATIONS_CAP = 256
+
+
+def _exact_values(arg: tuple, bound: dict[str, set]) -> set | None:
+    """The values an argument can take, if known and each the value itself (None: unknown)."""
+    kind, value = arg
+    if kind == _CONST:
+        found = {value}
+    elif kind == _VAR:
+        found = bound.get(value)
+    else:
+        return None
+    return found if found is not None and all(_exact(v) for v in found) else None
+
+
+def _may_hold(test: tuple[int, tuple, tuple], bound: dict[str, set]) -> bool:
+    """Whether some values the bound variables allow satisfy a comparison (True when unsure).
+
+    Equality is checked on any values (keys equal exactly when the symbols are); an order
+    only between integers, whose order is the same in clingo and Python.
+    """
+    op, left, right = test
+    lhs, rhs = _exact_values(left, bound), _exact_values(right, bound)
+    if lhs is None or rhs is None or len(lhs) * len(rhs) > _COMBINATIONS_CAP:
+        return True
+    if op not in (int(_OP.Equal), int(_OP.NotEqual)) and not all(
+            type(v) is int for v in (*lhs, *rhs)):
+        return True
+    compare = _COMPARE[op]
+    return any(compare(a, b) for a in lhs for b in rhs)
+
+
+def _all_facts(atom: _Atom, facts: tuple, bound: dict[str, set]) -> bool:
+    """Whether a negated literal is false in every instance the bound variables allow: each of
+    them is a fact (its predicate facts only, so the grounder drops those instances)."""
+    known, _only, _demand, _tracked, certain = facts
+    if atom.sig not in certain:
+        return False
+    names = list(dict.fromkeys(v for k, v in atom.args if k == _VAR))
+    choices = [_exact_values((_VAR, name), bound) for name in names]
+    size = 1
+    for values in choices:
+        if values is None:
+            return False
+        size *= len(values)
+    if not size or size > _COMBINATIONS_CAP:
+        return False
+    present = set()
+    first = next(i for i, (k, _v) in enumerate(atom.args) if k == _VAR)
+    rows = known.rows[atom.sig]
+    for start in choices[0]:
+        for n in known.rows_with(atom.sig, first, start):
+            here: dict[str, Key] = {}
+            for (kind, value), x in zip(atom.args, rows[n]):
+                if kind == _CONST and x != value or kind == _VAR and here.setdefault(value, x) != x:
+                    break
+            else:
+                present.add(tuple(here[name] for name in names))
+    return len(present) >= size and all(combo in present for combo in _product(choices))
+
+
+def _product(choices: list[set]) -> Iterable[tuple]:
+    import itertools
+    return itertools.product(*choices)
+
+
 def _some_fact(atoms: list[_Atom], only_facts: dict[Signature, list[Row]]) -> bool:
     """Whether some atom (constants and ``_`` only) is certainly a fact: its negation is false."""
     for atom in atoms:
@@ -596,7 +720,7 @@ def _match(body: list[_Atom], facts: tuple, outer: dict[str, set] | None = None)
 
     The demand gains the rows of the tracked facts-only predicates the atoms may match.
     """
-    known, only_facts, demand, tracked = facts
+    known, only_facts, demand, tracked, _certain = facts
     values = known.values
     bound: dict[str, set] = dict(outer) if outer else {}
     for atom in body:

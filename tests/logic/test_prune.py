@@ -62,3 +62,26 @@ def test_a_rule_whose_body_meets_no_fact_is_left_out():
     assert [str(s) for i, s in enumerate(statements) if i in keep] == [
         "#program base.", 'p(X) :- q(X,"a").', "t :- not r(1).", 'z(X) :- q(X,"c").', "x :- z(2)."]
     assert demand[("q", 2)] == {0, 1}  # no rule left can match q(3, "d")
+
+
+def test_a_negated_fact_or_an_impossible_comparison_leaves_a_rule_out():
+    statements: list = []
+    clingo.ast.parse_string("""
+        a(X) :- q(X), not known(X).  b(X) :- q(X), not known(X), X != 9.  c(X) :- r(X), not known(X).
+        d(X, Y) :- q(X), s(Y), X != Y.  e(X, Y) :- q(X), r(Y), X != Y.  f(X) :- q(X), X > 1.  g(X) :- r(X), X > 1.
+        h(X) :- q(X), not fact(X).""", statements.append)
+    analysis = prune.analyse(statements, ["base"])
+    num = clingo.Number
+    facts = ([clingo.Function("q", [num(1)]), clingo.Function("s", [num(1)])]
+             + [clingo.Function("r", [num(n)]) for n in (1, 2)]
+             + [clingo.Function("known", [num(1)]), clingo.Function("fact", [num(1)])])
+    known = prune.Known.of(facts)
+    keep, _ = prune.live(analysis, known, certain=[("known", 1)])
+    kept = [str(s) for i, s in enumerate(statements) if i in keep]
+    # known(1) is a fact: not known(X) is false wherever q(X) holds, but not for r(2);
+    # q and s hold only 1, so X != Y never; q holds no X > 1.  fact/1 is not certain: h stays.
+    assert kept == ["#program base.", "c(X) :- r(X); not known(X).", "e(X,Y) :- q(X); r(Y); X != Y.",
+                    "g(X) :- r(X); X > 1.", "h(X) :- q(X); not fact(X)."]
+    # nothing certain: only the comparisons rule rules out
+    keep, _ = prune.live(prune.analyse(statements, ["base"]), prune.Known.of(facts))
+    assert {str(s) for i, s in enumerate(statements) if i in keep} >= {"a(X) :- q(X); not known(X)."}
