@@ -18,6 +18,7 @@ same.  Nothing here knows what the rules mean.
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections import Counter
 from dataclasses import dataclass, field
@@ -698,12 +699,7 @@ def _all_facts(atom: _Atom, facts: tuple, bound: dict[str, set]) -> bool:
                     break
             else:
                 present.add(tuple(here[name] for name in names))
-    return len(present) >= size and all(combo in present for combo in _product(choices))
-
-
-def _product(choices: list[set]) -> Iterable[tuple]:
-    import itertools
-    return itertools.product(*choices)
+    return len(present) >= size and all(combo in present for combo in itertools.product(*choices))
 
 
 def _some_fact(atoms: list[_Atom], only_facts: dict[Signature, list[Row]]) -> bool:
