@@ -85,7 +85,12 @@ note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0.
 
 % ---- answers to informational frames ----
-answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E).
+% "is the radio on?": the location said is a state (templates.lp literal_fallback/3), answered yes or no
+state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), chosen_value(K, location, V),
+                        literal_word(state, _, V).
+answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)).
+answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)).
+answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _).
 answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, furniture),
                                                 prep(H, Q), in_room(H, R).
 answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q), not in_room(H, _).

@@ -265,6 +265,8 @@ slot_ok("Being_located", location, (object; person; furniture; device; openable;
 located_pair("Being_located", theme, location).
 % "the fridge is on the right": a side of the speaker or the robot, not an individual
 literal_fallback("Being_located", location, direction).
+% "is the radio on?" as the parser often reads it (Location "on"): a state, asked about (report.lp)
+literal_fallback("Being_located", location, state).
 slot_kind("Being_located", theme, (thing; person)).
 required("Being_located", theme).
 

@@ -75,6 +75,22 @@ def test_where_is_the_remote(world):
     assert out.plan == []
 
 
+def test_a_state_asked_as_a_location_is_answered_from_the_world(world):
+    # the parser reads "is the tv on?" as Being_located with the Location "on": a state, not a place
+    def asked(text: str, theme: str, state: str) -> str:
+        out = solve(I(text, ("Being_located", "Is", {"Theme": (f"the {theme}", theme), "Location": (state, state)})),
+                    world)
+        assert out.status == "answered" and out.plan == []
+        return out.answer
+    assert asked("Is the tv on?", "tv", "on") == "No, the tv is not on."
+    assert asked("Is the tv off?", "tv", "off") == "Yes, the tv is off."
+    # ... so a check that holds one ("check if the tv is on") is no longer "There is no on in this world"
+    out = solve_checked(I("Check if the tv is on.", ("Inspecting", "Check", {"Ground": ("the tv", "tv"),
+                                                                            "Desired_state": ("is on", "on")}),
+                          ("Being_located", "is", {"Theme": ("the tv", "tv"), "Location": ("on", "on")})), world)
+    assert out.status == "planned" and out.answer == "No, the tv is not on."
+
+
 def test_absent_object_is_infeasible(world):
     out = solve(I("Bring me the umbrella.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
                                                                   "Theme": ("the umbrella", "umbrella")})), world)
