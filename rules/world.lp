@@ -53,7 +53,10 @@ person_word(W) :- label(E, W), isa(E, person).
 % ... of the task whose argument was said last before it ("come to the studio with me and open the door")
 arg_start(K, At) :- arg_at(K, Role, At), Role != "Cotheme".
 companion_at(P) :- said(P, 1, M), companion_word(M), said(P + 1, 1, W), person_word(W).
-last_start(P, A) :- companion_at(P), A = #max { At : arg_start(_, At), At < P }, arg_start(_, A), A < P.
+% (a companion word, or a marker word below: the words a person is introduced by)
+introduced_at(P) :- companion_at(P).
+introduced_at(P) :- marker_at(P, _).
+last_start(P, A) :- introduced_at(P), A = #max { At : arg_start(_, At), At < P }, arg_start(_, A), A < P.
 companion(K, P + 1, W) :- companion_at(P), last_start(P, A), arg_start(K, A), said(P + 1, 1, W), person_word(W),
                           not inside_arg(K, P).
 accompanied(K, F, F2) :- accompanied_reading(F, F2), reading(K, F, _), companion(K, _, _).
@@ -61,27 +64,25 @@ implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
 implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
 error(K, F, carried) :- carried(K, F, _).
 error(K, F, accompanied) :- accompanied(K, F, _).
-% the companion's words, as the frame element FrameNet names Cotheme (HuRIC: "come with me" has the
-% Cotheme "with me"), which the Cotheme template's slot takes
-words(K, "Cotheme", instruction, W) :- companion(K, _, W).
-head(K, "Cotheme", instruction, W) :- companion(K, _, W).
-ngram(K, "Cotheme", instruction, W, 1, 1) :- companion(K, _, W).
-arg_at(K, "Cotheme", P) :- companion(K, P, _).
-
 % a frame element the parser did not give, introduced by its marker word (templates.lp role_marker/3) after
 % the task's own words: the person named right after it ("give the remote to Alice"); every argument the
 % parser or the dialogue gave has a confidence
 given_role(K, Role) :- confidence(K, Role, _).
 marker_at(P, M) :- said(P, 1, M), role_marker(_, _, M).
-marker_task(P, K) :- marker_at(P, _), A = #max { At : arg_start(_, At), At < P }, arg_start(K, A).
-marked(K, Role, P + 1, W) :- marker_task(P, K), marker_at(P, M), role_marker(F, Role, M), reading(K, F, _),
-                             not given_role(K, Role), said(P + 1, 1, W), person_word(W).
-words(K, Role, instruction, W) :- marked(K, Role, _, W).
-head(K, Role, instruction, W) :- marked(K, Role, _, W).
-ngram(K, Role, instruction, W, 1, 1) :- marked(K, Role, _, W).
-% where each argument said in the instruction starts (arg_at/3 holds the parser's, and the companion's)
+marked(K, Role, P + 1, W) :- marker_at(P, M), last_start(P, A), arg_start(K, A), role_marker(F, Role, M),
+                             reading(K, F, _), not given_role(K, Role), said(P + 1, 1, W), person_word(W).
+
+% the person so found is an argument of the task, at its position: the companion as the frame element
+% FrameNet names Cotheme (HuRIC: "come with me" has the Cotheme "with me"), which the Cotheme template's
+% slot takes; a marked person as its marker's role
+found_role(K, "Cotheme", P, W) :- companion(K, P, W).
+found_role(K, Role, P, W) :- marked(K, Role, P, W).
+words(K, Role, instruction, W) :- found_role(K, Role, _, W).
+head(K, Role, instruction, W) :- found_role(K, Role, _, W).
+ngram(K, Role, instruction, W, 1, 1) :- found_role(K, Role, _, W).
+% where each argument said in the instruction starts: the parser's (arg_at/3) and those found here
 role_at(K, Role, At) :- arg_at(K, Role, At).
-role_at(K, Role, At) :- marked(K, Role, At, _).
+role_at(K, Role, At) :- found_role(K, Role, At, _).
 
 % ---- literal slots (states, directions, words) ----
 state_checked(F) :- state_ok(F, _).
