@@ -163,9 +163,26 @@ def semantic_head(doc, start: int, end: int) -> int:
 
     The syntactic root of the span is taken, and while it is a function word
     (a preposition, a determiner) the walk goes down to its nominal dependent.
+    A span spaCy splits into several subtrees ("the tv in the living room" with
+    the "in" phrase attached to the verb) is headed by its first subtree that
+    leads to a nominal: the thing, not the place it is said to be in (on the
+    HuRIC corpus this agrees with the annotated head 6 times more, and never less).
     """
     within = range(start, end)
-    cur = span_root(doc, start, end)
+    for root in _roots(doc, start, end):
+        head = _down_to_content(root, within)
+        if head.pos_ in NOMINAL:
+            return head.i
+    return _down_to_content(span_root(doc, start, end), within).i
+
+
+def _roots(doc, start: int, end: int) -> list:
+    """The tokens of doc[start:end] whose head lies outside it, in word order."""
+    return [t for t in doc[start:end] if t.head.i == t.i or not start <= t.head.i < end]
+
+
+def _down_to_content(cur, within: range):
+    """From a function word down to its (nominal, rightmost) dependent inside the span."""
     seen = set()
     while cur.pos_ in FUNCTIONAL and cur.i not in seen:
         seen.add(cur.i)
@@ -174,7 +191,7 @@ def semantic_head(doc, start: int, end: int) -> int:
             break
         children.sort(key=lambda c: (c.pos_ not in NOMINAL, -c.i))
         cur = children[0]
-    return cur.i
+    return cur
 
 
 def constituent(tok, anchor):

@@ -102,6 +102,16 @@ def test_semantic_head_goes_past_function_words():
     assert doc[F.semantic_head(doc, 1, 3)].text == "book"
 
 
+def test_semantic_head_of_a_span_split_into_subtrees_is_the_first_thing():
+    """spaCy attaches "in the living room" to the verb; the span's meaning is still the tv."""
+    doc = doc_from_text("turn on the tv in the living room")[0]
+    words = [t.text for t in doc]
+    start, end = words.index("the"), len(words)
+    roots = [t for t in doc[start:end] if not start <= t.head.i < end]
+    assert len(roots) > 1  # the case under test: the span is not one subtree
+    assert doc[F.semantic_head(doc, start, end)].text == "tv"
+
+
 def test_raw_text_keeps_its_case_but_is_analysed_lower_case():
     doc, words = doc_from_text("Bring me the Book.")
     assert words == ["Bring", "me", "the", "Book", "."]
