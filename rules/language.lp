@@ -20,6 +20,10 @@ pronoun("he", person).   pronoun("she", person).
 indefinite_word("something"). indefinite_word("anything"). indefinite_word("somebody").
 indefinite_word("someone").   indefinite_word("anybody").  indefinite_word("anyone").
 
+% Words that ask for what fills a slot ("what is on the kitchen table?"): in an informational frame the
+% slot is the question, not a thing to find (world.lp queried/3, report.lp contents_asked/2).
+query_word("what").
+
 % Function words that are also some thing's name ("can you ...", a can of coke): never an antecedent
 % said outside the tasks' arguments (world.lp mention/3).
 function_word("can").   function_word("could").  function_word("will").  function_word("would").

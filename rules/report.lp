@@ -105,6 +105,17 @@ answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), person_at(E, R), isa(R, 
 answer(K, is_room, (e(E),)) :- answer_theme(K, E), isa(E, room).
 answered(K) :- answer(K, _, _).
 answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
+% "what is on the kitchen table?", "what is in the kitchen?" (world.lp queried/3): what the world has
+% there.  What a place holds enters the Control only once asked for: expand/1 has the driver solve
+% again with the facts of the individuals around it (solver.py), which the first pass does not have.
+contents_asked(K, H) :- chosen(K, "Being_located"), queried(K, "Being_located", theme),
+                        chosen_value(K, location, H).
+expand(H) :- contents_asked(_, H).
+content(H, O) :- contents_asked(_, H), init(hasobject(H, O)).
+content(H, E) :- contents_asked(_, H), isa(H, room), in_room(E, H), not init(hasobject(_, E)), not isa(E, person).
+answer(K, located_at, (e(O), w(Q), e(H))) :- contents_asked(K, H), content(H, O), prep(H, Q), not isa(H, room).
+answer(K, in_room, (e(E), e(H))) :- contents_asked(K, H), content(H, E), isa(H, room).
+answer(K, nothing_at, (w(Q), e(H))) :- contents_asked(K, H), not content(H, _), prep(H, Q).
 
 category_item(K, E, C) :- chosen(K, "Being_in_category"), chosen_value(K, item, E), chosen_value(K, category, C).
 in_category(K) :- category_item(K, E, C), label(E, C).
@@ -134,6 +145,7 @@ entity(K, Role, V) :- chosen(K, F), inferred(K, F, S, V), slot_role(F, S, Role, 
 #show explain/3.
 #show note/3.
 #show answer/3.
+#show expand/1.
 #show name_class/2.
 #show act/1.
 % the world's fluents planning carries; the driver keeps the others as the world has them

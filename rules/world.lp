@@ -109,8 +109,11 @@ speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, 
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
 % "something": said, but naming nothing, so the slot is asked about (or inferred) as an unsaid one
 vague(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), not literal(F, S, _), not fixed_slot(K, F, S).
+% "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing
+queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informational), not literal(F, S, _),
+                    not fixed_slot(K, F, S).
 lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
-                    not speaker_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S).
+                    not speaker_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S), not queried(K, F, S).
 
 % the longest n-gram containing the head that is some individual's label wins
 match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W).
@@ -228,6 +231,7 @@ value(K, F, S, V) :- inferred(K, F, S, V).
 has_value(K, F, S) :- value(K, F, S, _).
 % where the theme is need not be asked when the world knows (or will tell) where it is
 waived(K, F, S) :- rd(K, F), infer_holder(F, S, _), option(world_context).
+waived(K, F, S) :- queried(K, F, S).
 
 spared(K, F, S) :- rd(K, F), instead(F, S, S2), has_value(K, F, S2).
 missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S), not spared(K, F, S),

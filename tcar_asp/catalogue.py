@@ -48,6 +48,13 @@ def frames(path: Path | None = None) -> dict[str, FrameInfo]:
 
 
 @lru_cache(maxsize=4)
+def conjunctions(path: Path | None = None) -> frozenset[str]:
+    """The words that join the members of a list in one argument (the catalogue's ``[coordination]``)."""
+    data = read_toml(path or config.frames_dir() / "catalogue.toml").get("coordination", {})
+    return frozenset(str(w).lower() for w in data.get("conjunctions", ()))
+
+
+@lru_cache(maxsize=4)
 def questions(path: Path | None = None) -> dict[str, Any]:
     """The question templates, as written in ``frames/questions.toml``."""
     path = path or config.frames_dir() / "questions.toml"

@@ -90,11 +90,14 @@ def gold_referents(command: Command, gold: ParsedInstruction, world
     iris = world_iris(world)
     index = {t.id: n for n, t in enumerate(command.tokens)}
     atom_at = {index[g.token]: g.atom for g in command.groundings if g.token in index}
-    heads = {(f.start, f.end): f for f in gold_frames(command)}
+    # gold_instruction's tasks are the gold frames in order; two frames may share one lexical unit
+    # ("please go to the kitchen and then in the bathroom" is two Motions of one "go")
+    frames = gold_frames(command)
     referents: dict[tuple[int, str], str] = {}
     unmapped: dict[tuple[int, str], str] = {}
-    for ti, task in enumerate(gold.tasks):
-        frame = heads[(task.lu_start, task.lu_end)]
+    for ti, (task, frame) in enumerate(zip(gold.tasks, frames)):
+        if (task.lu_start, task.lu_end) != (frame.start, frame.end):
+            raise ValueError(f"command {command.id}: the instruction is not the command's gold one")
         for el in frame.elements:
             tok = grounded_token(command, el.start, el.end, el.head, set(atom_at))
             if tok is None:

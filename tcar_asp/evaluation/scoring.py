@@ -68,6 +68,26 @@ def match(gold: Task, predicted: list[Task]) -> int | None:
     return next((i for i, p in enumerate(predicted) if p.frame == gold.frame and overlaps(gold, p)), None)
 
 
+def last_member(gold: Task, predicted: list[Task], first: int | None) -> int | None:
+    """The last of the tasks a list in one argument became that the gold task covers (nlu/coordination.py).
+
+    "go to the kitchen and then in the bathroom" is two tasks of one lexical unit; a gold task
+    with both goals is done when the second is, one with only the first when the first is.
+    Those are the tasks of the gold frame and lexical unit with an argument of the gold task's
+    (same role, overlapping words); with none of them, ``first`` (the plain match).
+    """
+    if first is None:
+        return None
+    covered = [i for i, p in enumerate(predicted)
+               if p.frame == gold.frame and overlaps(gold, p) and _shares_argument(gold, p)]
+    return covered[-1] if covered else first
+
+
+def _shares_argument(gold: Task, predicted: Task) -> bool:
+    return any(a.role == b.role and a.start < b.end and b.start < a.end
+               for a in gold.arguments for b in predicted.arguments if a.start >= 0 and b.start >= 0)
+
+
 def frame_kind(frame: str) -> str:
     info = catalogue.frames().get(frame)
     return info.kind if info else "unknown"
@@ -128,7 +148,7 @@ def score_command(command: Command, gold_run: GoldRun, parsed: ParsedInstruction
     for ti, g in enumerate(gold.tasks):
         kind = frame_kind(g.frame)
         pi = match(g, parsed.tasks)
-        oi = match(g, outcome.tasks)
+        oi = last_member(g, outcome.tasks, match(g, outcome.tasks))
         # the reading acted on; with no task in the outcome (not understood) the parse is all there is
         identified = oi is not None if outcome.tasks else pi is not None
         # the outcome's version of the task (the run may add entities and dialogue arguments)

@@ -152,6 +152,11 @@ class WorldIndex:
             todo.extend(self.follow.get(v, ()))
         return out
 
+    def around(self, individual: str) -> set[str]:
+        """The individuals sharing a fact with one (what a table holds, the room it is in), for the rules'
+        ``expand/1``: a place asked about brings what is there, which no locating fact does."""
+        return {m for rows in self.members.values() for ms in rows if individual in ms for m in ms}
+
     def facts(self, relevant: set[str]) -> dict[Signature, list[int]]:
         """Per predicate, the numbers of the facts whose individuals are all relevant (and those with none)."""
         rows: dict[Signature, set[int]] = {sig: set(ns) for sig, ns in self.plain.items()}

@@ -75,8 +75,11 @@ def signatures(symbols: list[clingo.Symbol]) -> dict[tuple[str, int], list[cling
 class Run:
     """One solve of one instruction: the Control, the base decision, the plan."""
 
-    def __init__(self, parsed: ParsedInstruction, world: World, hints: Hints | None, options: SolveOptions):
+    def __init__(self, parsed: ParsedInstruction, world: World, hints: Hints | None, options: SolveOptions,
+                 around: Sequence[str] = ()):
         self.parsed, self.world, self.hints, self.options = parsed, world, hints or Hints(), options
+        #: individuals whose facts the rules asked for (``expand/1``), as facts naming them: relevance seeds
+        self.around = list(around)
         errors: list[str] = []  # the logger keeps no reference to the Run: no cycle to collect
         self.errors = errors
         self.ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: errors.append(msg))
@@ -84,6 +87,7 @@ class Run:
             prog = program(rule_files(options.rules_dirs))
             self.world_facts: Knowledge = knowledge(world, prog)
             facts = instruction_facts(parsed, hints, options.use_world_context, options.resolve_pronouns)
+            facts += [fact("expanded", clingo.String(iri)) for iri in self.around]
             statements, used = statements_for(prog, self.world_facts, facts)
             with ast.ProgramBuilder(self.ctl) as builder:
                 for statement in statements:
@@ -215,11 +219,10 @@ def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = Non
 
 def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
                options: SolveOptions) -> tuple[Outcome, "Run"]:
-    run = Run(parsed, world, hints, options)
-    base_syms = run.solve()
-    if base_syms is None:
-        raise TcarError("internal error: the rules have no answer set for this instruction")
-    base = BaseModel(base_syms)
+    run, base = _base(Run(parsed, world, hints, options))
+    around = _around(run, base)
+    if around:
+        run, base = _base(Run(parsed, world, hints, options, around))
     report = Report(run, base)
     tasks = report.tasks()
     out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes"))
@@ -236,6 +239,25 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     if out.status == "planned":
         _plan(run, base, out)
     return out, run
+
+
+def _base(run: Run) -> tuple[Run, BaseModel]:
+    base_syms = run.solve()
+    if base_syms is None:
+        raise TcarError("internal error: the rules have no answer set for this instruction")
+    return run, BaseModel(base_syms)
+
+
+def _around(run: Run, base: BaseModel) -> list[str]:
+    """The individuals around those the rules asked to expand (report.lp ``expand/1``), for a second pass.
+
+    Relevance (relevance.py) lets in only what the instruction's words can concern and what
+    locates it; "what is on the kitchen table?" concerns what the table holds, which nothing
+    in the instruction names.  The rules say so, and the Control is built once more with them.
+    """
+    index = run.world_facts.index
+    asked = [s.arguments[0].string for s in base.atoms("expand", 1) if s.arguments[0].type == clingo.SymbolType.String]
+    return sorted({m for iri in asked for m in index.around(iri)} - set(asked))
 
 
 def untouched(world: Knowledge, base: BaseModel) -> list[plans.Fluent]:

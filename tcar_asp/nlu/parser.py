@@ -27,10 +27,12 @@ import math
 from dataclasses import dataclass, field
 from typing import Sequence
 
+from .. import catalogue
 from ..corpus.model import Command
 from ..errors import InputError
 from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
+from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .pipeline import doc_from_text, docs_from_words
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
@@ -322,8 +324,10 @@ class Parser:
             tasks.append(Task(frame=p.name, lexical_unit=" ".join(words[p.start:p.end]),
                               confidence=round(p.confidence, 4), arguments=args,
                               lu_start=p.start, lu_end=p.end, alternatives=p.alternatives))
-        return ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
-                                 lemmas=[t.lemma_.lower() for t in doc])
+        parsed = ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
+                                   lemmas=[t.lemma_.lower() for t in doc])
+        return split_lists(parsed, doc, catalogue.conjunctions(),
+                           lambda: [(s, e, role) for s, e, role, _ in self.element_spans(doc)])
 
 
 #: Weight of the boundary classifier against the argument-type tagger when deciding a cut between two phrases.

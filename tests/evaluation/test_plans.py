@@ -61,6 +61,14 @@ def test_gold_referents_are_the_groundings_of_the_heads(by_id):
     assert not unmapped
 
 
+def test_two_frames_of_one_lexical_unit_keep_their_own_referents(by_id):
+    command = by_id["3516"]  # please go to the kitchen and then in the bathroom: two Motions of one "go"
+    gold = gold_instruction(command)
+    assert (gold.tasks[0].lu_start, gold.tasks[0].lu_end) == (gold.tasks[1].lu_start, gold.tasks[1].lu_end)
+    referents, _ = gold_referents(command, gold, world_from_command(command))
+    assert "#kitchen_" in referents[(0, "Goal")] and "#bathroom_" in referents[(1, "Goal")]
+
+
 def test_a_pronoun_grounded_outside_the_map_gives_no_referent(by_id):
     command = by_id["3381"]  # take the newspaper from the stand and put it on the coffee table
     world = world_from_command(command)

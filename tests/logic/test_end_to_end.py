@@ -149,6 +149,25 @@ def test_where_is_the_remote_is_answered(parser, house):
     assert "sofa" in out.answer and "living room" in out.answer
 
 
+def test_what_is_on_a_table_lists_what_the_world_has_there(parser, house):
+    out = solve(parser.parse("what is on the kitchen table?"), house)
+    assert out.status == "answered" and out.plan == []
+    assert "mug" in out.answer and "bottle" in out.answer and "coke" not in out.answer, out.answer
+    fridge = solve(parser.parse("what is in the fridge?"), house)
+    assert "milk" in fridge.answer and "mug" not in fridge.answer, fridge.answer
+
+
+def test_what_is_on_an_empty_place_is_nothing(parser, house):
+    from rdflib import Namespace, URIRef
+
+    world = house.copy()
+    at = Namespace("https://w3id.org/tcar-asp/vocab#").at
+    for triple in list(world.graph.triples((None, at, URIRef(W + "kitchen_table")))):
+        world.graph.remove(triple)
+    out = solve(parser.parse("what is on the kitchen table?"), world)
+    assert out.status == "answered" and out.answer == "There is nothing on the kitchen table."
+
+
 # ---- the conformance scenarios, on the example world ----
 
 CASES = [  # instruction, answer, status, a fluent true afterwards

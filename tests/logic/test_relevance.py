@@ -47,6 +47,8 @@ CASES = {
         Hints(referents={(0, "Goal"): W + "coffee_table"})),
     "where is the remote": (I("Where is the remote?", ("Being_located", "is", {"Theme": ("the remote", "remote")})), None),
     "where is alice": (I("Where is Alice?", ("Being_located", "is", {"Theme": ("alice", "alice")})), None),
+    "what is on a table (its contents are asked for)": (I("What is on the kitchen table?", ("Being_located", "is", {
+        "Theme": ("what", "what"), "Location": ("on the kitchen table", "table")})), None),
     "a pronoun takes the earlier task's theme": (I("Take the mug and bring it to me.",
         ("Taking", "Take", {"Theme": ("the mug", "mug")}),
         ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("to me", "me")})), None),

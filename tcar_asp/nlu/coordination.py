@@ -1,0 +1,181 @@
+"""A list in one argument becomes one task per member: "bring me the mug and the book" is two bringings.
+
+The robot has one arm and does one thing after another, so a list of things to
+bring, rooms to go to or devices to switch is a sequence of tasks, each with one
+member of the list in place of the whole; the logic program plans them in order
+like any compound instruction.  Without this the list reaches the rules as one
+argument whose head names its first member, and the rest is silently dropped.
+
+Members are found from the words and spaCy's parse only: a conjunction of the
+catalogue's ``[coordination]`` (not "or": a choice is not a list) inside one
+argument, with commas before it ("the mug, the plate and the book"), or between
+two arguments the parser gave the same role ("switch on [the tv] and [the lamp]").
+Where the argument extractor stopped at the first member, the argument-type
+predictor (which tags roles with no task given) may still cover the list: its
+span of the same role that runs on past a conjunction widens the argument
+("find [my keys and my phone]"), and its span of that role after the argument,
+with only a conjunction and adverbs between, is one more member even with no
+verb of its own ("go to the kitchen and then [to the bedroom]").
+Every member must hold a noun or pronoun (a list of things, not "come and see");
+a member keeps the argument's role and confidence, and its own semantic head.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Callable, Sequence
+
+from ..tasks import Argument, ParsedInstruction, Task
+from . import features as F
+
+Span = tuple[int, int]
+
+
+#: (start, end, role) of an argument-type span: the predictor's roles with no task given.
+TypeSpan = tuple[int, int, str]
+
+
+def has_conjunction(words: Sequence[str], conjunctions: frozenset[str]) -> bool:
+    """Whether a list can be in these words at all (the cheap test before any other work)."""
+    return any(w.lower() in conjunctions for w in words)
+
+
+def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
+                types: Callable[[], Sequence[TypeSpan]] = lambda: ()) -> ParsedInstruction:
+    """The instruction with every task whose argument is a list replaced by one task per member.
+
+    ``types`` gives the argument-type spans; it is called only when some conjunction lies
+    outside every argument and is not followed by another task's verb (a list the argument
+    extractor cut short), since the predictor costs as much again as the rest of the parse.
+    """
+    if not conjunctions or not has_conjunction(parsed.tokens, conjunctions):
+        return parsed
+    joins = _joiner(doc, conjunctions)
+    taken = [(a.start, a.end) for t in parsed.tasks for a in t.arguments if a.start >= 0]
+    lus = {t.lu_start for t in parsed.tasks if t.lu_start >= 0}
+    taken += [(t.lu_start, t.lu_end) for t in parsed.tasks if t.lu_start >= 0]
+    spans = types() if _loose_conjunction(doc, conjunctions, taken, lus) else ()
+    tasks: list[Task] = []
+    for task in parsed.tasks:
+        task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
+        tasks += _per_member(task, doc, parsed.tokens, joins)
+    return dataclasses.replace(parsed, tasks=tasks) if len(tasks) != len(parsed.tasks) else parsed
+
+
+def _with_type_spans(task: Task, doc, words: Sequence[str], types: Sequence[TypeSpan],
+                     taken: list[Span], joins) -> Task:
+    """The task with its arguments widened to, or followed by, the argument-type spans that continue a list."""
+    args = list(task.arguments)
+    for i, a in enumerate(args):
+        if a.start < 0:
+            continue
+        for start, end, role in types:
+            if role != a.role:
+                continue
+            if start <= a.start and end > a.end and any(joins(j) for j in range(a.end, end)):
+                args[i] = _member(a, doc, words, (a.start, end))  # the list the extractor cut short
+            elif (start >= a.end and _only_joining(doc, a.end, start, joins)
+                  and not any(s < end and start < e for s, e in taken)):
+                args.append(_member(a, doc, words, (start, end)))  # one more member, with no verb of its own
+    # an argument the widened one now holds ("switch on [the tv] and [the lamp]") is one of its members
+    args = [a for a in args if not any(b is not a and b.role == a.role and b.start <= a.start and a.end <= b.end
+                                       and (b.start, b.end) != (a.start, a.end) for b in args)]
+    return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+
+
+def _loose_conjunction(doc, conjunctions: frozenset[str], taken: list[Span], lus: set[int]) -> bool:
+    """A conjunction in no argument and no lexical unit whose next word (past adverbs) starts no task."""
+    for i, tok in enumerate(doc):
+        if tok.lower_ not in conjunctions or any(s <= i < e for s, e in taken):
+            continue
+        j = i + 1
+        while j < len(doc) and doc[j].pos_ == "ADV":
+            j += 1
+        if j < len(doc) and j not in lus:
+            return True
+    return False
+
+
+def _only_joining(doc, start: int, end: int, joins) -> bool:
+    """Between two members: a conjunction, and besides it only commas and adverbs ("and then")."""
+    between = range(start, end)
+    return (any(joins(i) and doc[i].pos_ == "CCONJ" for i in between)
+            and all(joins(i) or doc[i].pos_ == "ADV" for i in between))
+
+
+def _per_member(task: Task, doc, words: Sequence[str], joins) -> list[Task]:
+    """One task per member of the first argument (in spoken order) that is a list; the task itself if none is."""
+    args = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+    for role in dict.fromkeys(a.role for a in args):
+        same = [a for a in args if a.role == role]
+        members = [m for a in (_adjacent_members(same, joins, doc) if len(same) > 1 else same)
+                   for m in (_members_within(a, doc, words, joins) or [a])]
+        if len(members) > 1:
+            rest = [a for a in task.arguments if a.role != role]
+            return [dataclasses.replace(task, arguments=rest + [m]) for m in members]
+    return [task]
+
+
+def _joiner(doc, conjunctions: frozenset[str]) -> Callable[[int], bool]:
+    """Whether token i joins two members: a listed conjunction, or a comma."""
+    def joins(i: int) -> bool:
+        tok = doc[i]
+        return tok.lower_ in conjunctions or (tok.text == "," and tok.pos_ == "PUNCT")
+    return joins
+
+
+def _adjacent_members(same: list[Argument], joins, doc) -> list[Argument]:
+    """Arguments of one role with nothing but joining words (a conjunction, commas, "then") between them."""
+    for a, b in zip(same, same[1:]):
+        between = range(a.end, b.start)
+        if not between or not all(joins(i) or doc[i].pos_ == "ADV" for i in between):
+            return []
+    return same
+
+
+def _members_within(arg: Argument, doc, words: Sequence[str], joins) -> list[Argument]:
+    """The members of a list inside one argument span, or [] when it is not one.
+
+    The list is the span's head and what is coordinated with it, not a phrase that
+    modifies the head: "the person with the blonde hair and the black pants" is one
+    person (the conjunction joins what the person wears).  A cut is taken when spaCy
+    attaches it to the head or to a conjunct of it, or when no preposition lies between
+    the head and it (spaCy's small model often hangs a list's conjunction elsewhere).
+    """
+    head = F.semantic_head(doc, arg.start, arg.end)
+    chain = _conjuncts(doc[head], range(arg.start, arg.end))
+    cuts = [i for i in range(arg.start + 1, arg.end - 1)
+            if joins(i) and doc[i].dep_ in ("cc", "punct")
+            and (doc[i].head.i in chain or (i > head and not any(doc[j].pos_ == "ADP" for j in range(head + 1, i))))]
+    if not any(doc[i].dep_ == "cc" for i in cuts):
+        return []
+    spans, start = [], arg.start
+    for i in cuts + [arg.end]:
+        if i > start:
+            spans.append((start, i))
+        start = i + 1
+    if len(spans) < 2 or not all(_names_something(doc, s) for s in spans):
+        return []
+    return [_member(arg, doc, words, s) for s in spans]
+
+
+def _conjuncts(head, within: range) -> set[int]:
+    """The head and, through spaCy's ``conj`` links inside the span, every member coordinated with it."""
+    found, todo = {head.i}, [head]
+    while todo:
+        for child in todo.pop().children:
+            if child.dep_ == "conj" and child.i in within and child.i not in found:
+                found.add(child.i)
+                todo.append(child)
+    return found
+
+
+def _names_something(doc, span: Span) -> bool:
+    return any(doc[i].pos_ in F.NOMINAL for i in range(*span))
+
+
+def _member(arg: Argument, doc, words: Sequence[str], span: Span) -> Argument:
+    start, end = span
+    head = F.semantic_head(doc, start, end)
+    return dataclasses.replace(arg, text=" ".join(words[start:end]), start=start, end=end,
+                               head=words[head].lower())

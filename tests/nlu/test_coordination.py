@@ -1,0 +1,62 @@
+"""A list in one argument becomes one task per member (tcar_asp/nlu/coordination.py), with the real parser."""
+
+from __future__ import annotations
+
+import pytest
+
+from tcar_asp.nlu.coordination import split_lists
+from tcar_asp.nlu.pipeline import doc_from_text
+from tcar_asp.tasks import Argument, ParsedInstruction, Task
+
+
+def _roles(parsed, role):
+    return [(t.frame, t.argument(role).text if t.argument(role) else None) for t in parsed.tasks]
+
+
+def test_a_list_of_things_to_bring_is_one_bringing_each(parser):
+    parsed = parser.parse("bring me the mug and the book")
+    assert [t.argument("Theme").text for t in parsed.tasks] == ["the mug", "the book"]
+    assert [t.argument("Theme").head for t in parsed.tasks] == ["mug", "book"]
+    assert len({t.frame for t in parsed.tasks}) == 1
+    assert all(t.argument("Beneficiary") is not None for t in parsed.tasks)  # the other arguments are kept
+
+
+def test_arguments_of_one_role_joined_by_a_conjunction_are_members(parser):
+    parsed = parser.parse("switch on the tv and the lamp")
+    assert [t.argument("Device").text for t in parsed.tasks] == ["the tv", "the lamp"]
+
+
+def test_a_list_the_extractor_cut_short_is_widened_by_the_argument_types(parser):
+    parsed = parser.parse("find my keys and my phone")
+    assert [t.argument("Sought_entity").text for t in parsed.tasks] == ["my keys", "my phone"]
+
+
+def test_a_member_with_no_verb_of_its_own_follows_the_argument_it_continues(parser):
+    parsed = parser.parse("go to the kitchen and then to the bedroom")
+    assert [t.argument("Goal").head for t in parsed.tasks] == ["kitchen", "bedroom"]
+    assert len({t.frame for t in parsed.tasks}) == 1
+
+
+def test_a_choice_is_not_a_list(parser):
+    parsed = parser.parse("bring me the mug or the book")
+    assert len(parsed.tasks) == 1
+
+
+def test_clauses_joined_by_and_are_left_to_the_parser(parser):
+    parsed = parser.parse("take the mug and bring it to me")
+    assert [t.frame for t in parsed.tasks] == ["Taking", "Bringing"]
+
+
+@pytest.mark.parametrize("text, span, expected", [
+    ("bring the mug, the plate and the book", (1, 9), ["the mug", "the plate", "the book"]),
+    ("come and see", (0, 3), ["come and see"]),  # members must name something
+    # the conjunction joins what the person wears, inside a phrase that modifies the head
+    ("follow the person with the blonde hair and the black pants", (1, 11),
+     ["the person with the blonde hair and the black pants"]),
+])
+def test_members_within_one_span(text, span, expected):
+    doc, words = doc_from_text(text)
+    arg = Argument("Theme", " ".join(words[span[0]:span[1]]), span[0], span[1], head=words[span[0]])
+    task = Task("Bringing", words[0], 0.9, [arg], lu_start=0, lu_end=1)
+    parsed = split_lists(ParsedInstruction(text, list(words), [task]), doc, frozenset({"and"}))
+    assert [t.argument("Theme").text for t in parsed.tasks] == expected
