@@ -88,6 +88,11 @@ note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), 
 % "is the radio on?": the location said is a state (templates.lp literal_fallback/3), answered yes or no
 state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), chosen_value(K, location, V),
                         literal_word(state, _, V).
+% "is the tv on?" read with the state in the theme ("the tv on") and no location: a device's state
+state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not location_said(K),
+                        slot_ngram(K, "Being_located", theme, W, 1, 0), literal_word(state, W, V),
+                        init(current_state(E, _)).
+location_said(K) :- chosen(K, "Being_located"), chosen_value(K, location, _).
 answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)).
 answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)).
 answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _).

@@ -157,6 +157,19 @@ def test_what_is_on_a_table_lists_what_the_world_has_there(parser, house):
     assert "milk" in fridge.answer and "mug" not in fridge.answer, fridge.answer
 
 
+def test_a_state_read_into_the_theme_is_answered_from_the_world(parser, house):
+    """The parser reads "is the tv on?" as Theme "the tv on": the answer is the tv's state, not its place."""
+    from rdflib import Literal, Namespace, URIRef
+
+    parsed = parser.parse("is the tv on?")
+    assert [a.text for a in parsed.tasks[0].arguments] == ["the tv on"]  # the reading under test
+    assert solve(parsed, house).answer == "No, the tv is not on."
+    world = house.copy()
+    state = Namespace("https://w3id.org/tcar-asp/vocab#").state
+    world.graph.set((URIRef(W + "tv"), state, Literal("on")))
+    assert solve(parsed, world).answer == "Yes, the tv is on."
+
+
 def test_what_is_on_an_empty_place_is_nothing(parser, house):
     from rdflib import Namespace, URIRef
 
