@@ -43,6 +43,13 @@ CLASSIFIER_WEIGHT = 0.5
 #: Confidence (role probability times span probability) below which an argument type is not reported: such
 #: spans were mostly wrong (a stray "'s", "[the trash needs] to go out"); 5-fold CV F1 0.887 -> 0.897.
 MIN_ARGUMENT_TYPE = 0.4
+#: Weights of the argument evidence against the frame distribution when choosing a span's frame among its
+#: alternatives: the argument extractor's probability of its best labelling under each frame, and the role
+#: classifier's probability that each found argument has a role of that frame.  Fixed constants chosen on a
+#: 5-fold screen of the whole corpus (untuned c1/c2; flat for 0.75-1.25 and 0.5-0.75): arguments with
+#: predicted frames F1 0.868 -> 0.876, task type 0.943 -> 0.948.
+LABELLING_WEIGHT = 1.0
+ROLE_FIT_WEIGHT = 0.5
 
 
 @dataclass
@@ -225,7 +232,7 @@ class Parser:
             detected = _detected(marginals, start, end)
             crf = _crf_frames(marginals, start, end, labels)
             clf = self.frame_classifier.distribution(F.sentence_features(doc, base, (start, end), spans))
-            dist = _mix(crf, clf, self.classifier_weight)
+            dist = self._with_argument_evidence(doc, base, (start, end), spans, _mix(crf, clf, self.classifier_weight))
             ranked = sorted(dist.items(), key=lambda kv: -kv[1])
             name, p = ranked[0]
             alts = [(lab, round(detected * q, 4)) for lab, q in ranked[1:] if q >= MIN_ALTERNATIVE]
@@ -234,6 +241,47 @@ class Parser:
                 s, e = start, end
             out.append(Predicted(name, s, e, max(min(detected * p, 1.0), 1e-6), alts))
         return out
+
+    def _with_argument_evidence(self, doc, base, span: tuple[int, int], spans: Sequence[tuple[int, int]],
+                                dist: dict[str, float]) -> dict[str, float]:
+        """A span's frame distribution reweighted by how well each candidate frame's arguments fit it.
+
+        The verb and the sentence leave "take the mug to the table" between
+        carrying and picking up; the arguments the extractor finds under each
+        reading decide it ("to the table" is a role only one of them has).
+        Only the candidates worth offering as alternatives are rescored; the
+        mass they share stays theirs, so the alternatives remain comparable.
+        """
+        if not (LABELLING_WEIGHT or ROLE_FIT_WEIGHT):
+            return dist
+        candidates = [f for f, q in dist.items() if q >= MIN_ALTERNATIVE]
+        if len(candidates) < 2:
+            return dist
+        lemmas = [b["lemma"] for b in base]
+        scores = {}
+        for f in candidates:
+            lu = F.unit_extent(lemmas, *span, f)
+            if any(lu[0] < o[1] and o[0] < lu[1] for o in spans if o != span):
+                lu = span
+            labelling, role_fit = self._argument_fit(doc, base, lu, f, spans)
+            scores[f] = math.log(dist[f]) + LABELLING_WEIGHT * labelling + ROLE_FIT_WEIGHT * role_fit
+        top = max(scores.values())
+        mass = sum(dist[f] for f in candidates)
+        rescored = _normalize({f: math.exp(v - top) for f, v in scores.items()})
+        return {**dist, **{f: mass * q for f, q in rescored.items()}}
+
+    def _argument_fit(self, doc, base, lu: tuple[int, int], name: str,
+                      predicates: Sequence[tuple[int, int]]) -> tuple[float, float]:
+        """Log-probability of the extractor's best labelling under frame ``name``, and of its spans having its roles."""
+        x = F.predicate_features(doc, base, lu, name, predicates)
+        tags, p = self.argument_tagger.best(x)
+        allowed = self.roles.get(name, frozenset())
+        fit = 0.0
+        for s, e, _ in _trimmed(doc, from_iob(tags)):
+            if e <= lu[0] or s >= lu[1]:
+                dist = self.role_classifier.distribution(F.role_features(doc, base, s, e, lu, name))
+                fit += math.log(max(sum(q for r, q in dist.items() if r in allowed), 1e-6))
+        return math.log(max(p, 1e-12)), fit
 
     def arguments(self, doc, frame: tuple[int, int], name: str,
                   predicates: Sequence[tuple[int, int]]) -> list[tuple[int, int, str, float]]:

@@ -100,6 +100,15 @@ class Tagger:
     def tags(self, x: list[dict]) -> list[str]:
         return list(self._open().tag(x)) if x else []
 
+    def best(self, x: list[dict]) -> tuple[list[str], float]:
+        """The Viterbi labelling and its probability under the model, P(y|x)."""
+        if not x:
+            return [], 1.0
+        tagger = self._open()
+        tagger.set(x)
+        tags = list(tagger.tag())
+        return tags, tagger.probability(tags)
+
     def marginals(self, x: list[dict]) -> list[dict[str, float]]:
         if not x:
             return []
