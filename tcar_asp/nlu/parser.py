@@ -47,7 +47,7 @@ MIN_ARGUMENT_TYPE = 0.4
 #: alternatives: the argument extractor's probability of its best labelling under each frame, and the role
 #: classifier's probability that each found argument has a role of that frame.  Fixed constants chosen on a
 #: 5-fold screen of the whole corpus (untuned c1/c2; flat for 0.75-1.25 and 0.5-0.75): arguments with
-#: predicted frames F1 0.868 -> 0.876, task type 0.943 -> 0.948.
+#: predicted frames F1 0.868 -> 0.876, task type 0.943 -> 0.948; 10-fold CV (tuned c) 0.884 -> 0.889, 0.951 -> 0.955.
 LABELLING_WEIGHT = 1.0
 ROLE_FIT_WEIGHT = 0.5
 

@@ -114,3 +114,33 @@ def test_the_type_segmenter_tags_every_role_and_the_extractor_lumps_rare_ones(pa
     lumped = {t[2:] for t in parser.argument_tagger.labels if t != "O"}
     assert typed <= roles and {"Cotheme", "Manner", "Recipient"} <= typed
     assert "ARG" in lumped and {"Theme", "Goal"} <= lumped and len(lumped) < len(typed)
+
+
+def test_best_labelling_comes_with_its_probability(parser):
+    from tcar_asp.nlu import features as F
+    from tcar_asp.nlu.pipeline import docs_from_words
+
+    base = F.token_features(docs_from_words([["take", "the", "book", "from", "the", "table"]])[0])
+    tags, p = parser.task_tagger.best(base)
+    assert tags == parser.task_tagger.tags(base) and 0.0 < p <= 1.0
+    assert parser.task_tagger.best([]) == ([], 1.0)
+
+
+def test_argument_evidence_moves_mass_only_among_the_offered_frames(parser):
+    """The frames worth offering share the same mass after rescoring, so the alternatives stay probabilities."""
+    from tcar_asp.nlu import features as F
+    from tcar_asp.nlu.parser import MIN_ALTERNATIVE, _crf_frames, _frame_labels, _mix
+    from tcar_asp.nlu.pipeline import doc_from_text
+
+    for text in ("take the mug next to the keyboard", "take the mug to the table", "go to the kitchen"):
+        doc, _ = doc_from_text(text)
+        base = F.token_features(doc)
+        span = (0, 1)
+        crf = _crf_frames(parser.task_tagger.marginals(base), *span, _frame_labels(parser.task_tagger.labels))
+        clf = parser.frame_classifier.distribution(F.sentence_features(doc, base, span, [span]))
+        before = _mix(crf, clf, parser.classifier_weight)
+        after = parser._with_argument_evidence(doc, base, span, [span], before)
+        offered = [f for f, q in before.items() if q >= MIN_ALTERNATIVE]
+        assert set(after) == set(before) and math.isclose(sum(after.values()), 1.0, rel_tol=1e-6)
+        assert math.isclose(sum(after[f] for f in offered), sum(before[f] for f in offered), rel_tol=1e-6)
+        assert all(after[f] == q for f, q in before.items() if f not in offered)
