@@ -41,11 +41,13 @@ from .understanding import (ASK, BEYOND, NEW_VERB_POLICIES, SETTLED, TEACH_STEPS
 #: held-out HuRIC commands are verified for nothing (0.6: 3%, 0.9: 18%); wrong predictions mostly
 #: come with high confidence, so a higher threshold buys few caught errors for many needless questions.
 DEFAULT_CONFIDENCE_THRESHOLD = 0.4
-#: Verify a confident prediction when its verb is no lexical unit of the training corpus and the predicted
-#: frame's catalogue lexical units do not list it either: nothing then vouches for the verb's frame
-#: (``TCAR_ASP_VERIFY_NEW_VERBS``: off/0, all/1, unlisted).  On held-out HuRIC commands (``--validate 3``)
-#: it verifies no right prediction more than the threshold does ("all": 1.3% more); docs/dialogue-eval.md.
-DEFAULT_VERIFY_NEW_VERBS = "unlisted"
+#: Verify a confident prediction when its verb is no lexical unit of the training corpus, as the paper's
+#: strategy verifies every prediction at a novel verb: the parser guessed the verb's frame from the words
+#: around it (``TCAR_ASP_VERIFY_NEW_VERBS``: off/0, all/1, or unlisted: only when the predicted frame's
+#: catalogue lexical units do not list the verb either).  On held-out HuRIC commands (``--validate 3``,
+#: 3 folds) at the 0.4 threshold, "all" catches 0.188 of the wrong predictions against 0.125 for the
+#: threshold alone or "unlisted", for 1.9% of the right ones verified for nothing against 0.4%.
+DEFAULT_VERIFY_NEW_VERBS = "all"
 #: A reply parsed as a task at least this sure is a new instruction (``TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE``).
 DEFAULT_NEW_INSTRUCTION_CONFIDENCE = 0.8
 #: How often a question is repeated after replies that do not answer it before the robot stops asking.
