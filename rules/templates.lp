@@ -269,10 +269,13 @@ literal_fallback("Being_located", location, direction).
 literal_fallback("Being_located", location, state).
 slot_kind("Being_located", theme, (thing; person)).
 required("Being_located", theme).
+% the thing asked about is the same whichever of the two the parser took "is the tv on?" for
+slot_role("Being_located", theme, "Item", 2).
 
 frame_kind("Being_in_category", informational).
 slot_role("Being_in_category", item, "Item", 1).
 slot_role("Being_in_category", category, "Category", 1).
+slot_role("Being_in_category", item, "Theme", 2).
 % the category is an individual ("this is the bedroom") or, naming none, words ("is the mug an object?")
 slot_ok("Being_in_category", item, (object; person; furniture; device; openable; room)).
 slot_ok("Being_in_category", category, (object; person; furniture; device; openable; room)).

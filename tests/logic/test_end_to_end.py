@@ -158,7 +158,8 @@ def test_what_is_on_a_table_lists_what_the_world_has_there(parser, house):
 
 
 def test_a_state_read_into_the_theme_is_answered_from_the_world(parser, house):
-    """The parser reads "is the tv on?" as Theme "the tv on": the answer is the tv's state, not its place."""
+    """The parser reads "is the tv on?" with the state in the thing asked about ("the tv on", a Being_located
+    Theme or a Being_in_category Item): the answer is the tv's state, not its place or a question."""
     from rdflib import Literal, Namespace, URIRef
 
     parsed = parser.parse("is the tv on?")
