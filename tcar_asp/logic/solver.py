@@ -78,8 +78,6 @@ class Run:
     def __init__(self, parsed: ParsedInstruction, world: World, hints: Hints | None, options: SolveOptions,
                  around: Sequence[str] = ()):
         self.parsed, self.world, self.hints, self.options = parsed, world, hints or Hints(), options
-        #: individuals whose facts the rules asked for (``expand/1``), as facts naming them: relevance seeds
-        self.around = list(around)
         errors: list[str] = []  # the logger keeps no reference to the Run: no cycle to collect
         self.errors = errors
         self.ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: errors.append(msg))
@@ -87,7 +85,8 @@ class Run:
             prog = program(rule_files(options.rules_dirs))
             self.world_facts: Knowledge = knowledge(world, prog)
             facts = instruction_facts(parsed, hints, options.use_world_context, options.resolve_pronouns)
-            facts += [fact("expanded", clingo.String(iri)) for iri in self.around]
+            # individuals whose facts the rules asked for (``expand/1``), as facts naming them: relevance seeds
+            facts += [fact("expanded", clingo.String(iri)) for iri in around]
             statements, used = statements_for(prog, self.world_facts, facts)
             with ast.ProgramBuilder(self.ctl) as builder:
                 for statement in statements:
@@ -219,10 +218,12 @@ def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = Non
 
 def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
                options: SolveOptions) -> tuple[Outcome, "Run"]:
-    run, base = _base(Run(parsed, world, hints, options))
+    run = Run(parsed, world, hints, options)
+    base = _base(run)
     around = _around(run, base)
     if around:
-        run, base = _base(Run(parsed, world, hints, options, around))
+        run = Run(parsed, world, hints, options, around)
+        base = _base(run)
     report = Report(run, base)
     tasks = report.tasks()
     out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes"))
@@ -241,11 +242,11 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     return out, run
 
 
-def _base(run: Run) -> tuple[Run, BaseModel]:
+def _base(run: Run) -> BaseModel:
     base_syms = run.solve()
     if base_syms is None:
         raise TcarError("internal error: the rules have no answer set for this instruction")
-    return run, BaseModel(base_syms)
+    return BaseModel(base_syms)
 
 
 def _around(run: Run, base: BaseModel) -> list[str]:

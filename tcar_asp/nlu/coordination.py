@@ -29,15 +29,8 @@ from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
 
 Span = tuple[int, int]
-
-
 #: (start, end, role) of an argument-type span: the predictor's roles with no task given.
 TypeSpan = tuple[int, int, str]
-
-
-def has_conjunction(words: Sequence[str], conjunctions: frozenset[str]) -> bool:
-    """Whether a list can be in these words at all (the cheap test before any other work)."""
-    return any(w.lower() in conjunctions for w in words)
 
 
 def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
@@ -48,7 +41,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     outside every argument and is not followed by another task's verb (a list the argument
     extractor cut short), since the predictor costs as much again as the rest of the parse.
     """
-    if not conjunctions or not has_conjunction(parsed.tokens, conjunctions):
+    if not any(w.lower() in conjunctions for w in parsed.tokens):  # no list can be here: the common case
         return parsed
     joins = _joiner(doc, conjunctions)
     taken = [(a.start, a.end) for t in parsed.tasks for a in t.arguments if a.start >= 0]
