@@ -139,17 +139,21 @@ def understanding_for(parser: ParserLike, parsed: ParsedInstruction, ranker: Tas
     ``world`` says which words name a person (the default world's when None), evidence for T'.
     """
     text = parsed.text.strip()
-    doc = _analysis(text) if text else None
-    roles = (evidence.role_distributions(parser, text, doc, persons=evidence.Persons.of(world))
-             if text else None)
-    verb_frames = (evidence.frames_at(parser, text, _first_verb(doc), doc)
-                   if text and not parsed.tasks else {})
-    return TaskUnderstanding(parsed, parser.argument_types(parsed.text) if text else [],
+
+    def roles():
+        return evidence.role_distributions(parser, text, _analysis(text), persons=evidence.Persons.of(world))
+
+    def verb_frames():
+        doc = _analysis(text)
+        return evidence.frames_at(parser, text, _first_verb(doc), doc)
+
+    return TaskUnderstanding(parsed, (lambda: parser.argument_types(parsed.text)) if text else [],
                              ranker or default_ranker(),
                              confidence_threshold() if threshold is None else threshold,
                              phrase=phrase_function(parsed),
                              suggester=suggester(parsed) if suggester is not None else None,
-                             roles=roles, verb_frames=verb_frames,
+                             roles=roles if text else None,
+                             verb_frames=verb_frames if text and not parsed.tasks else None,
                              verify_new_verbs=(verify_new_verbs_setting() if verify_new_verbs is None
                                                else verify_new_verbs),
                              ruled_out=ruled_out)

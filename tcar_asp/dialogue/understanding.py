@@ -15,7 +15,7 @@ evaluation drives it directly with a simulated participant.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Mapping, Sequence
+from typing import Callable, Mapping, Sequence, TypeVar, Union
 
 from .. import catalogue
 from ..errors import TcarError
@@ -25,9 +25,15 @@ from .answers import Reply
 from .strategy import TaskRanker, parser_distribution
 from .templates import clarification, frame_name, say, section
 
+T = TypeVar("T")
+
 #: Which confident predictions at a verb no training frame has are verified: none, all, or only those whose
 #: verb the predicted frame's catalogue lexical units do not list either (``TCAR_ASP_VERIFY_NEW_VERBS``).
 NEW_VERB_POLICIES = ("off", "all", "unlisted")
+
+#: Evidence for T' given as it is, or as a function computing it on first use (it costs a world program and
+#: the corpus, and most instructions never ask for it).
+Evidence = Union[T, Callable[[], T]]
 
 #: What answering a question leads to (``Move.event``).
 ASK, SETTLED, TEACH_STEPS, BEYOND = "ask", "settled", "teach_steps", "beyond"
@@ -55,19 +61,15 @@ class _State:
 class TaskUnderstanding:
     """The task-type questions for one parsed instruction, one at a time."""
 
-    def __init__(self, parsed: ParsedInstruction, argument_types: Sequence[Argument], ranker: TaskRanker,
+    def __init__(self, parsed: ParsedInstruction, argument_types: Evidence[Sequence[Argument]], ranker: TaskRanker,
                  threshold: float, phrase: Callable[[Argument], str] | None = None,
                  offer_teaching: bool | None = None,
                  suggester: Callable[[int, Sequence[str]], list[str]] | None = None,
-                 roles: Sequence[Mapping[str, float]] | None = None,
-                 verb_frames: Mapping[str, float] | None = None, verify_new_verbs: bool | str = False,
+                 roles: Evidence[Sequence[Mapping[str, float]] | None] = None,
+                 verb_frames: Evidence[Mapping[str, float] | None] = None, verify_new_verbs: bool | str = False,
                  ruled_out: Mapping[int, Sequence[str]] | None = None):
         self.parsed = parsed
-        self.argument_types = list(argument_types)
-        #: Role distribution per argument span (soft AT_P), when the parser gives them.
-        self.roles = list(roles) if roles is not None else None
-        #: The parser's frame distribution at the verb when it found no task there.
-        self.verb_frames = dict(verb_frames or {})
+        self._evidence = {"argument_types": argument_types, "roles": roles, "verb_frames": verb_frames}
         #: Also verify confident predictions at a verb the training corpus never has as a lexical unit.
         self.verify_new_verbs = new_verb_policy(verify_new_verbs)
         self.ranker = ranker
@@ -84,6 +86,30 @@ class TaskUnderstanding:
         self._queue = sorted(self.ruled_out) if ruled_out is not None else self._uncertain()
         self._state: _State | None = None
         self.question: Question | None = None
+
+    # --- the evidence T' is ranked by: computed when first asked for (most instructions need no T') ---
+
+    def _get(self, name: str):
+        value = self._evidence[name]
+        if callable(value):
+            value = self._evidence[name] = value()
+        return value
+
+    @property
+    def argument_types(self) -> list[Argument]:
+        """The argument-type predictor's spans (AT_P)."""
+        return list(self._get("argument_types") or [])
+
+    @property
+    def roles(self) -> list[Mapping[str, float]] | None:
+        """Role distribution per argument span (soft AT_P), when the parser gives them."""
+        roles = self._get("roles")
+        return list(roles) if roles is not None else None
+
+    @property
+    def verb_frames(self) -> dict[str, float]:
+        """The parser's frame distribution at the verb when it found no task there."""
+        return dict(self._get("verb_frames") or {})
 
     # --- the flow ---------------------------------------------------------------------------
 
