@@ -34,6 +34,10 @@ function_word("please").
 % Cotheme; world.lp companion/3).
 companion_word("with").
 
+% Prepositions that say where a thing goes, never where it is ("take the mug to the kitchen"; world.lp
+% phrase_false/3).
+goal_marker("to"). goal_marker("into"). goal_marker("onto"). goal_marker("towards"). goal_marker("toward").
+
 % Words for the speaker (the world labels the speaker "me" as well).
 speaker_word("me").  speaker_word("i").  speaker_word("myself").
 speaker_word("us").  speaker_word("my").  speaker_word("here").

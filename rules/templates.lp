@@ -23,6 +23,8 @@
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
 %   carried_reading(Frame, Role, Other)      Role naming a carryable thing makes a Frame reading an Other one
 %   accompanied_reading(Frame, Other)        a companion ("come with me") makes a Frame reading an Other one
+%   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
+%   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
 % A new task type: a block here, its frame in frames/catalogue.toml, its
 % questions in frames/questions.toml.
@@ -58,6 +60,11 @@ goal(K, "Bringing", at_robot(G))  :- value(K, "Bringing", theme, O), value(K, "B
 % brought next to another object: where that object is
 goal(K, "Bringing", hasobject(H, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
                                         not place(G), init(hasobject(H, G)), O != G.
+
+% "take the glass near the book": taken if it is near the book, brought there if not (world.lp cut_at/3)
+recut("Bringing", "Theme", "Goal").
+recut("Taking", "Theme", "Goal").
+cut_reading("Taking", "Bringing").
 
 % ---- Taking(Theme, Source): hasobject(source, theme) -> holds(theme)
 frame_kind("Taking", action).

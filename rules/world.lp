@@ -11,6 +11,9 @@
 %   confidence(K, Role, W)       the argument's confidence (permille)
 %   arg_at(K, Role, P)           the token position where an argument said in the instruction starts
 %   said(P, N, "w..")            the instruction's N-word n-grams (words and lemmas) from token P
+%   cut(K, Role, X, Next, B)     Role's words might end at token X, not B (Next: the role said right after, or "");
+%                                the words before X are Role's from source cut(Role, X), those after role after's
+%   region_phrase(K, Role, S, "marker", "head")   a phrase from token S after Role's head
 %   hint_ref(K, Role, E), hint_frame(K, Frame)   what the dialogue settled
 %   option(world_context), option(coreference)   the configuration
 % World facts: kb/fluents/*.rq (isa, label, name, in_room, connected, person_at, init(F)).
@@ -26,16 +29,59 @@ known(F) :- frame_kind(F, _).
 slot(F, S) :- slot_role(F, S, _, _).
 
 has_src(K, Role, Src) :- words(K, Role, Src, _).
-use(K, Role, dialogue)    :- has_src(K, Role, dialogue).
-use(K, Role, instruction) :- has_src(K, Role, instruction), not has_src(K, Role, dialogue).
+% use(K, Role, Src, Words): Role's words are those given for Words from Src (Words = Role, except the
+% words after a cut, below)
+use(K, Role, dialogue, Role)    :- has_src(K, Role, dialogue).
+use(K, Role, instruction, Role) :- has_src(K, Role, instruction), not has_src(K, Role, dialogue),
+                                   not recut_role(K, Role).
+use(K, Role, Src) :- use(K, Role, Src, _).
 has_role(K, Role) :- use(K, Role, _).
 has_role(K, Role) :- hint_ref(K, Role, _).
 
+% ---- where a thing's words end: the world decides (templates.lp recut/3) ----
+% The parser may end a theme's words too late ("take the glass near the book": the glass is not
+% there, so it is brought there) or too early ("take the glass | near the book": it is there, so it
+% is taken).  Each phrase said after the theme's head (region_phrase/5) is tested against the world:
+% true when something the head names is at or beside what the phrase names, never for a goal marker
+% ("to the kitchen").  The theme's words end at the first phrase that is not true, and the rest says
+% where it goes; when every phrase is true, they take in the words the parser gave as that goal.
+% A phrase naming nothing the world knows is neither.  cut/4 gives every cut but the parser's own.
+cuttable(K, R1, R2) :- recut(F, R1, R2), reading(K, F, _), has_src(K, R1, instruction),
+                       not has_src(K, R1, dialogue), option(world_context).
+theme_cand(K, R1, E) :- cuttable(K, R1, _), head(K, R1, instruction, W), label(E, W), isa(E, object).
+phrase_names(K, R1, S, H) :- region_phrase(K, R1, S, _, W), cuttable(K, R1, _), label(H, W).
+beside(E, H) :- theme_cand(_, _, E), located(E, H).
+beside(E, H) :- theme_cand(_, _, E), init(hasobject(P, E)), init(hasobject(P, H)), E != H.
+phrase_true(K, R1, S) :- phrase_names(K, R1, S, H), theme_cand(K, R1, E), beside(E, H),
+                         region_phrase(K, R1, S, M, _), not goal_marker(M).
+phrase_false(K, R1, S) :- region_phrase(K, R1, S, M, _), cuttable(K, R1, _), goal_marker(M).
+phrase_false(K, R1, S) :- phrase_names(K, R1, S, _), theme_cand(K, R1, _), not phrase_true(K, R1, S).
+first_false(K, R1, X) :- phrase_false(K, R1, _), X = #min { S : phrase_false(K, R1, S) }.
+cut_ok(K, R1, X) :- cut(K, R1, X, "", _), cuttable(K, R1, _).
+cut_ok(K, R1, X) :- cut(K, R1, X, R2, _), cuttable(K, R1, R2).
+cut_at(K, R1, X) :- first_false(K, R1, X), cut_ok(K, R1, X).
+% the parser's goal taken into the theme: only when its first phrase is true, and when the task has a
+% reading that takes the theme but has no slot for that goal ("take": Taking)
+cut_at(K, R1, X) :- cut_ok(K, R1, X), not first_false(K, R1, _), not has_src(K, after, cut(R1, X)),
+                    cut(K, R1, X, R2, B), R2 != "", phrase_true(K, R1, B), merge_reading(K, R1, R2).
+merge_reading(K, R1, R2) :- cuttable(K, R1, R2), reading(K, F, _), recut(F, R1, R2),
+                            #count { S : slot_role(F, S, R2, _) } = 0.
+recut_role(K, R1) :- cut_at(K, R1, _).
+recut_role(K, R2) :- cut_at(K, R1, X), cut(K, R1, X, R2, _), R2 != "".
+use(K, R1, cut(R1, X), R1) :- cut_at(K, R1, X).
+use(K, R2, cut(R1, X), after) :- cut_at(K, R1, X), cuttable(K, R1, R2), has_src(K, after, cut(R1, X)),
+                                 not has_src(K, R2, dialogue).
+% the parser's goal taken into the theme: its reading no longer has the goal it was chosen for
+merged(K) :- cut_at(K, R1, X), not has_src(K, after, cut(R1, X)).
+% words said for a role no slot of a reading takes, once the world moved them there: not that reading
+cut_role(K, R2) :- use(K, R2, cut(_, _), after).
+error(K, F, unplaced(R2)) :- cut_role(K, R2), rd(K, F), #count { S : slot_role(F, S, R2, _) } = 0.
+
 fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role),
                         P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2) }.
-slot_head(K, F, S, W)          :- fills(K, F, S, Role), use(K, Role, Src), head(K, Role, Src, W).
-slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src), ngram(K, Role, Src, W, N, H).
-slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src), words(K, Role, Src, W).
+slot_head(K, F, S, W)          :- fills(K, F, S, Role), use(K, Role, Src, A), head(K, A, Src, W).
+slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src, A), ngram(K, A, Src, W, N, H).
+slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src, A), words(K, A, Src, W).
 main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W2) }, slot_head(K, F, S, _).
 
 % ---- readings a frame implies (templates.lp carried_reading/3, accompanied_reading/2), each with a
@@ -62,6 +108,8 @@ companion(K, P + 1, W) :- companion_at(P), last_start(P, A), arg_start(K, A), sa
 accompanied(K, F, F2) :- accompanied_reading(F, F2), reading(K, F, _), companion(K, _, _).
 implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
 implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
+% a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
+implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).
 error(K, F, carried) :- carried(K, F, _).
 error(K, F, accompanied) :- accompanied(K, F, _).
 % a frame element the parser did not give, introduced by its marker word (templates.lp role_marker/3) after
@@ -281,6 +329,9 @@ close_reading(K, F) :- parser_frame(K, F0), weight(K, F0, W0), weight(K, F, W), 
 best_alternative(K, T) :- ruled_out(K), not kept(K), parser_frame(K, F0), T = #max { T2 : tier(K, F, T2), F != F0 }.
 reread(K, F) :- best_alternative(K, T), T > 0, tier(K, F, T), parser_frame(K, F0), F != F0.
 reread(K, F) :- not kept(K), tier(K, F, 3), close_reading(K, F), not presumed(K, F).
+% the goal the parser's reading was chosen for was where the thing already is: any complete reading it gave
+reread(K, F) :- merged(K), not kept(K), tier(K, F, 3), reading(K, F, _), parser_frame(K, F0), F != F0,
+                not presumed(K, F).
 some_reread(K) :- reread(K, _).
 reread_weight(K, W) :- some_reread(K), W = #max { W2 : reread(K, F), weight(K, F, W2) }.
 chosen(K, F) :- hint_frame(K, F).

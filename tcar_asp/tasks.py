@@ -60,6 +60,8 @@ class ParsedInstruction:
     tokens: list[str]
     tasks: list[Task]
     lemmas: list[str] = field(default_factory=list)
+    #: prepositional phrases (start, end, head token, marker words): where a thing's description may end
+    phrases: list[tuple[int, int, int, str]] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         return {"instruction": self.text, "tasks": [t.to_json() for t in self.tasks]}

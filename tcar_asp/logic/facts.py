@@ -8,7 +8,9 @@ The fact schema is documented at the top of ``rules/world.lp``.
 
 from __future__ import annotations
 
+import dataclasses
 import re
+from dataclasses import dataclass
 from typing import Iterable, Iterator
 
 import clingo
@@ -22,7 +24,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: The predicates of the facts this module gives the program (whatever their arity): what
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "confidence",
-                              "hint_ref", "hint_frame", "option", "said", "arg_at"})
+                              "hint_ref", "hint_frame", "option", "said", "arg_at", "region_phrase", "cut"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -30,6 +32,8 @@ SAID_MAX = 4
 #: Where an argument's words came from (the ``Src`` column of ``words/4``).
 INSTRUCTION = clingo.Function("instruction")
 DIALOGUE = clingo.Function("dialogue")
+#: The role of the words after a cut (world.lp names it by the reading's templates.lp recut/3).
+AFTER = clingo.Function("after")
 
 
 def fact(name: str, *args: clingo.Symbol | str | int) -> clingo.Symbol:
@@ -97,7 +101,7 @@ def _span_words(arg: Argument, parsed: ParsedInstruction) -> tuple[list[str], li
     return words_of(arg.text), []
 
 
-def argument_facts(k: int, role: str, src: clingo.Symbol, text: str, words: list[str],
+def argument_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, text: str, words: list[str],
                    lemmas: list[str], head: str, confidence: float) -> Iterator[clingo.Symbol]:
     """words/4, head/4, ngram/6 and confidence/3 facts of one argument."""
     head = head.lower().strip()
@@ -134,6 +138,95 @@ def task_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo
         yield from argument_facts(k, arg.role, src, arg.text, words, lemmas, arg.head, arg.confidence)
         if arg.source == "instruction" and 0 <= arg.start < arg.end:
             yield fact("arg_at", k, arg.role, arg.start)
+
+
+@dataclass(frozen=True)
+class Region:
+    """An argument and the one said right after it, if any: where the world may move the boundary."""
+
+    first: Argument
+    next: Argument | None
+    end: int
+    #: the phrases after the first argument's head that lie in no other such phrase: (start, end, head, marker)
+    phrases: tuple[tuple[int, int, int, str], ...]
+
+
+def regions(task: Task, parsed: ParsedInstruction) -> Iterator[Region]:
+    said = sorted((a for a in task.arguments if a.source == "instruction" and 0 <= a.start < a.end <= len(parsed.tokens)),
+                  key=lambda a: a.start)
+    for i, first in enumerate(said):
+        head = _head_at(first, parsed)
+        nxt = said[i + 1] if i + 1 < len(said) and said[i + 1].start == first.end else None
+        end = nxt.end if nxt else first.end
+        inner = [p for p in parsed.phrases if head < p[0] and p[1] <= end]
+        top = tuple(p for p in inner if not any(q != p and q[0] <= p[0] and p[1] <= q[1] for q in inner))
+        yield Region(first, nxt, end, top)
+
+
+def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
+    """Where each argument's words might end instead: at a prepositional phrase after its head.
+
+    In each region, each of its phrases may be the first of the words that say
+    where the thing should go, or the region's end may be (the second argument
+    said where the thing is).  For each such cut that is not the parser's own:
+    cut(K, Role, X, Next, B) (B: the parser's cut) and the words before it (Role, source cut(Role, X))
+    and after it (role ``after``); and region_phrase/5 for the rules to test
+    each phrase against the world (world.lp).  Only syntax here: which roles
+    may be cut, and where, is the rules' to say.
+    """
+    for region in regions(task, parsed):
+        first = region.first
+        for start, _end, h, marker in region.phrases:
+            for w in {parsed.tokens[h].lower(), *(parsed.lemmas[h:h + 1] if parsed.lemmas else [])}:
+                yield fact("region_phrase", k, first.role, start, marker, w.lower())
+        for x in sorted({*(p[0] for p in region.phrases), region.end} - {first.end}):
+            src = clingo.Function("cut", [clingo.String(first.role), clingo.Number(x)])
+            yield fact("cut", k, first.role, x, region.next.role if region.next else "", first.end)
+            yield from _piece_facts(k, first.role, src, _piece(first, x, parsed), parsed)
+            if x < region.end:
+                yield from _piece_facts(k, AFTER, src, _after(region, x, parsed), parsed)
+
+
+def recut_arguments(task: Task, parsed: ParsedInstruction, cuts: dict[str, int],
+                    moved: dict[str, int]) -> list[Argument]:
+    """The task's arguments with the boundaries the rules moved (cut_at/3; moved/3: the role of the words after)."""
+    args = list(task.arguments)
+    for region in regions(task, parsed):
+        x = cuts.get(region.first.role)
+        if x is None:
+            continue
+        args = [a for a in args if a is not region.first and a is not region.next]
+        args.append(_piece(region.first, x, parsed))
+        role = next((r for r, at in moved.items() if at == x), None)
+        if role is not None and x < region.end:
+            args.append(dataclasses.replace(_after(region, x, parsed), role=role))
+    return sorted(args, key=lambda a: (a.start < 0, a.start))
+
+
+def _piece(first: Argument, x: int, parsed: ParsedInstruction) -> Argument:
+    return dataclasses.replace(first, text=" ".join(parsed.tokens[first.start:x]), end=x)
+
+
+def _after(region: Region, x: int, parsed: ParsedInstruction) -> Argument:
+    head = next(p[2] for p in region.phrases if p[0] == x)
+    return Argument("", " ".join(parsed.tokens[x:region.end]), x, region.end, parsed.tokens[head].lower(),
+                    region.first.confidence)
+
+
+def _head_at(arg: Argument, parsed: ParsedInstruction) -> int:
+    """The position of an argument's head word in its span (its last word when the head is not in it)."""
+    span = [t.lower() for t in parsed.tokens[arg.start:arg.end]]
+    lemmas = [l.lower() for l in parsed.lemmas[arg.start:arg.end]]
+    for row in (span, lemmas):
+        if arg.head in row:
+            return arg.start + row.index(arg.head)
+    return arg.end - 1
+
+
+def _piece_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, piece: Argument,
+                 parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
+    words, lemmas = _span_words(piece, parsed)
+    yield from argument_facts(k, role, src, piece.text, words, lemmas, piece.head, piece.confidence)
 
 
 def said_facts(parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
@@ -173,6 +266,8 @@ def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_cont
     out: list[clingo.Symbol] = []
     for k, task in enumerate(parsed.tasks):
         out.extend(task_facts(k, task, parsed))
+        if world_context:  # only the world decides where a thing's words end
+            out.extend(cut_facts(k, task, parsed))
     if coreference:  # only pronoun resolution reads them
         out.extend(said_facts(parsed))
     if hints:

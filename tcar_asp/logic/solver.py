@@ -26,7 +26,7 @@ from ..kb.world import World
 from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
 from . import plans
-from .facts import add_facts, fact, instruction_facts
+from .facts import add_facts, fact, instruction_facts, recut_arguments
 from .program import Knowledge, block, knowledge, program, rule_files, statements_for
 from .messages import Speaker, text_of
 
@@ -171,7 +171,11 @@ class Report:
         for k, task in enumerate(self.run.parsed.tasks):
             ents = {s.arguments[1].string: text_of(s.arguments[2])
                     for s in self.base.atoms("entity", 3) if s.arguments[0].number == k}
-            args = list(task.arguments)
+            cuts = {s.arguments[1].string: s.arguments[2].number for s in self.base.atoms("cut_at", 3)
+                    if s.arguments[0].number == k}
+            moved = {s.arguments[1].string: s.arguments[2].number for s in self.base.atoms("moved", 3)
+                     if s.arguments[0].number == k}
+            args = recut_arguments(task, self.run.parsed, cuts, moved) if cuts else list(task.arguments)
             for (hk, role), words in self.run.hints.arguments.items():
                 if hk == k:
                     args = [a for a in args if a.role != role] + [Argument(role, words, source="dialogue")]

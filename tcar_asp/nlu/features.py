@@ -176,6 +176,26 @@ def semantic_head(doc, start: int, end: int) -> int:
     return _down_to_content(span_root(doc, start, end), within).i
 
 
+def phrases(doc) -> list[tuple[int, int, int, str]]:
+    """The prepositional phrases of the sentence: (start, end, semantic head, marker words), in word order.
+
+    A phrase is a preposition's subtree, from the adverb it completes when that
+    comes right before it ("next to the sink": marker "next to").  The rules
+    (world.lp, where a theme's words end) decide with the world whether a
+    phrase after a thing says where the thing is or where it should go.
+    """
+    out = []
+    for t in doc:
+        if t.pos_ != "ADP" or not any(c.i > t.i for c in t.children):
+            continue
+        start = t.left_edge.i
+        if t.head.i == t.i - 1 and t.head.pos_ in ("ADV", "ADJ") and t.dep_ == "prep":
+            start = min(start, t.head.i)
+        end = t.right_edge.i + 1
+        out.append((start, end, semantic_head(doc, t.i, end), " ".join(w.lower_ for w in doc[start:t.i + 1])))
+    return sorted(set(out))
+
+
 def _roots(doc, start: int, end: int) -> list:
     """The tokens of doc[start:end] whose head lies outside it, in word order."""
     return [t for t in doc[start:end] if t.head.i == t.i or not start <= t.head.i < end]

@@ -373,7 +373,7 @@ class Parser:
                               confidence=round(p.confidence, 4), arguments=args,
                               lu_start=p.start, lu_end=p.end, alternatives=p.alternatives))
         parsed = ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
-                                   lemmas=[t.lemma_.lower() for t in doc])
+                                   lemmas=[t.lemma_.lower() for t in doc], phrases=F.phrases(doc))
         return split_lists(parsed, doc, catalogue.conjunctions(),
                            lambda: [(s, e, role) for s, e, role, _ in self.element_spans(doc)])
 
