@@ -37,6 +37,12 @@ companion_word("with").
 % Prepositions that say where a thing goes, never where it is ("take the mug to the kitchen"; world.lp
 % phrase_false/3).
 goal_marker("to"). goal_marker("into"). goal_marker("onto"). goal_marker("towards"). goal_marker("toward").
+% Prepositions that say where a thing is (or, after a theme, may say where it goes): the phrases world.lp
+% tests against the world ("for me", "of the house" are never tested).
+place_marker("on"). place_marker("in"). place_marker("at"). place_marker("near"). place_marker("next to").
+place_marker("close to"). place_marker("beside"). place_marker("by"). place_marker("under").
+place_marker("underneath"). place_marker("below"). place_marker("beneath"). place_marker("above").
+place_marker("over"). place_marker("inside"). place_marker("behind"). place_marker("between").
 
 % Words for the speaker (the world labels the speaker "me" as well).
 speaker_word("me").  speaker_word("i").  speaker_word("myself").

@@ -120,8 +120,11 @@ instead("Motion", goal, source).
 goal(K, "Motion", at_robot(G)) :- value(K, "Motion", goal, G), place(G).
 % "go to the poster": to where it is
 goal(K, "Motion", at_robot(H)) :- value(K, "Motion", goal, G), not place(G), init(hasobject(H, G)).
-% "go forward": a move in that direction
+% "go forward": a move in that direction; also when the direction was taken for the goal ("go back")
 goal(K, "Motion", done(moved, D)) :- value(K, "Motion", direction, D), not value(K, "Motion", goal, _).
+literal_fallback("Motion", goal, direction).
+goal(K, "Motion", done(moved, D)) :- value(K, "Motion", goal, D), literal_word(direction, _, D),
+                                     not value(K, "Motion", direction, _).
 % "move away from the oven": anywhere but there
 goal_not(K, "Motion", at_robot(P)) :- value(K, "Motion", source, P), place(P), not value(K, "Motion", goal, _),
                                       not value(K, "Motion", direction, _).

@@ -14,6 +14,7 @@
 %   cut(K, Role, X, Next, B)     Role's words might end at token X, not B (Next: the role said right after, or "");
 %                                the words before X are Role's from source cut(Role, X), those after role after's
 %   region_phrase(K, Role, S, "marker", "head")   a phrase from token S after Role's head
+%   phrase_part(K, Role, S, "marker", "head")     a phrase inside it
 %   hint_ref(K, Role, E), hint_frame(K, Frame)   what the dialogue settled
 %   option(world_context), option(coreference)   the configuration
 % World facts: kb/fluents/*.rq (isa, label, name, in_room, connected, person_at, init(F)).
@@ -43,20 +44,32 @@ has_role(K, Role) :- hint_ref(K, Role, _).
 % there, so it is brought there) or too early ("take the glass | near the book": it is there, so it
 % is taken).  Each phrase said after the theme's head (region_phrase/5) is tested against the world:
 % true when something the head names is at or beside what the phrase names, never for a goal marker
-% ("to the kitchen").  The theme's words end at the first phrase that is not true, and the rest says
-% where it goes; when every phrase is true, they take in the words the parser gave as that goal.
+% ("to the kitchen").  The theme's words end at the first phrase that is not true (and no true one
+% follows), and the rest says where it goes; when none is left, they take in the words the parser
+% gave as that goal.
 % A phrase naming nothing the world knows is neither.  cut/4 gives every cut but the parser's own.
-cuttable(K, R1, R2) :- recut(F, R1, R2), reading(K, F, _), has_src(K, R1, instruction),
+cuttable(K, R1, R2) :- recut(F, R1, R2), top_reading(K, F), has_src(K, R1, instruction),
                        not has_src(K, R1, dialogue), option(world_context).
+top_reading(K, F) :- reading(K, F, W), W = #max { W2 : reading(K, _, W2) }.
 theme_cand(K, R1, E) :- cuttable(K, R1, _), head(K, R1, instruction, W), label(E, W), isa(E, object).
-phrase_names(K, R1, S, H) :- region_phrase(K, R1, S, _, W), cuttable(K, R1, _), label(H, W).
+% a phrase and the phrases inside it ("near the tv on the table": the tv, and the table)
+part(K, R1, S, M, W) :- region_phrase(K, R1, S, M, W).
+part(K, R1, S, M, W) :- phrase_part(K, R1, S, M, W).
+part_names(K, R1, S, H) :- part(K, R1, S, M, W), place_marker(M), cuttable(K, R1, _), label(H, W).
 beside(E, H) :- theme_cand(_, _, E), located(E, H).
 beside(E, H) :- theme_cand(_, _, E), init(hasobject(P, E)), init(hasobject(P, H)), E != H.
-phrase_true(K, R1, S) :- phrase_names(K, R1, S, H), theme_cand(K, R1, E), beside(E, H),
-                         region_phrase(K, R1, S, M, _), not goal_marker(M).
+% only a phrase that says where something is ("on", "near": language.lp place_marker/1) is tested
+tested(K, R1, S) :- region_phrase(K, R1, S, M, _), place_marker(M), part_names(K, R1, S, _).
+phrase_true(K, R1, S) :- tested(K, R1, S), part_names(K, R1, S, H), theme_cand(K, R1, E), beside(E, H).
 phrase_false(K, R1, S) :- region_phrase(K, R1, S, M, _), cuttable(K, R1, _), goal_marker(M).
-phrase_false(K, R1, S) :- phrase_names(K, R1, S, _), theme_cand(K, R1, _), not phrase_true(K, R1, S).
-first_false(K, R1, X) :- phrase_false(K, R1, _), X = #min { S : phrase_false(K, R1, S) }.
+phrase_false(K, R1, S) :- tested(K, R1, S), theme_cand(K, R1, _), not phrase_true(K, R1, S).
+% what follows a goal never says where the thing is ("take the phone near the tv on the table", the tv
+% being nowhere near the table: still the phone on the table): a phrase not true is the goal's start only
+% when no true phrase comes after it, or when it says where things go ("to")
+goal_start(K, R1, S) :- phrase_false(K, R1, S), not true_after(K, R1, S).
+goal_start(K, R1, S) :- phrase_false(K, R1, S), region_phrase(K, R1, S, M, _), goal_marker(M).
+true_after(K, R1, S) :- phrase_false(K, R1, S), phrase_true(K, R1, S2), S2 > S.
+first_false(K, R1, X) :- goal_start(K, R1, _), X = #min { S : goal_start(K, R1, S) }.
 cut_ok(K, R1, X) :- cut(K, R1, X, "", _), cuttable(K, R1, _).
 cut_ok(K, R1, X) :- cut(K, R1, X, R2, _), cuttable(K, R1, R2).
 cut_at(K, R1, X) :- first_false(K, R1, X), cut_ok(K, R1, X).

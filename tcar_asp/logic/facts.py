@@ -24,7 +24,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: The predicates of the facts this module gives the program (whatever their arity): what
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "confidence",
-                              "hint_ref", "hint_frame", "option", "said", "arg_at", "region_phrase", "cut"})
+                              "hint_ref", "hint_frame", "option", "said", "arg_at", "region_phrase", "phrase_part", "cut"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -170,15 +170,16 @@ def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo.
     where the thing should go, or the region's end may be (the second argument
     said where the thing is).  For each such cut that is not the parser's own:
     cut(K, Role, X, Next, B) (B: the parser's cut) and the words before it (Role, source cut(Role, X))
-    and after it (role ``after``); and region_phrase/5 for the rules to test
-    each phrase against the world (world.lp).  Only syntax here: which roles
+    and after it (role ``after``); and region_phrase/5 (with phrase_part/5 for
+    the phrases inside each) for the rules to test against the world (world.lp).  Only syntax here: which roles
     may be cut, and where, is the rules' to say.
     """
     for region in regions(task, parsed):
         first = region.first
-        for start, _end, h, marker in region.phrases:
-            for w in {parsed.tokens[h].lower(), *(parsed.lemmas[h:h + 1] if parsed.lemmas else [])}:
-                yield fact("region_phrase", k, first.role, start, marker, w.lower())
+        for top in region.phrases:
+            for p in [q for q in parsed.phrases if top[0] <= q[0] and q[1] <= top[1]]:
+                for w in {parsed.tokens[p[2]].lower(), *(parsed.lemmas[p[2]:p[2] + 1] if parsed.lemmas else [])}:
+                    yield fact("region_phrase" if p == top else "phrase_part", k, first.role, top[0], p[3], w.lower())
         for x in sorted({*(p[0] for p in region.phrases), region.end} - {first.end}):
             src = clingo.Function("cut", [clingo.String(first.role), clingo.Number(x)])
             yield fact("cut", k, first.role, x, region.next.role if region.next else "", first.end)

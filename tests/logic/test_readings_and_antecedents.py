@@ -145,3 +145,11 @@ def test_a_person_pronoun_without_antecedent_is_asked_about_not_taken_for_the_sp
     # named before it, the person is the antecedent
     text = I("Alice is tired, give the remote to her.", ("Giving", "give", {"Theme": ("the remote", "remote")}))
     assert solve_checked(text, world).tasks[0].entities["Recipient"] == W + "alice"
+
+
+def test_a_direction_taken_for_the_goal_is_still_a_move_that_way(world):
+    # the parser often reads "go back" with Goal 'back'; no place is called so, but the words are a direction
+    said_as_goal = solve_checked(I("please go back", ("Motion", "go", {"Goal": ("back", "back")})), world)
+    said_as_direction = solve_checked(I("please go back", ("Motion", "go", {"Direction": ("back", "back")})), world)
+    assert said_as_goal.status == "planned", said_as_goal.explanation
+    assert acts(said_as_goal) == acts(said_as_direction) == [("go", "around")]
