@@ -52,23 +52,26 @@ cuttable(K, R1, R2) :- recut(F, R1, R2), top_reading(K, F), has_src(K, R1, instr
                        not has_src(K, R1, dialogue), option(world_context).
 top_reading(K, F) :- reading(K, F, W), W = #max { W2 : reading(K, _, W2) }.
 theme_cand(K, R1, E) :- cuttable(K, R1, _), head(K, R1, instruction, W), label(E, W), isa(E, object).
-% a phrase and the phrases inside it ("near the tv on the table": the tv, and the table)
-part(K, R1, S, M, W) :- region_phrase(K, R1, S, M, W).
-part(K, R1, S, M, W) :- phrase_part(K, R1, S, M, W).
-part_names(K, R1, S, H) :- part(K, R1, S, M, W), place_marker(M), cuttable(K, R1, _), label(H, W).
+phrase_names(K, R1, S, H) :- region_phrase(K, R1, S, M, W), place_marker(M), cuttable(K, R1, _), label(H, W).
+% ... and a place named inside it ("near the bottle on the desk": the desk), not a room (things share rooms)
+part_names(K, R1, S, H) :- phrase_part(K, R1, S, M, W), place_marker(M), tested(K, R1, S), label(H, W),
+                           not isa(H, room).
 beside(E, H) :- theme_cand(_, _, E), located(E, H).
 beside(E, H) :- theme_cand(_, _, E), init(hasobject(P, E)), init(hasobject(P, H)), E != H.
 % only a phrase that says where something is ("on", "near": language.lp place_marker/1) is tested
-tested(K, R1, S) :- region_phrase(K, R1, S, M, _), place_marker(M), part_names(K, R1, S, _).
-phrase_true(K, R1, S) :- tested(K, R1, S), part_names(K, R1, S, H), theme_cand(K, R1, E), beside(E, H).
+tested(K, R1, S) :- phrase_names(K, R1, S, _).
+phrase_true(K, R1, S) :- phrase_names(K, R1, S, H), theme_cand(K, R1, E), beside(E, H).
+phrase_true(K, R1, S) :- part_names(K, R1, S, H), theme_cand(K, R1, E), beside(E, H).
 phrase_false(K, R1, S) :- region_phrase(K, R1, S, M, _), cuttable(K, R1, _), goal_marker(M).
 phrase_false(K, R1, S) :- tested(K, R1, S), theme_cand(K, R1, _), not phrase_true(K, R1, S).
 % what follows a goal never says where the thing is ("take the phone near the tv on the table", the tv
 % being nowhere near the table: still the phone on the table): a phrase not true is the goal's start only
-% when no true phrase comes after it, or when it says where things go ("to")
+% when no phrase after it names the very place the thing is on or beside (a room it shares with the goal
+% is no such evidence: "bring the book on the table in the kitchen"), or when it says where things go ("to")
 goal_start(K, R1, S) :- phrase_false(K, R1, S), not true_after(K, R1, S).
 goal_start(K, R1, S) :- phrase_false(K, R1, S), region_phrase(K, R1, S, M, _), goal_marker(M).
-true_after(K, R1, S) :- phrase_false(K, R1, S), phrase_true(K, R1, S2), S2 > S.
+true_after(K, R1, S) :- phrase_false(K, R1, S), phrase_names(K, R1, S2, H), S2 > S, not isa(H, room),
+                        theme_cand(K, R1, E), beside(E, H).
 first_false(K, R1, X) :- goal_start(K, R1, _), X = #min { S : goal_start(K, R1, S) }.
 cut_ok(K, R1, X) :- cut(K, R1, X, "", _), cuttable(K, R1, _).
 cut_ok(K, R1, X) :- cut(K, R1, X, R2, _), cuttable(K, R1, R2).

@@ -170,8 +170,8 @@ def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo.
     where the thing should go, or the region's end may be (the second argument
     said where the thing is).  For each such cut that is not the parser's own:
     cut(K, Role, X, Next, B) (B: the parser's cut) and the words before it (Role, source cut(Role, X))
-    and after it (role ``after``); and region_phrase/5 (with phrase_part/5 for
-    the phrases inside each) for the rules to test against the world (world.lp).  Only syntax here: which roles
+    and after it (role ``after``); and region_phrase/5 (phrase_part/5 for the
+    phrases inside each) for the rules to test against the world (world.lp).  Only syntax here: which roles
     may be cut, and where, is the rules' to say.
     """
     for region in regions(task, parsed):
