@@ -94,6 +94,11 @@ def _key_of(term: object) -> Key:
 class _Atom:
     sig: Signature
     args: tuple  # (kind, value) per position
+    #: (position, kind, value) of the arguments that are not ``_``: what matching looks at, read once
+    fixed: tuple = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        self.fixed = tuple((i, kind, value) for i, (kind, value) in enumerate(self.args) if kind != _ANY)
 
 
 @dataclass
@@ -525,14 +530,21 @@ class Known:
 
     def rows_with(self, sig: Signature, position: int, value: Key) -> list[int]:
         """The numbers of the rows of ``sig`` with ``value`` at ``position``."""
+        return self.column(sig, position).get(value, [])
+
+    def column(self, sig: Signature, position: int) -> dict[Key, list[int]]:
+        """Per value at ``position``, the numbers of the rows of ``sig`` with it.
+
+        Callers matching many values look the column up once (the lookups are most of the matching).
+        """
         if sig in self.inherited:
-            return self.parent.rows_with(sig, position, value)
+            return self.parent.column(sig, position)
         found = self.index.get((sig, position))
         if found is None:
             found = self.index[(sig, position)] = {}
             for n, row in enumerate(self.rows[sig]):
                 found.setdefault(row[position], []).append(n)
-        return found.get(value, [])
+        return found
 
 
 def terms(symbols: Sequence[clingo.Symbol]) -> list[tuple[str, list]]:
@@ -730,8 +742,9 @@ def _match(body: list[_Atom], facts: tuple, outer: dict[str, set] | None = None)
                 return None
             if atom.sig in tracked:
                 _need(demand, atom.sig, matched)
-        for (kind, value), slot in zip(atom.args, slots):
-            if slot is None or kind == _ANY:
+        for i, kind, value in atom.fixed:
+            slot = slots[i]
+            if slot is None:
                 continue
             if kind == _CONST:
                 if value not in slot:
@@ -757,30 +770,33 @@ def _rows_match(atom: _Atom, known: Known, bound: dict[str, set]) -> list[int] |
     per-position values say as much, cheaper.
     """
     best, best_size = None, _ROWS_CAP + 1
-    for i, (kind, value) in enumerate(atom.args):
+    for i, kind, value in atom.fixed:
         if kind == _CONST:
             wanted = (value,)
         elif kind == _VAR and value in bound and len(bound[value]) <= _ROWS_CAP:
             wanted = bound[value]
         else:
             continue
+        column = known.column(atom.sig, i)
         size = 0
         for w in wanted:
-            size += len(known.rows_with(atom.sig, i, w))
+            size += len(column.get(w, ()))
             if size >= best_size:
                 break
         if size < best_size:
-            best, best_size = (i, wanted), size
+            best, best_size = (column, wanted), size
     if best is None:
         return None
-    position, wanted = best
+    column, wanted = best
     narrowed: dict[str, set] = {}
     matched = []
-    args, rows = atom.args, known.rows[atom.sig]
+    fixed, rows = atom.fixed, known.rows[atom.sig]
     for w in wanted:
-        for n in known.rows_with(atom.sig, position, w):
+        for n in column.get(w, ()):
             here: dict[str, Key] = {}
-            for (kind, value), x in zip(args, rows[n]):
+            row = rows[n]
+            for i, kind, value in fixed:
+                x = row[i]
                 if kind == _CONST:
                     if x != value:
                         break
@@ -808,8 +824,11 @@ def _derive(head: _Atom, bound: dict[str, set], values: dict[Signature, Values])
         if slot is None:
             continue
         if kind == _CONST:
-            new = {value}
-        elif kind == _VAR:
+            if value not in slot:
+                slot.add(value)
+                changed = True
+            continue
+        if kind == _VAR:
             new = bound.get(value)
         else:
             new = None
