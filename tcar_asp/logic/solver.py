@@ -114,9 +114,13 @@ class Run:
     #: Steps grounded per call: a ground call has a fixed cost larger than one step's rules.
     CHUNK = 6
 
-    def plan(self, tasks: list[int]) -> tuple[list[clingo.Symbol], int] | tuple[None, int]:
-        """Plan the action tasks in order; returns the last model and its horizon (or the failed task)."""
-        ctl, t, fixed, model = self.ctl, 0, self.fixed, None
+    def plan(self, tasks: list[int]) -> tuple[dict[tuple[str, int], list[clingo.Symbol]], int] | tuple[None, int]:
+        """Plan the action tasks in order; returns the last model (by signature) and its horizon (or the failed task).
+
+        By signature because each task's plan is read from it already: grouping a model costs a
+        foreign call per symbol, so the last one is not grouped twice.
+        """
+        ctl, t, fixed, model, groups = self.ctl, 0, self.fixed, None, None
         for k in tasks:
             self._select(k, tasks)
             start = t
@@ -130,10 +134,11 @@ class Run:
                 if t - start >= self.options.task_horizon or t >= self.options.horizon:
                     return None, k
                 t += 1
-            acts = plans.occurrences(signatures(model).get(("occurs", 2), []))
+            groups = signatures(model)
+            acts = plans.occurrences(groups.get(("occurs", 2), []))
             fixed += [(fact("occurs", acts[s], s), True) for s in range(start + 1, t + 1)]
             self.segments.append((k, start, t))
-        return model, t
+        return groups, t
 
     def _activate(self, horizon: int) -> None:
         """Ground steps up to ``horizon`` if needed; steps after it do nothing."""
@@ -269,13 +274,12 @@ def untouched(world: Knowledge, base: BaseModel) -> list[plans.Fluent]:
 
 def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
     order = sorted(s.arguments[0].number for s in base.atoms("plan_task", 1))
-    model, last = run.plan(order)
-    if model is None:
+    groups, last = run.plan(order)
+    if groups is None:
         out.status, out.final_state, out.notes = "infeasible", [], out.notes
         frame = run.speaker.frame_name(out.tasks[last].frame)
         out.explanation = run.speaker.render(
             "explanations", "no_plan", [clingo.String(str(run.options.task_horizon)), clingo.String(frame)])
         return
-    groups = signatures(model)
     out.plan = plans.steps(plans.occurrences(groups.get(("occurs", 2), [])), 1, last)
     out.final_state = plans.state_at(groups.get(("state", 2), []), last, run.untouched)
