@@ -54,9 +54,9 @@ def _load(spacy, name: str):
     marker = config.cache_dir() / "spacy" / f"tokenizer-{digest}.default"
     if marker.is_file():
         return nlp
-    built = nlp.tokenizer.to_bytes()
+    built = nlp.tokenizer.to_bytes(exclude=["vocab"])  # the rules and special cases, not the strings seen
     nlp.tokenizer.from_disk(saved)
-    if nlp.tokenizer.to_bytes() == built:
+    if nlp.tokenizer.to_bytes(exclude=["vocab"]) == built:
         try:
             marker.parent.mkdir(parents=True, exist_ok=True)
             write_atomic(marker, b"the saved tokenizer equals the one the pipeline's config builds\n")

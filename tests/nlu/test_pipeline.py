@@ -11,7 +11,8 @@ from tcar_asp.nlu import pipeline
 def test_the_bundled_pipeline_tokenizes_as_when_loaded_whole():
     nlp = pipeline.load_spacy()
     whole = spacy.load(nlp.path, exclude=["ner"])
-    assert nlp.tokenizer.to_bytes() == whole.tokenizer.to_bytes()
+    # the tokenizers' rules and special cases (the vocabulary grows with every text the session reads)
+    assert nlp.tokenizer.to_bytes(exclude=["vocab"]) == whole.tokenizer.to_bytes(exclude=["vocab"])
     text = "Don't put Mr. Smith's mug (the U.K. one) on the table, it's 3.5kg :-)"
     assert [t.text for t in nlp.tokenizer(text)] == [t.text for t in whole.tokenizer(text)]
 
@@ -32,4 +33,4 @@ def test_a_default_saved_tokenizer_is_checked_once(tmp_path, monkeypatch):
     first = pipeline._load(spacy, str(tmp_path / "plain"))
     assert len(list((config.cache_dir() / "spacy").glob("*.default"))) == 1
     again = pipeline._load(spacy, str(tmp_path / "plain"))
-    assert again.tokenizer.to_bytes() == first.tokenizer.to_bytes()
+    assert again.tokenizer.to_bytes(exclude=["vocab"]) == first.tokenizer.to_bytes(exclude=["vocab"])
