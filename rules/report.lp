@@ -143,8 +143,7 @@ entity(K, Role, V) :- chosen(K, F), inferred(K, F, S, V), slot_role(F, S, Role, 
                       P = #min { P2 : slot_role(F, S, _, P2) }.
 
 #show entity/3.
-% where the world moved the end of a theme's words (world.lp cut_at/3), and which role took the rest
-moved(K, R2, X) :- use(K, R2, cut(_, X), after).
+% where the world moved the end of a theme's words, and which role took the rest (world.lp cut_at/3, moved/3)
 #show cut_at/3.
 #show moved/3.
 #show status/1.

@@ -80,8 +80,8 @@ cut_at(K, R1, X) :- first_false(K, R1, X), cut_ok(K, R1, X).
 % reading that takes the theme but has no slot for that goal ("take": Taking)
 cut_at(K, R1, X) :- cut_ok(K, R1, X), not first_false(K, R1, _), not has_src(K, after, cut(R1, X)),
                     cut(K, R1, X, R2, B), R2 != "", phrase_true(K, R1, B), merge_reading(K, R1, R2).
-merge_reading(K, R1, R2) :- cuttable(K, R1, R2), reading(K, F, _), recut(F, R1, R2),
-                            #count { S : slot_role(F, S, R2, _) } = 0.
+merge_reading(K, R1, R2) :- cuttable(K, R1, R2), reading(K, F, _), recut(F, R1, R2), not takes_role(F, R2).
+takes_role(F, Role) :- slot_role(F, _, Role, _).
 recut_role(K, R1) :- cut_at(K, R1, _).
 recut_role(K, R2) :- cut_at(K, R1, X), cut(K, R1, X, R2, _), R2 != "".
 use(K, R1, cut(R1, X), R1) :- cut_at(K, R1, X).
@@ -89,9 +89,10 @@ use(K, R2, cut(R1, X), after) :- cut_at(K, R1, X), cuttable(K, R1, R2), has_src(
                                  not has_src(K, R2, dialogue).
 % the parser's goal taken into the theme: its reading no longer has the goal it was chosen for
 merged(K) :- cut_at(K, R1, X), not has_src(K, after, cut(R1, X)).
-% words said for a role no slot of a reading takes, once the world moved them there: not that reading
-cut_role(K, R2) :- use(K, R2, cut(_, _), after).
-error(K, F, unplaced(R2)) :- cut_role(K, R2), rd(K, F), #count { S : slot_role(F, S, R2, _) } = 0.
+% the role the words after a cut at X became (report.lp shows it); words said for a role no slot of a
+% reading takes, once the world moved them there: not that reading
+moved(K, R2, X) :- use(K, R2, cut(_, X), after).
+error(K, F, unplaced(R2)) :- moved(K, R2, _), rd(K, F), not takes_role(F, R2).
 
 fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role),
                         P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2) }.

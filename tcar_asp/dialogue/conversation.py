@@ -20,6 +20,7 @@ next instruction starts from there.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import os
 from typing import Callable, Protocol, Sequence
 
@@ -139,13 +140,13 @@ def understanding_for(parser: ParserLike, parsed: ParsedInstruction, ranker: Tas
     ``world`` says which words name a person (the default world's when None), evidence for T'.
     """
     text = parsed.text.strip()
+    doc = functools.cache(lambda: _analysis(text))  # analysed once, when the first evidence needs it
 
     def roles():
-        return evidence.role_distributions(parser, text, _analysis(text), persons=evidence.Persons.of(world))
+        return evidence.role_distributions(parser, text, doc(), persons=evidence.Persons.of(world))
 
     def verb_frames():
-        doc = _analysis(text)
-        return evidence.frames_at(parser, text, _first_verb(doc), doc)
+        return evidence.frames_at(parser, text, _first_verb(doc()), doc())
 
     return TaskUnderstanding(parsed, (lambda: parser.argument_types(parsed.text)) if text else [],
                              ranker or default_ranker(),

@@ -24,7 +24,8 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: The predicates of the facts this module gives the program (whatever their arity): what
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "confidence",
-                              "hint_ref", "hint_frame", "option", "said", "arg_at", "region_phrase", "phrase_part", "cut"})
+                              "hint_ref", "hint_frame", "option", "said", "arg_at",
+                              "region_phrase", "phrase_part", "cut"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -133,9 +134,8 @@ def task_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo
     for w in words_of(lu):
         yield fact("lu_word", k, w)
     for arg in task.arguments:
-        words, lemmas = _span_words(arg, parsed)
         src = DIALOGUE if arg.source == "dialogue" else INSTRUCTION
-        yield from argument_facts(k, arg.role, src, arg.text, words, lemmas, arg.head, arg.confidence)
+        yield from _span_facts(k, arg.role, src, arg, parsed)
         if arg.source == "instruction" and 0 <= arg.start < arg.end:
             yield fact("arg_at", k, arg.role, arg.start)
 
@@ -152,8 +152,8 @@ class Region:
 
 
 def regions(task: Task, parsed: ParsedInstruction) -> Iterator[Region]:
-    said = sorted((a for a in task.arguments if a.source == "instruction" and 0 <= a.start < a.end <= len(parsed.tokens)),
-                  key=lambda a: a.start)
+    said = sorted((a for a in task.arguments
+                   if a.source == "instruction" and 0 <= a.start < a.end <= len(parsed.tokens)), key=lambda a: a.start)
     for i, first in enumerate(said):
         head = _head_at(first, parsed)
         nxt = said[i + 1] if i + 1 < len(said) and said[i + 1].start == first.end else None
@@ -183,9 +183,9 @@ def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo.
         for x in sorted({*(p[0] for p in region.phrases), region.end} - {first.end}):
             src = clingo.Function("cut", [clingo.String(first.role), clingo.Number(x)])
             yield fact("cut", k, first.role, x, region.next.role if region.next else "", first.end)
-            yield from _piece_facts(k, first.role, src, _piece(first, x, parsed), parsed)
+            yield from _span_facts(k, first.role, src, _piece(first, x, parsed), parsed)
             if x < region.end:
-                yield from _piece_facts(k, AFTER, src, _after(region, x, parsed), parsed)
+                yield from _span_facts(k, AFTER, src, _after(region, x, parsed), parsed)
 
 
 def recut_arguments(task: Task, parsed: ParsedInstruction, cuts: dict[str, int],
@@ -224,10 +224,11 @@ def _head_at(arg: Argument, parsed: ParsedInstruction) -> int:
     return arg.end - 1
 
 
-def _piece_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, piece: Argument,
-                 parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
-    words, lemmas = _span_words(piece, parsed)
-    yield from argument_facts(k, role, src, piece.text, words, lemmas, piece.head, piece.confidence)
+def _span_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, arg: Argument,
+                parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
+    """argument_facts of an argument's own words (a task's, or a piece of one cut by the rules) as ``role``."""
+    words, lemmas = _span_words(arg, parsed)
+    yield from argument_facts(k, role, src, arg.text, words, lemmas, arg.head, arg.confidence)
 
 
 def said_facts(parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:

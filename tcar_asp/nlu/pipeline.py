@@ -47,7 +47,7 @@ def _load(spacy, name: str):
     result is remembered in the cache, so a custom tokenizer is always read.
     """
     nlp = spacy.load(name, exclude=[*_UNUSED_COMPONENTS, "tokenizer"])
-    saved = Path(nlp.path or "") / "tokenizer" if nlp.path else None
+    saved = Path(nlp.path) / "tokenizer" if nlp.path else None
     if saved is None or not saved.is_file():
         return nlp
     digest = hashlib.sha256(saved.read_bytes() + spacy.__version__.encode()).hexdigest()[:20]
