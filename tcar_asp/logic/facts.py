@@ -18,6 +18,7 @@ import clingo
 from ..kb.fluents import symbol_builder
 from ..outcome import Hints
 from ..tasks import Argument, ParsedInstruction, Task
+from .prune import key as prune_key
 
 _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 
@@ -35,6 +36,10 @@ INSTRUCTION = clingo.Function("instruction")
 DIALOGUE = clingo.Function("dialogue")
 #: The role of the words after a cut (world.lp names it by the reading's templates.lp recut/3).
 AFTER = clingo.Function("after")
+
+
+#: A fact before it is a symbol: its predicate's name, then its arguments (``str`` a quoted string).
+Spec = tuple
 
 
 def fact(name: str, *args: clingo.Symbol | str | int) -> clingo.Symbol:
@@ -103,7 +108,7 @@ def _span_words(arg: Argument, parsed: ParsedInstruction) -> tuple[list[str], li
 
 
 def argument_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, text: str, words: list[str],
-                   lemmas: list[str], head: str, confidence: float) -> Iterator[clingo.Symbol]:
+                   lemmas: list[str], head: str, confidence: float) -> Iterator[Spec]:
     """words/4, head/4, ngram/6 and confidence/3 facts of one argument."""
     head = head.lower().strip()
     heads = {head} if head else ({words[-1]} if words else set())
@@ -111,33 +116,33 @@ def argument_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, text: 
         heads.add(lemmas[words.index(head)])
     elif head and lemmas and head in lemmas:
         heads.add(words[lemmas.index(head)])
-    yield fact("words", k, role, src, " ".join(text.lower().split()))
+    yield ("words", k, role, src, " ".join(text.lower().split()))
     for h in sorted(heads):
-        yield fact("head", k, role, src, h)
+        yield ("head", k, role, src, h)
     grams = set(ngrams(words, heads if head else set()))
     if lemmas and lemmas != words:
         grams |= set(ngrams(lemmas, heads if head else set()))
     for gram, n, has_head in sorted(grams):
-        yield fact("ngram", k, role, src, gram, n, has_head)
-    yield fact("confidence", k, role, permille(confidence))
+        yield ("ngram", k, role, src, gram, n, has_head)
+    yield ("confidence", k, role, permille(confidence))
 
 
-def task_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
-    yield fact("task", k)
+def task_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[Spec]:
+    yield ("task", k)
     readings: dict[str, float] = {task.frame: task.confidence}
     for frame, p in task.alternatives:
         readings[frame] = max(p, readings.get(frame, 0.0))
     for frame, p in readings.items():
-        yield fact("reading", k, frame, permille(p))
+        yield ("reading", k, frame, permille(p))
     lu = " ".join(task.lexical_unit.lower().split())
-    yield fact("lu", k, lu)
+    yield ("lu", k, lu)
     for w in words_of(lu):
-        yield fact("lu_word", k, w)
+        yield ("lu_word", k, w)
     for arg in task.arguments:
         src = DIALOGUE if arg.source == "dialogue" else INSTRUCTION
         yield from _span_facts(k, arg.role, src, arg, parsed)
         if arg.source == "instruction" and 0 <= arg.start < arg.end:
-            yield fact("arg_at", k, arg.role, arg.start)
+            yield ("arg_at", k, arg.role, arg.start)
 
 
 @dataclass(frozen=True)
@@ -163,7 +168,7 @@ def regions(task: Task, parsed: ParsedInstruction) -> Iterator[Region]:
         yield Region(first, nxt, end, top)
 
 
-def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
+def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[Spec]:
     """Where each argument's words might end instead: at a prepositional phrase after its head.
 
     In each region, each of its phrases may be the first of the words that say
@@ -179,10 +184,10 @@ def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[clingo.
         for top in region.phrases:
             for p in [q for q in parsed.phrases if top[0] <= q[0] and q[1] <= top[1]]:
                 for w in {parsed.tokens[p[2]].lower(), *(parsed.lemmas[p[2]:p[2] + 1] if parsed.lemmas else [])}:
-                    yield fact("region_phrase" if p == top else "phrase_part", k, first.role, top[0], p[3], w.lower())
+                    yield ("region_phrase" if p == top else "phrase_part", k, first.role, top[0], p[3], w.lower())
         for x in sorted({*(p[0] for p in region.phrases), region.end} - {first.end}):
             src = clingo.Function("cut", [clingo.String(first.role), clingo.Number(x)])
-            yield fact("cut", k, first.role, x, region.next.role if region.next else "", first.end)
+            yield ("cut", k, first.role, x, region.next.role if region.next else "", first.end)
             yield from _span_facts(k, first.role, src, _piece(first, x, parsed), parsed)
             if x < region.end:
                 yield from _span_facts(k, AFTER, src, _after(region, x, parsed), parsed)
@@ -225,13 +230,13 @@ def _head_at(arg: Argument, parsed: ParsedInstruction) -> int:
 
 
 def _span_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, arg: Argument,
-                parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
+                parsed: ParsedInstruction) -> Iterator[Spec]:
     """argument_facts of an argument's own words (a task's, or a piece of one cut by the rules) as ``role``."""
     words, lemmas = _span_words(arg, parsed)
     yield from argument_facts(k, role, src, arg.text, words, lemmas, arg.head, arg.confidence)
 
 
-def said_facts(parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
+def said_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
     """said(P, N, "w..") for the instruction's word and lemma n-grams: the antecedents a pronoun
     may take beyond the tasks' arguments ("i lost my ring ... can you search for it")."""
     rows = [[t.lower() for t in parsed.tokens]]
@@ -243,29 +248,63 @@ def said_facts(parsed: ParsedInstruction) -> Iterator[clingo.Symbol]:
             for n in range(1, min(SAID_MAX, len(row) - i) + 1):
                 grams.update((i, n, spelling) for spelling in spellings(row[i:i + n]))
     for i, n, gram in sorted(grams):
-        yield fact("said", i, n, gram)
+        yield ("said", i, n, gram)
 
 
-def hint_facts(hints: Hints) -> Iterator[clingo.Symbol]:
+def hint_facts(hints: Hints) -> Iterator[Spec]:
     for (k, role), text in sorted(hints.arguments.items()):
         yield from argument_facts(k, role, DIALOGUE, text, words_of(text), [], "", 1.0)
     for (k, role), iri in sorted(hints.referents.items()):
-        yield fact("hint_ref", k, role, iri)
+        yield ("hint_ref", k, role, iri)
     for k, frame in sorted(hints.frames.items()):
-        yield fact("hint_frame", k, frame)
+        yield ("hint_frame", k, frame)
 
 
-def option_facts(world_context: bool, coreference: bool) -> Iterator[clingo.Symbol]:
+def option_facts(world_context: bool, coreference: bool) -> Iterator[Spec]:
     if world_context:
-        yield fact("option", clingo.Function("world_context"))
+        yield ("option", clingo.Function("world_context"))
     if coreference:
-        yield fact("option", clingo.Function("coreference"))
+        yield ("option", clingo.Function("coreference"))
+
+
+class FactSet:
+    """An instruction's facts twice, made from the same values: as clingo symbols (for the
+    Control) and as the rows prune.py reads (which it would otherwise parse back from the
+    symbols' text, a tenth of a solve)."""
+
+    def __init__(self, specs: Iterable[Spec] = ()):
+        self.symbols: list[clingo.Symbol] = []
+        self.rows: list[tuple[str, tuple]] = []
+        self._keys: dict[int, tuple[clingo.Symbol, object]] = {}
+        self.extend(specs)
+
+    def extend(self, specs: Iterable[Spec]) -> None:
+        build, keys = symbol_builder(), self._keys
+        for spec in specs:
+            args = spec[1:]
+            self.symbols.append(build.function(spec[0], [_term(a, build) for a in args]))
+            row = []
+            for a in args:
+                if type(a) is str or type(a) is int:
+                    row.append(a)
+                    continue
+                known = keys.get(id(a))  # the same few symbols recur (instruction, a cut's source)
+                if known is None or known[0] is not a:
+                    known = keys[id(a)] = (a, prune_key(a))
+                row.append(known[1])
+            self.rows.append((spec[0], tuple(row)))
+
+    def __iter__(self) -> Iterator[clingo.Symbol]:
+        return iter(self.symbols)
+
+    def __len__(self) -> int:
+        return len(self.symbols)
 
 
 def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_context: bool = True,
-                      coreference: bool = True) -> list[clingo.Symbol]:
+                      coreference: bool = True) -> FactSet:
     """All facts describing one instruction, its hints and the configuration."""
-    out: list[clingo.Symbol] = []
+    out = FactSet()
     for k, task in enumerate(parsed.tasks):
         out.extend(task_facts(k, task, parsed))
         if world_context:  # only the world decides where a thing's words end

@@ -39,7 +39,7 @@ from ..errors import ConfigError, TcarError
 from ..kb.fluents import world_facts, world_individuals
 from ..kb.world import World
 from . import plans, prune, relevance
-from .facts import INPUT_PREDICATES
+from .facts import INPUT_PREDICATES, FactSet
 
 Signature = tuple[str, int]
 
@@ -166,14 +166,14 @@ def _mentioned(statement: ast.AST) -> frozenset[Signature]:
     return frozenset(found | {_ANY_PREDICATE}) if opaque else frozenset(found)
 
 
-def statements_for(prog: Program, world: "Knowledge", facts: Sequence[clingo.Symbol]) -> tuple[list, "Facts"]:
+def statements_for(prog: Program, world: "Knowledge", facts: FactSet) -> tuple[list, "Facts"]:
     """The dynamic statements an instruction's Control needs, and the world's facts they may use.
 
     The world's facts are first narrowed to the individuals the instruction can concern
     (relevance.py); of those, the rules that cannot fire are left out, and the facts
     no rule left can match.
     """
-    given = prune.Known.of(facts)
+    given = prune.Known.of_rows(facts.rows)
     rows = world.relevant_rows(given)
     if prog.analysis is None:
         return prog.dynamic, world.facts.select(rows)

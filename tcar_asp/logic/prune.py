@@ -500,11 +500,16 @@ class Known:
     @classmethod
     def of_terms(cls, parsed: list[tuple[str, list]]) -> "Known":
         """From facts already read by :func:`terms` (a world's are read once for this and its index)."""
+        return cls.of_rows((name, tuple(_key_of(a) for a in args)) for name, args in parsed)
+
+    @classmethod
+    def of_rows(cls, rows: Iterable[tuple[str, Row]]) -> "Known":
+        """From facts given as (name, the keys of their arguments)."""
         known = cls()
-        for name, args in parsed:
-            known.rows.setdefault((name, len(args)), []).append(tuple(_key_of(a) for a in args))
-        for sig, rows in known.rows.items():
-            known.values[sig] = [set(col) for col in zip(*rows)] if sig[1] else []
+        for name, keys in rows:
+            known.rows.setdefault((name, len(keys)), []).append(keys)
+        for sig, found in known.rows.items():
+            known.values[sig] = [set(col) for col in zip(*found)] if sig[1] else []
         return known
 
     def subset(self, rows: dict[Signature, list[int]]) -> "Known":

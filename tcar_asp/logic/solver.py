@@ -86,7 +86,7 @@ class Run:
             self.world_facts: Knowledge = knowledge(world, prog)
             facts = instruction_facts(parsed, hints, options.use_world_context, options.resolve_pronouns)
             # individuals whose facts the rules asked for (``expand/1``), as facts naming them: relevance seeds
-            facts += [fact("expanded", clingo.String(iri)) for iri in around]
+            facts.extend(("expanded", iri) for iri in around)
             statements, used = statements_for(prog, self.world_facts, facts)
             with ast.ProgramBuilder(self.ctl) as builder:
                 for statement in statements:
