@@ -24,7 +24,12 @@ the machine load from ``os.getloadavg()`` is printed beside each part):
   fixed cost: planner process start, translator, search start-up);
 - compound: five tasks in one instruction (hand-built parse), median of
   --repeat solves; each task's plan length compared with an optimal planner
-  (pyperplan's optimal search through unified-planning) on the exported problems.
+  (pyperplan's optimal search through unified-planning) on the exported problems;
+- machine speed, before and after each part: a fixed pure-Python loop (2 million
+  additions, median of 3) and a reference solve ("Bring me the coke" on the
+  bundled world, hand-built parse, median of 15).  This machine's speed has
+  swung twofold within minutes; a latency is only comparable with another
+  measured at a similar speed, so each part's numbers sit beside these two.
 """
 
 from __future__ import annotations
@@ -92,6 +97,19 @@ class Report:
     def __call__(self, line: str = "") -> None:
         print(line, flush=True)
         self.lines.append(line)
+
+
+def speed(out: "Report", when: str) -> None:
+    """The machine's speed now: an interpreter loop and a reference solve (see the protocol)."""
+    def loop() -> int:
+        total = 0
+        for i in range(2_000_000):
+            total += i
+        return total
+    py, _ = timed(loop, 3)
+    world = load_world(EXAMPLE_WORLD)
+    ref, _ = timed(lambda: solve(COKE, world), 15)
+    out(f"\n_Machine speed {when}: Python loop {ms(py)} ms, reference solve {ms(ref)} ms ({load()})._")
 
 
 # ---- parts ----
@@ -247,11 +265,14 @@ def main() -> int:
     out = Report()
     out(f"Run {datetime.datetime.now().isoformat(timespec='minutes')} on {platform.node()}, "
         f"{os.cpu_count()} CPUs, Python {platform.python_version()}, {load()}.")
+    speed(out, "at the start")
     if not args.skip_huric:
         huric(out, args.limit)
+        speed(out, "after the HuRIC part")
     cold(out, args.cold)
     sizes(out, [int(s) for s in args.sizes.split(",")], args.repeat, not args.skip_fd)
     compound(out, args.repeat, not args.skip_fd)
+    speed(out, "at the end")
     if args.markdown:
         args.markdown.write_text("\n".join(out.lines) + "\n", encoding="utf-8")
     return 0
