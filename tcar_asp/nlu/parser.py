@@ -229,6 +229,8 @@ class Parser:
         spans = _unlabelled_spans(self.task_tagger.tags(base))
         labels = _frame_labels(self.task_tagger.labels)
         lemmas = [b["lemma"] for b in base]
+        if not spans:
+            spans = _lexicon_span(base, marginals)
         out = []
         for start, end in spans:
             detected = _detected(marginals, start, end)
@@ -492,6 +494,25 @@ def _trimmed(doc, spans):
         if s < e:
             out.append((s, e, label))
     return out
+
+
+def _lexicon_span(base: Sequence[dict], marginals) -> list[tuple[int, int]]:
+    """For a sentence the task tagger found no task in, the verb most likely to evoke one among the
+    catalogue's lexical units ([] if it has none).
+
+    A command ("turn left", "veer to the left") whose construction is rare in the corpus can
+    be tagged all outside, and the robot would answer that it did not understand; the
+    catalogue says the verb evokes a frame, and the tagger's marginals say which verb and
+    how sure it is (the task keeps that low confidence, so the rules may still prefer
+    asking or refusing).
+    """
+    found = []
+    for i, marks in enumerate(F.lexicon_matches([b["lemma"] for b in base])):
+        if base[i]["pos"] != "VERB" or not any(m == "B" for m, _f in marks):
+            continue
+        n = max(len(unit) for unit in F.lexicon() if tuple(b["lemma"] for b in base[i:i + len(unit)]) == unit)
+        found.append((_detected(marginals, i, i + 1), i, i + n))
+    return [max(found)[1:]] if found else []
 
 
 def _unlabelled_spans(tags: Sequence[str]) -> list[tuple[int, int]]:

@@ -144,3 +144,25 @@ def test_argument_evidence_moves_mass_only_among_the_offered_frames(parser):
         assert set(after) == set(before) and math.isclose(sum(after.values()), 1.0, rel_tol=1e-6)
         assert math.isclose(sum(after[f] for f in offered), sum(before[f] for f in offered), rel_tol=1e-6)
         assert all(after[f] == q for f, q in before.items() if f not in offered)
+
+
+def test_an_untagged_command_falls_back_on_the_catalogue_verb_the_tagger_likes_best():
+    """When the tagger leaves every token outside, a catalogue verb becomes the task's span."""
+    from tcar_asp.nlu.parser import _lexicon_span
+
+    def token(lemma, pos):
+        return {"lemma": lemma, "pos": pos}
+
+    def outside(p_in):
+        return {"O": 1 - p_in, "B-X": p_in}
+    base = [token("please", "INTJ"), token("let", "VERB"), token("go", "VERB"), token("of", "ADP"), token("it", "PRON")]
+    assert _lexicon_span(base, [outside(0.0), outside(0.2), outside(0.1), outside(0), outside(0)]) == [(1, 3)]
+    assert _lexicon_span(base, [outside(0.0), outside(0.1), outside(0.3), outside(0), outside(0)]) == [(2, 3)]
+    # "be" is a catalogue unit, but only as an auxiliary here: a statement is not a command
+    assert _lexicon_span([token("kitchen", "NOUN"), token("be", "AUX"), token("nice", "ADJ")], [outside(0.1)] * 3) == []
+
+
+def test_a_rare_command_the_tagger_misses_still_gets_a_task(parser):
+    parsed = parser.parse("please rotate a bit")
+    assert [t.frame for t in parsed.tasks] == ["Change_direction"] and parsed.tasks[0].lexical_unit == "rotate"
+    assert parser.parse("the kitchen is nice").tasks == [] and parser.parse("thank you").tasks == []
