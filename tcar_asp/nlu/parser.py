@@ -136,6 +136,9 @@ class Parser:
     info: dict = field(default_factory=dict)
     type_boundary_classifier: Classifier | None = None  # one argument type or two, where a verb's phrases meet
     type_stacker: Classifier | None = None  # an argument's role with no frame, also from the task CRF's belief
+    #: the lemmas of the lexical units the task tagger learned from (a verb it never saw evoke a frame is
+    #: the dialogue's to ask about, not the fallback's to guess: see _lexicon_span)
+    units: frozenset[tuple[str, ...]] = frozenset()
 
     # --- training -----------------------------------------------------------------------------
 
@@ -207,9 +210,10 @@ class Parser:
         info = {"commands": len(commands), "c": {"task_type": [task_tagger.c1, task_tagger.c2],
                                                  "argument": [argument_tagger.c1, argument_tagger.c2],
                                                  "argument_type": [type_tagger.c1, type_tagger.c2]}}
+        units = frozenset(tuple(b["lemma"] for b in base[f.start:f.end]) for base, g in zip(bases, golds) for f in g)
         return cls(task_tagger, frame_classifier, argument_tagger, role_classifier, type_tagger,
                    type_classifier, {k: frozenset(v) for k, v in roles.items()}, info=info,
-                   type_boundary_classifier=type_boundaries, type_stacker=type_stacker)
+                   type_boundary_classifier=type_boundaries, type_stacker=type_stacker, units=units)
 
     @classmethod
     def load(cls, progress: bool = True) -> "Parser":
@@ -230,7 +234,7 @@ class Parser:
         labels = _frame_labels(self.task_tagger.labels)
         lemmas = [b["lemma"] for b in base]
         if not spans:
-            spans = _lexicon_span(base, marginals)
+            spans = _lexicon_span(base, marginals, self.units)
         out = []
         for start, end in spans:
             detected = _detected(marginals, start, end)
@@ -496,22 +500,25 @@ def _trimmed(doc, spans):
     return out
 
 
-def _lexicon_span(base: Sequence[dict], marginals) -> list[tuple[int, int]]:
+def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str, ...]]) -> list[tuple[int, int]]:
     """For a sentence the task tagger found no task in, the verb most likely to evoke one among the
-    catalogue's lexical units ([] if it has none).
+    catalogue's lexical units that the tagger learned from ([] if it has none).
 
     A command ("turn left", "veer to the left") whose construction is rare in the corpus can
     be tagged all outside, and the robot would answer that it did not understand; the
     catalogue says the verb evokes a frame, and the tagger's marginals say which verb and
-    how sure it is (the task keeps that low confidence, so the rules may still prefer
-    asking or refusing).
+    how sure it is (the task keeps that low confidence, so the dialogue may still ask what
+    kind of task it is).  A verb the tagger never saw evoke a frame is left to the
+    dialogue's questions about novel verbs: its marginals say nothing about its frame.
     """
+    lemmas = [b["lemma"] for b in base]
     found = []
-    for i, marks in enumerate(F.lexicon_matches([b["lemma"] for b in base])):
+    for i, marks in enumerate(F.lexicon_matches(lemmas)):
         if base[i]["pos"] != "VERB" or not any(m == "B" for m, _f in marks):
             continue
-        n = max(len(unit) for unit in F.lexicon() if tuple(b["lemma"] for b in base[i:i + len(unit)]) == unit)
-        found.append((_detected(marginals, i, i + 1), i, i + n))
+        units = [u for u in F.lexicon() if tuple(lemmas[i:i + len(u)]) == u and u in learned]
+        if units:
+            found.append((_detected(marginals, i, i + 1), i, i + max(map(len, units))))
     return [max(found)[1:]] if found else []
 
 

@@ -147,7 +147,7 @@ def test_argument_evidence_moves_mass_only_among_the_offered_frames(parser):
 
 
 def test_an_untagged_command_falls_back_on_the_catalogue_verb_the_tagger_likes_best():
-    """When the tagger leaves every token outside, a catalogue verb becomes the task's span."""
+    """When the tagger leaves every token outside, a catalogue verb it learned becomes the task's span."""
     from tcar_asp.nlu.parser import _lexicon_span
 
     def token(lemma, pos):
@@ -156,13 +156,18 @@ def test_an_untagged_command_falls_back_on_the_catalogue_verb_the_tagger_likes_b
     def outside(p_in):
         return {"O": 1 - p_in, "B-X": p_in}
     base = [token("please", "INTJ"), token("let", "VERB"), token("go", "VERB"), token("of", "ADP"), token("it", "PRON")]
-    assert _lexicon_span(base, [outside(0.0), outside(0.2), outside(0.1), outside(0), outside(0)]) == [(1, 3)]
-    assert _lexicon_span(base, [outside(0.0), outside(0.1), outside(0.3), outside(0), outside(0)]) == [(2, 3)]
+    learned = frozenset({("let", "go"), ("go",), ("be",)})
+    assert _lexicon_span(base, [outside(0.0), outside(0.2), outside(0.1), outside(0), outside(0)], learned) == [(1, 3)]
+    assert _lexicon_span(base, [outside(0.0), outside(0.1), outside(0.3), outside(0), outside(0)], learned) == [(2, 3)]
+    # a catalogue verb the tagger never learned is the dialogue's to ask about
+    assert _lexicon_span(base, [outside(0.0), outside(0.2), outside(0.1), outside(0), outside(0)],
+                         frozenset({("go",)})) == [(2, 3)]
+    assert _lexicon_span(base, [outside(0.1)] * 5, frozenset()) == []
     # "be" is a catalogue unit, but only as an auxiliary here: a statement is not a command
-    assert _lexicon_span([token("kitchen", "NOUN"), token("be", "AUX"), token("nice", "ADJ")], [outside(0.1)] * 3) == []
+    assert _lexicon_span([token("kitchen", "NOUN"), token("be", "AUX"), token("nice", "ADJ")], [outside(0.1)] * 3,
+                         learned) == []
 
 
-def test_a_rare_command_the_tagger_misses_still_gets_a_task(parser):
-    parsed = parser.parse("please rotate a bit")
-    assert [t.frame for t in parsed.tasks] == ["Change_direction"] and parsed.tasks[0].lexical_unit == "rotate"
+def test_the_parser_knows_the_units_it_learned(parser):
+    assert {("take",), ("bring",), ("turn",)} <= parser.units
     assert parser.parse("the kitchen is nice").tasks == [] and parser.parse("thank you").tasks == []
