@@ -297,9 +297,6 @@ class FactSet:
     def __iter__(self) -> Iterator[clingo.Symbol]:
         return iter(self.symbols)
 
-    def __len__(self) -> int:
-        return len(self.symbols)
-
 
 def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_context: bool = True,
                       coreference: bool = True) -> FactSet:

@@ -513,10 +513,10 @@ def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str,
     """
     lemmas = [b["lemma"] for b in base]
     found = []
-    for i, marks in enumerate(F.lexicon_matches(lemmas)):
-        if base[i]["pos"] != "VERB" or not any(m == "B" for m, _f in marks):
+    for i in range(len(base)):
+        if base[i]["pos"] != "VERB":
             continue
-        units = [u for u in F.lexicon() if tuple(lemmas[i:i + len(u)]) == u and u in learned]
+        units = [u for u in F.lexicon() if u in learned and tuple(lemmas[i:i + len(u)]) == u]
         if units:
             found.append((_detected(marginals, i, i + 1), i, i + max(map(len, units))))
     return [max(found)[1:]] if found else []
