@@ -91,7 +91,7 @@ def build(parsed: ParsedInstruction, world: World, hints: Hints | None = None,
         raise TcarError(f"nothing to export: the instruction is {outcome.status}"
                         + (f" ({outcome.explanation or outcome.question.text})"
                            if outcome.explanation or outcome.question else ""))
-    run.ctl.ground([("pddl", [])])
+    run.ground_later("pddl")
     syms = run.solve(run.fixed) or []
     names = Names()
     facts = [s for s in syms if s.match("pddl_fact", 3)]

@@ -73,6 +73,8 @@ class Program:
     mentions: list[frozenset[Signature]] = field(default_factory=list)
     #: the rules' literals ranging over every world fact matching their constants (relevance.py)
     enumerations: list[relevance.Enumeration] = field(default_factory=list)
+    #: per dynamic statement, the part it belongs to (a ``#program`` directive: the part it opens)
+    parts: list[str] = field(default_factory=list)
 
 
 _PROGRAMS: dict[tuple, Program] = {}
@@ -87,7 +89,8 @@ def program(files: Sequence[Path]) -> Program:
     return _PROGRAMS[stamp]
 
 
-#: the parts whose rules are left out when they cannot fire (``pddl`` is grounded later, by others)
+#: the parts a solve grounds, whose rules are left out when they cannot fire; the others
+#: (``pddl``) are grounded later, by others, into the same Control (:func:`later_part`)
 _PRUNED_PARTS = ("base", "step", "check")
 
 
@@ -151,7 +154,16 @@ def _program(statements: list, stamp: tuple, moved: set[int], preds: frozenset[S
              analysis: prune.Analysis | None) -> Program:
     static = [ast.Program(_LOC, "base", [])] + [statements[i] for i in sorted(moved)]
     dynamic = [st for i, st in enumerate(statements) if i not in moved]
-    return Program(stamp, dynamic, static, preds, analysis)
+    return Program(stamp, dynamic, static, preds, analysis, parts=_parts_of(dynamic))
+
+
+def _parts_of(statements: list) -> list[str]:
+    part, out = "base", []
+    for st in statements:
+        if st.ast_type == ast.ASTType.Program:
+            part = st.name
+        out.append(part)
+    return out
 
 
 #: what a statement with an atom whose predicate cannot be read mentions
@@ -175,11 +187,13 @@ def statements_for(prog: Program, world: "Knowledge", facts: FactSet) -> tuple[l
     """
     given = prune.Known.of_rows(facts.rows)
     rows = world.relevant_rows(given)
+    solved = [part in _PRUNED_PARTS for part in prog.parts]
     if prog.analysis is None:
-        return prog.dynamic, world.facts.select(rows)
+        return [st for st, s in zip(prog.dynamic, solved) if s], world.facts.select(rows)
     known = world.known.subset(rows)
     keep, demand = prune.live(prog.analysis, known.plus(given), world.facts.by_signature,
                               world.facts.by_signature.keys() - given.rows.keys())
+    keep = {i for i in keep if solved[i]}
     for i in keep - prog.analysis.rule_indices:
         for sig in prog.mentions[i]:
             demand[sig] = prune.ALL
@@ -192,6 +206,22 @@ def statements_for(prog: Program, world: "Knowledge", facts: FactSet) -> tuple[l
         if mine:
             chosen[sig] = mine if numbers is None else [mine[n] for n in sorted(numbers) if n < len(mine)]
     return statements, world.facts.select(chosen)
+
+
+def later_part(prog: Program, world: "Knowledge", facts: FactSet, part: str) -> tuple[list, list[clingo.Symbol]]:
+    """A part no solve grounds (:data:`_PRUNED_PARTS`): its statements, whole, and the world's facts
+    they mention among those the instruction can concern, to add to a solved Control and ground."""
+    mine = [i for i, p in enumerate(prog.parts) if p == part]
+    if not mine:
+        raise TcarError(f"internal error: the rules have no part {part!r}")
+    mentioned = set().union(*(prog.mentions[i] for i in mine))
+    rows = world.relevant_rows(prune.Known.of_rows(facts.rows))
+    if _ANY_PREDICATE not in mentioned:
+        rows = {sig: numbers for sig, numbers in rows.items() if sig in mentioned}
+    chosen = world.facts.select(rows)
+    symbols = [clingo.Function(name, list(args.arguments) if arity > 1 else [args])
+               for (name, arity), values in chosen.by_signature.items() for args in values]
+    return [prog.dynamic[i] for i in mine], symbols
 
 
 def _parse(files: Sequence[Path]) -> list:

@@ -125,6 +125,11 @@ class _Rule:
     negated: list[_Atom] = field(default_factory=list)
     #: body comparisons between variables and constants, (operator, left, right)
     tests: list[tuple[int, tuple, tuple]] = field(default_factory=list)
+    #: the predicates of the positive body: a rule with one that has no values cannot fire
+    needs: frozenset = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        self.needs = frozenset(a.sig for a in self.body)
 
 
 class _Atoms(ast.Transformer):
@@ -579,10 +584,12 @@ def live(analysis: Analysis, known: Known, tracked: Iterable[Signature] = (),
     demand: dict[Signature, set[int] | None] = {}
     only_facts = {sig: rows for sig, rows in known.rows.items() if sig not in analysis.derived}
     facts = (known, only_facts, demand, frozenset(tracked) & only_facts.keys(), frozenset(certain) & only_facts.keys())
+    have = known.values.keys()
     for group, users in analysis.groups:
         if users is None:  # not recursive: every body predicate is final, one pass
             for rule in group:
-                _fire(rule, facts, keep)
+                if rule.needs <= have:  # a set test: most rules miss a predicate, no call for them
+                    _fire(rule, facts, keep)
             continue
         queue, queued = list(reversed(group)), set(range(len(group)))
         position = {id(r): i for i, r in enumerate(group)}

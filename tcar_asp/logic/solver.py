@@ -27,7 +27,7 @@ from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
 from . import plans
 from .facts import add_facts, fact, instruction_facts, recut_arguments
-from .program import Knowledge, block, knowledge, program, rule_files, statements_for
+from .program import Knowledge, block, knowledge, later_part, program, rule_files, statements_for
 from .messages import Speaker, text_of
 
 
@@ -82,9 +82,10 @@ class Run:
         self.errors = errors
         self.ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: errors.append(msg))
         try:
-            prog = program(rule_files(options.rules_dirs))
+            self.prog = prog = program(rule_files(options.rules_dirs))
             self.world_facts: Knowledge = knowledge(world, prog)
-            facts = instruction_facts(parsed, hints, options.use_world_context, options.resolve_pronouns)
+            self.facts = facts = instruction_facts(parsed, hints, options.use_world_context,
+                                                   options.resolve_pronouns)
             # individuals whose facts the rules asked for (``expand/1``), as facts naming them: relevance seeds
             facts.extend(("expanded", iri) for iri in around)
             statements, used = statements_for(prog, self.world_facts, facts)
@@ -109,6 +110,15 @@ class Run:
         found: list[list[clingo.Symbol]] = []
         self.ctl.solve(assumptions=list(assumptions), on_model=lambda m: found.append(m.symbols(shown=True)))
         return found[-1] if found else None
+
+    def ground_later(self, part: str) -> None:
+        """Add and ground a part no solve grounds (the PDDL export's ``pddl``), with the world's facts it mentions."""
+        statements, world_facts = later_part(self.prog, self.world_facts, self.facts, part)
+        with ast.ProgramBuilder(self.ctl) as builder:
+            for statement in statements:
+                builder.add(statement)
+        add_facts(self.ctl, world_facts)
+        self.ctl.ground([(part, [])])
 
     # ---- planning ----
     #: Steps grounded per call: a ground call has a fixed cost larger than one step's rules.

@@ -85,3 +85,17 @@ def test_a_negated_fact_or_an_impossible_comparison_leaves_a_rule_out():
     # nothing certain: only the comparisons rule rules out
     keep, _ = prune.live(prune.analyse(statements, ["base"]), prune.Known.of(facts))
     assert {str(s) for i, s in enumerate(statements) if i in keep} >= {"a(X) :- q(X); not known(X)."}
+
+
+def test_a_part_no_solve_grounds_is_left_to_whoever_grounds_it(world):
+    # the PDDL export's part is not in a solve's Control; later_part gives it whole, with its facts
+    parsed, hints = CASES[0]
+    prog = P.program(P.rule_files([]))
+    known = P.knowledge(world, prog)
+    facts = instruction_facts(parsed, hints)
+    kept, _used = P.statements_for(prog, known, facts)
+    pddl = [st for st, part in zip(prog.dynamic, prog.parts) if part == "pddl"]
+    assert pddl and not any(st in kept for st in pddl)
+    statements, world_facts = P.later_part(prog, known, facts, "pddl")
+    assert statements == pddl
+    assert any(s.name == "isa" for s in world_facts)
