@@ -14,6 +14,7 @@
 %   room_last(Frame, Slot)                   a room said with a place in it means the place ("the bathroom sink")
 %   required(Frame, Slot)                    a plan needs Slot: missing -> a question
 %   instead(Frame, Slot, Other)              ... unless Other has a value ("go forward": no goal needed)
+%   lead_in(Frame, Slot)                     ... unless another task follows ("go and take the mug": it leads there)
 %   infer_holder(Frame, Slot, Theme)         Slot is where the world has Theme (world context)
 %   infer_speaker(Frame, Slot)               Slot defaults to the speaker (world context)
 %   infer_held(Frame, Slot)                  Slot defaults to what the robot holds (world context)
@@ -117,6 +118,7 @@ literal("Motion", direction, direction).
 required("Motion", goal).
 instead("Motion", goal, direction).
 instead("Motion", goal, source).
+lead_in("Motion", goal).
 goal(K, "Motion", at_robot(G)) :- value(K, "Motion", goal, G), place(G).
 % "go to the poster": to where it is
 goal(K, "Motion", at_robot(H)) :- value(K, "Motion", goal, G), not place(G), init(hasobject(H, G)).

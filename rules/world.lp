@@ -299,6 +299,8 @@ waived(K, F, S) :- rd(K, F), infer_holder(F, S, _), option(world_context).
 waived(K, F, S) :- queried(K, F, S).
 
 spared(K, F, S) :- rd(K, F), instead(F, S, S2), has_value(K, F, S2).
+% an unsaid lead-in slot: the next task's plan goes where that task needs to be
+spared(K, F, S) :- rd(K, F), lead_in(F, S), absent(K, F, S), task(K + 1).
 missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S), not spared(K, F, S),
                     not ambiguous(K, F, S), not nomatch(K, F, S), not type_error(K, F, S, _).
 

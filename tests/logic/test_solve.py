@@ -253,6 +253,16 @@ def test_turn_and_release(world):
     assert fl("hasobject", "kitchen_table", "mug") in out.final_state
 
 
+def test_a_motion_with_no_goal_leads_into_the_next_task(world):
+    # "go and take the mug": the next task goes where it must; a lone "go" still asks where
+    out = solve_checked(I("Go and take the mug.", ("Motion", "Go", {}), ("Taking", "take", {"Theme": ("the mug", "mug")})),
+                        world)
+    assert out.status == "planned", out.question
+    assert acts(out) == [("move", "kitchen_table"), ("pick", "mug", "kitchen_table")]
+    out = solve(I("Go.", ("Motion", "Go", {})), world)
+    assert out.status == "needs_input" and out.question.role == "Goal"
+
+
 def test_compound_instruction_carries_the_state(world):
     five = I("Turn off the lamp, bring me the book, take the mug, put it on the counter and turn on the tv.",
              ("Change_operational_state", "Turn", {"Operational_state": ("off", "off"), "Device": ("the lamp", "lamp")}),
