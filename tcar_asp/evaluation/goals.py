@@ -46,7 +46,7 @@ def solve_goals(parsed: ParsedInstruction, world: World, hints: Hints | None,
     outcome, run = solve_run(parsed, world, hints, options)
     if outcome.status != "planned":
         return SolvedRun(outcome)
-    run.ctl.ground([("pddl", [])])
+    run.ground_later("pddl")
     syms = run.solve(run.fixed) or []
     goals: dict[int, set[Atom]] = {}
     facts: dict[int, set[Atom]] = {}
