@@ -1,9 +1,10 @@
 % =============================================================================
 % planner.lp -- the goal test of incremental planning (clingo's incmode scheme).
-% The driver plans task by task: it sets current(K) for the task being planned,
-% keeps the plan found for the earlier tasks (as assumptions) and raises the
-% horizon t until the query(t) constraint can be met: each task's plan is the
-% shortest one given the state the earlier tasks' plans led to.
+% The driver plans task by task: it assumes current(K) for the task being planned
+% (and the active/1 steps, query/1 of the horizon: every switch is assumed true or
+% false at each solve), keeps the plan found for the earlier tasks (as assumptions)
+% and raises the horizon t until the query(t) constraint can be met: each task's
+% plan is the shortest one given the state the earlier tasks' plans led to.
 % =============================================================================
 
 #program base.

@@ -47,7 +47,7 @@ def solve_goals(parsed: ParsedInstruction, world: World, hints: Hints | None,
     if outcome.status != "planned":
         return SolvedRun(outcome)
     run.ground_later("pddl")
-    syms = run.solve(run.fixed) or []
+    syms = run.solve(run.settled) or []
     goals: dict[int, set[Atom]] = {}
     facts: dict[int, set[Atom]] = {}
     for s in syms:

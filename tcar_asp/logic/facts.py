@@ -52,15 +52,39 @@ def fact(name: str, *args: clingo.Symbol | str | int) -> clingo.Symbol:
     return build.function(name, [_term(a, build) for a in args])
 
 
+#: strings and numbers made into symbols, by value (clingo keeps every symbol made anyway; the
+#: words of instructions and small numbers recur, and each symbol made costs a foreign call)
+_STRINGS: dict[str, clingo.Symbol] = {}
+_NUMBERS: dict[int, clingo.Symbol] = {}
+_MEMO_LIMIT = 100_000
+
+
 def _term(value: clingo.Symbol | str | int, build=None) -> clingo.Symbol:
-    build = build or symbol_builder()
+    kind = type(value)
+    if kind is str:
+        sym = _STRINGS.get(value)
+        if sym is None:
+            sym = _remember(_STRINGS, value, (build or symbol_builder()).string(value))
+        return sym
+    if kind is int:
+        sym = _NUMBERS.get(value)
+        if sym is None:
+            sym = _remember(_NUMBERS, value, (build or symbol_builder()).number(value))
+        return sym
     if isinstance(value, clingo.Symbol):
         return value
     if isinstance(value, bool):
         raise TypeError("booleans are not ASP terms")
     if isinstance(value, int):
-        return build.number(value)
-    return build.string(value)
+        return (build or symbol_builder()).number(value)
+    return (build or symbol_builder()).string(value)
+
+
+def _remember(memo: dict, value: object, sym: clingo.Symbol) -> clingo.Symbol:
+    if len(memo) >= _MEMO_LIMIT:
+        memo.clear()
+    memo[value] = sym
+    return sym
 
 
 def permille(p: float) -> int:

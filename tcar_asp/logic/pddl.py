@@ -92,7 +92,7 @@ def build(parsed: ParsedInstruction, world: World, hints: Hints | None = None,
                         + (f" ({outcome.explanation or outcome.question.text})"
                            if outcome.explanation or outcome.question else ""))
     run.ground_later("pddl")
-    syms = run.solve(run.fixed) or []
+    syms = run.solve(run.settled) or []
     names = Names()
     facts = [s for s in syms if s.match("pddl_fact", 3)]
     statics = [names.atom(s.arguments[0], s.arguments[1]) for s in syms if s.match("pddl_static", 2)]

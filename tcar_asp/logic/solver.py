@@ -95,6 +95,9 @@ class Run:
                 used.load(self.ctl, builder)
             add_facts(self.ctl, facts)
             self.ctl.ground([("base", []), ("check", block(0, 0))], context=used)
+            #: the driver's switches grounded so far, each with its number (a task or a step)
+            self.switch_atoms: dict[str, list[tuple[clingo.Symbol, int]]] = {name: [] for name in _SWITCHES}
+            self._free_switches()
         except RuntimeError as err:
             detail = self.errors[0].strip().splitlines()[0] if self.errors else str(err)
             raise ConfigError(f"the rules do not load: {detail}") from None
@@ -104,9 +107,21 @@ class Run:
         self.fixed: list[tuple[clingo.Symbol, bool]] = []
         self.grounded = 0
         self.horizon = 0  # active(1..horizon) are true
+        self.current: int | None = None  # the task being planned
         self.untouched: list[plans.Fluent] = []
 
+    def _free_switches(self) -> None:
+        """Make the driver's switches just grounded free atoms: every solve assumes each of them (:meth:`settled`)."""
+        for name, have in self.switch_atoms.items():
+            seen = {sym for sym, _n in have}
+            for atom in self.ctl.symbolic_atoms.by_signature(name, 1):
+                if atom.is_external and atom.symbol not in seen:
+                    self.ctl.assign_external(atom.literal, None)
+                    have.append((atom.symbol, atom.symbol.arguments[0].number))
+
     def solve(self, assumptions: Sequence[tuple[clingo.Symbol, bool]] = ()) -> list[clingo.Symbol] | None:
+        if not assumptions:
+            assumptions = self.settled
         found: list[list[clingo.Symbol]] = []
         self.ctl.solve(assumptions=list(assumptions), on_model=lambda m: found.append(m.symbols(shown=True)))
         return found[-1] if found else None
@@ -130,15 +145,14 @@ class Run:
         By signature because each task's plan is read from it already: grouping a model costs a
         foreign call per symbol, so the last one is not grouped twice.
         """
-        ctl, t, fixed, model, groups = self.ctl, 0, self.fixed, None, None
+        t, fixed, model, groups = 0, self.fixed, None, None
         for k in tasks:
-            self._select(k, tasks)
+            self.current = k
             start = t
             while True:
-                self._activate(t)
-                ctl.assign_external(fact("query", t), True)
-                model = self.solve(fixed)
-                ctl.assign_external(fact("query", t), False)
+                self._ground_to(t)
+                self.horizon = t
+                model = self.solve(self.settled_at(t))
                 if model is not None:
                     break
                 if t - start >= self.options.task_horizon or t >= self.options.horizon:
@@ -150,21 +164,38 @@ class Run:
             self.segments.append((k, start, t))
         return groups, t
 
-    def _activate(self, horizon: int) -> None:
-        """Ground steps up to ``horizon`` if needed; steps after it do nothing."""
+    @property
+    def settled(self) -> list[tuple[clingo.Symbol, bool]]:
+        """The plan so far, the task being planned (``current/1``) and the live steps (``active/1``), as assumptions.
+
+        Assumptions, not assigned externals: assigning an external after a solve costs clingo
+        a program update (about 0.1 ms, a few per solve).  The switches are free atoms
+        (:meth:`_free_switches`), so every solve assumes each of them, true or false.
+        """
+        return self.settled_at(None)
+
+    def settled_at(self, query: int | None) -> list[tuple[clingo.Symbol, bool]]:
+        """:meth:`settled`, with the goal test of step ``query`` on."""
+        on = {"current": self.current, "query": query}
+        out = list(self.fixed)
+        out += [(sym, n <= self.horizon) for sym, n in self.switch_atoms["active"]]
+        for name in ("current", "query"):
+            out += [(sym, n == on[name]) for sym, n in self.switch_atoms[name]]
+        return out
+
+    def _ground_to(self, horizon: int) -> None:
+        """Ground the steps up to ``horizon`` if needed (steps after the horizon do nothing)."""
         while self.grounded < horizon:
             first = self.grounded + 1
             last = min(first + self.CHUNK - 1, self.options.horizon)
             self.ctl.ground([("step", block(first, last)), ("check", block(first, last))])
             self.grounded = last
-        # only the steps whose switch changes (a new block's externals start false)
-        for s in range(min(horizon, self.horizon) + 1, max(horizon, self.horizon) + 1):
-            self.ctl.assign_external(fact("active", s), s <= horizon)
-        self.horizon = horizon
+            self._free_switches()
 
-    def _select(self, k: int, tasks: list[int]) -> None:
-        for j in tasks:
-            self.ctl.assign_external(fact("current", j), j == k)
+
+#: the externals the driver switches (rules/planner.lp, rules/domain.lp): the task being planned,
+#: the steps that may act, the step whose goal test is on
+_SWITCHES = ("current", "active", "query")
 
 
 def _ordered(items: list[clingo.Symbol]) -> list[clingo.Symbol]:
