@@ -123,11 +123,24 @@ class TaskUnderstanding:
         """Below the confidence threshold, or (``verify_new_verbs``) evoked by a verb no training frame has
         ("unlisted": and that the predicted frame's catalogue lexical units do not list either)."""
         if task.confidence < self.threshold:
-            return True
+            return not self._only_telling(task)
         lemmas = self.parsed.lemmas[task.lu_start:task.lu_end] if task.lu_start >= 0 else []
         if self.verify_new_verbs == "off" or not lemmas or not self.ranker.is_new_verb(lemmas):
             return False
         return self.verify_new_verbs == "all" or not listed_unit(task.frame, lemmas)
+
+    def _only_telling(self, task) -> bool:
+        """Whether the readings that carry most of the task's probability (all but less than the
+        threshold) only tell something from the world ("where is my phone?": telling where it is 0.39,
+        whether it is in a category 0.24): a wrong guess among them acts on nothing, it answers
+        another question, so it is not worth a verification first."""
+        spread = dict(task.alternatives)
+        spread[task.frame] = max(task.confidence, spread.get(task.frame, 0.0))
+        known = catalogue.frames()
+        telling = sum(p for frame, p in spread.items()
+                      if frame in known and known[frame].kind == "informational")
+        return known.get(task.frame) is not None and known[task.frame].kind == "informational" \
+            and telling >= 1 - self.threshold
 
     def start(self) -> Move:
         """The first question, or SETTLED when every task is certain enough."""

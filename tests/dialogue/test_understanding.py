@@ -40,6 +40,23 @@ def test_a_confident_task_needs_no_question():
     assert _dialogue(_parsed(confidence=0.95)).start().event == SETTLED
 
 
+def test_an_unsure_reading_that_only_tells_something_is_not_verified():
+    # "where is my phone?": answering from the world acts on nothing, so a wrong guess is cheap
+    words = "where is my phone".split()
+    theme = [Argument("Theme", "my phone", 2, 4)]
+
+    def parsed(alternatives):
+        task = Task("Being_located", "is", 0.39, theme, 1, 2, alternatives=alternatives)
+        return ParsedInstruction("where is my phone", words, [task], lemmas=words)
+
+    def start(p):
+        return TaskUnderstanding(p, theme, default_ranker(), 0.4, phrase=phrase_function(p)).start()
+
+    assert start(parsed([("Being_in_category", 0.24), ("Cotheme", 0.03)])).event == SETTLED
+    # an action reading with real weight is still verified
+    assert start(parsed([("Being_in_category", 0.1), ("Bringing", 0.3)])).event == ASK
+
+
 def test_refusals_walk_down_t_prime_without_repeating():
     u = _dialogue(_parsed(), offer_teaching=False)
     move, asked = u.start(), []
