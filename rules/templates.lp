@@ -99,6 +99,9 @@ assume(K, "Placing", holds(O)) :- value(K, "Placing", theme, O).
 goal(K, "Placing", hasobject(G, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G), surface(G).
 goal_not(K, "Placing", holds(O)) :- value(K, "Placing", theme, O), value(K, "Placing", area, "down"),
                                     not value(K, "Placing", goal, _).
+% ... also when "down" was taken for the goal (no place is called so)
+literal_fallback("Placing", goal, area).
+goal_not(K, "Placing", holds(O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, "down").
 % put by another object: where that object is
 goal(K, "Placing", hasobject(H, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G),
                                        not surface(G), init(hasobject(H, G)), O != G.

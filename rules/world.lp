@@ -348,6 +348,10 @@ close_reading(K, F) :- parser_frame(K, F0), weight(K, F0, W0), weight(K, F, W), 
 best_alternative(K, T) :- ruled_out(K), not kept(K), parser_frame(K, F0), T = #max { T2 : tier(K, F, T2), F != F0 }.
 reread(K, F) :- best_alternative(K, T), T > 0, tier(K, F, T), parser_frame(K, F0), F != F0.
 reread(K, F) :- not kept(K), tier(K, F, 3), close_reading(K, F), not presumed(K, F).
+% the parser's reading is complete only by the default: a complete reading with a third of its
+% weight is as close ("take my wristwatch": Bringing 0.73 / Taking 0.27)
+reread(K, F) :- parser_frame(K, F0), presumed(K, F0), not kept(K), weight(K, F0, W0), tier(K, F, 3),
+                weight(K, F, W), F != F0, 3 * W >= W0, not presumed(K, F).
 % the goal the parser's reading was chosen for was where the thing already is: any complete reading it gave
 reread(K, F) :- merged(K), not kept(K), tier(K, F, 3), reading(K, F, _), parser_frame(K, F0), F != F0,
                 not presumed(K, F).

@@ -80,6 +80,9 @@ def test_a_reading_that_holds_only_by_a_default_gives_way_to_a_close_complete_on
     out = solve_checked(text, world)
     assert out.tasks[0].frame == "Taking" and out.status == "planned"
     assert acts(out)[-1][0] == "pick" and ("holds", (W + "mug",)) in [(n, tuple(a)) for n, a in out.final_state]
+    # a third of the Bringing's weight is enough ("take my wristwatch": Bringing 0.73 / Taking 0.27)
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.72, [("Taking", 0.26)]
+    assert solve_checked(text, world).tasks[0].frame == "Taking"
     # a far less likely Taking does not undo a confident Bringing: the mug is brought to the speaker
     text.tasks[0].confidence, text.tasks[0].alternatives = 0.9, [("Taking", 0.08)]
     out = solve_checked(text, world)
@@ -104,6 +107,10 @@ def test_put_down_lets_go_of_the_theme(world):
     out = solve_checked(text, world)
     assert out.status == "planned" and acts(out)[-1][0] == "put"
     assert not any(name == "holds" for name, _ in out.final_state)
+    # the parser often takes "down" for the goal; no place is called so, the words still say where
+    said_as_goal = I("Take the book and put it down.", ("Taking", "Take", {"Theme": ("the book", "book")}),
+                     ("Placing", "put", {"Theme": ("it", "it"), "Goal": ("down", "down")}))
+    assert acts(solve_checked(said_as_goal, world)) == acts(out)
 
 
 def test_moving_away_from_a_place(world):
