@@ -147,7 +147,7 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins) -> list[Arg
         if i > start:
             spans.append((start, i))
         start = i + 1
-    if len(spans) < 2 or not all(_names_something(doc, s) for s in spans):
+    if len(spans) < 2 or not all(F.names_something(doc, *s) for s in spans):
         return []
     return [_member(arg, doc, words, s) for s in spans]
 
@@ -161,10 +161,6 @@ def _conjuncts(head, within: range) -> set[int]:
                 found.add(child.i)
                 todo.append(child)
     return found
-
-
-def _names_something(doc, span: Span) -> bool:
-    return any(doc[i].pos_ in F.NOMINAL for i in range(*span))
 
 
 def _member(arg: Argument, doc, words: Sequence[str], span: Span) -> Argument:

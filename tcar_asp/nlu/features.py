@@ -21,6 +21,13 @@ Features = dict[str, Any]
 VERBAL = frozenset({"VERB", "AUX"})
 #: Universal POS tags of words that name things (used to find the semantic head of a span).
 NOMINAL = frozenset({"NOUN", "PROPN", "PRON", "NUM"})
+
+
+def names_something(doc, start: int, end: int) -> bool:
+    """Whether the words start..end hold a noun, a name, a pronoun or a number."""
+    return any(doc[i].pos_ in NOMINAL for i in range(start, end))
+
+
 #: Universal POS tags of words that only introduce a phrase ("to" the kitchen, "the" mug).
 FUNCTIONAL = frozenset({"ADP", "SCONJ", "PART", "DET", "AUX", "CCONJ"})
 WINDOW = 2

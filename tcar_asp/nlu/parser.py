@@ -23,6 +23,7 @@ The classifiers are crfsuite models on one-item sequences (maximum entropy).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import Sequence
@@ -37,6 +38,7 @@ from .gold import gold_frames, sentence_elements
 from .pipeline import doc_from_text, docs_from_words
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
                       tune_crf_folds, untuned_folds)
+from .unclaimed import claim_unclaimed
 
 #: Alternatives below this probability are not worth offering to the logic program.
 MIN_ALTERNATIVE = 0.01
@@ -380,8 +382,11 @@ class Parser:
                               lu_start=p.start, lu_end=p.end, alternatives=p.alternatives))
         parsed = ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
                                    lemmas=[t.lemma_.lower() for t in doc], phrases=F.phrases(doc))
+        types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
+        parsed = claim_unclaimed(parsed, doc, self.roles, types,
+                                 lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
         return split_lists(parsed, doc, catalogue.conjunctions(),
-                           lambda: [(s, e, role) for s, e, role, _ in self.element_spans(doc)])
+                           lambda: [(s, e, role) for s, e, role, _ in types()])
 
 
 #: Weight of the boundary classifier against the argument-type tagger when deciding a cut between two phrases.
