@@ -10,6 +10,7 @@
 %   ngram(K, Role, Src, "w..", N, H)  its N-word n-grams, H=1 if they contain the head
 %   confidence(K, Role, W)       the argument's confidence (permille)
 %   arg_at(K, Role, P)           the token position where an argument said in the instruction starts
+%   lu_at(K, P, Q)               the lexical unit's tokens P..Q-1
 %   said(P, N, "w..")            the instruction's N-word n-grams (words and lemmas) from token P
 %   cut(K, Role, X, Next, B)     Role's words might end at token X, not B (Next: the role said right after, or "");
 %                                the words before X are Role's from source cut(Role, X), those after role after's
@@ -136,6 +137,13 @@ given_role(K, Role) :- confidence(K, Role, _).
 marker_at(P, M) :- said(P, 1, M), role_marker(_, _, M).
 marked(K, Role, P + 1, W) :- marker_at(P, M), last_start(P, A), arg_start(K, A), role_marker(F, Role, M),
                              reading(K, F, _), not given_role(K, Role), said(P + 1, 1, W), person_word(W).
+% a literal the parser did not give, said right after the task's own words where no argument starts
+% ("turn left", "go back"): the argument of the first role of the slot it fills
+arg_starts(P) :- arg_at(_, _, P).
+literal_after(K, F, Role, P, W) :- lu_at(K, _, P), said(P, 1, W), not arg_starts(P), reading(K, F, _),
+                                   literal(F, S, Kind), literal_word(Kind, W, _), slot_role(F, S, Role, 1),
+                                   not given_role(K, Role).
+found_role(K, Role, P, W) :- literal_after(K, _, Role, P, W).
 
 % the person so found is an argument of the task, at its position: the companion as the frame element
 % FrameNet names Cotheme (HuRIC: "come with me" has the Cotheme "with me"), which the Cotheme template's

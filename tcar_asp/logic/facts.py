@@ -25,7 +25,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: The predicates of the facts this module gives the program (whatever their arity): what
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "confidence",
-                              "hint_ref", "hint_frame", "option", "said", "arg_at",
+                              "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
                               "region_phrase", "phrase_part", "cut"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
@@ -160,6 +160,8 @@ def task_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[Spec]:
         yield ("reading", k, frame, permille(p))
     lu = " ".join(task.lexical_unit.lower().split())
     yield ("lu", k, lu)
+    if 0 <= task.lu_start < task.lu_end:
+        yield ("lu_at", k, task.lu_start, task.lu_end)
     for w in words_of(lu):
         yield ("lu_word", k, w)
     for arg in task.arguments:

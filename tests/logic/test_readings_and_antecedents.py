@@ -160,3 +160,10 @@ def test_a_direction_taken_for_the_goal_is_still_a_move_that_way(world):
     said_as_direction = solve_checked(I("please go back", ("Motion", "go", {"Direction": ("back", "back")})), world)
     assert said_as_goal.status == "planned", said_as_goal.explanation
     assert acts(said_as_goal) == acts(said_as_direction) == [("go", "around")]
+
+
+def test_a_literal_the_parser_left_out_right_after_the_verb_is_still_its_argument(world):
+    # "turn left" with no Direction (a fold parser's reading): the word after the verb is a direction
+    out = solve_checked(I("turn left", ("Change_direction", "turn", {})), world)
+    said = solve_checked(I("turn left", ("Change_direction", "turn", {"Direction": ("left", "left")})), world)
+    assert out.status == "planned" and acts(out) == acts(said) == [("turn", "left")]
