@@ -24,6 +24,7 @@
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
 %   carried_reading(Frame, Role, Other)      Role naming a carryable thing makes a Frame reading an Other one
 %   accompanied_reading(Frame, Other)        a companion ("come with me") makes a Frame reading an Other one
+%   state_reading(Frame, Role, Other)        Role's words being a state word make a Frame reading an Other one
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
@@ -143,6 +144,8 @@ carried_reading("Motion", "Theme", "Bringing").
 % company: a person said after a companion word ("come with me", language.lp companion_word/1) is a
 % Cotheme, which Motion cannot hold: the reading becomes a Cotheme (world.lp accompanied/3).
 accompanied_reading("Motion", "Cotheme").
+% a state said where a thing would go ("put the tv on") switches it (world.lp switched/3)
+state_reading("Placing", "Goal", "Change_operational_state").
 
 % ---- Arriving(Goal, Path): {} -> at_robot(goal)
 frame_kind("Arriving", action).
@@ -158,6 +161,9 @@ goal(K, "Arriving", at_robot(H)) :- value(K, "Arriving", goal, G), not place(G),
 frame_kind("Change_operational_state", action).
 slot_role("Change_operational_state", device, "Device", 1).
 slot_role("Change_operational_state", state, "Operational_state", 1).
+% ... also read from a placing's words ("put [the tv] [on]": state_reading/3)
+slot_role("Change_operational_state", device, "Theme", 2).
+slot_role("Change_operational_state", state, "Goal", 2).
 slot_ok("Change_operational_state", device, device).
 slot_kind("Change_operational_state", device, (thing; place)).
 literal("Change_operational_state", state, state).

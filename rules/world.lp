@@ -125,6 +125,9 @@ companion(K, P + 1, W) :- companion_at(P), last_start(P, A), arg_start(K, A), sa
                           not inside_arg(K, P).
 accompanied(K, F, F2) :- accompanied_reading(F, F2), reading(K, F, _), companion(K, _, _).
 implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
+switched(K, F, F2) :- state_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), words(K, Role, Src, W),
+                      literal_word(state, W, _).
+implied(K, F2, W - 1) :- switched(K, F, F2), reading(K, F, W).
 implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
 implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).

@@ -167,3 +167,14 @@ def test_a_literal_the_parser_left_out_right_after_the_verb_is_still_its_argumen
     out = solve_checked(I("turn left", ("Change_direction", "turn", {})), world)
     said = solve_checked(I("turn left", ("Change_direction", "turn", {"Direction": ("left", "left")})), world)
     assert out.status == "planned" and acts(out) == acts(said) == [("turn", "left")]
+
+
+def test_a_state_said_where_a_thing_would_go_switches_it(world):
+    # "put the tv on", read as a Placing with Goal 'on': no place is called so, the words say a state
+    text = I("put the tv on", ("Placing", "put", {"Theme": ("the tv", "tv"), "Goal": ("on", "on")}))
+    text.tasks[0].confidence, text.tasks[0].alternatives = 0.92, [("Closure", 0.07)]
+    out = solve_checked(text, world)
+    assert out.tasks[0].frame == "Change_operational_state" and acts(out) == [("move", "tv"), ("switch_on", "tv")]
+    # a place said after "on" is still where it goes
+    mug = I("put the mug on the table", ("Placing", "put", {"Theme": ("the mug", "mug"), "Goal": ("on the table", "table")}))
+    assert solve_checked(mug, world).tasks[0].frame == "Placing"
