@@ -55,6 +55,13 @@ def conjunctions(path: Path | None = None) -> frozenset[str]:
 
 
 @lru_cache(maxsize=4)
+def speaker_subjects(path: Path | None = None) -> frozenset[str]:
+    """The words the speaker is the subject by (the catalogue's ``[speaker]``)."""
+    data = read_toml(path or config.frames_dir() / "catalogue.toml").get("speaker", {})
+    return frozenset(str(w).lower() for w in data.get("subjects", ()))
+
+
+@lru_cache(maxsize=4)
 def questions(path: Path | None = None) -> dict[str, Any]:
     """The question templates, as written in ``frames/questions.toml``."""
     path = path or config.frames_dir() / "questions.toml"

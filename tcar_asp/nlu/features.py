@@ -72,6 +72,28 @@ def unit_extent(lemmas: Sequence[str], start: int, end: int, frame: str) -> tupl
     return best
 
 
+def enclosing_unit(doc, lemmas: Sequence[str], start: int, end: int) -> tuple[frozenset[str], int, int] | None:
+    """The catalogue's longest multi-word unit that holds the span and is one verb with it, with its frames.
+
+    "let go", "go along (with them)": the unit, not its verb alone, says what is meant.  A word
+    the unit adds must belong to the verb: not a modal ("you can find it": the verb is "find"),
+    not a preposition with an object of its own ("go along the corridor": a path).
+    """
+    best = None
+    for unit, frames in lexicon().items():
+        n = len(unit)
+        if n < 2 or (best and n <= best[2] - best[1]):
+            continue
+        for i in range(max(0, end - n), min(start, len(lemmas) - n) + 1):
+            if tuple(lemmas[i:i + n]) != unit:
+                continue
+            added = [doc[j] for j in range(i, i + n) if not start <= j < end]
+            if added and not any(t.tag_ == "MD" or (t.pos_ == "ADP" and any(c.dep_ == "pobj" for c in t.children))
+                                 for t in added):
+                best = (frames, i, i + n)
+    return best
+
+
 def _lemma(tok) -> str:
     return (tok.lemma_ or tok.lower_).lower()
 

@@ -36,6 +36,7 @@ from . import features as F
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .pipeline import doc_from_text, docs_from_words
+from .unasked import drop_unasked
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
                       tune_crf_folds, untuned_folds)
 from .unclaimed import claim_unclaimed
@@ -243,6 +244,7 @@ class Parser:
             crf = _crf_frames(marginals, start, end, labels)
             clf = self.frame_classifier.distribution(F.sentence_features(doc, base, (start, end), spans))
             dist = self._with_argument_evidence(doc, base, (start, end), spans, _mix(crf, clf, self.classifier_weight))
+            dist = _unit_reading(doc, lemmas, start, end, dist)
             ranked = sorted(dist.items(), key=lambda kv: -kv[1])
             name, p = ranked[0]
             alts = [(lab, round(detected * q, 4)) for lab, q in ranked[1:] if q >= MIN_ALTERNATIVE]
@@ -303,11 +305,11 @@ class Parser:
         if not spans:
             return []
         marginals = self.argument_tagger.marginals(x)
-        out = []
-        for s, e, label in spans:
-            role, p = self.role_classifier.best(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
-            out.append((s, e, role, p * span_probability(marginals, s, e, label)))
-        return out
+        dists = [self.role_classifier.distribution(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
+                 for s, e, _ in spans]
+        roles = _distinct_roles(doc, [(s, e) for s, e, _ in spans], dists, catalogue.conjunctions())
+        return [(s, e, role, p * span_probability(marginals, s, e, label))
+                for (s, e, label), (role, p) in zip(spans, roles)]
 
     def element_spans(self, doc) -> list[tuple[int, int, str, float]]:
         """Frame elements of a sentence with no frame given (the argument-type predictor)."""
@@ -382,6 +384,7 @@ class Parser:
                               lu_start=p.start, lu_end=p.end, alternatives=p.alternatives))
         parsed = ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
                                    lemmas=[t.lemma_.lower() for t in doc], phrases=F.phrases(doc))
+        parsed = drop_unasked(parsed, doc, catalogue.speaker_subjects())
         types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
         parsed = claim_unclaimed(parsed, doc, self.roles, types,
                                  lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
@@ -411,6 +414,49 @@ def _verb_frames(marginals, anchor: tuple[int, int], labels: Sequence[str], role
         for key in ("first", "head", "rel", "const.dep|first", "root.dep", "path"):
             f[f"tt.top|{key}"] = f"{top}|{role[key]}"
     return f
+
+
+def _distinct_roles(doc, spans: Sequence[tuple[int, int]], dists: Sequence[dict[str, float]],
+                    conjunctions: frozenset[str]) -> list[tuple[str, float]]:
+    """Each span's role, no role twice in one frame instance unless the spans are members of one list.
+
+    The role of each span is chosen on its own, so two spans may get the same role ("search
+    [the living room] for [my mobile phone]", both Sought_entity; "bring [slowly] the box [near
+    the counter]", both Goal), which HuRIC's annotation almost never has (2 of 763 frames, both
+    lists: "go to the kitchen and then in the bathroom").  The most probable (span, role) pairs are
+    taken first; a role taken by a span not joined to this one by a conjunction is not offered
+    again, so the span gets its next role.  A span left with no role keeps its best one.
+    """
+    def joined(i: int, j: int) -> bool:
+        (a, b), (c, d) = sorted((spans[i], spans[j]))
+        return any(t.lower_ in conjunctions for t in doc[b:c + 1])
+
+    chosen: dict[int, tuple[str, float]] = {}
+    for p, i, role in sorted(((p, i, r) for i, d in enumerate(dists) for r, p in d.items()), reverse=True):
+        if i in chosen or any(r == role and not joined(i, j) for j, (r, _) in chosen.items()):
+            continue
+        chosen[i] = (role, p)
+    return [chosen.get(i) or max(d.items(), key=lambda kv: kv[1]) for i, d in enumerate(dists)]
+
+
+def _unit_reading(doc, lemmas: Sequence[str], start: int, end: int, dist: dict[str, float]) -> dict[str, float]:
+    """The distribution with the frame of the multi-word unit the span is part of on top ("let go": releasing).
+
+    A unit seen once in the corpus ("let go", "go along") is left to its single word's most
+    frequent frame by the taggers; the catalogue says what the whole evokes.  The unit's
+    frame and the taggers' first swap probabilities, so the taggers' reading stays an
+    alternative the world may still prefer.
+    """
+    unit = F.enclosing_unit(doc, lemmas, start, end)
+    if unit is None or len(unit[0]) != 1 or not dist:
+        return dist
+    (frame,) = unit[0]
+    top = max(dist, key=dist.get)
+    if frame == top:
+        return dist
+    out = dict(dist)
+    out[frame], out[top] = dist[top], dist.get(frame, 0.0)
+    return out
 
 
 def _crf_frames(marginals, start: int, end: int, labels: Sequence[str]) -> dict[str, float]:
