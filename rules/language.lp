@@ -47,6 +47,9 @@ place_marker("over"). place_marker("inside"). place_marker("behind"). place_mark
 % Words for the speaker (the world labels the speaker "me" as well).
 speaker_word("me").  speaker_word("i").  speaker_word("myself").
 speaker_word("us").  speaker_word("my").  speaker_word("here").
+% Adverbs that, said alone where someone or something goes, mean to the speaker, as "here" does ("bring
+% over the gray folder", "come over": HuRIC's Area), though they name no person (world.lp speaker_slot/3).
+hither_word("over").
 
 % Literal arguments: words -> the value they stand for, per kind of slot.
 literal_word(state, "on", "on").          literal_word(state, "off", "off").
@@ -60,6 +63,8 @@ literal_word(direction, "forward", "forward").  literal_word(direction, "forward
 literal_word(direction, "ahead", "forward").    literal_word(direction, "straight", "forward").
 literal_word(direction, "backward", "around").
 literal_word(area, "down", "down").
+% where blinds or a shutter are, said of them: their state ("put the blinds down")
+literal_word(portal_state, "down", "closed"). literal_word(portal_state, "up", "open").
 
 % Lexical units that say which state a task sets (Closure: "open"/"close").
 lu_state("Closure", "open", "open").

@@ -146,6 +146,8 @@ carried_reading("Motion", "Theme", "Bringing").
 accompanied_reading("Motion", "Cotheme").
 % a state said where a thing would go ("put the tv on") switches it (world.lp switched/3)
 state_reading("Placing", "Goal", "Change_operational_state").
+% ... or, said of blinds or a shutter ("put the blinds all the way down"), opens or closes it
+state_reading("Placing", "Goal", "Closure").
 
 % ---- Arriving(Goal, Path): {} -> at_robot(goal)
 frame_kind("Arriving", action).
@@ -180,6 +182,12 @@ slot_role("Closure", container, "Container_portal", 2).
 slot_ok("Closure", container, openable).
 slot_kind("Closure", container, (thing; place)).
 literal("Closure", state, state).
+% ... also read from a placing's words ("put [the blinds] [all the way down]": state_reading/3), where a
+% position word says the state (language.lp portal_state)
+slot_role("Closure", container, "Theme", 3).
+slot_role("Closure", state, "Degree", 1).  % HuRIC's element for "all the way down"
+slot_role("Closure", state, "Goal", 2).
+literal("Closure", state, portal_state).
 required("Closure", (container; state)).
 state_ok("Closure", ("open"; "closed")).
 goal(K, "Closure", current_state(D, S)) :- value(K, "Closure", container, D), value(K, "Closure", state, S).

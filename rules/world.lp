@@ -125,7 +125,8 @@ companion(K, P + 1, W) :- companion_at(P), last_start(P, A), arg_start(K, A), sa
                           not inside_arg(K, P).
 accompanied(K, F, F2) :- accompanied_reading(F, F2), reading(K, F, _), companion(K, _, _).
 implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
-switched(K, F, F2) :- state_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), words(K, Role, Src, W),
+% (the words' head: "put [the tv] [on]", "put [the blinds] [all the way down]", not "[on the table]")
+switched(K, F, F2) :- state_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), head(K, Role, Src, W),
                       literal_word(state, W, _).
 implied(K, F2, W - 1) :- switched(K, F, F2), reading(K, F, W).
 implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
@@ -183,6 +184,8 @@ self_named(K, F, S) :- slot_head(K, F, S, W), pronoun(W, _), slot_ngram(K, F, S,
                        slot_ok(F, S, C), isa(E, C), not literal(F, S, _).
 speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, S, _),
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
+speaker_slot(K, F, S) :- slot_words(K, F, S, W), hither_word(W), slot_kind(F, S, person), not literal(F, S, _),
+                         not fixed_slot(K, F, S).
 % "something": said, but naming nothing, so the slot is asked about (or inferred) as an unsaid one
 vague(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), not literal(F, S, _), not fixed_slot(K, F, S).
 % "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing

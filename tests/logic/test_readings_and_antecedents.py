@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from build import W, instruction as I
 from checking import solve_checked
+from tcar_asp.kb.semantic_map import find_command, world_from_command
 from tcar_asp.logic.solver import solve
 
 
@@ -178,3 +179,29 @@ def test_a_state_said_where_a_thing_would_go_switches_it(world):
     # a place said after "on" is still where it goes
     mug = I("put the mug on the table", ("Placing", "put", {"Theme": ("the mug", "mug"), "Goal": ("on the table", "table")}))
     assert solve_checked(mug, world).tasks[0].frame == "Placing"
+
+
+def test_a_position_said_where_blinds_would_go_opens_or_closes_them():
+    # "put the blinds all the way down/up", read as a Placing: blinds are not picked up, the words' head
+    # is their position (HuRIC 3368's map, whose blinds are closed)
+    world = world_from_command(find_command("3368"))
+    done = {}
+    for way in ("down", "up"):
+        text = I(f"robot can you put the blinds all the way {way}",
+                 ("Placing", "put", {"Theme": ("the blinds", "blinds"), "Goal": (f"all the way {way}", way)}))
+        out = solve_checked(text, world)
+        assert out.status == "planned" and out.tasks[0].frame == "Closure", (way, out.status, out.explanation)
+        done[way] = (out.tasks[0].entities["Theme"].split("#")[-1], acts(out))
+    blinds = done["up"][0]
+    assert done == {"down": (blinds, []), "up": (blinds, [("move", blinds), ("open", blinds)])}
+
+
+def test_over_alone_where_a_thing_is_brought_is_the_speaker(world):
+    # "bring over the coke" with 'over' read as the Goal: no place is called so, it means here
+    text = I("bring over the coke", ("Bringing", "bring", {"Goal": ("over", "over"), "Theme": ("the coke", "coke")}))
+    out = solve_checked(text, world)
+    assert out.status == "planned" and acts(out)[-1] == ("hand", "coke", "user")
+    # 'over' with a place after it is still that place
+    text = I("bring the coke over the sofa",
+             ("Bringing", "bring", {"Theme": ("the coke", "coke"), "Goal": ("over the sofa", "sofa")}))
+    assert solve_checked(text, world).tasks[0].entities["Goal"] == W + "sofa"
