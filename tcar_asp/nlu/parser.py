@@ -142,6 +142,8 @@ class Parser:
     #: the lemmas of the lexical units the task tagger learned from (a verb it never saw evoke a frame is
     #: the dialogue's to ask about, not the fallback's to guess: see _lexicon_span)
     units: frozenset[tuple[str, ...]] = frozenset()
+    #: (lemmas of a lexical unit, its frame) as the training data has them (_unit_reading keeps those readings)
+    unit_frames: frozenset[tuple[tuple[str, ...], str]] = frozenset()
 
     # --- training -----------------------------------------------------------------------------
 
@@ -213,10 +215,12 @@ class Parser:
         info = {"commands": len(commands), "c": {"task_type": [task_tagger.c1, task_tagger.c2],
                                                  "argument": [argument_tagger.c1, argument_tagger.c2],
                                                  "argument_type": [type_tagger.c1, type_tagger.c2]}}
-        units = frozenset(tuple(b["lemma"] for b in base[f.start:f.end]) for base, g in zip(bases, golds) for f in g)
+        unit_frames = frozenset((tuple(b["lemma"] for b in base[f.start:f.end]), f.name)
+                                for base, g in zip(bases, golds) for f in g)
         return cls(task_tagger, frame_classifier, argument_tagger, role_classifier, type_tagger,
                    type_classifier, {k: frozenset(v) for k, v in roles.items()}, info=info,
-                   type_boundary_classifier=type_boundaries, type_stacker=type_stacker, units=units)
+                   type_boundary_classifier=type_boundaries, type_stacker=type_stacker,
+                   units=frozenset(u for u, _ in unit_frames), unit_frames=unit_frames)
 
     @classmethod
     def load(cls, progress: bool = True) -> "Parser":
@@ -244,7 +248,7 @@ class Parser:
             crf = _crf_frames(marginals, start, end, labels)
             clf = self.frame_classifier.distribution(F.sentence_features(doc, base, (start, end), spans))
             dist = self._with_argument_evidence(doc, base, (start, end), spans, _mix(crf, clf, self.classifier_weight))
-            dist = _unit_reading(doc, lemmas, start, end, dist)
+            dist = _unit_reading(doc, lemmas, start, end, dist, self.unit_frames)
             ranked = sorted(dist.items(), key=lambda kv: -kv[1])
             name, p = ranked[0]
             alts = [(lab, round(detected * q, 4)) for lab, q in ranked[1:] if q >= MIN_ALTERNATIVE]
@@ -439,21 +443,34 @@ def _distinct_roles(doc, spans: Sequence[tuple[int, int]], dists: Sequence[dict[
     return [chosen.get(i) or max(d.items(), key=lambda kv: kv[1]) for i, d in enumerate(dists)]
 
 
-def _unit_reading(doc, lemmas: Sequence[str], start: int, end: int, dist: dict[str, float]) -> dict[str, float]:
-    """The distribution with the frame of the multi-word unit the span is part of on top ("let go": releasing).
+def _unit_reading(doc, lemmas: Sequence[str], start: int, end: int, dist: dict[str, float],
+                  learned: frozenset[tuple[tuple[str, ...], str]] = frozenset()) -> dict[str, float]:
+    """The distribution with a frame the catalogue lists for the span's unit on top.
 
-    A unit seen once in the corpus ("let go", "go along") is left to its single word's most
-    frequent frame by the taggers; the catalogue says what the whole evokes.  The unit's
-    frame and the taggers' first swap probabilities, so the taggers' reading stays an
-    alternative the world may still prefer.
+    The unit is the catalogue's multi-word unit the span is part of ("let go", "go along"),
+    else the span's own words ("watch", "reach").  Said once or twice in the corpus, such a
+    unit is left by the taggers to the frame its verb or its neighbours most often evoke
+    ("go": Motion; "watch the tv": switching it on; "reach the dining room": Taking); the
+    catalogue says what the unit evokes.  When the taggers' first frame is neither one of the
+    unit's nor one the training data has for it (``learned``: HuRIC has "open the cold water"
+    switching, which the catalogue leaves to Closure), the unit's frame they rate highest and
+    their first swap probabilities, so the taggers' reading stays an alternative the world
+    may still prefer.  A unit the catalogue does not list is left alone, and so is a single
+    word the training data never has as a unit: a verb the taggers never saw evoke a frame is
+    the dialogue's to ask about ("drop it in the trash can": the catalogue's releasing, meant
+    as placing), as in :func:`_lexicon_span`.
     """
     unit = F.enclosing_unit(doc, lemmas, start, end)
-    if unit is None or len(unit[0]) != 1 or not dist:
+    if unit is not None and len(unit[0]) != 1:
         return dist
-    (frame,) = unit[0]
-    top = max(dist, key=dist.get)
-    if frame == top:
+    words = tuple(lemmas[unit[1]:unit[2]]) if unit is not None else tuple(lemmas[start:end])
+    if unit is None and not any(u == words for u, _ in learned):
         return dist
+    frames = unit[0] if unit is not None else F.lexicon().get(words, frozenset())
+    top = max(dist, key=dist.get) if dist else None
+    if not frames or top is None or top in frames or (words, top) in learned:
+        return dist
+    frame = max(sorted(frames), key=lambda f: dist.get(f, 0.0))
     out = dict(dist)
     out[frame], out[top] = dist[top], dist.get(frame, 0.0)
     return out

@@ -58,3 +58,37 @@ def test_a_multi_word_unit_holding_the_verb_names_the_frame():
 
 def test_the_parser_reads_the_unit_not_its_verb(parser):
     assert [(t.frame, t.lexical_unit) for t in parser.parse("let go of the bottle").tasks] == [("Releasing", "let go")]
+
+
+def _reading(text: str, verb: str, dist: dict[str, float], learned=frozenset()) -> dict[str, float]:
+    from tcar_asp.nlu.parser import _unit_reading
+
+    doc, words = doc_from_text(text)
+    i = words.index(verb)
+    return _unit_reading(doc, [t.lemma_.lower() for t in doc], i, i + 1, dist, learned)
+
+
+LEARNED = frozenset({(("watch",), "Perception_active"), (("reach",), "Arriving"), (("reach",), "Motion"),
+                     (("take",), "Taking")})
+
+
+def test_a_frame_the_catalogue_lists_for_the_unit_goes_first():
+    # "watch" is Perception_active's in the catalogue: the taggers' switching reading becomes the alternative
+    watch = {"Change_operational_state": 0.6, "Closure": 0.2, "Perception_active": 0.001}
+    got = _reading("watch the tv with me", "watch", watch, LEARNED)
+    assert got == {"Perception_active": 0.6, "Closure": 0.2, "Change_operational_state": 0.001}
+    # ... only for a unit the training data has: a verb never seen is the dialogue's to ask about
+    assert _reading("watch the tv with me", "watch", watch) == watch
+    # of the unit's frames ("reach": Arriving, Motion), the one the taggers rate higher
+    got = _reading("reach the dining room", "reach", {"Taking": 0.47, "Arriving": 0.31, "Motion": 0.07}, LEARNED)
+    assert max(got, key=got.get) == "Arriving" and got["Taking"] == 0.31
+    # a top frame the catalogue lists, or a word it does not list, stays
+    take = {"Bringing": 0.7, "Taking": 0.3}
+    assert _reading("take the mug", "take", take, LEARNED) == take
+    assert _reading("gather the cups", "gather", {"Bringing": 0.4, "Locating": 0.3}, LEARNED) == {"Bringing": 0.4,
+                                                                                                 "Locating": 0.3}
+    # ... and so does a reading the training data has for the unit ("open the cold water": switching)
+    opened = {"Change_operational_state": 0.8, "Closure": 0.15}
+    assert _reading("open the cold water", "open", opened, frozenset({(("open",), "Change_operational_state")})) == opened
+    flipped = _reading("open the cold water", "open", opened, frozenset({(("open",), "Closure")}))
+    assert max(flipped, key=flipped.get) == "Closure"
