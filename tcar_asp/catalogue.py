@@ -50,15 +50,19 @@ def frames(path: Path | None = None) -> dict[str, FrameInfo]:
 @lru_cache(maxsize=4)
 def conjunctions(path: Path | None = None) -> frozenset[str]:
     """The words that join the members of a list in one argument (the catalogue's ``[coordination]``)."""
-    data = read_toml(path or config.frames_dir() / "catalogue.toml").get("coordination", {})
-    return frozenset(str(w).lower() for w in data.get("conjunctions", ()))
+    return _words(path, "coordination", "conjunctions")
 
 
 @lru_cache(maxsize=4)
 def speaker_subjects(path: Path | None = None) -> frozenset[str]:
     """The words the speaker is the subject by (the catalogue's ``[speaker]``)."""
-    data = read_toml(path or config.frames_dir() / "catalogue.toml").get("speaker", {})
-    return frozenset(str(w).lower() for w in data.get("subjects", ()))
+    return _words(path, "speaker", "subjects")
+
+
+def _words(path: Path | None, section: str, key: str) -> frozenset[str]:
+    """A list of words in a section of the catalogue, lower-cased."""
+    data = read_toml(path or config.frames_dir() / "catalogue.toml").get(section, {})
+    return frozenset(str(w).lower() for w in data.get(key, ()))
 
 
 @lru_cache(maxsize=4)

@@ -36,9 +36,9 @@ from . import features as F
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .pipeline import doc_from_text, docs_from_words
-from .unasked import drop_unasked
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
                       tune_crf_folds, untuned_folds)
+from .unasked import drop_unasked
 from .unclaimed import claim_unclaimed
 
 #: Alternatives below this probability are not worth offering to the logic program.
@@ -248,7 +248,7 @@ class Parser:
             crf = _crf_frames(marginals, start, end, labels)
             clf = self.frame_classifier.distribution(F.sentence_features(doc, base, (start, end), spans))
             dist = self._with_argument_evidence(doc, base, (start, end), spans, _mix(crf, clf, self.classifier_weight))
-            dist = _unit_reading(doc, lemmas, start, end, dist, self.unit_frames)
+            dist = _unit_reading(doc, lemmas, start, end, dist, self.units, self.unit_frames)
             ranked = sorted(dist.items(), key=lambda kv: -kv[1])
             name, p = ranked[0]
             alts = [(lab, round(detected * q, 4)) for lab, q in ranked[1:] if q >= MIN_ALTERNATIVE]
@@ -444,6 +444,7 @@ def _distinct_roles(doc, spans: Sequence[tuple[int, int]], dists: Sequence[dict[
 
 
 def _unit_reading(doc, lemmas: Sequence[str], start: int, end: int, dist: dict[str, float],
+                  units: frozenset[tuple[str, ...]] = frozenset(),
                   learned: frozenset[tuple[tuple[str, ...], str]] = frozenset()) -> dict[str, float]:
     """The distribution with a frame the catalogue lists for the span's unit on top.
 
@@ -456,7 +457,7 @@ def _unit_reading(doc, lemmas: Sequence[str], start: int, end: int, dist: dict[s
     switching, which the catalogue leaves to Closure), the unit's frame they rate highest and
     their first swap probabilities, so the taggers' reading stays an alternative the world
     may still prefer.  A unit the catalogue does not list is left alone, and so is a single
-    word the training data never has as a unit: a verb the taggers never saw evoke a frame is
+    word the training data never has as a unit (``units``, the lemmas of ``learned``): a verb the taggers never saw evoke a frame is
     the dialogue's to ask about ("drop it in the trash can": the catalogue's releasing, meant
     as placing), as in :func:`_lexicon_span`.
     """
@@ -464,7 +465,7 @@ def _unit_reading(doc, lemmas: Sequence[str], start: int, end: int, dist: dict[s
     if unit is not None and len(unit[0]) != 1:
         return dist
     words = tuple(lemmas[unit[1]:unit[2]]) if unit is not None else tuple(lemmas[start:end])
-    if unit is None and not any(u == words for u, _ in learned):
+    if unit is None and words not in units:
         return dist
     frames = unit[0] if unit is not None else F.lexicon().get(words, frozenset())
     top = max(dist, key=dist.get) if dist else None

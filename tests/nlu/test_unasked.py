@@ -65,7 +65,8 @@ def _reading(text: str, verb: str, dist: dict[str, float], learned=frozenset()) 
 
     doc, words = doc_from_text(text)
     i = words.index(verb)
-    return _unit_reading(doc, [t.lemma_.lower() for t in doc], i, i + 1, dist, learned)
+    return _unit_reading(doc, [t.lemma_.lower() for t in doc], i, i + 1, dist, frozenset(u for u, _ in learned),
+                         learned)
 
 
 LEARNED = frozenset({(("watch",), "Perception_active"), (("reach",), "Arriving"), (("reach",), "Motion"),
