@@ -27,6 +27,7 @@
 %   state_reading(Frame, Role, Other)        Role's words being a state word make a Frame reading an Other one
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
+%   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
 % A new task type: a block here, its frame in frames/catalogue.toml, its
 % questions in frames/questions.toml.
@@ -37,6 +38,7 @@ frame_kind("Bringing", action).
 slot_role("Bringing", theme, "Theme", 1).
 slot_role("Bringing", recipient, "Beneficiary", 1).
 slot_role("Bringing", recipient, "Goal", 2).
+destination("Bringing", recipient).
 slot_role("Bringing", source, "Source", 1).
 slot_ok("Bringing", theme, object).
 % "bring the book near the lamp / next to the glass": anything can be where it goes
@@ -86,6 +88,7 @@ goal(K, "Taking", holds(O)) :- value(K, "Taking", theme, O).
 frame_kind("Placing", action).
 slot_role("Placing", theme, "Theme", 1).
 slot_role("Placing", goal, "Goal", 1).
+destination("Placing", goal).
 slot_ok("Placing", theme, object).
 % "place the mug to the head of the table", "put it next to the glass": an object is where it goes too
 slot_ok("Placing", goal, (furniture; room; object)).
@@ -196,6 +199,7 @@ goal(K, "Closure", current_state(D, S)) :- value(K, "Closure", container, D), va
 frame_kind("Giving", action).
 slot_role("Giving", theme, "Theme", 1).
 slot_role("Giving", recipient, "Recipient", 1).
+destination("Giving", recipient).
 slot_role("Giving", donor, "Donor", 1).
 slot_ok("Giving", theme, object).
 slot_ok("Giving", recipient, person).
@@ -215,6 +219,7 @@ goal(K, "Giving", hasobject(G, O)) :- value(K, "Giving", theme, O), value(K, "Gi
 frame_kind("Releasing", action).
 slot_role("Releasing", theme, "Theme", 1).
 slot_role("Releasing", goal, "Goal", 1).
+destination("Releasing", goal).
 slot_ok("Releasing", theme, object).
 slot_ok("Releasing", goal, (furniture; room; object)).
 room_last("Releasing", goal).

@@ -69,10 +69,17 @@ phrase_false(K, R1, S) :- tested(K, R1, S), theme_cand(K, R1, _), not phrase_tru
 % being nowhere near the table: still the phone on the table): a phrase not true is the goal's start only
 % when no phrase after it names the very place the thing is on or beside (a room it shares with the goal
 % is no such evidence: "bring the book on the table in the kitchen"), or when it says where things go ("to")
-goal_start(K, R1, S) :- phrase_false(K, R1, S), not true_after(K, R1, S).
+goal_start(K, R1, S) :- phrase_false(K, R1, S), not true_after(K, R1, S), not carried_on(K).
 goal_start(K, R1, S) :- phrase_false(K, R1, S), region_phrase(K, R1, S, M, _), goal_marker(M).
 true_after(K, R1, S) :- phrase_false(K, R1, S), phrase_names(K, R1, S2, H), S2 > S, not isa(H, room),
                         theme_cand(K, R1, E), beside(E, H).
+% ... nor when the next task takes the thing on ("take the mug in the kitchen and bring it to the
+% bathtub": "it" is its theme, and it says where the thing goes, templates.lp destination/2): the
+% phrase then only says, wrongly, where the thing is (Algorithm 1 tells the speaker), not where it
+% should go first
+carried_on(K) :- cuttable(K, _, _), task(K + 1), reading(K + 1, F, _), slot_role(F, theme, T, _),
+                 head(K + 1, T, instruction, W), pronoun(W, thing), destination(F, S), slot_role(F, S, G, _),
+                 has_src(K + 1, G, instruction).
 first_false(K, R1, X) :- goal_start(K, R1, _), X = #min { S : goal_start(K, R1, S) }.
 cut_ok(K, R1, X) :- cut(K, R1, X, "", _), cuttable(K, R1, _).
 cut_ok(K, R1, X) :- cut(K, R1, X, R2, _), cuttable(K, R1, R2).

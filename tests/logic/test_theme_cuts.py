@@ -46,6 +46,26 @@ def test_a_phrase_false_of_the_theme_says_where_it_goes(world):
     assert ("hasobject", (W + "kitchen_table", W + "pen")) in out.final_state
 
 
+def test_a_phrase_false_of_a_theme_the_next_task_takes_on_only_describes_it(world):
+    # "take the pen near the bottle and bring it to me": "it" is the pen, and the next task says where it
+    # goes, so the pen is taken from where it is (the desk), not brought to the bottle first
+    parsed = with_phrases(I("take the pen near the bottle and bring it to me",
+                            ("Taking", "take", {"Theme": ("the pen near the bottle", "pen")},
+                             [("Taking", 0.9), ("Bringing", 0.1)]),
+                            ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("me", "me")})))
+    out = solve_checked(parsed, world)
+    assert out.status == "planned", out.explanation
+    assert [t.frame for t in out.tasks] == ["Taking", "Bringing"]
+    assert args(out) == [("Theme", "the pen near the bottle")]
+    assert [s.action for s in out.plan].count("put") == 0  # never put down near the bottle on the way
+    # a goal marker still says where it goes first
+    parsed = with_phrases(I("take the pen to the kitchen and bring it to me",
+                            ("Taking", "take", {"Theme": ("the pen to the kitchen", "pen")}),
+                            ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("me", "me")})))
+    out = solve_checked(parsed, world)
+    assert out.tasks[0].frame == "Bringing" and args(out) == [("Theme", "the pen"), ("Goal", "to the kitchen")]
+
+
 def test_a_goal_marker_is_never_where_the_theme_is(world):
     # no Bringing among the parser's readings: the Taking reading implies it (templates.lp cut_reading/2)
     parsed = with_phrases(I("take the pen to the kitchen", ("Taking", "take", {
