@@ -8,8 +8,11 @@ the machine load from ``os.getloadavg()`` is printed beside each part):
 - HuRIC: every command of the bundled corpus (tcar_asp.corpus.load_corpus(),
   first --limit), on the world its semantic map converts to
   (world_from_command); one untimed warm-up solve per world, then one timed
-  ``parser.parse_tokens(c.words)`` + ``solve``; median and p95 over commands,
-  and the share of each status;
+  ``parser.parse(text)`` + ``solve``, text the command's words joined by spaces:
+  the path of ``tcar-asp solve``, spaCy's analysis included (``parse_tokens``
+  keeps the analysis of words it has seen, so timing it after the warm-up
+  would leave spaCy out); median and p95 over commands, and the share of each
+  status;
 - cold CLI: ``python -m tcar_asp solve FILE --json`` (the code on PYTHONPATH, not
   whatever the ``tcar-asp`` script points at) as a subprocess on "Bring me the coke."
   (bundled world), one untimed run to fill the caches, then the
@@ -123,7 +126,7 @@ def huric(out: Report, limit: int | None) -> None:
 
     parser = Parser.load()
     commands = load_corpus()[:limit] if limit else load_corpus()
-    parser.parse_tokens(commands[0].words)
+    parser.parse(" ".join(commands[0].words))
     times, parse_times, statuses, skipped = [], [], Counter(), 0
     before = load()
     for c in tqdm(commands, desc="HuRIC", leave=False):
@@ -132,9 +135,10 @@ def huric(out: Report, limit: int | None) -> None:
         except Exception:  # a map the converter refuses is not a latency sample
             skipped += 1
             continue
-        solve(parser.parse_tokens(c.words), world)  # warm-up: the world's facts, the caches
+        text = " ".join(c.words)
+        solve(parser.parse(text), world)  # warm-up: the world's facts, the caches
         t = time.perf_counter()
-        parsed = parser.parse_tokens(c.words)
+        parsed = parser.parse(text)  # analysed anew: parse() keeps no analysis
         t_parse = time.perf_counter()
         result = solve(parsed, world)
         times.append(time.perf_counter() - t)
