@@ -242,6 +242,7 @@ class Parser:
         lemmas = [b["lemma"] for b in base]
         if not spans:
             spans = _lexicon_span(base, marginals, self.units)
+        spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units))
         out = []
         for start, end in spans:
             detected = _detected(marginals, start, end)
@@ -589,6 +590,27 @@ def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str,
         if units:
             found.append((_detected(marginals, i, i + 1), i, i + max(map(len, units))))
     return [max(found)[1:]] if found else []
+
+
+def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]],
+                     learned: frozenset[tuple[str, ...]]) -> list[tuple[int, int]]:
+    """Verbs the task tagger left outside although they are conjoined to a task's verb and are
+    catalogue units it learned from: "go in front of the main door and open it".
+
+    In HuRIC every such verb (79 of 79) evokes a task; the tagger, which reads words and their
+    neighbours, now and then misses one after a long first clause.  The span's frame and
+    confidence are then the taggers' as for any span (the marginals give it a low one).
+    """
+    out = []
+    for t in doc:
+        if t.pos_ != "VERB" or t.dep_ != "conj" or not any(s <= t.head.i < e for s, e in spans):
+            continue
+        if any(s <= t.i < e for s, e in spans):
+            continue
+        units = [u for u in F.lexicon() if u in learned and tuple(lemmas[t.i:t.i + len(u)]) == u]
+        if units:
+            out.append((t.i, t.i + max(map(len, units))))
+    return out
 
 
 def _unlabelled_spans(tags: Sequence[str]) -> list[tuple[int, int]]:

@@ -171,3 +171,18 @@ def test_an_untagged_command_falls_back_on_the_catalogue_verb_the_tagger_likes_b
 def test_the_parser_knows_the_units_it_learned(parser):
     assert {("take",), ("bring",), ("turn",)} <= parser.units
     assert parser.parse("the kitchen is nice").tasks == [] and parser.parse("thank you").tasks == []
+
+
+def test_a_learned_catalogue_verb_conjoined_to_a_task_verb_is_a_task_span():
+    """The tagger may leave "open" outside after a long first clause; conjoined to a task's verb, it is one."""
+    from tcar_asp.nlu.parser import _conjoined_units
+    from tcar_asp.nlu.pipeline import docs_from_words
+
+    words = "go in front of the main door and open it".split()
+    doc = docs_from_words([words])[0]
+    lemmas = [t.lemma_.lower() for t in doc]
+    assert doc[8].dep_ == "conj" and doc[8].head.i == 0  # the analysis the rule reads
+    assert _conjoined_units(doc, lemmas, [(0, 1)], frozenset({("open",), ("go",)})) == [(8, 9)]
+    assert _conjoined_units(doc, lemmas, [(0, 1), (8, 9)], frozenset({("open",)})) == []  # already a task
+    assert _conjoined_units(doc, lemmas, [(0, 1)], frozenset({("go",)})) == []  # never learned as a unit
+    assert _conjoined_units(doc, lemmas, [], frozenset({("open",)})) == []  # conjoined to no task
