@@ -20,6 +20,10 @@ pronoun("he", person).   pronoun("she", person).
 indefinite_word("something"). indefinite_word("anything"). indefinite_word("somebody").
 indefinite_word("someone").   indefinite_word("anybody").  indefinite_word("anyone").
 
+% Words that say how much, not which thing ("move a little bit to the right", "a couple"): said in a slot
+% for a thing or a place, they name none of it, and the slot is as if unsaid (world.lp vague/3).
+measure_word("bit"). measure_word("little"). measure_word("while"). measure_word("couple").
+
 % Words that ask for what fills a slot ("what is on the kitchen table?"): in an informational frame the
 % slot is the question, not a thing to find (world.lp queried/3, report.lp contents_asked/2).
 query_word("what").

@@ -124,6 +124,14 @@ def test_something_is_asked_about_in_the_robots_voice(world):
     assert out.status == "planned" and out.tasks[0].entities["Theme"] == W + "keys"
 
 
+def test_a_measure_names_no_place_to_go(world):
+    # "a little bit" says how far, not where: not "There is no bit", the direction is where it goes
+    out = solve_checked(I("Move a little bit to the right.", ("Motion", "Move", {
+        "Goal": ("a little bit", "bit"), "Direction": ("to the right", "right")})), world)
+    assert out.status == "planned", out.explanation
+    assert [(s.action, s.args) for s in out.plan] == [("go", ["right"])]
+
+
 # ---- Algorithm 1, grounding, readings ----
 
 def test_wrong_source_is_corrected_by_the_world(world):
