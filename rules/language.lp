@@ -76,6 +76,7 @@ lu_state("Closure", "close", "closed").
 lu_state("Closure", "shut", "closed").
 lu_state("Closure", "lower", "closed").
 lu_state("Change_operational_state", "activate", "on").
+lu_state("Change_operational_state", "open", "on"). lu_state("Change_operational_state", "close", "off").
 lu_state("Change_operational_state", "start", "on").
 lu_state("Change_operational_state", "restart", "on").
 lu_state("Change_operational_state", "deactivate", "off").

@@ -25,6 +25,7 @@
 %   carried_reading(Frame, Role, Other)      Role naming a carryable thing makes a Frame reading an Other one
 %   accompanied_reading(Frame, Other)        a companion ("come with me") makes a Frame reading an Other one
 %   state_reading(Frame, Role, Other)        Role's words being a state word make a Frame reading an Other one
+%   device_reading(Frame, Slot, Other)       Slot naming a device that cannot be opened makes a Frame reading an Other one
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
@@ -151,6 +152,9 @@ accompanied_reading("Motion", "Cotheme").
 state_reading("Placing", "Goal", "Change_operational_state").
 % ... or, said of blinds or a shutter ("put the blinds all the way down"), opens or closes it
 state_reading("Placing", "Goal", "Closure").
+% "open the cold water": a device that cannot be opened is switched (world.lp operated/3); the Closure
+% reading's element for it fills the device slot, and "open"/"close" say the state (language.lp lu_state/3)
+device_reading("Closure", container, "Change_operational_state").
 
 % ---- Arriving(Goal, Path): {} -> at_robot(goal)
 frame_kind("Arriving", action).
@@ -168,6 +172,7 @@ slot_role("Change_operational_state", device, "Device", 1).
 slot_role("Change_operational_state", state, "Operational_state", 1).
 % ... also read from a placing's words ("put [the tv] [on]": state_reading/3)
 slot_role("Change_operational_state", device, "Theme", 2).
+slot_role("Change_operational_state", device, "Containing_object", 3).  % a Closure's, switched instead
 slot_role("Change_operational_state", state, "Goal", 2).
 slot_ok("Change_operational_state", device, device).
 slot_kind("Change_operational_state", device, (thing; place)).

@@ -109,8 +109,9 @@ slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src, A), ng
 slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src, A), words(K, A, Src, W).
 main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W2) }, slot_head(K, F, S, _).
 
-% ---- readings a frame implies (templates.lp carried_reading/3, accompanied_reading/2), each with a
-% permille less than the parser's reading it comes from, the parser's own reading ruled out ----
+% ---- readings a frame implies (templates.lp carried_reading/3, accompanied_reading/2, state_reading/3,
+% device_reading/3), each with a permille less than the parser's reading it comes from, the parser's own
+% reading ruled out ----
 carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src),
                      ngram(K, Role, Src, W, _, 1), label(E, W), isa(E, object), not isa(E, robot).
 % a companion: a person word right after a companion word outside the task's other arguments ("come to
@@ -136,11 +137,15 @@ implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
 switched(K, F, F2) :- state_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), head(K, Role, Src, W),
                       literal_word(state, W, _).
 implied(K, F2, W - 1) :- switched(K, F, F2), reading(K, F, W).
+operated(K, F, F2) :- device_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), use(K, Role, Src),
+                      head(K, Role, Src, W), label(E, W), isa(E, device), not isa(E, openable).
+implied(K, F2, W - 1) :- operated(K, F, F2), reading(K, F, W).
 implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
 implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).
 error(K, F, carried) :- carried(K, F, _).
 error(K, F, accompanied) :- accompanied(K, F, _).
+error(K, F, operated) :- operated(K, F, _).
 % a frame element the parser did not give, introduced by its marker word (templates.lp role_marker/3) after
 % the task's own words: the person named right after it ("give the remote to Alice"); every argument the
 % parser or the dialogue gave has a confidence

@@ -181,6 +181,17 @@ def test_a_state_said_where_a_thing_would_go_switches_it(world):
     assert solve_checked(mug, world).tasks[0].frame == "Placing"
 
 
+def test_opening_a_device_that_cannot_be_opened_switches_it(world):
+    # "open the tv", read as a Closure: the tv is a device and nothing to open, so it is switched on
+    text = I("open the tv", ("Closure", "open", {"Containing_object": ("the tv", "tv")}))
+    out = solve_checked(text, world)
+    assert out.tasks[0].frame == "Change_operational_state" and acts(out) == [("move", "tv"), ("switch_on", "tv")]
+    # what can be opened is opened
+    fridge = I("open the fridge", ("Closure", "open", {"Containing_object": ("the fridge", "fridge")}))
+    out = solve_checked(fridge, world)
+    assert out.tasks[0].frame == "Closure" and acts(out) == [("move", "fridge"), ("open", "fridge")]
+
+
 def test_a_position_said_where_blinds_would_go_opens_or_closes_them():
     # "put the blinds all the way down/up", read as a Placing: blinds are not picked up, the words' head
     # is their position (HuRIC 3368's map, whose blinds are closed)
