@@ -586,9 +586,9 @@ def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str,
     for i in range(len(base)):
         if base[i]["pos"] != "VERB":
             continue
-        units = [u for u in F.lexicon() if u in learned and tuple(lemmas[i:i + len(u)]) == u]
-        if units:
-            found.append((_detected(marginals, i, i + 1), i, i + max(map(len, units))))
+        end = _learned_unit_end(lemmas, i, learned)
+        if end is not None:
+            found.append((_detected(marginals, i, i + 1), i, end))
     return [max(found)[1:]] if found else []
 
 
@@ -607,10 +607,16 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
             continue
         if any(s <= t.i < e for s, e in spans):
             continue
-        units = [u for u in F.lexicon() if u in learned and tuple(lemmas[t.i:t.i + len(u)]) == u]
-        if units:
-            out.append((t.i, t.i + max(map(len, units))))
+        end = _learned_unit_end(lemmas, t.i, learned)
+        if end is not None:
+            out.append((t.i, end))
     return out
+
+
+def _learned_unit_end(lemmas: Sequence[str], i: int, learned: frozenset[tuple[str, ...]]) -> int | None:
+    """Where the longest catalogue unit the tagger learned from that starts at token ``i`` ends (None: none does)."""
+    lengths = [len(u) for u in F.lexicon() if u in learned and tuple(lemmas[i:i + len(u)]) == u]
+    return i + max(lengths) if lengths else None
 
 
 def _unlabelled_spans(tags: Sequence[str]) -> list[tuple[int, int]]:
