@@ -198,9 +198,11 @@ speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, 
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
 speaker_slot(K, F, S) :- slot_words(K, F, S, W), hither_word(W), slot_kind(F, S, person), not literal(F, S, _),
                          not fixed_slot(K, F, S).
-% "something": said, but naming nothing, so the slot is asked about (or inferred) as an unsaid one
-vague(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), not literal(F, S, _), not fixed_slot(K, F, S).
-vague(K, F, S) :- main_head(K, F, S, W), measure_word(W), not literal(F, S, _), not fixed_slot(K, F, S).
+% "something", "a little bit": said, but naming nothing, so the slot is asked about (or inferred) as an
+% unsaid one
+names_nothing(W) :- indefinite_word(W).
+names_nothing(W) :- measure_word(W).
+vague(K, F, S) :- main_head(K, F, S, W), names_nothing(W), not literal(F, S, _), not fixed_slot(K, F, S).
 % "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing
 queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informational), not literal(F, S, _),
                     not fixed_slot(K, F, S).
