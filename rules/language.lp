@@ -76,15 +76,13 @@ lu_state("Closure", "close", "closed").
 lu_state("Closure", "shut", "closed").
 lu_state("Closure", "lower", "closed").
 lu_state("Change_operational_state", "activate", "on").
+% a tap, and the water it lets run, is opened and closed ("open the cold water")
 lu_state("Change_operational_state", "open", "on"). lu_state("Change_operational_state", "close", "off").
 lu_state("Change_operational_state", "start", "on").
 lu_state("Change_operational_state", "restart", "on").
 lu_state("Change_operational_state", "deactivate", "off").
 lu_state("Change_operational_state", "stop", "off").
 lu_state("Change_operational_state", "shut", "off").
-% a tap, and the water it lets run, is opened and closed ("open the cold water")
-lu_state("Change_operational_state", "open", "on").
-lu_state("Change_operational_state", "close", "off").
 
 % Kinds of slot a pronoun kind can stand for.
 pronoun_fits(thing, thing).

@@ -146,6 +146,9 @@ entity(K, Role, V) :- chosen(K, F), inferred(K, F, S, V), slot_role(F, S, Role, 
 % where the world moved the end of a theme's words, and which role took the rest (world.lp cut_at/3, moved/3)
 #show cut_at/3.
 #show moved/3.
+% the element a phrase's first words made an argument, in the reading chosen (world.lp led/4)
+reroled(K, Role, R2) :- chosen(K, F), led(K, F, Role, R2).
+#show reroled/3.
 #show status/1.
 #show chosen/2.
 #show question/3.

@@ -29,6 +29,7 @@
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
+%   lead_role(Frame, "words", Role)          a phrase starting with the words is Role, whatever the parser said
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
 % A new task type: a block here, its frame in frames/catalogue.toml, its
 % questions in frames/questions.toml.
@@ -120,6 +121,7 @@ slot_role("Motion", direction, "Area", 2).    % "move a little bit to the right"
 slot_ok("Motion", goal, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", goal, (place; person)).
 slot_role("Motion", source, "Source", 1).   % "move away from the oven"
+lead_role(("Motion"; "Bringing"; "Taking"), "away from", "Source").
 slot_ok("Motion", source, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", source, (place; person)).
 literal("Motion", direction, direction).
@@ -224,6 +226,7 @@ goal(K, "Giving", hasobject(G, O)) :- value(K, "Giving", theme, O), value(K, "Gi
 frame_kind("Releasing", action).
 slot_role("Releasing", theme, "Theme", 1).
 slot_role("Releasing", goal, "Goal", 1).
+lead_role("Releasing", "of", "Theme").   % "let go of the pack of beer"
 destination("Releasing", goal).
 slot_ok("Releasing", theme, object).
 slot_ok("Releasing", goal, (furniture; room; object)).

@@ -102,8 +102,15 @@ merged(K) :- cut_at(K, R1, X), not has_src(K, after, cut(R1, X)).
 moved(K, R2, X) :- use(K, R2, cut(_, X), after).
 error(K, F, unplaced(R2)) :- moved(K, R2, _), rd(K, F), not takes_role(F, R2).
 
-fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role),
-                        P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2) }.
+% a phrase whose first words say which frame element it is, whatever role the parser gave it (templates.lp
+% lead_role/3: "move [away from the oven]" a Source, "let go [of the pack of beer]" the Theme), when the task
+% says that element nowhere else: it fills that element's slot, not its own
+led(K, F, Role, R2) :- lead_role(F, M, R2), rd(K, F), arg_at(K, Role, P), said(P, _, M), use(K, Role, instruction),
+                       Role != R2, not has_role(K, R2).
+led_slot(K, F, S) :- led(K, F, _, R2), slot_role(F, S, R2, _).
+fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role), not led(K, F, Role, _),
+                        not led_slot(K, F, S), P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2) }.
+fills(K, F, S, Role) :- led(K, F, Role, R2), slot_role(F, S, R2, _).
 slot_head(K, F, S, W)          :- fills(K, F, S, Role), use(K, Role, Src, A), head(K, A, Src, W).
 slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src, A), ngram(K, A, Src, W, N, H).
 slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src, A), words(K, A, Src, W).

@@ -222,6 +222,11 @@ class Report:
             moved = {s.arguments[1].string: s.arguments[2].number for s in self.base.atoms("moved", 3)
                      if s.arguments[0].number == k}
             args = recut_arguments(task, self.run.parsed, cuts, moved) if cuts else list(task.arguments)
+            renamed = {s.arguments[1].string: s.arguments[2].string for s in self.base.atoms("reroled", 3)
+                       if s.arguments[0].number == k}
+            if renamed:  # the role a phrase's first words made it (world.lp led/4)
+                args = [dataclasses.replace(a, role=renamed[a.role]) if a.role in renamed else a for a in args]
+                ents = {renamed.get(role, role): e for role, e in ents.items()}
             for (hk, role), words in self.run.hints.arguments.items():
                 if hk == k:
                     args = [a for a in args if a.role != role] + [Argument(role, words, source="dialogue")]

@@ -132,6 +132,23 @@ def test_a_measure_names_no_place_to_go(world):
     assert [(s.action, s.args) for s in out.plan] == [("go", ["right"])]
 
 
+
+def test_a_phrase_s_first_words_say_which_element_it_is(world):
+    # the parser's role is wrong, the phrase's first words are not: "let go [of it]" is the thing let go
+    # of, not where it goes (templates.lp lead_role/3); "move [away from the hallway]" is where to leave
+    out = solve_checked(I("Take the mug and let go of it.", ("Taking", "Take", {"Theme": ("the mug", "mug")}),
+                          ("Releasing", "let go", {"Goal": ("of it", "it")})), world)
+    assert out.status == "planned", (out.explanation, out.question)
+    assert acts(out)[-1] == ("put", "mug", "kitchen_table")
+    assert [(a.role, a.text) for a in out.tasks[1].arguments] == [("Theme", "of it")]
+    assert out.tasks[1].entities == {"Theme": W + "mug"}
+    out = solve_checked(I("Move away from the hallway.", ("Motion", "Move", {
+        "Direction": ("away from the hallway", "hallway")})), world)
+    assert out.status == "planned", (out.explanation, out.question)
+    assert len(out.plan) == 1 and out.plan[0].action == "move"
+    assert fl("at_robot", "hallway") not in out.final_state
+    assert out.tasks[0].entities == {"Source": W + "hallway"}
+
 # ---- Algorithm 1, grounding, readings ----
 
 def test_wrong_source_is_corrected_by_the_world(world):
