@@ -18,6 +18,7 @@ same.  Nothing here knows what the rules mean.
 
 from __future__ import annotations
 
+import heapq
 import itertools
 import re
 from collections import Counter
@@ -454,6 +455,7 @@ def _ordered(rules: list[_Rule]) -> list:
             visit(sig)
     groups, placed = [], set()
     for comp in order:  # Tarjan emits an SCC after all it depends on
+        comp = _deps_first(comp, deps)
         # a rule with several heads goes with the first of their SCCs: before every user of any
         group = [r for s in comp for r in defined[s] if id(r) not in placed]
         placed.update(id(r) for r in group)
@@ -463,6 +465,23 @@ def _ordered(rules: list[_Rule]) -> list:
     if headless:
         groups.append((headless, None))
     return groups
+
+
+def _deps_first(comp: list[Signature], deps: dict[Signature, set[Signature]]) -> list[Signature]:
+    """An SCC's predicates, each after those it depends on but through a cycle (a depth-first postorder)."""
+    inside, seen, out = set(comp), set(), []
+
+    def visit(v: Signature) -> None:
+        seen.add(v)
+        for w in sorted(deps[v] & inside):
+            if w not in seen:
+                visit(w)
+        out.append(v)
+
+    for v in comp:
+        if v not in seen:
+            visit(v)
+    return out
 
 
 def _uses(rule: _Rule) -> set[Signature]:
@@ -591,16 +610,19 @@ def live(analysis: Analysis, known: Known, tracked: Iterable[Signature] = (),
                 if rule.needs <= have:  # a set test: most rules miss a predicate, no call for them
                     _fire(rule, facts, keep)
             continue
-        queue, queued = list(reversed(group)), set(range(len(group)))
+        # a worklist: a rule again only when a predicate of its body grew, the earliest in the group's
+        # order first (a rule waits for the rules before it, not fired again for each of them)
+        queue, queued = list(range(len(group))), set(range(len(group)))
         position = {id(r): i for i, r in enumerate(group)}
-        while queue:  # a worklist: a rule again only when a predicate of its body grew
-            rule = queue.pop()
-            queued.discard(position[id(rule)])
-            for sig in _fire(rule, facts, keep):
+        while queue:
+            at = heapq.heappop(queue)
+            queued.discard(at)
+            for sig in _fire(group[at], facts, keep):
                 for other in users.get(sig, ()):
-                    if position[id(other)] not in queued:
-                        queued.add(position[id(other)])
-                        queue.append(other)
+                    n = position[id(other)]
+                    if n not in queued:
+                        queued.add(n)
+                        heapq.heappush(queue, n)
     return keep, demand
 
 
