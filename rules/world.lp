@@ -101,6 +101,14 @@ merged(K) :- cut_at(K, R1, X), not has_src(K, after, cut(R1, X)).
 % reading takes, once the world moved them there: not that reading
 moved(K, R2, X) :- use(K, R2, cut(_, X), after).
 error(K, F, unplaced(R2)) :- moved(K, R2, _), rd(K, F), not takes_role(F, R2).
+% the members of one list (tasks of the same words: tcar_asp/nlu/coordination.py) go where the last one goes
+% when the world cut that from its words ("take the laptop and the book on the table on the couch": the book
+% is on the table, so "on the couch" says where it goes, and the laptop goes there too): a reading of an
+% earlier member with no slot for where it goes is not that, and its destination is the last one's
+list_next(K, K + 1) :- lu_at(K, P, Q), lu_at(K + 1, P, Q).
+goes_with(K, K2) :- list_next(K, K2), moved(K2, _, _), use(K, R1, _), recut(_, R1, _).
+goes_with(K, K3) :- list_next(K, K2), goes_with(K2, K3).
+error(K, F, unplaced(list)) :- goes_with(K, _), rd(K, F), not destination(F, _).
 
 % a phrase whose first words say which frame element it is, whatever role the parser gave it (templates.lp
 % lead_role/3: "move [away from the oven]" a Source, "let go [of the pack of beer]" the Theme), when the task
@@ -325,7 +333,9 @@ inferred(K, F, S, H) :- infer_holder(F, S, T), absent(K, F, S), value(K, F, T, O
                         option(world_context), not touched(K, obj(O)).
 % (not for a pronoun: "give it to her" with no one named before it is a question, not the speaker)
 inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), not pron(K, F, S, _), isa(U, speaker),
-                        option(world_context).
+                        option(world_context), not goes_with(K, _).
+% (a list's member goes where the last one does: above)
+inferred(K, F, S, V) :- goes_with(K, K2), destination(F, S), absent(K, F, S), chosen(K2, F), value(K2, F, S, V).
 inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).
 inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), option(world_context).
 value(K, F, S, V) :- inferred(K, F, S, V).
@@ -376,7 +386,7 @@ parser_frame(K, F) :- best_weight(K, W), F = #min { F2 : weight(K, F2, W) }.
 % a reading that holds only by a default the instruction did not say (the recipient of "take the salt
 % box" taken to be the speaker) is kept only if no complete reading the parser can hardly tell from it
 % needs none: in HuRIC "take" with no goal is Taking, with one Bringing
-presumed(K, F) :- inferred(K, F, S, _), infer_speaker(F, S).
+presumed(K, F) :- inferred(K, F, S, _), infer_speaker(F, S), not goes_with(K, _).
 kept(K) :- parser_frame(K, F), tier(K, F, 3), not presumed(K, F).
 kept(K) :- parser_frame(K, F), frame_kind(F, unsupported).
 ruled_out(K) :- parser_frame(K, F), tier(K, F, 0).

@@ -178,7 +178,8 @@ class Region:
     first: Argument
     next: Argument | None
     end: int
-    #: the phrases after the first argument's head that lie in no other such phrase: (start, end, head, marker)
+    #: the phrases after the first argument's head that lie in no other such phrase, and the phrase that ends
+    #: each of those: (start, end, head, marker)
     phrases: tuple[tuple[int, int, int, str], ...]
 
 
@@ -190,8 +191,12 @@ def regions(task: Task, parsed: ParsedInstruction) -> Iterator[Region]:
         nxt = said[i + 1] if i + 1 < len(said) and said[i + 1].start == first.end else None
         end = nxt.end if nxt else first.end
         inner = [p for p in parsed.phrases if head < p[0] and p[1] <= end]
-        top = tuple(p for p in inner if not any(q != p and q[0] <= p[0] and p[1] <= q[1] for q in inner))
-        yield Region(first, nxt, end, top)
+        top = [p for p in inner if not any(q != p and q[0] <= p[0] and p[1] <= q[1] for q in inner)]
+        # and the phrase ending one of them ("on the table [on the couch]": the parse hangs it on the table,
+        # the world may say it is where the thing goes)
+        last = [p for p in inner if p not in top and any(q[0] < p[0] and p[1] == q[1] for q in top)]
+        last = [p for p in last if not any(q != p and q in last and q[0] < p[0] for q in last)]
+        yield Region(first, nxt, end, tuple(sorted(top + last)))
 
 
 def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[Spec]:

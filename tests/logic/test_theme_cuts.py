@@ -128,3 +128,25 @@ def test_only_the_parsers_own_frame_is_cut_and_only_at_places(world):
     # "for me" says for whom, not where: never tested, never a cut
     parsed = with_phrases(I("take a pen for me", ("Taking", "take", {"Theme": ("a pen for me", "pen")})))
     assert args(solve_checked(parsed, world)) == [("Theme", "a pen for me")]
+
+
+def test_the_members_of_a_list_go_where_the_last_one_goes(world):
+    # "take the mug and the book on the coffee table on the sofa", the list split into one taking per member
+    # and spaCy hanging "on the sofa" on the table: the book is on the coffee table, so the sofa is where it
+    # goes (the phrase that ends another is tested too), and the mug, listed with it, goes there as well
+    parsed = with_phrases(I("take the mug and the book on the coffee table on the sofa",
+                            ("Taking", "take", {"Theme": ("the mug", "mug")}, [("Taking", 0.6), ("Bringing", 0.4)]),
+                            ("Taking", "take", {"Theme": ("the book on the coffee table on the sofa", "book")},
+                             [("Taking", 0.6), ("Bringing", 0.4)])))
+    parsed.tasks[1] = dataclasses.replace(parsed.tasks[1], lu_start=parsed.tasks[0].lu_start,
+                                          lu_end=parsed.tasks[0].lu_end)
+    out = solve_checked(parsed, world)
+    assert out.status == "planned", out.explanation
+    assert [t.frame for t in out.tasks] == ["Bringing", "Bringing"]
+    assert args(out, 1) == [("Theme", "the book on the coffee table"), ("Goal", "on the sofa")]
+    assert {("hasobject", (W + "sofa", W + o)) for o in ("mug", "book")} <= set(out.final_state)
+    # not a list: each taking stays a taking
+    alone = with_phrases(I("take the mug and take the book", ("Taking", "take", {"Theme": ("the mug", "mug")}),
+                           ("Taking", "take", {"Theme": ("the book", "book")})))
+    assert [t.frame for t in solve_checked(alone, world).tasks] == ["Taking", "Taking"]
+
