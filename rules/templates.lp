@@ -254,6 +254,9 @@ goal(K, "Manipulation", holds(O)) :- value(K, "Manipulation", theme, O).
 frame_kind("Locating", action).
 slot_role("Locating", sought, "Sought_entity", 1).
 slot_role("Locating", ground, "Ground", 1).
+% "search [in the corridor for the jar]": what is sought starts at "for", inside the place's words too
+lead_role("Locating", "for", "Sought_entity").
+recut("Locating", "Ground", "Sought_entity").
 slot_ok("Locating", sought, (object; person; furniture; device; openable; room)).
 slot_ok("Locating", ground, (room; furniture; device; openable; person; object)).
 slot_kind("Locating", sought, (thing; person)).

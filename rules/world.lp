@@ -65,6 +65,9 @@ phrase_true(K, R1, S) :- phrase_names(K, R1, S, H), theme_cand(K, R1, E), beside
 phrase_true(K, R1, S) :- part_names(K, R1, S, H), theme_cand(K, R1, E), beside(E, H).
 phrase_false(K, R1, S) :- region_phrase(K, R1, S, M, _), cuttable(K, R1, _), goal_marker(M).
 phrase_false(K, R1, S) :- tested(K, R1, S), theme_cand(K, R1, _), not phrase_true(K, R1, S).
+% ... and one led by the words of the element its words may end in (templates.lp lead_role/3)
+phrase_false(K, R1, S) :- region_phrase(K, R1, S, M, _), cuttable(K, R1, R2), top_reading(K, F),
+                          lead_role(F, M, R2).
 % what follows a goal never says where the thing is ("take the phone near the tv on the table", the tv
 % being nowhere near the table: still the phone on the table): a phrase not true is the goal's start only
 % when no phrase after it names the very place the thing is on or beside (a room it shares with the goal

@@ -150,3 +150,13 @@ def test_the_members_of_a_list_go_where_the_last_one_goes(world):
                            ("Taking", "take", {"Theme": ("the book", "book")})))
     assert [t.frame for t in solve_checked(alone, world).tasks] == ["Taking", "Taking"]
 
+
+def test_what_is_sought_starts_at_for_inside_the_place_s_words(world):
+    # the parser gave one Ground "in the kitchen for the mug": "for" leads what is sought (templates.lp
+    # lead_role/3), so the place's words end before it
+    parsed = with_phrases(I("look in the kitchen for the mug", ("Locating", "look", {
+        "Ground": ("in the kitchen for the mug", "kitchen")})))
+    out = solve_checked(parsed, world)
+    assert out.status == "planned", (out.explanation, out.question)
+    assert args(out) == [("Ground", "in the kitchen"), ("Sought_entity", "for the mug")]
+    assert out.tasks[0].entities["Sought_entity"] == W + "mug"
