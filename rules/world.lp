@@ -341,6 +341,22 @@ inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), not pron(K, F, S, 
 inferred(K, F, S, V) :- goes_with(K, K2), destination(F, S), absent(K, F, S), chosen(K2, F), value(K2, F, S, V).
 inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).
 inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), option(world_context).
+% a required slot no words fill, when the words after the task's own (and before the next task's) that no
+% argument took name just one individual suiting it: that one ("please find me [the black cushion] which is
+% on the bed", the parser having tagged nothing there; the speaker's words and the tasks' verbs name none)
+in_some_arg(P) :- inside_arg(_, P).
+after_lu(K, P, N) :- lu_at(K, _, Q), said(P, N, _), P >= Q, not task(K + 1).
+after_lu(K, P, N) :- lu_at(K, _, Q), said(P, N, _), P >= Q, lu_at(K + 1, S2, _), P + N <= S2.
+loose_name(K, E) :- after_lu(K, P, N), said(P, N, W), label(E, W), not not_a_mention(W), not speaker_word(W),
+                    not in_some_arg(P), not in_some_arg(P + N - 1), option(world_context).
+infers(F, S) :- infer_holder(F, S, _).
+infers(F, S) :- infer_speaker(F, S).
+infers(F, S) :- infer_held(F, S).
+infers(F, S) :- infer_here(F, S).
+some_fill(K, F, S) :- fills(K, F, S, _).
+loose_fit(K, F, S, E) :- loose_name(K, E), rd(K, F), required(F, S), not infers(F, S), not literal(F, S, _),
+                         not some_fill(K, F, S), slot_ok(F, S, C), isa(E, C).
+inferred(K, F, S, E) :- loose_fit(K, F, S, E), absent(K, F, S), #count { E2 : loose_fit(K, F, S, E2) } = 1.
 value(K, F, S, V) :- inferred(K, F, S, V).
 has_value(K, F, S) :- value(K, F, S, _).
 % where the theme is need not be asked when the world knows (or will tell) where it is

@@ -149,6 +149,20 @@ def test_a_phrase_s_first_words_say_which_element_it_is(world):
     assert fl("at_robot", "hallway") not in out.final_state
     assert out.tasks[0].entities == {"Source": W + "hallway"}
 
+
+def test_words_no_argument_took_fill_a_required_slot_left_empty(world):
+    # the parser tagged no Sought_entity in "find the remote which is on the sofa": the words after the verb
+    # that no argument took name one thing that suits the slot, so the robot looks for it instead of asking
+    out = solve_checked(I("Find the remote which is on the sofa.", ("Locating", "Find", {}),
+                          ("Being_located", "is", {"Theme": ("which", "which"), "Location": ("on the sofa", "sofa")})),
+                        world)
+    assert out.status == "planned", (out.explanation, out.question)
+    assert acts(out) == [("move", "sofa"), ("find", "remote")]
+    assert out.tasks[0].entities == {"Sought_entity": W + "remote"}
+    # words naming nothing leave the question
+    out = solve(I("Find it please.", ("Locating", "Find", {})), world)
+    assert out.status == "needs_input" and out.question.role == "Sought_entity"
+
 # ---- Algorithm 1, grounding, readings ----
 
 def test_wrong_source_is_corrected_by_the_world(world):
