@@ -209,12 +209,16 @@ def phrases(doc) -> list[tuple[int, int, int, str]]:
     """The prepositional phrases of the sentence: (start, end, semantic head, marker words), in word order.
 
     A phrase is a preposition's subtree, from the adverb it completes when that
-    comes right before it ("next to the sink": marker "next to").  The rules
+    comes right before it ("next to the sink": marker "next to"), or a particle and
+    the lone word spaCy reads as its infinitive (:func:`_lone_infinitive`).  The rules
     (world.lp, where a theme's words end) decide with the world whether a
     phrase after a thing says where the thing is or where it should go.
     """
     out = []
     for t in doc:
+        if _lone_infinitive(t):
+            out.append((t.i, t.i + 2, t.i + 1, t.lower_))
+            continue
         if t.pos_ != "ADP" or not any(c.i > t.i for c in t.children):
             continue
         start = t.left_edge.i
@@ -223,6 +227,14 @@ def phrases(doc) -> list[tuple[int, int, int, str]]:
         end = t.right_edge.i + 1
         out.append((start, end, semantic_head(doc, t.i, end), " ".join(w.lower_ for w in doc[start:t.i + 1])))
     return sorted(set(out))
+
+
+def _lone_infinitive(t) -> bool:
+    """A particle and the one word after it that spaCy reads as an infinitive with nothing of its own:
+    in HuRIC always a place or a person misread ("take the screwdriver to daniele", "bring mug to bedroom")."""
+    head = t.head
+    return (t.pos_ == "PART" and t.dep_ == "aux" and head.i == t.i + 1 and head.dep_ in ("acl", "xcomp")
+            and all(c.i == t.i for c in head.children))
 
 
 def _roots(doc, start: int, end: int) -> list:

@@ -133,3 +133,13 @@ def test_phrase_junctions_name_the_two_phrases_that_meet():
     assert at[6]["const.join"] == "prep>prep" and at[6]["const.firsts"] == "prep|on>in"
     assert (at[3]["const.nth"], at[6]["const.nth"]) == ("0", "1")  # the second prepositional phrase of the verb
     assert at[6]["const.frame|join|first"] == "Bringing|prep>prep|in"
+
+
+def test_phrases_include_a_lone_word_spacy_reads_as_an_infinitive():
+    # spaCy's small model reads "to daniele" as an infinitive: still a phrase for the rules to test
+    doc = docs_from_words([["take", "the", "screwdriver", "to", "daniele"]])[0]
+    assert (doc[3].pos_, doc[4].dep_) == ("PART", "acl")  # the case under test
+    assert F.phrases(doc) == [(3, 5, 4, "to")]
+    # a real infinitive with its own object is none ("use it to water the plant")
+    doc = docs_from_words([["use", "it", "to", "water", "the", "plant"]])[0]
+    assert all(p[3] != "to" for p in F.phrases(doc))
