@@ -344,18 +344,16 @@ inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), op
 % a required slot no words fill, when the words after the task's own (and before the next task's) that no
 % argument took name just one individual suiting it: that one ("please find me [the black cushion] which is
 % on the bed", the parser having tagged nothing there; the speaker's words and the tasks' verbs name none)
-in_some_arg(P) :- inside_arg(_, P).
-after_lu(K, P, N) :- lu_at(K, _, Q), said(P, N, _), P >= Q, not task(K + 1).
-after_lu(K, P, N) :- lu_at(K, _, Q), said(P, N, _), P >= Q, lu_at(K + 1, S2, _), P + N <= S2.
-loose_name(K, E) :- after_lu(K, P, N), said(P, N, W), label(E, W), not not_a_mention(W), not speaker_word(W),
-                    not in_some_arg(P), not in_some_arg(P + N - 1), option(world_context).
+loose_word(P, N, E) :- said(P, N, W), label(E, W), not not_a_mention(W), not speaker_word(W),
+                       not inside_arg(_, P), not inside_arg(_, P + N - 1), option(world_context).
+loose_name(K, E) :- lu_at(K, _, Q), loose_word(P, N, E), P >= Q, lu_at(K + 1, S2, _), P + N <= S2.
+loose_name(K, E) :- lu_at(K, _, Q), loose_word(P, _, E), P >= Q, not task(K + 1).
 infers(F, S) :- infer_holder(F, S, _).
 infers(F, S) :- infer_speaker(F, S).
 infers(F, S) :- infer_held(F, S).
 infers(F, S) :- infer_here(F, S).
-some_fill(K, F, S) :- fills(K, F, S, _).
 loose_fit(K, F, S, E) :- loose_name(K, E), rd(K, F), required(F, S), not infers(F, S), not literal(F, S, _),
-                         not some_fill(K, F, S), slot_ok(F, S, C), isa(E, C).
+                         not fills(K, F, S, _), slot_ok(F, S, C), isa(E, C).
 inferred(K, F, S, E) :- loose_fit(K, F, S, E), absent(K, F, S), #count { E2 : loose_fit(K, F, S, E2) } = 1.
 value(K, F, S, V) :- inferred(K, F, S, V).
 has_value(K, F, S) :- value(K, F, S, _).
