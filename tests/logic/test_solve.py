@@ -163,6 +163,19 @@ def test_words_no_argument_took_fill_a_required_slot_left_empty(world):
     out = solve(I("Find it please.", ("Locating", "Find", {})), world)
     assert out.status == "needs_input" and out.question.role == "Sought_entity"
 
+
+def test_a_place_said_with_no_word_for_where_says_nothing_of_where(world):
+    # the parser's Location "facing the other way" has no "on", "in", ... and names nothing: the question is
+    # whether there is such a thing at all, answered from the world, not "There is no way in this world"
+    out = solve_checked(I("There is a remote facing the other way.", ("Being_located", "is", {
+        "Theme": ("a remote", "remote"), "Location": ("facing the other way", "facing")})), world)
+    assert out.status == "answered", out.explanation
+    assert out.tasks[0].entities == {"Theme": W + "remote"}
+    # a place said with its preposition is still asked about
+    out = solve_checked(I("Is the remote on the bookshelf?", ("Being_located", "Is", {
+        "Theme": ("the remote", "remote"), "Location": ("on the bookshelf", "bookshelf")})), world)
+    assert out.status == "answered" and out.tasks[0].entities["Location"] == W + "bookshelf"
+
 # ---- Algorithm 1, grounding, readings ----
 
 def test_wrong_source_is_corrected_by_the_world(world):
