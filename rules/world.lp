@@ -224,11 +224,11 @@ vague(K, F, S) :- main_head(K, F, S, W), names_nothing(W), not literal(F, S, _),
 % where a thing is, asked about, said with no word that says where and no word the world knows ("there are
 % two couches [facing one another]", the parser's Location): it says nothing of where, as if unsaid
 where_slot(F, S) :- frame_kind(F, informational), located_pair(F, _, S).
-marked_at(P) :- said(P, _, M), place_marker(M).
-marked_at(P) :- said(P, _, M), goal_marker(M).
+where_word_at(P) :- said(P, _, M), place_marker(M).
+where_word_at(P) :- said(P, _, M), goal_marker(M).
 names_some(K, F, S) :- slot_ngram(K, F, S, W, _, _), label(_, W).
 names_some(K, F, S) :- slot_ngram(K, F, S, W, _, _), literal_word(_, W, _).
-vague(K, F, S) :- where_slot(F, S), fills(K, F, S, Role), arg_at(K, Role, P), not marked_at(P),
+vague(K, F, S) :- where_slot(F, S), fills(K, F, S, Role), arg_at(K, Role, P), not where_word_at(P),
                   not names_some(K, F, S), not pron(K, F, S, _), not speaker_slot(K, F, S), not fixed_slot(K, F, S).
 % "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing
 queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informational), not literal(F, S, _),

@@ -192,10 +192,9 @@ def regions(task: Task, parsed: ParsedInstruction) -> Iterator[Region]:
         end = nxt.end if nxt else first.end
         inner = [p for p in parsed.phrases if head < p[0] and p[1] <= end]
         top = [p for p in inner if not any(q != p and q[0] <= p[0] and p[1] <= q[1] for q in inner)]
-        # and the phrase ending one of them ("on the table [on the couch]": the parse hangs it on the table,
-        # the world may say it is where the thing goes)
-        last = [p for p in inner if p not in top and any(q[0] < p[0] and p[1] == q[1] for q in top)]
-        last = [p for p in last if not any(q != p and q in last and q[0] < p[0] for q in last)]
+        # and, for each of them, the outermost phrase ending it ("on the table [on the couch]": the parse
+        # hangs it on the table, the world may say it is where the thing goes)
+        last = [min(ends) for q in top if (ends := [p for p in inner if q[0] < p[0] and p[1] == q[1]])]
         yield Region(first, nxt, end, tuple(sorted(top + last)))
 
 
