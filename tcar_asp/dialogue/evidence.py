@@ -80,7 +80,7 @@ def person_words(world=None) -> frozenset[str]:
     if world is None:
         return _default_person_words()
     known = knowledge(world, program(rule_files()))
-    return frozenset(s.string for s in known.facts.by_signature.get(("person_word", 1), []))
+    return frozenset(s.arguments[0].string for s in known.facts.by_signature.get(("person_word", 1), []))
 
 
 @lru_cache(maxsize=1)

@@ -39,7 +39,7 @@ from ..errors import ConfigError, TcarError
 from ..kb.fluents import world_facts, world_individuals
 from ..kb.world import World
 from . import plans, prune, relevance
-from .facts import INPUT_PREDICATES, FactSet
+from .facts import INPUT_PREDICATES, FactSet, add_facts
 
 Signature = tuple[str, int]
 
@@ -218,10 +218,7 @@ def later_part(prog: Program, world: "Knowledge", facts: FactSet, part: str) -> 
     rows = world.relevant_rows(prune.Known.of_rows(facts.rows))
     if _ANY_PREDICATE not in mentioned:
         rows = {sig: numbers for sig, numbers in rows.items() if sig in mentioned}
-    chosen = world.facts.select(rows)
-    symbols = [clingo.Function(name, list(args.arguments) if arity > 1 else [args])
-               for (name, arity), values in chosen.by_signature.items() for args in values]
-    return [prog.dynamic[i] for i in mine], symbols
+    return [prog.dynamic[i] for i in mine], world.facts.select(rows).symbols()
 
 
 def _parse(files: Sequence[Path]) -> list:
@@ -336,45 +333,29 @@ def block(first: int, last: int) -> list[clingo.Symbol]:
 
 # ---- the world's part, solved once per world ----
 
-def _fact_rule(name: str, arity: int) -> ast.AST:
-    """``name(V0, ..., Vn) :- (V0, ..., Vn) = @facts("name", n).``, built as a syntax tree."""
-    args = [ast.Variable(_LOC, f"V{i}") for i in range(arity)]
-    head = ast.Literal(_LOC, ast.Sign.NoSign, ast.SymbolicAtom(ast.Function(_LOC, name, args, 0)))
-    call = ast.Function(_LOC, "facts", [ast.SymbolicTerm(_LOC, clingo.String(name)),
-                                        ast.SymbolicTerm(_LOC, clingo.Number(arity))], 1)
-    pattern = args[0] if arity == 1 else ast.Function(_LOC, "", args, 0)
-    body = ast.Literal(_LOC, ast.Sign.NoSign,
-                       ast.Comparison(pattern, [ast.Guard(ast.ComparisonOperator.Equal, call)]))
-    return ast.Rule(_LOC, head, [body])
-
-
 @dataclass
 class Facts:
-    """Facts grouped by predicate, as the grounding callback hands them over."""
+    """The world's facts grouped by predicate, in the order prune.py numbers their rows.
+
+    They enter a Control through its backend, where the grounder takes them as facts (it
+    simplifies ``not p(a)`` away as it does for facts of the program) at no cost of a
+    rule per predicate and a Python callback per grounding.
+    """
 
     by_signature: dict[Signature, list[clingo.Symbol]] = field(default_factory=dict)
     constants: list[clingo.Symbol] = field(default_factory=list)  # facts without arguments
-    rules: list = field(default_factory=list)
-    #: the grounding callback rule of each predicate
-    by_rule: dict[Signature, ast.AST] = field(default_factory=dict)
 
     @classmethod
     def of(cls, symbols: Iterable[clingo.Symbol]) -> "Facts":
         groups: dict[Signature, list[clingo.Symbol]] = {}
         constants = []
         for sym in symbols:
-            args = sym.arguments
-            if not args:
-                constants.append(sym)
+            arity = len(sym.arguments)
+            if arity:
+                groups.setdefault((sym.name, arity), []).append(sym)
             else:
-                groups.setdefault((sym.name, len(args)), []).append(
-                    args[0] if len(args) == 1 else clingo.Tuple_(args))
-        return cls(groups, constants, [ast.Program(_LOC, "base", [])],
-                   {(n, a): _fact_rule(n, a) for n, a in sorted(groups)})
-
-    def facts(self, name: clingo.Symbol, arity: clingo.Symbol) -> list[clingo.Symbol]:
-        """The grounding callback of :func:`_fact_rule`."""
-        return self.by_signature.get((name.string, arity.number), [])
+                constants.append(sym)
+        return cls(groups, constants)
 
     def select(self, rows: dict[Signature, list[int]]) -> "Facts":
         """Only the facts numbered so in ``rows`` (in order), per predicate."""
@@ -383,18 +364,14 @@ class Facts:
             facts = self.by_signature.get(sig)
             if facts and numbers:
                 chosen[sig] = [facts[n] for n in numbers]
-        return Facts(chosen, self.constants, self.rules, {sig: self.by_rule[sig] for sig in chosen})
+        return Facts(chosen, self.constants)
 
-    def load(self, ctl: clingo.Control, builder: ast.ProgramBuilder) -> None:
-        """Add the facts to a Control (their grounding callback is :meth:`facts`)."""
-        for rule in self.rules:
-            builder.add(rule)
-        for rule in self.by_rule.values():
-            builder.add(rule)
-        if self.constants:
-            with ctl.backend() as backend:
-                for sym in self.constants:
-                    backend.add_rule([backend.add_atom(sym)])
+    def symbols(self) -> list[clingo.Symbol]:
+        return [*self.constants, *(sym for facts in self.by_signature.values() for sym in facts)]
+
+    def load(self, ctl: clingo.Control) -> None:
+        """Add the facts to a Control, before it grounds."""
+        add_facts(ctl, self.symbols())
 
 
 @dataclass
@@ -457,8 +434,8 @@ def _static_model(world_syms: list[clingo.Symbol], prog: Program) -> list[clingo
         with ast.ProgramBuilder(ctl) as builder:
             for stmt in prog.static:
                 builder.add(stmt)
-            given.load(ctl, builder)
-        ctl.ground([("base", [])], context=given)
+        given.load(ctl)
+        ctl.ground([("base", [])])
     except RuntimeError as err:
         detail = errors[0].strip().splitlines()[0] if errors else str(err)
         raise ConfigError(f"the rules do not load: {detail}") from None

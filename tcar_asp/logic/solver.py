@@ -92,9 +92,9 @@ class Run:
             with ast.ProgramBuilder(self.ctl) as builder:
                 for statement in statements:
                     builder.add(statement)
-                used.load(self.ctl, builder)
+            used.load(self.ctl)
             add_facts(self.ctl, facts)
-            self.ctl.ground([("base", []), ("check", block(0, 0))], context=used)
+            self.ctl.ground([("base", []), ("check", block(0, 0))])
             #: the driver's switches grounded so far, each with its number (a task or a step)
             self.switch_atoms: dict[str, list[tuple[clingo.Symbol, int]]] = {name: [] for name in _SWITCHES}
             self._free_switches()
