@@ -197,7 +197,7 @@ def frames_at(parser, text: str, span: tuple[int, int], doc=None) -> dict[str, f
     if doc is None or not len(doc):
         return {}
     base = F.token_features(doc)
-    marginals = parser.task_tagger.marginals(base)
+    marginals = parser.task_tagger.read(base)[1]
     labels = sorted({t[2:] for t in parser.task_tagger.labels if t != OUTSIDE})
     crf = _normalize({lab: span_probability(marginals, span[0], span[1], lab) for lab in labels})
     clf = parser.frame_classifier.distribution(F.sentence_features(doc, base, span, [span]))

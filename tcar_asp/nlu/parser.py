@@ -236,8 +236,8 @@ class Parser:
         if not len(doc):
             return []
         base = F.token_features(doc)
-        marginals = self.task_tagger.marginals(base)
-        spans = _unlabelled_spans(self.task_tagger.tags(base))
+        tags, marginals = self.task_tagger.read(base)
+        spans = _unlabelled_spans(tags)
         labels = _frame_labels(self.task_tagger.labels)
         lemmas = [b["lemma"] for b in base]
         if not spans:
@@ -305,11 +305,10 @@ class Parser:
         """Frame elements of one frame instance: (start, end, role, probability)."""
         base = F.token_features(doc)
         x = F.predicate_features(doc, base, frame, name, predicates)
-        spans = [sp for sp in _trimmed(doc, from_iob(self.argument_tagger.tags(x)))
-                 if sp[1] <= frame[0] or sp[0] >= frame[1]]
+        tags, marginals = self.argument_tagger.read(x)
+        spans = [sp for sp in _trimmed(doc, from_iob(tags)) if sp[1] <= frame[0] or sp[0] >= frame[1]]
         if not spans:
             return []
-        marginals = self.argument_tagger.marginals(x)
         dists = [self.role_classifier.distribution(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
                  for s, e, _ in spans]
         roles = _distinct_roles(doc, [(s, e) for s, e, _ in spans], dists, catalogue.conjunctions())
@@ -322,11 +321,11 @@ class Parser:
             return []
         base = F.token_features(doc)
         x = F.argument_type_features(doc, base)
-        spans = _trimmed(doc, from_iob(self.type_tagger.tags(x)))
+        tags, marginals = self.type_tagger.read(x)
+        spans = _trimmed(doc, from_iob(tags))
         if not spans:
             return []
-        marginals = self.type_tagger.marginals(x)
-        verbs = self.task_tagger.marginals(base) if self.type_stacker is not None else []
+        verbs = self.task_tagger.read(base)[1] if self.type_stacker is not None else []
         labels = _frame_labels(self.task_tagger.labels)
         out = []
         for s, e, p_span in _resegmented(doc, base, spans, marginals, self.type_boundary_classifier,

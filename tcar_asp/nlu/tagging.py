@@ -82,12 +82,14 @@ class Tagger:
     c1: float
     c2: float
     _tagger: Any = field(default=None, init=False, repr=False, compare=False)
+    #: the sequence :meth:`read` read last, with its labelling and marginals
+    _last: Any = field(default=None, init=False, repr=False, compare=False)
 
     def __getstate__(self) -> dict:
         return {"model": self.model, "labels": self.labels, "c1": self.c1, "c2": self.c2}
 
     def __setstate__(self, state: dict) -> None:
-        self.__dict__.update(state, _tagger=None)
+        self.__dict__.update(state, _tagger=None, _last=None)
 
     def _open(self):
         if self._tagger is None:
@@ -108,6 +110,26 @@ class Tagger:
         tagger.set(x)
         tags = list(tagger.tag())
         return tags, tagger.probability(tags)
+
+    def read(self, x: list[dict]) -> tuple[list[str], list[dict[str, float]]]:
+        """The Viterbi labelling and the marginals of ``x``, with crfsuite reading the features once for both.
+
+        Handing the features to crfsuite costs more than either answer.  The last sequence
+        read is remembered by identity: a Doc's token features are one list kept with the
+        Doc, and the frame detector and the argument-type predictor both read the task tags
+        of the same sentence.  The answers are shared, not copied: callers only read them.
+        """
+        last = self._last
+        if last is not None and last[0] is x:
+            return last[1], last[2]
+        if not x:
+            return [], []
+        tagger = self._open()
+        tagger.set(x)
+        tags = list(tagger.tag())
+        marginals = [{y: tagger.marginal(y, i) for y in self.labels} for i in range(len(x))]
+        self._last = (x, tags, marginals)
+        return tags, marginals
 
     def marginals(self, x: list[dict]) -> list[dict[str, float]]:
         if not x:
