@@ -345,7 +345,24 @@ def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_cont
 
 
 def add_facts(ctl: clingo.Control, facts: Iterable[clingo.Symbol]) -> None:
-    """Ground facts through the backend: symbols, never program text."""
+    """Ground facts through the backend: symbols, never program text.
+
+    Through clingo's own cffi binding (as the KB's symbol builder), with the buffers made
+    once: the public ``add_atom`` and ``add_rule`` allocate their arguments anew for each
+    fact, and a solve adds a few hundred.  A call that fails is made again through the
+    public API, so clingo raises its own error.
+    """
     with ctl.backend() as backend:
+        try:
+            from clingo._internal import _ffi, _lib  # clingo >= 5.5
+
+            rep, add_atom, add_rule = backend._rep, _lib.clingo_backend_add_atom, _lib.clingo_backend_rule
+        except (ImportError, AttributeError):
+            for sym in facts:
+                backend.add_rule([backend.add_atom(sym)])
+            return
+        p_sym, head, null = _ffi.new("clingo_symbol_t*"), _ffi.new("clingo_atom_t[1]"), _ffi.NULL
         for sym in facts:
-            backend.add_rule([backend.add_atom(sym)])
+            p_sym[0] = sym._rep
+            if not (add_atom(rep, p_sym, head) and add_rule(rep, False, head, 1, null, 0)):
+                backend.add_rule([backend.add_atom(sym)])
