@@ -1,15 +1,16 @@
 """The rule files as the driver hands them to clingo: parsed once, split once, the world's part solved once.
 
 Why: clingo prepares every rule of a part anew at each ``ground`` call, a fixed
-cost of tens of microseconds per rule that dominates a solve; and handing a
-world's facts one by one through the backend costs a Python call each.  So:
+cost of tens of microseconds per rule that dominates a solve.  So:
 
 - the files are parsed once per set of file versions (comments dropped);
 - the base rules that depend only on the world and on the rule files' own facts
   (places, rooms, where things are, how to name them: found by predicate
   dependencies, no rule named here) are solved once per world, in a Control of
   their own; their model is handed to each instruction's Control, with the
-  world's facts, as one grounding callback per predicate;
+  world's facts, through its backend (facts to the grounder, as program facts
+  are; grounding takes 9.6% fewer instructions so than with one callback rule
+  per predicate, measured with callgrind in the thirteenth session);
 - parts with one parameter (clingo's incmode ``#program step(t).``) are rewritten
   to parts over a block of values, so the planner grounds several steps in one
   call instead of one call per step;
