@@ -105,6 +105,48 @@ def scores(results: Sequence[Result]) -> dict[str, dict[str, float]]:
     return out
 
 
+#: What went wrong with an argument the end-to-end extractor missed or added, checked in this order:
+#: its frame instance (lexical-unit span) has no counterpart on the other side, or one with another
+#: frame; or, on a right frame, a span of the other side has the same words with another role,
+#: overlaps it with the same role, overlaps it with another role, or none does.
+ERROR_CLASSES = ("frame unmatched", "wrong frame", "role", "boundary", "boundary and role", "no overlap")
+
+
+def argument_errors(results: Sequence[Result]) -> dict[str, dict[str, int]]:
+    """The end-to-end argument errors (missed: gold not predicted; spurious: predicted not gold) by class.
+
+    Where the extractor's shortfall lies decides what could mend it: a frame label costs
+    all of its task's arguments, a boundary is a span decision, a role a classifier's.
+    """
+    metric = "argument_predicted_frames"
+    out = {"missed": Counter(), "spurious": Counter()}
+    for r in results:
+        gold, pred = r.gold[metric], r.pred[metric]
+        gold_lus = {(s, e): f for s, e, f in r.gold["task_type"]}
+        pred_lus = {(s, e): f for s, e, f in r.pred["task_type"]}
+        for kind, errors, other, lus in (("missed", gold - pred, pred, pred_lus),
+                                         ("spurious", pred - gold, gold, gold_lus)):
+            for key, n in errors.items():
+                out[kind][_error_class(key, other, lus)] += n
+    return {kind: {c: counts[c] for c in ERROR_CLASSES if counts[c]} for kind, counts in out.items()}
+
+
+def _error_class(key: tuple, other: Counter, lus: dict[tuple[int, int], str]) -> str:
+    """``key`` (lu start, lu end, frame, role, start, end) against the units of the other side."""
+    frame = lus.get(key[:2])
+    if frame is None:
+        return ERROR_CLASSES[0]
+    if frame != key[2]:
+        return ERROR_CLASSES[1]
+    same = [k for k in other if k[:3] == key[:3]]
+    overlapping = [k for k in same if k[4] < key[5] and key[4] < k[5]]
+    if any(k[4:] == key[4:] for k in same):
+        return ERROR_CLASSES[2]
+    if any(k[3] == key[3] for k in overlapping):
+        return ERROR_CLASSES[3]
+    return ERROR_CLASSES[4] if overlapping else ERROR_CLASSES[5]
+
+
 def run_fold(train: Sequence[Command], test: Sequence[Command], seed: int, tune: bool = True,
              progress: bool = False) -> list[Result]:
     parser = Parser.train(train, progress=progress, tune=tune, seed=seed)
@@ -191,6 +233,7 @@ def cmd_eval_nlu(args: argparse.Namespace) -> int:
     split.update({"seed": args.seed, "test_share": 0.2, "commands": len(commands)})
     cv["seed"] = args.seed
     cv["groups"] = groups
+    cv["argument_errors"] = argument_errors(pooled)
     if args.json:
         print(json.dumps({"split": split, "cv": cv}, indent=2))
     else:
@@ -217,6 +260,9 @@ def _print_report(split: dict, cv: dict, groups: dict, args: argparse.Namespace)
               f"{c['precision']:>8.3f}{c['recall']:>7.3f}{c['f1']:>7.3f}{c['f1_std']:>7.3f}")
     print(f"{'commands with every frame right':<42}{split['sentence_frames_exact']:>22.3f}"
           f"{cv['sentence_frames_exact']:>23.3f}{cv['sentence_frames_exact_std']:>7.3f}")
+    print(f"\nargument errors, predicted frames (pooled over the {args.folds} test folds):")
+    for kind, counts in cv["argument_errors"].items():
+        print(f"  {kind:<10}" + ", ".join(f"{c} {n}" for c, n in counts.items()))
     print(f"\nper group (F1 over the {args.folds}-fold test predictions):")
     print(f"{'group':<12}{'cmds':>6}{'task':>7}{'arg|gold':>10}{'arg|pred':>10}{'head':>7}{'type':>7}{'exact':>7}")
     for g, s in groups.items():

@@ -61,3 +61,25 @@ def test_eval_nlu_small_run_reports_every_key(capsys):
 def test_eval_rejects_bad_folds(capsys):
     assert cli.main(["eval", "nlu", "--folds", "1"]) == 2
     assert "folds" in capsys.readouterr().err
+
+
+def test_argument_errors_sort_each_miss_and_addition_into_one_class():
+    from collections import Counter
+
+    from tcar_asp.nlu.evaluate import Result, argument_errors
+
+    r = Result("Robocup")
+    r.gold["task_type"] = Counter({(0, 1, "Bringing"): 1, (5, 6, "Motion"): 1, (8, 9, "Closure"): 1})
+    r.pred["task_type"] = Counter({(0, 1, "Bringing"): 1, (5, 6, "Arriving"): 1})
+    r.gold["argument_predicted_frames"] = Counter({
+        (0, 1, "Bringing", "Theme", 1, 3): 1,  # the role differs
+        (0, 1, "Bringing", "Goal", 3, 5): 1,  # predicted one word shorter
+        (5, 6, "Motion", "Goal", 6, 8): 1,  # its frame was read as another
+        (8, 9, "Closure", "Container_portal", 9, 11): 1})  # its frame was not found
+    r.pred["argument_predicted_frames"] = Counter({
+        (0, 1, "Bringing", "Beneficiary", 1, 3): 1, (0, 1, "Bringing", "Goal", 3, 4): 1,
+        (0, 1, "Bringing", "Agent", 11, 12): 1,  # nothing there in the gold
+        (5, 6, "Arriving", "Goal", 6, 8): 1})
+    errors = argument_errors([r])
+    assert errors["missed"] == {"frame unmatched": 1, "wrong frame": 1, "role": 1, "boundary": 1}
+    assert errors["spurious"] == {"wrong frame": 1, "role": 1, "boundary": 1, "no overlap": 1}
