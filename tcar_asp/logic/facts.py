@@ -213,7 +213,7 @@ def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[Spec]:
         first = region.first
         for top in region.phrases:
             for p in [q for q in parsed.phrases if top[0] <= q[0] and q[1] <= top[1]]:
-                for w in {parsed.tokens[p[2]].lower(), *(parsed.lemmas[p[2]:p[2] + 1] if parsed.lemmas else [])}:
+                for w in sorted({parsed.tokens[p[2]].lower(), *(parsed.lemmas[p[2]:p[2] + 1] if parsed.lemmas else [])}):
                     yield ("region_phrase" if p == top else "phrase_part", k, first.role, top[0], p[3], w.lower())
         for x in sorted({*(p[0] for p in region.phrases), region.end} - {first.end}):
             src = clingo.Function("cut", [clingo.String(first.role), clingo.Number(x)])
@@ -309,20 +309,25 @@ class FactSet:
         self.extend(specs)
 
     def extend(self, specs: Iterable[Spec]) -> None:
-        build, keys = symbol_builder(), self._keys
+        """One pass over each spec's arguments makes both: a solve's facts are a few hundred."""
+        build, keys, strings, numbers = symbol_builder(), self._keys, _STRINGS, _NUMBERS
+        symbols, rows = self.symbols, self.rows
         for spec in specs:
-            args = spec[1:]
-            self.symbols.append(build.function(spec[0], [_term(a, build) for a in args]))
-            row = []
-            for a in args:
-                if type(a) is str or type(a) is int:
+            terms, row = [], []
+            for a in spec[1:]:
+                kind = type(a)
+                if kind is str or kind is int:
+                    sym = (strings if kind is str else numbers).get(a)
+                    terms.append(sym if sym is not None else _term(a, build))
                     row.append(a)
                     continue
+                terms.append(_term(a, build))
                 known = keys.get(id(a))  # the same few symbols recur (instruction, a cut's source)
                 if known is None or known[0] is not a:
                     known = keys[id(a)] = (a, prune_key(a))
                 row.append(known[1])
-            self.rows.append((spec[0], tuple(row)))
+            symbols.append(build.function(spec[0], terms))
+            rows.append((spec[0], tuple(row)))
 
     def __iter__(self) -> Iterator[clingo.Symbol]:
         return iter(self.symbols)
