@@ -9,7 +9,7 @@ cost of tens of microseconds per rule that dominates a solve.  So:
   dependencies, no rule named here) are solved once per world, in a Control of
   their own; their model is handed to each instruction's Control, with the
   world's facts, through its backend (facts to the grounder, as program facts
-  are; grounding takes 9.6% fewer instructions so than with one callback rule
+  are; grounding so takes 9.6% fewer instructions than with one callback rule
   per predicate, measured with callgrind in the thirteenth session);
 - parts with one parameter (clingo's incmode ``#program step(t).``) are rewritten
   to parts over a block of values, so the planner grounds several steps in one

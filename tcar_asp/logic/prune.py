@@ -596,8 +596,11 @@ def live(analysis: Analysis, known: Known, tracked: Iterable[Signature] = (),
     rules may match (``ALL`` when any may; rules found not to fire may add some: harmless).
     ``known`` gains the values the rules may derive.  ``certain``: the facts-only predicates
     whose facts the grounder reads as facts (a negated literal over one of them is false
-    where its atom is one of them, so it leaves no instance): the world's, not the
-    instruction's (handed over through the backend).
+    where its atom is one of them, so it leaves no instance).  The caller names the world's
+    predicates only; both the world's facts and the instruction's reach the Control through
+    its backend, whose facts the grounder does read as facts, but naming the instruction's
+    too changed no kept statement on the HuRIC commands (thirteenth session), so the
+    narrower claim stands.
     """
     keep = set(analysis.kept)
     demand: dict[Signature, set[int] | None] = {}
