@@ -14,7 +14,8 @@ the machine load from ``os.getloadavg()`` is printed beside each part):
   would leave spaCy out); median and p95 over commands, and the share of each
   status;
 - cold CLI: ``python -m tcar_asp solve FILE --json`` (the code on PYTHONPATH, not
-  whatever the ``tcar-asp`` script points at) as a subprocess on "Bring me the coke."
+  whatever the ``tcar-asp`` script points at; its re-execution under the
+  allocator included) as a subprocess on "Bring me the coke."
   (bundled world), one untimed run to fill the caches, then the
   median of --cold runs;
 - world size: N objects no instruction mentions (label "thingI", on a random
@@ -28,6 +29,10 @@ the machine load from ``os.getloadavg()`` is printed beside each part):
 - compound: five tasks in one instruction (hand-built parse), median of
   --repeat solves; each task's plan length compared with an optimal planner
   (pyperplan's optimal search through unified-planning) on the exported problems;
+- allocator: the benchmark re-executes itself under the C allocator
+  ``TCAR_ASP_ALLOCATOR`` names (mimalloc by default), as the ``tcar-asp`` command
+  does (tcar_asp/allocator.py), and prints which; ``TCAR_ASP_ALLOCATOR=system``
+  measures the C library's malloc;
 - machine speed, before and after each part: a fixed pure-Python loop (2 million
   additions, median of 3) and a reference solve ("Bring me the coke" on the
   bundled world, hand-built parse, median of 15).  This machine's speed has
@@ -49,7 +54,12 @@ import time
 from collections import Counter
 from pathlib import Path
 
-from rdflib import Namespace
+from tcar_asp import allocator
+
+if __name__ == "__main__":
+    allocator.start()  # as the command line does, before the heavy imports: this process under the allocator
+
+from rdflib import Namespace  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests" / "logic"))
@@ -268,7 +278,8 @@ def main() -> int:
     args = ap.parse_args()
     out = Report()
     out(f"Run {datetime.datetime.now().isoformat(timespec='minutes')} on {platform.node()}, "
-        f"{os.cpu_count()} CPUs, Python {platform.python_version()}, {load()}.")
+        f"{os.cpu_count()} CPUs, Python {platform.python_version()}, {load()}; "
+        f"allocator {allocator.describe()}.")
     speed(out, "at the start")
     if not args.skip_huric:
         huric(out, args.limit)

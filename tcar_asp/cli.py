@@ -4,6 +4,8 @@ Each pipeline part registers its own subcommands (like spaCy's registry of
 components), so adding a command touches only its module and the list below.
 Every error the user can act on ends as one line on stderr with the exit
 status of CONTRACT.md section 4; set ``TCAR_ASP_DEBUG=1`` to see tracebacks.
+The console script (:func:`run`) first re-executes itself under the allocator
+``TCAR_ASP_ALLOCATOR`` names (allocator.py); :func:`main` called from Python does not.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import os
 import sys
 from typing import Sequence
 
-from . import __version__
+from . import __version__, allocator
 from .errors import EXIT_USAGE, TcarError
 
 DESCRIPTION = ("tcar-asp: English instructions for a home robot to plans, through a frame-semantic "
@@ -32,6 +34,7 @@ COMMANDS = {
     "export-pddl": "tcar_asp.logic.commands",
     "corpus": "tcar_asp.corpus.commands",
     "eval": "tcar_asp.evaluation.commands",
+    "allocator": "tcar_asp.allocator",
 }
 COMMAND_MODULES = tuple(dict.fromkeys(COMMANDS.values()))
 
@@ -67,8 +70,15 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def run() -> int:
+    """The console script: :func:`main` under the allocator the setting names (allocator.py)."""
+    return main(start_allocator=True)
+
+
+def main(argv: Sequence[str] | None = None, start_allocator: bool = False) -> int:
     try:
+        if start_allocator:
+            allocator.start()
         argv = list(sys.argv[1:] if argv is None else argv)
         parser = build_parser(argv)
         args = parser.parse_args(argv)
@@ -93,4 +103,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run())
