@@ -620,7 +620,10 @@ def live(analysis: Analysis, known: Known, tracked: Iterable[Signature] = (),
         while queue:
             at = heapq.heappop(queue)
             queued.discard(at)
-            for sig in _fire(group[at], facts, keep):
+            rule = group[at]
+            if not rule.needs <= have:  # as above; it comes back when that predicate gets values
+                continue
+            for sig in _fire(rule, facts, keep):
                 for other in users.get(sig, ()):
                     n = position[id(other)]
                     if n not in queued:
