@@ -37,15 +37,20 @@ def setting() -> str:
 
 
 def library(choice: str | None = None) -> Path | None:
-    """The shared library to preload for the setting (None: the system's malloc)."""
+    """The shared library to preload for the setting (None: the system's malloc).
+
+    mimalloc missing is an error only when asked for by name: by default it is a speed-up
+    (a platform without the wheel runs under its own malloc), not a reason to refuse work.
+    """
+    named = choice is not None or bool(os.environ.get(SETTING, "").strip())
     choice = setting() if choice is None else choice
     if choice == SYSTEM:
         return None
     if choice == DEFAULT:
         found = _mimalloc()
-        if found is None:
-            raise ConfigError(f"mimalloc is not installed (the cmeel-mimalloc package); "
-                              f"reinstall tcar-asp or set {SETTING}=system")
+        if found is None and named:
+            raise ConfigError(f"{SETTING}=mimalloc but mimalloc is not installed (the cmeel-mimalloc "
+                              f"package); reinstall tcar-asp or set {SETTING}=system")
         return found
     path = Path(choice).expanduser()
     if not path.is_file():
@@ -124,7 +129,9 @@ def describe() -> str:
     choice = setting()
     if choice == SYSTEM:
         return "system malloc (TCAR_ASP_ALLOCATOR=system)"
-    path = library(choice)
+    path = library()
+    if path is None:
+        return "system malloc (mimalloc is not installed)"
     state = "loaded" if path is not None and loaded(path) else "not loaded in this process"
     return f"{choice if choice == DEFAULT else 'custom'}: {path} ({state})"
 

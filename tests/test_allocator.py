@@ -69,3 +69,12 @@ def test_path_prints_what_to_preload():
     done = _run(["-m", "tcar_asp", "allocator", "--path"])
     assert done.returncode == 0 and done.stdout.strip() == str(allocator.library("mimalloc"))
     assert _run(["-m", "tcar_asp", "allocator", "--path"], TCAR_ASP_ALLOCATOR="system").stdout == ""
+
+
+def test_mimalloc_missing_is_an_error_only_when_named(monkeypatch):
+    monkeypatch.setattr(allocator, "_mimalloc", lambda: None)
+    monkeypatch.delenv(allocator.SETTING, raising=False)
+    assert allocator.library() is None and allocator.describe().startswith("system malloc")
+    monkeypatch.setenv(allocator.SETTING, "mimalloc")
+    with pytest.raises(allocator.ConfigError, match="not installed"):
+        allocator.library()
