@@ -108,6 +108,8 @@ def start(argv: Sequence[str] | None = None) -> None:
     env[_RESTORE] = "-" if before is None else "=" + before
     env["LD_PRELOAD"] = f"{path} {before}" if before else str(path)
     command = list(sys.orig_argv if argv is None else argv)
+    if not command or not sys.executable:
+        return  # an embedded interpreter: nothing to run again
     sys.stdout.flush()
     sys.stderr.flush()
     try:
