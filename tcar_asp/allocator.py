@@ -33,7 +33,12 @@ _RESTORE = "TCAR_ASP_PRELOAD_RESTORE"
 
 
 def setting() -> str:
-    return os.environ.get(SETTING, "").strip() or DEFAULT
+    return _named() or DEFAULT
+
+
+def _named() -> str:
+    """The allocator the user named ("" when none)."""
+    return os.environ.get(SETTING, "").strip()
 
 
 def library(choice: str | None = None) -> Path | None:
@@ -42,7 +47,7 @@ def library(choice: str | None = None) -> Path | None:
     mimalloc missing is an error only when asked for by name: by default it is a speed-up
     (a platform without the wheel runs under its own malloc), not a reason to refuse work.
     """
-    named = choice is not None or bool(os.environ.get(SETTING, "").strip())
+    named = choice is not None or bool(_named())
     choice = setting() if choice is None else choice
     if choice == SYSTEM:
         return None
@@ -99,7 +104,7 @@ def start(argv: Sequence[str] | None = None) -> None:
     if not sys.platform.startswith("linux"):
         return
     before = os.environ.get("LD_PRELOAD")
-    if before and SETTING not in os.environ:
+    if before and not _named():
         return  # the user preloads libraries of their own: their process, their choice
     path = library()
     if path is None or loaded(path):
@@ -134,7 +139,7 @@ def describe() -> str:
     path = library()
     if path is None:
         return "system malloc (mimalloc is not installed)"
-    state = "loaded" if path is not None and loaded(path) else "not loaded in this process"
+    state = "loaded" if loaded(path) else "not loaded in this process"
     return f"{choice if choice == DEFAULT else 'custom'}: {path} ({state})"
 
 
