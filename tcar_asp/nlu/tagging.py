@@ -127,7 +127,7 @@ class Tagger:
         tagger = self._open()
         tagger.set(x)
         tags = list(tagger.tag())
-        marginals = [{y: tagger.marginal(y, i) for y in self.labels} for i in range(len(x))]
+        marginals = self._marginals(tagger, len(x))
         self._last = (x, tags, marginals)
         return tags, marginals
 
@@ -136,7 +136,11 @@ class Tagger:
             return []
         tagger = self._open()
         tagger.set(x)
-        return [{y: tagger.marginal(y, i) for y in self.labels} for i in range(len(x))]
+        return self._marginals(tagger, len(x))
+
+    def _marginals(self, tagger, n: int) -> list[dict[str, float]]:
+        """Per position of the sequence crfsuite holds (``set``), each label's marginal."""
+        return [{y: tagger.marginal(y, i) for y in self.labels} for i in range(n)]
 
 
 def fit_crf(xs: list[list[dict]], ys: list[list[str]], c1: float, c2: float,
