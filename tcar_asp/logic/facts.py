@@ -362,12 +362,12 @@ def add_facts(ctl: clingo.Control, facts: Iterable[clingo.Symbol]) -> None:
             from clingo._internal import _ffi, _lib  # clingo >= 5.5
 
             rep, add_atom, add_rule = backend._rep, _lib.clingo_backend_add_atom, _lib.clingo_backend_rule
+            p_sym, head, null = _ffi.new("clingo_symbol_t*"), _ffi.new("clingo_atom_t[1]"), _ffi.NULL
         except (ImportError, AttributeError):
-            for sym in facts:
-                backend.add_rule([backend.add_atom(sym)])
-            return
-        p_sym, head, null = _ffi.new("clingo_symbol_t*"), _ffi.new("clingo_atom_t[1]"), _ffi.NULL
+            rep = None
         for sym in facts:
-            p_sym[0] = sym._rep
-            if not (add_atom(rep, p_sym, head) and add_rule(rep, False, head, 1, null, 0)):
-                backend.add_rule([backend.add_atom(sym)])
+            if rep is not None:
+                p_sym[0] = sym._rep
+                if add_atom(rep, p_sym, head) and add_rule(rep, False, head, 1, null, 0):
+                    continue
+            backend.add_rule([backend.add_atom(sym)])
