@@ -322,14 +322,25 @@ def untouched(world: Knowledge, base: BaseModel) -> list[plans.Fluent]:
     return [fl for sym, fl in world.fluents.items() if sym not in carried]
 
 
+def _no_plan(run: Run, out: Outcome, failed: int) -> str:
+    """Why planning stopped: the task needs more steps than one task may take, or the tasks before it
+    used up the steps of the whole request (ten errands may each be easy and still not fit)."""
+    frame = clingo.String(run.speaker.frame_name(out.tasks[failed].frame))
+    horizon, task_horizon = run.options.horizon, run.options.task_horizon
+    start = run.segments[-1][2] if run.segments else 0  # the steps the tasks before it take
+    if start == 0 or start + task_horizon <= horizon:
+        return run.speaker.render("explanations", "no_plan", [clingo.String(str(min(task_horizon, horizon))), frame])
+    counts = [str(n) for n in (horizon, failed + 1, len(out.tasks), start)]
+    return run.speaker.render("explanations", "no_plan_instruction",
+                              [clingo.String(counts[0]), frame, *map(clingo.String, counts[1:])])
+
+
 def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
     order = sorted(s.arguments[0].number for s in base.atoms("plan_task", 1))
     groups, last = run.plan(order)
     if groups is None:
         out.status, out.final_state, out.notes = "infeasible", [], out.notes
-        frame = run.speaker.frame_name(out.tasks[last].frame)
-        out.explanation = run.speaker.render(
-            "explanations", "no_plan", [clingo.String(str(run.options.task_horizon)), clingo.String(frame)])
+        out.explanation = _no_plan(run, out, last)
         return
     out.plan = plans.steps(plans.occurrences(groups.get(("occurs", 2), [])), 1, last)
     out.final_state = plans.state_at(groups.get(("state", 2), []), last, run.untouched)

@@ -268,6 +268,15 @@ def test_no_plan_within_the_horizon(world):
     assert out.status == "infeasible" and "3 steps" in out.explanation
 
 
+def test_no_plan_within_the_steps_of_the_whole_request(world):
+    """Each task fits its own bound, but the tasks before the last use up the request's: the explanation says so."""
+    steps = len(solve(TAKE_AND_BRING, world).plan)
+    out = solve(TAKE_AND_BRING, world, options=SolveOptions(horizon=steps - 1))
+    assert out.status == "infeasible" and out.plan == []
+    assert f"at most {steps - 1} steps" in out.explanation and "task 2 of 2" in out.explanation
+    assert "bringing" in out.explanation
+
+
 # ---- one task of every frame the robot acts on ----
 
 FRAMES = [
