@@ -28,7 +28,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from .. import catalogue
+from .. import catalogue, config
 from ..corpus.model import Command
 from ..errors import InputError
 from ..tasks import Argument, ParsedInstruction, Task
@@ -351,6 +351,7 @@ class Parser:
         words = [w for w in words if w and not w.isspace()]
         if not words:
             raise InputError("empty instruction")
+        _check_length(len(words))
         doc = docs_from_words([words])[0]
         return self._instruction(" ".join(words), doc, list(words))
 
@@ -365,6 +366,7 @@ class Parser:
     def _text(text: str):
         if not isinstance(text, str) or not text.strip():
             raise InputError("empty instruction")
+        _check_length(len(text.split()))
         doc, words = doc_from_text(text.strip())
         if doc is None:
             raise InputError("empty instruction")
@@ -394,6 +396,13 @@ class Parser:
                                  lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
         return split_lists(parsed, doc, catalogue.conjunctions(),
                            lambda: [(s, e, role) for s, e, role, _ in types()])
+
+
+def _check_length(words: int) -> None:
+    """Refuse a text longer than the setting allows before spaCy and the taggers spend minutes on it."""
+    limit = config.max_words()
+    if limit and words > limit:
+        raise InputError(f"instruction too long: {words} words, at most {limit} (TCAR_ASP_MAX_WORDS sets the limit)")
 
 
 #: Weight of the boundary classifier against the argument-type tagger when deciding a cut between two phrases.

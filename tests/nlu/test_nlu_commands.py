@@ -32,6 +32,21 @@ def test_parse_empty_input_exits_2_with_one_line():
     assert len(lines) == 1 and "empty" in lines[0] and "Traceback" not in proc.stderr
 
 
+def test_parse_too_long_input_exits_2_with_one_line(parser, capsys, monkeypatch):
+    long = " and ".join(["go to the kitchen"] * 30)
+    words = len(long.split())
+    monkeypatch.delenv("TCAR_ASP_MAX_WORDS", raising=False)
+    assert cli.main(["parse", long]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.count("\n") == 1 and f"too long: {words} words, at most 100" in captured.err
+    monkeypatch.setenv("TCAR_ASP_MAX_WORDS", "0")  # no limit
+    assert cli.main(["parse", "--json", long]) == 0
+    assert len(json.loads(capsys.readouterr().out)["tasks"]) == 30
+    monkeypatch.setenv("TCAR_ASP_MAX_WORDS", "many")
+    assert cli.main(["parse", "go"]) == 2
+    assert "TCAR_ASP_MAX_WORDS" in capsys.readouterr().err
+
+
 def test_parse_unreadable_stdin_exits_2(capsys, monkeypatch):
     import io
 
