@@ -330,9 +330,8 @@ def _no_plan(run: Run, out: Outcome, failed: int) -> str:
     start = run.segments[-1][2] if run.segments else 0  # the steps the tasks before it take
     if start == 0 or start + task_horizon <= horizon:
         return run.speaker.render("explanations", "no_plan", [clingo.String(str(min(task_horizon, horizon))), frame])
-    counts = [str(n) for n in (horizon, failed + 1, len(out.tasks), start)]
-    return run.speaker.render("explanations", "no_plan_instruction",
-                              [clingo.String(counts[0]), frame, *map(clingo.String, counts[1:])])
+    place = (clingo.String(str(n)) for n in (failed + 1, len(out.tasks), start))
+    return run.speaker.render("explanations", "no_plan_instruction", [clingo.String(str(horizon)), frame, *place])
 
 
 def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
