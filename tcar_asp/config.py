@@ -12,6 +12,8 @@ import os
 from functools import lru_cache
 from pathlib import Path
 
+from .errors import ConfigError
+
 PACKAGE_DIR = Path(__file__).resolve().parent
 RESOURCE_DIRS = ("kb", "rules", "frames")
 
@@ -81,8 +83,6 @@ def spacy_models() -> tuple[str, ...]:
 
 def max_words() -> int:
     """The longest instruction parsed, in words; ``TCAR_ASP_MAX_WORDS`` sets it (0: no limit)."""
-    from .errors import ConfigError
-
     raw = os.environ.get("TCAR_ASP_MAX_WORDS", "").strip()
     if not raw:
         return DEFAULT_MAX_WORDS
