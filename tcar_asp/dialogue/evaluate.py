@@ -35,6 +35,7 @@ from typing import Callable, NamedTuple, Sequence
 from .. import config
 from ..catalogue import read_toml
 from ..errors import InputError
+from ..figures import png_path, pyplot, save_png
 from ..outcome import Outcome
 from ..tasks import ParsedInstruction, Task
 from .answers import classify
@@ -404,6 +405,7 @@ def run(args: argparse.Namespace) -> int:
 
     from ..kb.world import load_world
 
+    plot_path = png_path(args.plot) if args.plot else None  # refused before the evaluation runs
     sets = load_sets()
     world = load_world(eval_world())
     parser = Parser.load(progress=not args.json)
@@ -459,8 +461,8 @@ def run(args: argparse.Namespace) -> int:
         from ..corpus import load_corpus
 
         results["validation"] = validate(load_corpus(), folds=args.validate)
-    if args.plot:
-        plot(results, Path(args.plot))
+    if plot_path is not None:
+        plot(results, plot_path)
     if args.json:
         print(json.dumps(results, indent=2, ensure_ascii=False))
     else:
@@ -514,11 +516,7 @@ def _mark_unresolved(ax, rows: Sequence[dict], suffix: str) -> None:
 
 def plot(results: dict, path: Path) -> None:
     """Two panels as in the paper: questions per instruction, tcar beside WordNet."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(13, 9), gridspec_kw={"width_ratios": [10, 6]})
     for row_axes, (suffix, title) in zip(axes, (("", "real policy"), ("_always_verify", "always verify"))):
         for ax, name in zip(row_axes, SETS):
@@ -538,9 +536,4 @@ def plot(results: dict, path: Path) -> None:
             ax.set_title(f"{name} instructions, {title} (hatched or x: unresolved)", fontsize=10)
             ax.legend(fontsize=8)
     fig.tight_layout()
-    try:
-        fig.savefig(path, format="png", dpi=120)
-    except OSError as err:
-        raise InputError(f"{path}: cannot write the plot: {err.strerror or err}") from None
-    finally:
-        plt.close(fig)
+    save_png(fig, path)

@@ -22,6 +22,7 @@ from tqdm import tqdm
 
 from ..corpus import Command, load_corpus
 from ..errors import InputError
+from ..figures import png_path
 from .gold import GoldRun, gold_run, participant_tasks
 from .protocol import Protocol, parse_commands
 from .report import failure_counts, format_table, gains, plot, tally, write_failures
@@ -143,8 +144,8 @@ def register_eval(subparsers: argparse._SubParsersAction) -> None:
 def cmd_plans(args: argparse.Namespace) -> int:
     if args.folds < 2:
         raise InputError("--folds must be at least 2")
-    if args.plot is not None and args.plot.suffix.lower() != ".png":
-        raise InputError(f"{args.plot}: the plot is written as PNG; name it FILE.png")
+    if args.plot is not None:
+        png_path(args.plot)
     corpus = load_corpus()
     systems = systems_named(args.systems)
     commands = select(corpus, args.groups, args.limit, args.commands)

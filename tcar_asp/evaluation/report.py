@@ -12,6 +12,7 @@ from collections import Counter, defaultdict
 from pathlib import Path
 from typing import Iterable, Sequence
 
+from ..figures import pyplot, save_png
 from .scoring import CLASSES, TaskResult
 from .systems import SystemConfig
 
@@ -98,11 +99,7 @@ def _gains(per_system: dict, systems: Sequence[SystemConfig]) -> list[str]:
 
 def plot(report: dict, systems: Sequence[SystemConfig], groups: Sequence[str], path: Path) -> None:
     """Bars of correct plans (solid) over tasks with a plan (light), per group and system, one panel a protocol."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     protocols = list(report)
     cols = [*groups, ALL]
     fig, axes = plt.subplots(len(protocols), 1, figsize=(max(7, 1.3 * len(cols) + 2), 3.6 * len(protocols)),
@@ -127,9 +124,7 @@ def plot(report: dict, systems: Sequence[SystemConfig], groups: Sequence[str], p
         ax.grid(axis="y", alpha=0.3)
         ax.legend(loc="upper left", fontsize=8, ncol=len(systems), frameon=False)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_png(fig, path)
 
 
 def write_failures(failures: dict[str, dict[str, list[TaskResult]]], systems: Sequence[SystemConfig],

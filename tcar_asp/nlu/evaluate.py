@@ -32,6 +32,7 @@ from typing import Sequence
 
 from ..corpus import load_corpus
 from ..corpus.model import Command
+from ..figures import png_path, pyplot, save_png
 from . import features as F
 from .gold import gold_frames, sentence_elements
 from .parser import Parser
@@ -183,6 +184,7 @@ def cv_protocol(commands: list[Command], k: int, seed: int, tune: bool = True,
         vals = {m: [f[metric][m] for f in per_fold] for m in ("precision", "recall", "f1")}
         summary[metric] = {m: statistics.fmean(v) for m, v in vals.items()}
         summary[metric]["f1_std"] = statistics.stdev(vals["f1"]) if len(vals["f1"]) > 1 else 0.0
+        summary[metric]["f1_folds"] = vals["f1"]
     exact = [f["sentence_frames_exact"] for f in per_fold]
     summary["sentence_frames_exact"] = statistics.fmean(exact)
     summary["sentence_frames_exact_std"] = statistics.stdev(exact) if len(exact) > 1 else 0.0
@@ -210,6 +212,8 @@ def register_eval(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--errors", action="store_true", help="list the task-type errors of the cross-validation")
     p.add_argument("--limit", type=int, default=0, metavar="N",
                    help="evaluate on a seeded sample of N commands only (a quick smoke run)")
+    p.add_argument("--plot", metavar="FILE.png",
+                   help="draw the scores (each fold's too), the groups and the argument errors into FILE.png")
     p.set_defaults(func=cmd_eval_nlu)
 
 
@@ -218,6 +222,7 @@ def cmd_eval_nlu(args: argparse.Namespace) -> int:
 
     if args.folds < 2:
         raise InputError(f"--folds must be at least 2 (got {args.folds})")
+    plot_path = png_path(args.plot) if args.plot else None  # refused before ten minutes of training
     commands = load_corpus()
     if args.limit:
         if args.limit < 2 * args.folds:
@@ -238,6 +243,8 @@ def cmd_eval_nlu(args: argparse.Namespace) -> int:
         print(json.dumps({"split": split, "cv": cv}, indent=2))
     else:
         _print_report(split, cv, groups, args)
+    if plot_path is not None:
+        plot(split, cv, plot_path)
     if args.errors:
         for r in pooled:
             for e in r.errors:
@@ -269,3 +276,56 @@ def _print_report(split: dict, cv: dict, groups: dict, args: argparse.Namespace)
         print(f"{g:<12}{s['commands']:>6}{s['task_type']:>7.3f}{s['argument_gold_frames']:>10.3f}"
               f"{s['argument_predicted_frames']:>10.3f}{s['argument_head_predicted_frames']:>7.3f}"
               f"{s['argument_type']:>7.3f}{s['sentence_frames_exact']:>7.3f}")
+
+
+#: The scores drawn, with their labels on the figure.
+PLOTTED = {"task_type": "task type", "argument_gold_frames": "arguments\n(gold frames)",
+           "argument_predicted_frames": "arguments\n(predicted frames)",
+           "argument_head_predicted_frames": "heads\n(predicted frames)", "argument_type": "argument\ntypes"}
+
+
+def plot(split: dict, cv: dict, path) -> None:
+    """Three panels: each score under both protocols with every fold's F1 as a dot, the groups, the errors.
+
+    The dots show what a mean and a standard deviation hide: how far one fold,
+    like the paper's one split, can land from the others.
+    """
+    plt = pyplot()
+    fig, (scores_ax, groups_ax, errors_ax) = plt.subplots(1, 3, figsize=(17, 4.8),
+                                                          gridspec_kw={"width_ratios": [5, 6, 3]})
+    xs = range(len(PLOTTED))
+    scores_ax.bar([x - 0.2 for x in xs], [split[m]["f1"] for m in PLOTTED], 0.4, label="80:20 split")
+    scores_ax.bar([x + 0.2 for x in xs], [cv[m]["f1"] for m in PLOTTED], 0.4,
+                  yerr=[cv[m]["f1_std"] for m in PLOTTED], capsize=3, label=f"{cv['folds']}-fold CV (mean, sd)")
+    for x, m in zip(xs, PLOTTED):
+        folds_f1 = cv[m].get("f1_folds", [])
+        scores_ax.scatter([x + 0.2] * len(folds_f1), folds_f1, s=9, color="black", zorder=3)
+    scores_ax.set_xticks(list(xs), list(PLOTTED.values()), fontsize=8)
+    scores_ax.set_ylabel("F1 (span-level exact match)")
+    scores_ax.set_title(f"The three models (dots: each fold; seed {cv.get('seed', 0)})", fontsize=10)
+    groups = cv.get("groups", {})
+    shown = [m for m in PLOTTED if m != "argument_head_predicted_frames"]
+    width = 0.8 / len(shown)
+    for n, m in enumerate(shown):
+        offset = (n - (len(shown) - 1) / 2) * width
+        groups_ax.bar([i + offset for i in range(len(groups))], [g[m] for g in groups.values()], width,
+                      label=PLOTTED[m].replace("\n", " "))
+    groups_ax.set_xticks(range(len(groups)), [f"{g}\n({s['commands']})" for g, s in groups.items()], fontsize=8)
+    groups_ax.set_title("Per group, over the test folds (commands)", fontsize=10)
+    for ax in (scores_ax, groups_ax):
+        ax.set_ylim(0, 1.12)
+        ax.set_yticks([i / 5 for i in range(6)])
+        ax.grid(axis="y", alpha=0.3)
+        ax.legend(loc="upper left", fontsize=7, ncol=2, frameon=False)
+    errors = cv.get("argument_errors", {})
+    classes = [c for c in ERROR_CLASSES if any(c in counts for counts in errors.values())]
+    for n, kind in enumerate(("missed", "spurious")):
+        errors_ax.barh([i + (n - 0.5) * 0.4 for i in range(len(classes))],
+                       [errors.get(kind, {}).get(c, 0) for c in classes], 0.4, label=kind)
+    errors_ax.set_yticks(range(len(classes)), classes, fontsize=8)
+    errors_ax.invert_yaxis()
+    errors_ax.set_xlabel("arguments")
+    errors_ax.set_title("End-to-end argument errors by class", fontsize=10)
+    errors_ax.legend(fontsize=7, frameon=False)
+    fig.tight_layout()
+    save_png(fig, path)

@@ -6,6 +6,8 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 from tcar_asp import cli
 
 
@@ -56,8 +58,10 @@ def test_parse_unreadable_stdin_exits_2(capsys, monkeypatch):
     assert len(err.strip().splitlines()) == 1
 
 
-def test_eval_nlu_small_run_reports_every_key(capsys):
-    assert cli.main(["eval", "nlu", "--folds", "2", "--limit", "60", "--json"]) == 0
+def test_eval_nlu_small_run_reports_every_key(capsys, tmp_path):
+    png = tmp_path / "figures" / "nlu.png"
+    assert cli.main(["eval", "nlu", "--folds", "2", "--limit", "60", "--json", "--plot", str(png)]) == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     out = json.loads(capsys.readouterr().out)
     assert set(out) == {"split", "cv"}
     for protocol in ("split", "cv"):
@@ -68,6 +72,8 @@ def test_eval_nlu_small_run_reports_every_key(capsys):
             assert all(0.0 <= s[m] <= 1.0 for m in ("precision", "recall", "f1"))
         assert 0.0 <= out[protocol]["sentence_frames_exact"] <= 1.0
     assert "f1_std" in out["cv"]["task_type"] and out["cv"]["folds"] == 2
+    folds_f1 = out["cv"]["task_type"]["f1_folds"]  # the figure's dots: one F1 per fold, their mean the mean
+    assert len(folds_f1) == 2 and abs(sum(folds_f1) / 2 - out["cv"]["task_type"]["f1"]) < 1e-9
     assert out["cv"]["task_type"]["f1"] > 0.5  # even 30 training commands find most verbs
     assert set(out["cv"]["groups"]) <= {c for c in ("Release1", "Release2", "Robocup", "Rockin1", "Rockin2",
                                                     "S4R", "Simpleset")}
@@ -76,6 +82,18 @@ def test_eval_nlu_small_run_reports_every_key(capsys):
 def test_eval_rejects_bad_folds(capsys):
     assert cli.main(["eval", "nlu", "--folds", "1"]) == 2
     assert "folds" in capsys.readouterr().err
+
+
+def test_eval_refuses_a_plot_it_could_not_write_before_training(capsys, tmp_path, monkeypatch):
+    import tcar_asp.nlu.evaluate as evaluation
+
+    monkeypatch.setattr(evaluation, "load_corpus", lambda: pytest.fail("the evaluation started"))
+    assert cli.main(["eval", "nlu", "--plot", str(tmp_path / "nlu.svg")]) == 2
+    assert "name it FILE.png" in capsys.readouterr().err
+    (tmp_path / "a-file").write_text("")
+    assert cli.main(["eval", "nlu", "--plot", str(tmp_path / "a-file" / "nlu.png")]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "not a writable folder" in err
 
 
 def test_argument_errors_sort_each_miss_and_addition_into_one_class():
