@@ -280,8 +280,8 @@ def _print_report(split: dict, cv: dict, groups: dict, args: argparse.Namespace)
 
 #: The scores drawn, with their labels on the figure.
 PLOTTED = {"task_type": "task type", "argument_gold_frames": "arguments\n(gold frames)",
-           "argument_predicted_frames": "arguments\n(predicted frames)",
-           "argument_head_predicted_frames": "heads\n(predicted frames)", "argument_type": "argument\ntypes"}
+           "argument_predicted_frames": "arguments\n(pred. frames)",
+           "argument_head_predicted_frames": "heads\n(pred. frames)", "argument_type": "argument\ntypes"}
 
 
 def plot(split: dict, cv: dict, path) -> None:
