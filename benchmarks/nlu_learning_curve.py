@@ -7,7 +7,7 @@ features, tuning and oracles screened in docs/user-guide.md moved it by at most
 more annotated commands, and how steeply?
 
 Protocol (printed with the numbers): K-fold cross-validation by command over
-the bundled corpus (`tcar_asp.nlu.tagging.folds`, partition seed --seed); each
+the bundled corpus (`tcar_asp.nlu.evaluate.fold_splits`, partition seed --seed); each
 training fold is cut to each share by a seeded sample (the same seed), the test
 fold is kept whole; scores are pooled over the test folds (micro-averaged, as
 `evaluate.scores` counts them). Untuned c1/c2 by default (the screens'
@@ -32,21 +32,18 @@ from tqdm import tqdm
 from tcar_asp.corpus import load_corpus
 from tcar_asp.errors import InputError
 from tcar_asp.figures import png_path, pyplot, save_png
-from tcar_asp.nlu.evaluate import PLOTTED, run_fold, scores
-from tcar_asp.nlu.tagging import folds
+from tcar_asp.nlu.evaluate import PLOTTED, fold_splits, run_fold, scores
 
 
 def curve_point(commands: list, share: float, k: int, seed: int, tune: bool) -> dict:
     """Pooled scores of K folds whose training parts are cut to ``share``."""
     pooled, sizes = [], []
     start = time.process_time()
-    for held in tqdm(folds(len(commands), k, seed), desc=f"share {share:g}", unit="fold", leave=False):
-        held_set = set(held)
-        train = [c for i, c in enumerate(commands) if i not in held_set]
+    for train, test in tqdm(fold_splits(commands, k, seed), desc=f"share {share:g}", unit="fold", leave=False):
         if share < 1:
             train = random.Random(seed).sample(train, round(share * len(train)))
         sizes.append(len(train))
-        pooled += run_fold(train, [commands[i] for i in held], seed, tune)
+        pooled += run_fold(train, test, seed, tune)
     f1 = {metric: round(value["f1"], 4) for metric, value in scores(pooled).items() if isinstance(value, dict)}
     return {"share": share, "train_commands": round(sum(sizes) / len(sizes)),
             "cpu_seconds": round(time.process_time() - start), "f1": f1}

@@ -166,16 +166,22 @@ def split_protocol(commands: list[Command], seed: int, tune: bool = True,
     return scores(results), results
 
 
+def fold_splits(commands: list[Command], k: int, seed: int) -> list[tuple[list[Command], list[Command]]]:
+    """The (training, test) commands of each of ``k`` folds by command, in the corpus's order."""
+    splits = []
+    for held in folds(len(commands), k, seed):
+        held_set = set(held)
+        splits.append(([c for i, c in enumerate(commands) if i not in held_set], [commands[i] for i in held]))
+    return splits
+
+
 def cv_protocol(commands: list[Command], k: int, seed: int, tune: bool = True,
                 progress: bool = True) -> tuple[dict, list[Result]]:
     from tqdm import tqdm
 
-    parts = folds(len(commands), k, seed)
     per_fold, pooled = [], []
-    for held in tqdm(parts, desc=f"{k}-fold cross-validation", unit="fold", disable=not progress):
-        held_set = set(held)
-        train = [c for i, c in enumerate(commands) if i not in held_set]
-        test = [commands[i] for i in held]
+    for train, test in tqdm(fold_splits(commands, k, seed), desc=f"{k}-fold cross-validation", unit="fold",
+                            disable=not progress):
         results = run_fold(train, test, seed, tune)
         per_fold.append(scores(results))
         pooled += results
