@@ -32,7 +32,7 @@ from tqdm import tqdm
 from tcar_asp.corpus import load_corpus
 from tcar_asp.errors import InputError
 from tcar_asp.figures import png_path, pyplot, save_png
-from tcar_asp.nlu.evaluate import PLOTTED, fold_splits, run_fold, scores
+from tcar_asp.nlu.evaluate import PLOTTED_ONE_LINE, fold_splits, run_fold, scores
 
 
 def curve_point(commands: list, share: float, k: int, seed: int, tune: bool) -> dict:
@@ -61,8 +61,8 @@ def plot(points: list[dict], path, protocol: str) -> None:
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     xs = [p["train_commands"] for p in points]
-    for metric, label in PLOTTED.items():
-        ax.plot(xs, [p["f1"][metric] for p in points], marker="o", label=label.replace("\n", " "))
+    for metric, label in PLOTTED_ONE_LINE.items():
+        ax.plot(xs, [p["f1"][metric] for p in points], marker="o", label=label)
     ax.set_xscale("log", base=2)
     ax.set_xticks(xs, [str(x) for x in xs])
     ax.set_xlabel("training commands per fold (log scale)")
@@ -98,10 +98,10 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps({"folds": args.folds, "seed": args.seed, "tuned": args.tune, "points": points}, indent=1))
     else:
         print(protocol + ", pooled F1")
-        print("share  train  " + "  ".join(f"{label.replace(chr(10), ' '):>22}" for label in PLOTTED.values()) + "  cpu s")
+        print("share  train  " + "  ".join(f"{label:>22}" for label in PLOTTED_ONE_LINE.values()) + "  cpu s")
         for p in points:
             print(f"{p['share']:5.2f}  {p['train_commands']:5d}  "
-                  + "  ".join(f"{p['f1'][m]:22.3f}" for m in PLOTTED) + f"  {p['cpu_seconds']:5d}")
+                  + "  ".join(f"{p['f1'][m]:22.3f}" for m in PLOTTED_ONE_LINE) + f"  {p['cpu_seconds']:5d}")
         gain = slope_per_doubling(points, "argument_predicted_frames")
         if gain is not None:
             print(f"arguments (predicted frames) per doubling between the two largest shares: {gain:+.3f}")

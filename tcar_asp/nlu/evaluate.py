@@ -288,6 +288,8 @@ def _print_report(split: dict, cv: dict, groups: dict, args: argparse.Namespace)
 PLOTTED = {"task_type": "task type", "argument_gold_frames": "arguments\n(gold frames)",
            "argument_predicted_frames": "arguments\n(pred. frames)",
            "argument_head_predicted_frames": "heads\n(pred. frames)", "argument_type": "argument\ntypes"}
+#: The same labels on one line, for legends and text tables.
+PLOTTED_ONE_LINE = {metric: label.replace("\n", " ") for metric, label in PLOTTED.items()}
 
 
 def plot(split: dict, cv: dict, path) -> None:
@@ -315,7 +317,7 @@ def plot(split: dict, cv: dict, path) -> None:
     for n, m in enumerate(shown):
         offset = (n - (len(shown) - 1) / 2) * width
         groups_ax.bar([i + offset for i in range(len(groups))], [g[m] for g in groups.values()], width,
-                      label=PLOTTED[m].replace("\n", " "))
+                      label=PLOTTED_ONE_LINE[m])
     groups_ax.set_xticks(range(len(groups)), [f"{g}\n({s['commands']})" for g, s in groups.items()], fontsize=8)
     groups_ax.set_title("Per group, over the test folds (commands)", fontsize=10)
     for ax in (scores_ax, groups_ax):
