@@ -2,7 +2,7 @@
 """The taggers' learning curve on HuRIC: the scores of `eval nlu` against the size of the training set.
 
 Issue 2 asks for 0.92 end to end (arguments given the predicted frames); the
-features, tuning and oracles screened in docs/user-guide.md moved it by at most
+features, tuning and oracles screened in docs/nlu-eval.md moved it by at most
 0.003-0.01.  This curve asks the other question: does the score still rise with
 more annotated commands, and how steeply?
 
@@ -32,7 +32,7 @@ from tqdm import tqdm
 from tcar_asp.corpus import load_corpus
 from tcar_asp.errors import InputError
 from tcar_asp.figures import png_path, pyplot, save_png
-from tcar_asp.nlu.evaluate import PLOTTED_ONE_LINE, fold_splits, run_fold, scores
+from tcar_asp.nlu.evaluate import PLOTTED_ONE_LINE, check_folds, fold_splits, run_fold, scores
 
 
 def curve_point(commands: list, share: float, k: int, seed: int, tune: bool) -> dict:
@@ -88,10 +88,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         path = png_path(args.plot) if args.plot else None
+        commands = load_corpus()
+        check_folds(args.folds, len(commands))
     except InputError as err:
         print(f"nlu_learning_curve: {err}", file=sys.stderr)
         return 2
-    commands = load_corpus()
     protocol = f"{args.folds}-fold CV by command, seed {args.seed}, c1/c2 {'tuned' if args.tune else 'untuned'}"
     points = [curve_point(commands, s, args.folds, args.seed, args.tune) for s in sorted(args.shares)]
     if args.json:

@@ -32,6 +32,7 @@ from typing import Sequence
 
 from ..corpus import load_corpus
 from ..corpus.model import Command
+from ..errors import InputError
 from ..figures import png_path, pyplot, save_png
 from . import features as F
 from .gold import gold_frames, sentence_elements
@@ -166,6 +167,18 @@ def split_protocol(commands: list[Command], seed: int, tune: bool = True,
     return scores(results), results
 
 
+def check_folds(k: int, n: int | None = None) -> None:
+    """Refuse a fold count the cross-validation cannot use, before minutes of training are spent.
+
+    Without ``n`` (the number of commands) only the lower bound is checked, so a
+    caller can refuse it before loading the corpus.
+    """
+    if k < 2:
+        raise InputError(f"--folds must be at least 2 (got {k})")
+    if n is not None and k > n:
+        raise InputError(f"--folds must be at most the number of commands ({n})")
+
+
 def fold_splits(commands: list[Command], k: int, seed: int) -> list[tuple[list[Command], list[Command]]]:
     """The (training, test) commands of each of ``k`` folds by command, in the corpus's order."""
     splits = []
@@ -224,10 +237,7 @@ def register_eval(subparsers: argparse._SubParsersAction) -> None:
 
 
 def cmd_eval_nlu(args: argparse.Namespace) -> int:
-    from ..errors import InputError
-
-    if args.folds < 2:
-        raise InputError(f"--folds must be at least 2 (got {args.folds})")
+    check_folds(args.folds)
     plot_path = png_path(args.plot) if args.plot else None  # refused before ten minutes of training
     commands = load_corpus()
     if args.limit:
@@ -235,8 +245,7 @@ def cmd_eval_nlu(args: argparse.Namespace) -> int:
             raise InputError(f"--limit must be at least twice --folds (got {args.limit})")
         commands = [commands[i] for i in sorted(random.Random(args.seed).sample(range(len(commands)),
                                                                                 min(args.limit, len(commands))))]
-    if args.folds > len(commands):
-        raise InputError(f"--folds must be at most the number of commands ({len(commands)})")
+    check_folds(args.folds, len(commands))
     docs_from_words([c.words for c in commands])  # analyse once; the analysis is not trained on HuRIC
     split, _ = split_protocol(commands, args.seed, progress=True)
     cv, pooled = cv_protocol(commands, args.folds, args.seed)

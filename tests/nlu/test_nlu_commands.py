@@ -84,6 +84,16 @@ def test_eval_rejects_bad_folds(capsys):
     assert "folds" in capsys.readouterr().err
 
 
+def test_eval_refuses_more_folds_than_commands_before_training(capsys, monkeypatch):
+    import tcar_asp.nlu.evaluate as evaluation
+
+    monkeypatch.setattr(evaluation, "split_protocol", lambda *a, **k: pytest.fail("the evaluation started"))
+    n = len(evaluation.load_corpus())
+    assert cli.main(["eval", "nlu", "--folds", str(n + 1)]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and f"at most the number of commands ({n})" in err
+
+
 def test_eval_refuses_a_plot_it_could_not_write_before_training(capsys, tmp_path, monkeypatch):
     import tcar_asp.nlu.evaluate as evaluation
 
