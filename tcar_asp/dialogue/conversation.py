@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import math
 import os
 from typing import Callable, Protocol, Sequence
 
@@ -70,13 +71,18 @@ class ParserLike(Protocol):
 
 
 def _setting(name: str, default: float) -> float:
+    """A confidence bound from the environment; NaN is refused, since no confidence compares with it
+    and "nan" would silently switch the check off."""
     raw = os.environ.get(name)
     if not raw:
         return default
     try:
-        return float(raw)
+        value = float(raw)
     except ValueError:
-        raise TcarError(f"{name}={raw!r}: not a number") from None
+        value = math.nan
+    if math.isnan(value):
+        raise TcarError(f"{name}={raw!r}: not a number")
+    return value
 
 
 def confidence_threshold() -> float:
@@ -89,8 +95,9 @@ def verify_new_verbs_setting() -> str:
     raw = os.environ.get("TCAR_ASP_VERIFY_NEW_VERBS", "").strip().lower()
     if not raw:
         return new_verb_policy(DEFAULT_VERIFY_NEW_VERBS)
-    try:  # the flag it was before: a number, 0 for off
-        value = "all" if float(raw) else "off"
+    try:  # the flag it was before: a number, 0 for off ("nan" is none, and no policy either)
+        flag = float(raw)
+        value = raw if math.isnan(flag) else "all" if flag else "off"
     except ValueError:
         value = raw
     if value not in NEW_VERB_POLICIES:

@@ -129,8 +129,23 @@ def test_the_new_verb_setting_takes_a_policy_or_the_old_flag(monkeypatch):
     for raw, policy in (("0", "off"), ("1", "all"), ("unlisted", "unlisted"), ("ALL", "all")):
         monkeypatch.setenv("TCAR_ASP_VERIFY_NEW_VERBS", raw)
         assert verify_new_verbs_setting() == policy
-    monkeypatch.setenv("TCAR_ASP_VERIFY_NEW_VERBS", "sometimes")
-    with pytest.raises(TcarError):
-        verify_new_verbs_setting()
+    for raw in ("sometimes", "nan"):
+        monkeypatch.setenv("TCAR_ASP_VERIFY_NEW_VERBS", raw)
+        with pytest.raises(TcarError):
+            verify_new_verbs_setting()
     monkeypatch.delenv("TCAR_ASP_VERIFY_NEW_VERBS")
     assert verify_new_verbs_setting() == DEFAULT_VERIFY_NEW_VERBS
+
+
+def test_a_confidence_bound_must_be_a_number_and_nan_is_none(monkeypatch):
+    from tcar_asp.dialogue.conversation import confidence_threshold, new_instruction_confidence
+
+    monkeypatch.setenv("TCAR_ASP_CONFIDENCE_THRESHOLD", "1.01")  # verify every prediction
+    assert confidence_threshold() == 1.01
+    for raw in ("abc", "nan", "NaN"):
+        monkeypatch.setenv("TCAR_ASP_CONFIDENCE_THRESHOLD", raw)
+        with pytest.raises(TcarError, match="not a number"):
+            confidence_threshold()
+    monkeypatch.setenv("TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE", "nan")
+    with pytest.raises(TcarError, match="TCAR_ASP_NEW_INSTRUCTION_CONFIDENCE"):
+        new_instruction_confidence()
