@@ -84,24 +84,40 @@ def read_text_arg(value: str, what: str) -> str:
     return text
 
 
-def _kind(text: str) -> str:
-    """'query', 'update' or the parser's complaint, before anything runs."""
+def _kind(text: str, wanted: str) -> str:
+    """'query' or 'update', before anything runs; text that is neither gets the complaint of the
+    parser for what the command runs (``wanted``), not the other's: a broken INSERT told that a
+    SELECT was expected points the user the wrong way."""
     from rdflib.plugins.sparql.parser import parseQuery, parseUpdate
-    try:
-        parseQuery(text)
-        return "query"
-    except Exception as err:
-        complaint = " ".join(str(err).split())
-    try:
-        parseUpdate(text)
-        return "update"
-    except Exception:
-        raise InputError(f"bad SPARQL: {complaint}") from None
+    complaints = {}
+    for kind, parse in (("query", parseQuery), ("update", parseUpdate)):
+        try:
+            parse(text)
+            return kind
+        except Exception as err:
+            complaints[kind] = err
+    raise _syntax_error(text, complaints[wanted], wanted)
+
+
+def _syntax_error(text: str, err: Exception, kind: str) -> InputError:
+    """One line: where the text stops parsing, and what follows there.
+
+    The update grammar reads a whole operation or nothing, so its own message is
+    only "Expected end of text" at the operation's start; the place and the words
+    from it say more.
+    """
+    loc = getattr(err, "loc", None)
+    if kind == "update" and isinstance(loc, int):
+        rest = " ".join(text[loc:].split())
+        shown = rest if len(rest) <= 60 else rest[:57] + "..."
+        where = f"line {getattr(err, 'lineno', '?')}, column {getattr(err, 'col', '?')}"
+        return InputError(f"bad SPARQL Update: the operation at {where} does not parse: {shown!r}")
+    return InputError(f"bad SPARQL: {' '.join(str(err).split())}")
 
 
 def cmd_query(args: argparse.Namespace) -> int:
     text = read_text_arg(args.sparql, "query")
-    if _kind(text) == "update":
+    if _kind(text, "query") == "update":
         raise InputError("kb query runs read-only queries; this is a SPARQL Update: use 'tcar-asp kb update'")
     world = _open(args)
     try:
@@ -134,7 +150,7 @@ def _print_result(result, world: World, as_json: bool) -> None:
 
 def cmd_update(args: argparse.Namespace) -> int:
     text = read_text_arg(args.sparql, "update")
-    if _kind(text) == "query":
+    if _kind(text, "update") == "query":
         raise InputError("kb update runs SPARQL Updates; this is a query: use 'tcar-asp kb query'")
     world = _open(args, write=True)
     change = world.update(text)

@@ -79,6 +79,16 @@ def test_bad_query_is_one_line(capsys):
     assert code == 2 and err.startswith("tcar-asp: bad SPARQL") and len(err.strip().splitlines()) == 1
 
 
+def test_a_bad_update_is_told_where_it_stops_parsing_not_that_a_query_was_expected(capsys, world_file):
+    before = world_file.read_bytes()
+    good = f"INSERT DATA {{ <{H}a> <{H}b> <{H}c> }}; "
+    code, _, err = run(capsys, "kb", "update", "--world", str(world_file), good + "DELETE WHERE { ?x ?y }")
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "SPARQL Update" in err and f"column {len(good) + 1} " in err and "'DELETE WHERE" in err
+    assert "Select" not in err
+    assert world_file.read_bytes() == before
+
+
 def test_writes_without_a_world_are_refused(capsys, tmp_path):
     bundled = config.default_world().read_bytes()
     facts = tmp_path / "seen.ttl"
