@@ -241,7 +241,7 @@ class Parser:
         labels = _frame_labels(self.task_tagger.labels)
         lemmas = [b["lemma"] for b in base]
         if not spans:
-            spans = _lexicon_span(base, marginals, self.units)
+            spans = _lexicon_span(base, marginals, self.units, _question_copulas(doc))
         spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units))
         out = []
         for start, end in spans:
@@ -578,9 +578,11 @@ def _trimmed(doc, spans):
     return out
 
 
-def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str, ...]]) -> list[tuple[int, int]]:
+def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str, ...]],
+                  asking: frozenset[int] = frozenset()) -> list[tuple[int, int]]:
     """For a sentence the task tagger found no task in, the verb most likely to evoke one among the
-    catalogue's lexical units that the tagger learned from ([] if it has none).
+    catalogue's lexical units that the tagger learned from ([] if it has none); an auxiliary
+    counts only where it asks (``asking``, :func:`_question_copulas`).
 
     A command ("turn left", "veer to the left") whose construction is rare in the corpus can
     be tagged all outside, and the robot would answer that it did not understand; the
@@ -592,12 +594,31 @@ def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str,
     lemmas = [b["lemma"] for b in base]
     found = []
     for i in range(len(base)):
-        if base[i]["pos"] != "VERB":
+        if base[i]["pos"] != "VERB" and i not in asking:
             continue
         end = _learned_unit_end(lemmas, i, learned)
         if end is not None:
             found.append((_detected(marginals, i, i + 1), i, end))
     return [max(found)[1:]] if found else []
+
+
+def _question_copulas(doc) -> frozenset[int]:
+    """The auxiliaries that head a question: a wh-word before them in their phrase ("where is
+    bob", "which cup is mine") or their subject after them ("is the fridge open", "are there any apples").
+
+    A copula that states something ("the kitchen is nice") evokes no task, but one that asks
+    is a request to be told, which the tagger misses where HuRIC has few questions of that
+    shape (it finds "where is my phone", not "where is bob").
+    """
+    out = set()
+    for t in doc:
+        if t.pos_ != "AUX" or t.dep_ != "ROOT":
+            continue
+        wh_before = any(w.tag_.startswith("W") and w.i < t.i for w in t.subtree)
+        subject_after = any(c.dep_ in ("nsubj", "nsubjpass", "expl") and c.i > t.i for c in t.children)
+        if wh_before or subject_after:
+            out.add(t.i)
+    return frozenset(out)
 
 
 def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]],

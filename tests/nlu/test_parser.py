@@ -166,6 +166,36 @@ def test_an_untagged_command_falls_back_on_the_catalogue_verb_the_tagger_likes_b
     # "be" is a catalogue unit, but only as an auxiliary here: a statement is not a command
     assert _lexicon_span([token("kitchen", "NOUN"), token("be", "AUX"), token("nice", "ADJ")], [outside(0.1)] * 3,
                          learned) == []
+    # ... but one that asks ("where is bob") is a request to be told
+    assert _lexicon_span([token("where", "SCONJ"), token("be", "AUX"), token("bob", "PROPN")], [outside(0.1)] * 3,
+                         learned, frozenset({1})) == [(1, 2)]
+
+
+def test_an_auxiliary_counts_for_the_fallback_only_where_it_asks():
+    from tcar_asp.nlu.parser import _question_copulas
+    from tcar_asp.nlu.pipeline import doc_from_text
+
+    def asking(text):
+        doc, _ = doc_from_text(text)
+        return [doc[i].lower_ for i in sorted(_question_copulas(doc))]
+    assert asking("where is bob") == ["is"]
+    assert asking("which cup is mine") == ["is"]
+    assert asking("is the fridge open") == ["is"]
+    assert asking("are there any apples") == ["are"]
+    assert asking("the kitchen is nice") == []
+    assert asking("there is a mug in the kitchen") == []
+    assert asking("take the mug") == []
+
+
+def test_a_question_the_tagger_misses_is_still_a_request_to_be_told(parser):
+    """"where is bob" (HuRIC asks where things are, hardly where people are) was "no task found", and the
+    dialogue then asked whether it was like bringing; a statement still evokes nothing."""
+    from tcar_asp import catalogue
+
+    parsed = parser.parse("where is bob")
+    assert [t.lexical_unit for t in parsed.tasks] == ["is"]
+    assert catalogue.frames()[parsed.tasks[0].frame].kind == "informational"
+    assert parser.parse("the kitchen is nice").tasks == []
 
 
 def test_the_parser_knows_the_units_it_learned(parser):
