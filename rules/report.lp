@@ -102,8 +102,9 @@ answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(
 answer(K, with_person, (e(E), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, person).
 answer(K, with_robot, (e(E),)) :- answer_theme(K, E), init(holds(E)).
 answer(K, robot_place, (e(P),)) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)).
-answer(K, person_at, (e(E), w(Q), e(P), e(R))) :- answer_theme(K, E), person_at(E, P), P != R, prep(P, Q),
-                                                  room_of(P, R), not isa(P, room).
+% a person is by a place, not on it or in it as a thing would be: "Bob is at the dining table"
+answer(K, person_at, (e(E), w("at"), e(P), e(R))) :- answer_theme(K, E), person_at(E, P), P != R,
+                                                     room_of(P, R), not isa(P, room).
 answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), in_room(E, R), not person_at(E, _),
                                    not isa(E, robot).
 answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), person_at(E, R), isa(R, room).

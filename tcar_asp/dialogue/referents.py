@@ -17,7 +17,7 @@ from rdflib import URIRef
 from rdflib.namespace import RDF, RDFS, SKOS
 
 from ..kb.world import TCAR, World
-from ..logic.messages import Speaker
+from ..logic.messages import Speaker, fill, sentence
 from .answers import normalise, ordinal
 from .templates import section
 
@@ -53,7 +53,7 @@ def _describe(world: World, iri: str, speaker: Speaker) -> Candidate:
     table = section("describe")
     types = {str(t).rsplit("#", 1)[-1] for t in world.graph.objects(place, RDF.type)}
     template = next((table[k] for k in table if k in types), table.get("default", "{name}"))
-    return Candidate(iri, template.format(name=name, place=speaker.name(str(place))), frozenset(words))
+    return Candidate(iri, fill(template, {"name": name, "place": speaker.name(str(place))}) or name, frozenset(words))
 
 
 def describe(world: World, candidates: Sequence[str]) -> list[Candidate]:
@@ -68,10 +68,8 @@ def which_question(world: World, head: str, candidates: Sequence[str]) -> str:
     described = [c.description for c in describe(world, candidates)]
     sep, last = table.get("separator", ", "), table.get("last_separator", " or ")
     listed = last.join([sep.join(described[:-1]), described[-1]]) if len(described) > 1 else "".join(described)
-    templates = table.get("default", ["{candidates}?"])
-    template = templates[0] if isinstance(templates, list) else templates
-    text = template.format(head=head, candidates=listed)
-    return text[:1].upper() + text[1:]
+    text = fill(table.get("default", []), {"head": head, "candidates": listed}) or listed + "?"
+    return sentence(text)
 
 
 def choose(world: World, candidates: Sequence[str], reply: str) -> str | None:

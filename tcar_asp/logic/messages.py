@@ -8,7 +8,9 @@ word lives in ``frames/``.
 
 from __future__ import annotations
 
+import string
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any, Mapping, Sequence
 
 import clingo
@@ -16,6 +18,7 @@ from rdflib import URIRef
 from rdflib.namespace import RDFS, SKOS
 
 from .. import catalogue
+from ..errors import ConfigError
 from ..kb.fluents import local_name
 from ..kb.world import World
 
@@ -29,11 +32,43 @@ def text_of(sym: clingo.Symbol) -> str:
     return str(sym)
 
 
-def _first(templates: Any, fields: Mapping[str, str], values: Sequence[str] = ()) -> str | None:
+@lru_cache(maxsize=4096)
+def plural(phrase: str) -> bool:
+    """Whether a phrase takes a plural verb: its head is plural ("the keys"), coordinated ("the mug
+    and the plate") or "you" (spaCy's morphology; the names come from the world, so no word list)."""
+    from ..nlu.pipeline import doc_from_text
+
+    doc, _ = doc_from_text(phrase) if phrase.strip() else (None, [])
+    if doc is None:
+        return False
+    root = doc[:].root
+    return ("Plur" in root.morph.get("Number") or "2" in root.morph.get("Person")
+            or any(c.dep_ == "conj" for c in root.children))
+
+
+class _Agreeing(string.Formatter):
+    """``{0:is}`` in a template is the word "is" said of argument 0: the ``[agreement]`` table's plural
+    form ("are") when that argument is plural, else the word itself; any other spec is str.format's."""
+
+    def format_field(self, value: Any, format_spec: str) -> str:
+        forms = catalogue.questions().get("agreement", {})
+        if format_spec in forms:
+            return str(forms[format_spec]) if plural(str(value)) else format_spec
+        try:
+            return super().format_field(value, format_spec)
+        except ValueError:
+            raise ConfigError(f"frames/questions.toml: {{:{format_spec}}} is no word of [agreement] "
+                              "and no format of its value") from None
+
+
+_FORMATTER = _Agreeing()
+
+
+def fill(templates: Any, fields: Mapping[str, str], values: Sequence[str] = ()) -> str | None:
     """The first template (a string or a list) whose placeholders can all be filled."""
     for tpl in [templates] if isinstance(templates, str) else list(templates or []):
         try:
-            return tpl.format(*values, **fields)
+            return _FORMATTER.vformat(tpl, list(values), dict(fields))
         except (KeyError, IndexError):
             continue
     return None
@@ -93,13 +128,13 @@ class Speaker:
     def render(self, section: str, key: str, args: Sequence[clingo.Symbol], **extra: str) -> str:
         """The message ``key`` of ``section`` with positional arguments {0}, {1}, ..."""
         values = [self.argument(a) for a in args]
-        text = _first(self.texts.get(section, {}).get(key), extra, values)
+        text = fill(self.texts.get(section, {}).get(key), extra, values)
         return sentence(text or " ".join([key.replace("_", " "), *values]))
 
     def missing(self, frame: str, role: str, fields: Mapping[str, str]) -> str:
         table = self.texts.get("missing", {})
         extra = {"role": role.lower().replace("_", " "), "name": self.frame_name(frame)} | dict(fields)
-        text = _first(table.get(frame, {}).get(role, []), extra) or _first(table.get("default", []), extra)
+        text = fill(table.get(frame, {}).get(role, []), extra) or fill(table.get("default", []), extra)
         return sentence(text or f"{role}?")
 
     def which(self, head: str, candidates: Sequence[str], fields: Mapping[str, str]) -> str:
@@ -108,4 +143,4 @@ class Speaker:
         sep, last = table.get("separator", ", "), table.get("last_separator", ", ")
         listed = last.join([sep.join(names[:-1]), names[-1]]) if len(names) > 1 else "".join(names)
         extra = {"head": head, "candidates": listed} | dict(fields)
-        return sentence(_first(table.get("default", []), extra) or listed + "?")
+        return sentence(fill(table.get("default", []), extra) or listed + "?")

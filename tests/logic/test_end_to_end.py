@@ -149,6 +149,20 @@ def test_where_is_the_remote_is_answered(parser, house):
     assert "sofa" in out.answer and "living room" in out.answer
 
 
+def test_what_the_robot_says_agrees_in_number_with_what_it_is_said_of(parser, house):
+    out = solve(parser.parse("what is on the nightstand?"), house)
+    assert "The keys are on the nightstand." in out.answer and "The phone is on the nightstand." in out.answer
+    assert "The keys is" not in out.answer and "The glasses is" not in out.answer, out.answer
+    note = solve(parser.parse("bring the keys to alice"), house).notes
+    assert "The keys are on the nightstand." in note, note
+
+
+def test_where_a_person_is_is_said_by_the_place_they_are_at(parser, house):
+    out = solve(parser.parse("where is bob?"), house)
+    assert out.status == "answered" and out.answer == "Bob is at the dining table in the dining room."
+    assert solve(parser.parse("where am i?"), house).answer == "You are at the sofa in the living room."
+
+
 def test_what_is_on_a_table_lists_what_the_world_has_there(parser, house):
     out = solve(parser.parse("what is on the kitchen table?"), house)
     assert out.status == "answered" and out.plan == []
