@@ -51,6 +51,10 @@ place_marker("over"). place_marker("inside"). place_marker("behind"). place_mark
 % Words for the speaker (the world labels the speaker "me" as well).
 speaker_word("me").  speaker_word("i").  speaker_word("myself").
 speaker_word("us").  speaker_word("my").  speaker_word("here").
+% Words for the robot itself, as the person addresses it ("where are you?"). They name the robot only
+% in a slot that can hold it (templates.lp slot_ok/3 with class robot; world.lp robot_slot/3): "can you
+% bring it" leaves "you" to the parser's Agent, which fills no slot.
+addressee_word("you").  addressee_word("yourself").
 % Adverbs that, said alone where someone or something goes, mean to the speaker, as "here" does ("bring
 % over the gray folder", "come over": HuRIC's Area), though they name no person (world.lp speaker_slot/3).
 hither_word("over").

@@ -101,7 +101,9 @@ answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobje
 answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q), not in_room(H, _).
 answer(K, with_person, (e(E), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, person).
 answer(K, with_robot, (e(E),)) :- answer_theme(K, E), init(holds(E)).
-answer(K, robot_place, (e(P),)) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)).
+% the robot is in a room, or at a place ("I am in the hallway", "I am at the kitchen table")
+answer(K, robot_place, (w("in"), e(P))) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)), isa(P, room).
+answer(K, robot_place, (w("at"), e(P))) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)), not isa(P, room).
 % a person is by a place, not on it or in it as a thing would be: "Bob is at the dining table"
 answer(K, person_at, (e(E), w("at"), e(P), e(R))) :- answer_theme(K, E), person_at(E, P), P != R,
                                                      room_of(P, R), not isa(P, room).

@@ -216,6 +216,8 @@ speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, 
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
 speaker_slot(K, F, S) :- slot_words(K, F, S, W), hither_word(W), slot_kind(F, S, person), not literal(F, S, _),
                          not fixed_slot(K, F, S).
+robot_slot(K, F, S) :- slot_head(K, F, S, W), addressee_word(W), slot_ok(F, S, robot), not literal(F, S, _),
+                       not fixed_slot(K, F, S), not pron(K, F, S, _).
 % "something", "a little bit": said, but naming nothing, so the slot is asked about (or inferred) as an
 % unsaid one
 names_nothing(W) :- indefinite_word(W).
@@ -229,12 +231,14 @@ where_word_at(P) :- said(P, _, M), goal_marker(M).
 names_some(K, F, S) :- slot_ngram(K, F, S, W, _, _), label(_, W).
 names_some(K, F, S) :- slot_ngram(K, F, S, W, _, _), literal_word(_, W, _).
 vague(K, F, S) :- where_slot(F, S), fills(K, F, S, Role), arg_at(K, Role, P), not where_word_at(P),
-                  not names_some(K, F, S), not pron(K, F, S, _), not speaker_slot(K, F, S), not fixed_slot(K, F, S).
+                  not names_some(K, F, S), not pron(K, F, S, _), not speaker_slot(K, F, S), not robot_slot(K, F, S),
+                  not fixed_slot(K, F, S).
 % "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing
 queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informational), not literal(F, S, _),
                     not fixed_slot(K, F, S).
 lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
-                    not speaker_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S), not queried(K, F, S).
+                    not speaker_slot(K, F, S), not robot_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S),
+                    not queried(K, F, S).
 
 % the longest n-gram containing the head that is some individual's label wins
 match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W).
@@ -255,6 +259,7 @@ side_match(K, F, S, E, N) :- lexical(K, F, S), not best_match(K, F, S, _), slot_
 best_side(K, F, S, N) :- side_match(K, F, S, _, _), N = #max { N2 : side_match(K, F, S, _, N2) }.
 cand0(K, F, S, E) :- side_match(K, F, S, E, N), best_side(K, F, S, N).
 cand0(K, F, S, U) :- speaker_slot(K, F, S), isa(U, speaker).
+cand0(K, F, S, U) :- robot_slot(K, F, S), isa(U, robot).
 cand0(K, F, S, E) :- fills(K, F, S, Role), hint_ref(K, Role, E), not literal(F, S, _).
 
 % a pronoun takes the value of the compatible slot of the most recent earlier task

@@ -163,6 +163,12 @@ def test_where_a_person_is_is_said_by_the_place_they_are_at(parser, house):
     assert solve(parser.parse("where am i?"), house).answer == "You are at the sofa in the living room."
 
 
+def test_where_the_robot_is_is_answered_when_asked_of_you(parser, house):
+    out = solve(parser.parse("where are you?"), house)
+    assert (out.status, out.answer) == ("answered", "I am in the hallway."), out.explanation
+    assert out.tasks[0].entities.get("Theme", "").endswith("#robot")
+
+
 def test_what_is_on_a_table_lists_what_the_world_has_there(parser, house):
     out = solve(parser.parse("what is on the kitchen table?"), house)
     assert out.status == "answered" and out.plan == []
