@@ -47,18 +47,19 @@ def plural(phrase: str) -> bool:
 
 
 class _Agreeing(string.Formatter):
-    """``{0:is}`` in a template is the word "is" said of argument 0: the ``[agreement]`` table's plural
-    form ("are") when that argument is plural, else the word itself; any other spec is str.format's."""
+    """``{0:is|are}`` in a template is "is" said of argument 0, or "are" when that argument is plural
+    ("the keys"); the template holds both forms, so any word can agree ("{0:it|them}"). Any other
+    spec is str.format's."""
 
     def format_field(self, value: Any, format_spec: str) -> str:
-        forms = catalogue.questions().get("agreement", {})
-        if format_spec in forms:
-            return str(forms[format_spec]) if plural(str(value)) else format_spec
+        if "|" in format_spec:
+            one, many = format_spec.split("|", 1)
+            return many if plural(str(value)) else one
         try:
             return super().format_field(value, format_spec)
         except ValueError:
-            raise ConfigError(f"frames/questions.toml: {{:{format_spec}}} is no word of [agreement] "
-                              "and no format of its value") from None
+            raise ConfigError(f"frames/questions.toml: {{:{format_spec}}} is neither a pair of forms "
+                              "(singular|plural) nor a format of its value") from None
 
 
 _FORMATTER = _Agreeing()

@@ -155,6 +155,8 @@ def test_what_the_robot_says_agrees_in_number_with_what_it_is_said_of(parser, ho
     assert "The keys is" not in out.answer and "The glasses is" not in out.answer, out.answer
     note = solve(parser.parse("bring the keys to alice"), house).notes
     assert "The keys are on the nightstand." in note, note
+    note = solve(parser.parse("take the slippers from the bed"), house).notes
+    assert note == ["The slippers are on the shoe rack, not on the bed; I'll take them from there."], note
 
 
 def test_where_a_person_is_is_said_by_the_place_they_are_at(parser, house):

@@ -17,15 +17,16 @@ def test_plural_reads_the_phrase_head(phrase, many):
 
 
 def test_an_agreeing_placeholder_takes_the_plural_form_only_for_a_plural_argument():
-    tpl = "I did not know where {0} {0:is}; I take it that {0:it} {0:is} {1} {2}."
+    tpl = "I did not know where {0} {0:is|are}; I take it that {0:it|they} {0:is|are} {1} {2}."
     assert fill(tpl, {}, ["the keys", "on", "the bed"]) == \
         "I did not know where the keys are; I take it that they are on the bed."
     assert fill(tpl, {}, ["the mug", "on", "the bed"]) == \
         "I did not know where the mug is; I take it that it is on the bed."
-    assert fill("whether {Item} {Item:is} red", {"Item": "the shoes"}) == "whether the shoes are red"
+    assert fill("whether {Item} {Item:is|are} red", {"Item": "the shoes"}) == "whether the shoes are red"
+    assert fill("I'll take {0:it|them}", {}, ["the slippers"]) == "I'll take them"
 
 
 def test_a_template_that_cannot_be_filled_gives_way_to_the_next_and_a_bad_spec_is_a_config_error():
     assert fill(["{Goal} first", "{0} then"], {}, ["this"]) == "this then"
-    with pytest.raises(ConfigError, match="agreement"):
+    with pytest.raises(ConfigError, match="singular.plural"):
         fill("{0:frobnicate}", {}, ["the mug"])
