@@ -8,6 +8,7 @@
 %   words(K, Role, Src, "text")  an argument's words; Src = instruction | dialogue
 %   head(K, Role, Src, "w")      its semantic head (and the head's lemma)
 %   ngram(K, Role, Src, "w..", N, H)  its N-word n-grams, H=1 if they contain the head
+%   lemma_gram(K, Role, Src, "w..")   an n-gram of its lemmas that its words as said do not have
 %   confidence(K, Role, W)       the argument's confidence (permille)
 %   arg_at(K, Role, P)           the token position where an argument said in the instruction starts
 %   lu_at(K, P, Q)               the lexical unit's tokens P..Q-1
@@ -306,8 +307,15 @@ fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C).
 by_name(K, F, S, E) :- fitting(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
                        slot_ngram(K, F, S, W, N, 1), name(E, W).
 some_by_name(K, F, S) :- by_name(K, F, S, _).
+% ... and of those, the ones named by the words as said, not only by their lemmas: "the glasses" is the
+% glasses, not also the glass
+slot_lemma_gram(K, F, S, W) :- fills(K, F, S, Role), use(K, Role, Src, A), lemma_gram(K, A, Src, W).
+said_name(K, F, S, E) :- by_name(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
+                         slot_ngram(K, F, S, W, N, 1), name(E, W), not slot_lemma_gram(K, F, S, W).
+some_said_name(K, F, S) :- said_name(K, F, S, _).
 ok_cand(K, F, S, E) :- fitting(K, F, S, E), not some_by_name(K, F, S).
-ok_cand(K, F, S, E) :- by_name(K, F, S, _), by_name(K, F, S, E).
+ok_cand(K, F, S, E) :- by_name(K, F, S, _), by_name(K, F, S, E), not some_said_name(K, F, S).
+ok_cand(K, F, S, E) :- said_name(K, F, S, E).
 some_ok(K, F, S) :- ok_cand(K, F, S, _).
 type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S).
 

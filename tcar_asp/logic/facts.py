@@ -24,7 +24,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 
 #: The predicates of the facts this module gives the program (whatever their arity): what
 #: depends on them is decided per instruction, the rest once per world (program.py).
-INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "confidence",
+INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
                               "region_phrase", "phrase_part", "cut"})
 
@@ -133,7 +133,7 @@ def _span_words(arg: Argument, parsed: ParsedInstruction) -> tuple[list[str], li
 
 def argument_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, text: str, words: list[str],
                    lemmas: list[str], head: str, confidence: float) -> Iterator[Spec]:
-    """words/4, head/4, ngram/6 and confidence/3 facts of one argument."""
+    """words/4, head/4, ngram/6, lemma_gram/4 and confidence/3 facts of one argument."""
     head = head.lower().strip()
     heads = {head} if head else ({words[-1]} if words else set())
     if head and lemmas and head in words:  # the head's lemma, by position
@@ -144,10 +144,13 @@ def argument_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, text: 
     for h in sorted(heads):
         yield ("head", k, role, src, h)
     grams = set(ngrams(words, heads if head else set()))
+    said = {gram for gram, _, _ in grams}
     if lemmas and lemmas != words:
         grams |= set(ngrams(lemmas, heads if head else set()))
     for gram, n, has_head in sorted(grams):
         yield ("ngram", k, role, src, gram, n, has_head)
+    for gram in sorted({gram for gram, _, _ in grams} - said):  # "glass" of "the glasses", not said
+        yield ("lemma_gram", k, role, src, gram)
     yield ("confidence", k, role, permille(confidence))
 
 

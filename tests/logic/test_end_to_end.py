@@ -165,6 +165,13 @@ def test_where_a_person_is_is_said_by_the_place_they_are_at(parser, house):
     assert solve(parser.parse("where am i?"), house).answer == "You are at the sofa in the living room."
 
 
+def test_a_name_said_as_it_is_wins_over_one_its_lemma_gives(parser, house):
+    """"glasses" has the lemma "glass", which names the glass too; the words as said name the glasses."""
+    out = solve(parser.parse("put the glasses on the desk"), house)
+    assert out.status == "planned" and out.tasks[0].entities["Theme"] == W + "glasses", out.question
+    assert solve(parser.parse("bring me the glass"), house).tasks[0].entities["Theme"] == W + "glass"
+
+
 def test_where_the_robot_is_is_answered_when_asked_of_you(parser, house):
     out = solve(parser.parse("where are you?"), house)
     assert (out.status, out.answer) == ("answered", "I am in the hallway."), out.explanation
