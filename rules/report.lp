@@ -101,9 +101,12 @@ answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobje
 answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q), not in_room(H, _).
 answer(K, with_person, (e(E), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, person).
 answer(K, with_robot, (e(E),)) :- answer_theme(K, E), init(holds(E)).
-% the robot is in a room, or at a place ("I am in the hallway", "I am at the kitchen table")
-answer(K, robot_place, (w("in"), e(P))) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)), isa(P, room).
-answer(K, robot_place, (w("at"), e(P))) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)), not isa(P, room).
+% the robot is in a room, with a person, or at a place ("I am in the hallway", "I am with Alice", "I am at
+% the kitchen table")
+robot_prep(P, "in")   :- isa(P, room).
+robot_prep(P, "with") :- isa(P, person).
+robot_prep(P, "at")   :- place(P), not isa(P, room), not isa(P, person).
+answer(K, robot_place, (w(Q), e(P))) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)), robot_prep(P, Q).
 % a person is by a place, not on it or in it as a thing would be: "Bob is at the dining table"
 answer(K, person_at, (e(E), w("at"), e(P), e(R))) :- answer_theme(K, E), person_at(E, P), P != R,
                                                      room_of(P, R), not isa(P, room).

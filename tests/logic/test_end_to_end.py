@@ -176,6 +176,8 @@ def test_where_the_robot_is_is_answered_when_asked_of_you(parser, house):
     out = solve(parser.parse("where are you?"), house)
     assert (out.status, out.answer) == ("answered", "I am in the hallway."), out.explanation
     assert out.tasks[0].entities.get("Theme", "").endswith("#robot")
+    house.update("DELETE { w:robot tcar:at ?p } INSERT { w:robot tcar:at w:alice } WHERE { w:robot tcar:at ?p }")
+    assert solve(parser.parse("where are you?"), house).answer == "I am with Alice."
 
 
 def test_what_is_on_a_table_lists_what_the_world_has_there(parser, house):
