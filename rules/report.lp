@@ -11,7 +11,11 @@
 #program base.
 
 % ---- problems of the chosen readings ----
-problem(K, no_such, (w(W),))       :- chosen(K, F), error(K, F, no_such(S)), main_head(K, F, S, W).
+problem(K, no_such, (w(W),))       :- chosen(K, F), error(K, F, no_such(S)), told_head(K, F, S, W).
+% the head as the person said it ("there are no scissors"), not its lemma, where the words have it
+said_head(K, F, S, W) :- slot_head(K, F, S, W), not slot_lemma_gram(K, F, S, W).
+told_head(K, F, S, W) :- said_head(K, F, S, _), W = #min { W2 : said_head(K, F, S, W2) }.
+told_head(K, F, S, W) :- main_head(K, F, S, W), not said_head(K, F, S, _).
 problem(K, Key, (e(E), w(W)))      :- chosen(K, F), error(K, F, wrong_kind(S, E)), kind_message(F, S, Key),
                                       kind_word(K, F, S, W).
 problem(K, wrong_kind, (e(E), w(W), frame(F))) :- chosen(K, F), error(K, F, wrong_kind(S, E)),

@@ -165,6 +165,11 @@ def test_where_a_person_is_is_said_by_the_place_they_are_at(parser, house):
     assert solve(parser.parse("where am i?"), house).answer == "You are at the sofa in the living room."
 
 
+def test_a_thing_the_world_lacks_is_named_as_it_was_said(parser, house):
+    assert solve(parser.parse("bring me the scissors"), house).explanation == "There are no scissors in this world."
+    assert solve(parser.parse("bring me the umbrella"), house).explanation == "There is no umbrella in this world."
+
+
 def test_a_name_said_as_it_is_wins_over_one_its_lemma_gives(parser, house):
     """"glasses" has the lemma "glass", which names the glass too; the words as said name the glasses."""
     out = solve(parser.parse("put the glasses on the desk"), house)
