@@ -330,6 +330,13 @@ fit(K, F, T, O, 100) :- located_pair(F, T, S), ok_cand(K, F, T, O), ok_cand(K, F
 fit(K, F, S, H, 100) :- located_pair(F, T, S), ok_cand(K, F, S, H), ok_cand(K, F, T, O), located(O, H).
 modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label(H, W).
 fit(K, F, S, E, N) :- ok_cand(K, F, S, E), modifier(K, F, S, H, N), located(E, H).
+% "go to the bathroom and open the cabinet": an earlier task of the instruction takes the robot to a room
+% its words name (the latest such task), so of the individuals that fit, those in that room fit a little
+% better (weight 0: any word of the slot's own that places them still decides)
+goal_room_said(K, R) :- slot_ngram(K, _, goal, W, _, 1), label(R, W), isa(R, room).
+later_goal_room(K2, K) :- goal_room_said(K2, _), goal_room_said(K3, _), K2 < K3, K3 < K, task(K).
+room_before(K, R) :- task(K), goal_room_said(K2, R), K2 < K, not later_goal_room(K2, K).
+fit(K, F, S, E, 0) :- ok_cand(K, F, S, E), room_before(K, R), located(E, R), not isa(E, room).
 best_fit(K, F, S, M) :- fit(K, F, S, _, _), option(world_context), M = #max { N : fit(K, F, S, _, N) }.
 cand(K, F, S, E) :- ok_cand(K, F, S, E), best_fit(K, F, S, M), fit(K, F, S, E, M).
 cand(K, F, S, E) :- ok_cand(K, F, S, E), not best_fit(K, F, S, _).

@@ -165,6 +165,14 @@ def test_where_a_person_is_is_said_by_the_place_they_are_at(parser, house):
     assert solve(parser.parse("where am i?"), house).answer == "You are at the sofa in the living room."
 
 
+def test_a_room_an_earlier_task_goes_to_tells_which_of_several_is_meant(parser, house):
+    for room in ("bathroom", "kitchen"):
+        out = solve(parser.parse(f"go to the {room} and open the cabinet"), house)
+        assert out.status == "planned", out.question
+        assert out.tasks[1].entities["Containing_object"] == W + f"{room}_cabinet"
+    assert solve(parser.parse("open the cabinet"), house).status == "needs_input"
+
+
 def test_a_thing_the_world_lacks_is_named_as_it_was_said(parser, house):
     assert solve(parser.parse("bring me the scissors"), house).explanation == "There are no scissors in this world."
     assert solve(parser.parse("bring me the umbrella"), house).explanation == "There is no umbrella in this world."
