@@ -304,17 +304,17 @@ cand0(K, F, S, E) :- said_ante(K, F, S, E, M), said_near(K, F, S, M).
 % ---- which candidates fit: the slot's classes, then the rest of the instruction and the world ----
 fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C).
 % the words are the primary name of some fitting candidate: those only
-by_name(K, F, S, E) :- fitting(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
-                       slot_ngram(K, F, S, W, N, 1), name(E, W).
+named_as(K, F, S, E, W) :- fitting(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
+                           slot_ngram(K, F, S, W, N, 1), name(E, W).
+by_name(K, F, S, E) :- named_as(K, F, S, E, _).
 some_by_name(K, F, S) :- by_name(K, F, S, _).
 % ... and of those, the ones named by the words as said, not only by their lemmas: "the glasses" is the
 % glasses, not also the glass
 slot_lemma_gram(K, F, S, W) :- fills(K, F, S, Role), use(K, Role, Src, A), lemma_gram(K, A, Src, W).
-said_name(K, F, S, E) :- by_name(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
-                         slot_ngram(K, F, S, W, N, 1), name(E, W), not slot_lemma_gram(K, F, S, W).
+said_name(K, F, S, E) :- named_as(K, F, S, E, W), not slot_lemma_gram(K, F, S, W).
 some_said_name(K, F, S) :- said_name(K, F, S, _).
 ok_cand(K, F, S, E) :- fitting(K, F, S, E), not some_by_name(K, F, S).
-ok_cand(K, F, S, E) :- by_name(K, F, S, _), by_name(K, F, S, E), not some_said_name(K, F, S).
+ok_cand(K, F, S, E) :- by_name(K, F, S, E), not some_said_name(K, F, S).
 ok_cand(K, F, S, E) :- said_name(K, F, S, E).
 some_ok(K, F, S) :- ok_cand(K, F, S, _).
 type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S).

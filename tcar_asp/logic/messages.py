@@ -38,7 +38,7 @@ def plural(phrase: str) -> bool:
     and the plate") or "you" (spaCy's morphology; the names come from the world, so no word list)."""
     from ..nlu.pipeline import doc_from_text
 
-    doc, _ = doc_from_text(phrase) if phrase.strip() else (None, [])
+    doc, _ = doc_from_text(phrase)
     if doc is None:
         return False
     root = doc[:].root
