@@ -325,21 +325,29 @@ located(O, R) :- init(holds(O)), init(at_robot(P)), room_of(P, R).
 located(H, P) :- person_at(H, P).
 located(E, R) :- in_room(E, R).
 
+% where the words place it, and the room an earlier task goes to, decide among the named candidates
+% (pool narrow: ok_cand, the primary names first); when they place none of those, among all that fit the
+% words (pool wide): "take the mug from the living room" is the mug there, though another is called just
+% "mug"
+pool(narrow, K, F, S, E) :- ok_cand(K, F, S, E).
+pool(wide, K, F, S, E) :- fitting(K, F, S, E).
 % "the mug" with Source "the kitchen table"; "the mug on the kitchen table" (words without the head)
-fit(K, F, T, O, 100) :- located_pair(F, T, S), ok_cand(K, F, T, O), ok_cand(K, F, S, H), located(O, H).
-fit(K, F, S, H, 100) :- located_pair(F, T, S), ok_cand(K, F, S, H), ok_cand(K, F, T, O), located(O, H).
+fit(P, K, F, T, O, 100) :- located_pair(F, T, S), pool(P, K, F, T, O), pool(P, K, F, S, H), located(O, H).
+fit(P, K, F, S, H, 100) :- located_pair(F, T, S), pool(P, K, F, S, H), pool(P, K, F, T, O), located(O, H).
 modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label(H, W).
-fit(K, F, S, E, N) :- ok_cand(K, F, S, E), modifier(K, F, S, H, N), located(E, H).
+fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), modifier(K, F, S, H, N), located(E, H).
 % "go to the bathroom and open the cabinet": an earlier task of the instruction takes the robot to a room
 % its words name (the latest such task), so of the individuals that fit, those in that room fit a little
 % better (weight 0: any word of the slot's own that places them still decides)
 goal_room_said(K, R) :- slot_ngram(K, _, goal, W, _, 1), label(R, W), isa(R, room).
 later_goal_room(K2, K) :- goal_room_said(K2, _), goal_room_said(K3, _), K2 < K3, K3 < K, task(K).
 room_before(K, R) :- task(K), goal_room_said(K2, R), K2 < K, not later_goal_room(K2, K).
-fit(K, F, S, E, 0) :- ok_cand(K, F, S, E), room_before(K, R), located(E, R), not isa(E, room).
-best_fit(K, F, S, M) :- fit(K, F, S, _, _), option(world_context), M = #max { N : fit(K, F, S, _, N) }.
-cand(K, F, S, E) :- ok_cand(K, F, S, E), best_fit(K, F, S, M), fit(K, F, S, E, M).
-cand(K, F, S, E) :- ok_cand(K, F, S, E), not best_fit(K, F, S, _).
+fit(P, K, F, S, E, 0) :- pool(P, K, F, S, E), room_before(K, R), located(E, R), not isa(E, room).
+best_fit(P, K, F, S, M) :- fit(P, K, F, S, _, _), option(world_context), M = #max { N : fit(P, K, F, S, _, N) }.
+placed_by(K, F, S, narrow) :- best_fit(narrow, K, F, S, _).
+placed_by(K, F, S, wide) :- best_fit(wide, K, F, S, _), not best_fit(narrow, K, F, S, _).
+cand(K, F, S, E) :- placed_by(K, F, S, P), best_fit(P, K, F, S, M), fit(P, K, F, S, E, M).
+cand(K, F, S, E) :- ok_cand(K, F, S, E), not placed_by(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
 val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
 ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.

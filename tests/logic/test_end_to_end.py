@@ -173,6 +173,19 @@ def test_a_room_an_earlier_task_goes_to_tells_which_of_several_is_meant(parser, 
     assert solve(parser.parse("open the cabinet"), house).status == "needs_input"
 
 
+def test_where_the_words_place_a_thing_wins_over_its_plainest_name(parser, house):
+    """Three mugs, one called just "mug" (kitchen table), the blue one on the living room's coffee table:
+    a room or a holder the instruction names decides before the name does."""
+    for text in ("take the mug from the living room", "take the mug from the coffee table",
+                 "go to the living room and take the mug"):
+        out = solve(parser.parse(text), house)
+        assert out.status == "planned", (text, out.question)
+        assert out.tasks[-1].entities["Theme"] == W + "blue_mug", text
+        assert ("pick", "blue_mug", "coffee_table") in acts(out), text
+    for text in ("take the mug", "go to the living room and take the mug from the kitchen table"):
+        assert solve(parser.parse(text), house).tasks[-1].entities["Theme"] == W + "mug", text
+
+
 def test_a_thing_the_world_lacks_is_named_as_it_was_said(parser, house):
     assert solve(parser.parse("bring me the scissors"), house).explanation == "There are no scissors in this world."
     assert solve(parser.parse("bring me the umbrella"), house).explanation == "There is no umbrella in this world."
