@@ -75,8 +75,9 @@ prep(H, "at")   :- place(H), not isa(H, furniture), not isa(H, room), not isa(H,
 
 % the instruction placed the theme where the world says it is not
 said_at(K, O, P) :- chosen(K, F), located_pair(F, T, S), val(K, F, S, P), value(K, F, T, O), spoken(K, F, S).
+% (a frame that only asks where a thing is answers it instead: report's place_said/3)
 note(K, wrong_place, (e(O), w(Q), e(H), w(R), e(P))) :-
-    said_at(K, O, P), not located(O, P), init(hasobject(H, O)), prep(H, Q), prep(P, R),
+    said_at(K, O, P), not located(O, P), chosen(K, F), not frame_kind(F, informational), init(hasobject(H, O)), prep(H, Q), prep(P, R),
     option(world_context), not touched(K, obj(O)).
 note(K, assumed_at, (e(O), w(R), e(P))) :-
     said_at(K, O, P), assumed(K, hasobject(P, O)), init_state(hasobject(P, O)), not init(hasobject(P, O)),
@@ -100,26 +101,34 @@ location_said(K) :- chosen(K, "Being_located"), chosen_value(K, location, _).
 answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)).
 answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)).
 answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _).
-answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, furniture),
+where_answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, furniture),
                                                 prep(H, Q), in_room(H, R).
-answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q), not in_room(H, _).
-answer(K, with_person, (e(E), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, person).
-answer(K, with_robot, (e(E),)) :- answer_theme(K, E), init(holds(E)).
+where_answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q), not in_room(H, _).
+where_answer(K, with_person, (e(E), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, person).
+where_answer(K, with_robot, (e(E),)) :- answer_theme(K, E), init(holds(E)).
 % the robot is in a room, with a person, or at a place ("I am in the hallway", "I am with Alice", "I am at
 % the kitchen table")
 robot_prep(P, "in")   :- isa(P, room).
 robot_prep(P, "with") :- isa(P, person).
 robot_prep(P, "at")   :- place(P), not isa(P, room), not isa(P, person).
-answer(K, robot_place, (w(Q), e(P))) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)), robot_prep(P, Q).
+where_answer(K, robot_place, (w(Q), e(P))) :- answer_theme(K, E), isa(E, robot), init(at_robot(P)), robot_prep(P, Q).
 % a person is by a place, not on it or in it as a thing would be: "Bob is at the dining table"
-answer(K, person_at, (e(E), w("at"), e(P), e(R))) :- answer_theme(K, E), person_at(E, P), P != R,
+where_answer(K, person_at, (e(E), w("at"), e(P), e(R))) :- answer_theme(K, E), person_at(E, P), P != R,
                                                      room_of(P, R), not isa(P, room).
-answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), in_room(E, R), not person_at(E, _),
+where_answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), in_room(E, R), not person_at(E, _),
                                    not isa(E, robot).
-answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), person_at(E, R), isa(R, room).
-answer(K, is_room, (e(E),)) :- answer_theme(K, E), isa(E, room).
-answered(K) :- answer(K, _, _).
-answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
+where_answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), person_at(E, R), isa(R, room).
+where_answer(K, is_room, (e(E),)) :- answer_theme(K, E), isa(E, room).
+answered(K) :- where_answer(K, Key, _), Key != unknown_place.
+where_answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
+% "is the book in the kitchen?", "there is a mug in the living room": a place said of the theme is
+% confirmed or denied, with where the theme is ("No, the book is on the coffee table in the living room.")
+place_said(K, E, P) :- answer_theme(K, E), chosen_value(K, location, P), not queried(K, "Being_located", theme).
+answer(K, Key, Args) :- where_answer(K, Key, Args), not place_said(K, _, _).
+answer(K, Key, Args) :- where_answer(K, Key, Args), Key = unknown_place.
+answer(K, yes, (m(Key, Args),)) :- where_answer(K, Key, Args), Key != unknown_place, place_said(K, E, P), located(E, P).
+answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), Key != unknown_place, place_said(K, E, P),
+                                  not located(E, P).
 % "what is on the kitchen table?", "what is in the kitchen?" (world.lp queried/3): what the world has
 % there.  What a place holds enters the Control only once asked for: expand/1 has the driver solve
 % again with the facts of the individuals around it (solver.py), which the first pass does not have.

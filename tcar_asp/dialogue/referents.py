@@ -17,7 +17,7 @@ from rdflib import URIRef
 from rdflib.namespace import RDF, RDFS, SKOS
 
 from ..kb.world import TCAR, World
-from ..logic.messages import Speaker, fill, sentence
+from ..logic.messages import Speaker, fill, listed, sentence
 from .answers import normalise, ordinal
 from .templates import section
 
@@ -66,9 +66,8 @@ def which_question(world: World, head: str, candidates: Sequence[str]) -> str:
     """The [which] question of the logic program's wording, with candidates described by place."""
     table = section("which")
     described = [c.description for c in describe(world, candidates)]
-    sep, last = table.get("separator", ", "), table.get("last_separator", " or ")
-    listed = last.join([sep.join(described[:-1]), described[-1]]) if len(described) > 1 else "".join(described)
-    text = fill(table.get("default", []), {"head": head, "candidates": listed}) or listed + "?"
+    names = listed(described, table)
+    text = fill(table.get("default", []), {"head": head, "candidates": names}) or names + "?"
     return sentence(text)
 
 

@@ -46,6 +46,10 @@ def plural(phrase: str) -> bool:
             or any(c.dep_ == "conj" for c in root.children))
 
 
+class Several(str):
+    """Names joined into one list (:func:`listed`): plural whatever spaCy makes of its words."""
+
+
 class _Agreeing(string.Formatter):
     """``{0:is|are}`` in a template is "is" said of argument 0, or "are" when that argument is plural
     ("the keys"); the template holds both forms, so any word can agree ("{0:it|them}"). Any other
@@ -54,7 +58,7 @@ class _Agreeing(string.Formatter):
     def format_field(self, value: Any, format_spec: str) -> str:
         if "|" in format_spec:
             one, many = format_spec.split("|", 1)
-            return many if plural(str(value)) else one
+            return many if isinstance(value, Several) or plural(str(value)) else one
         try:
             return super().format_field(value, format_spec)
         except ValueError:
@@ -73,6 +77,12 @@ def fill(templates: Any, fields: Mapping[str, str], values: Sequence[str] = ()) 
         except (KeyError, IndexError):
             continue
     return None
+
+
+def listed(names: Sequence[str], table: Mapping[str, str], last: str = " or ") -> str:
+    """Names joined as a list reads: "a, b or c" with [which]'s separators, "a, b and c" with [lists]'."""
+    sep, final = table.get("separator", ", "), table.get("last_separator", last)
+    return final.join([sep.join(names[:-1]), names[-1]]) if len(names) > 1 else "".join(names)
 
 
 def sentence(text: str) -> str:
@@ -119,7 +129,12 @@ class Speaker:
         info = catalogue.frames().get(frame)
         return info.reason if info and info.reason else self.frame_name(frame)
 
-    def argument(self, sym: clingo.Symbol) -> str:
+    def argument(self, sym: clingo.Symbol, section: str = "") -> str:
+        """An argument as words: ``e(IRI)`` its name, ``w(..)`` the words, ``m(Key, Args)`` the message
+        ``Key`` of the same section ("Yes, {0}" said of where a thing is)."""
+        if sym.type == clingo.SymbolType.Function and sym.name == "m" and len(sym.arguments) == 2:
+            key, args = sym.arguments
+            return self._phrase(section, key.name, [self.argument(a, section) for a in args.arguments])
         if sym.type == clingo.SymbolType.Function and len(sym.arguments) == 1 and sym.name:
             inner = text_of(sym.arguments[0])
             render = {"e": self.name, "w": str, "frame": self.frame_name, "reason": self.reason}
@@ -128,9 +143,31 @@ class Speaker:
 
     def render(self, section: str, key: str, args: Sequence[clingo.Symbol], **extra: str) -> str:
         """The message ``key`` of ``section`` with positional arguments {0}, {1}, ..."""
-        values = [self.argument(a) for a in args]
-        text = fill(self.texts.get(section, {}).get(key), extra, values)
-        return sentence(text or " ".join([key.replace("_", " "), *values]))
+        return self._render(section, key, [self.argument(a, section) for a in args], extra)
+
+    def _render(self, section: str, key: str, values: list[str], extra: Mapping[str, str] | None = None) -> str:
+        return sentence(self._phrase(section, key, values, extra))
+
+    def _phrase(self, section: str, key: str, values: list[str], extra: Mapping[str, str] | None = None) -> str:
+        text = fill(self.texts.get(section, {}).get(key), extra or {}, values)
+        return text or " ".join([key.replace("_", " "), *values])
+
+    def sentences(self, section: str, messages: Sequence[tuple[int, str, Sequence[clingo.Symbol]]]) -> list[str]:
+        """One sentence per message (task, key, arguments), in order; messages of one task and key that
+        differ only in the individual they start with are said once, of all of them ("The milk and the
+        juice are in the fridge.", [lists] joining the names), not once each."""
+        groups: dict[tuple, list[Sequence[clingo.Symbol]]] = {}
+        for k, key, args in messages:
+            joins = bool(args) and args[0].type == clingo.SymbolType.Function and args[0].name == "e"
+            groups.setdefault((k, key, *map(str, args[1:] if joins else args), joins), []).append(args)
+        out = []
+        for (_, key, *_), group in groups.items():
+            values = [self.argument(a, section) for a in group[0]]
+            if len(group) > 1:
+                names = [self.argument(args[0], section) for args in group]
+                values[0] = Several(listed(names, self.texts.get("lists", {}), " and "))
+            out.append(self._render(section, key, values))
+        return out
 
     def missing(self, frame: str, role: str, fields: Mapping[str, str]) -> str:
         table = self.texts.get("missing", {})
@@ -140,8 +177,6 @@ class Speaker:
 
     def which(self, head: str, candidates: Sequence[str], fields: Mapping[str, str]) -> str:
         table = self.texts.get("which", {})
-        names = [self.name(c) for c in candidates]
-        sep, last = table.get("separator", ", "), table.get("last_separator", ", ")
-        listed = last.join([sep.join(names[:-1]), names[-1]]) if len(names) > 1 else "".join(names)
-        extra = {"head": head, "candidates": listed} | dict(fields)
-        return sentence(fill(table.get("default", []), extra) or listed + "?")
+        names = listed([self.name(c) for c in candidates], table)
+        extra = {"head": head, "candidates": names} | dict(fields)
+        return sentence(fill(table.get("default", []), extra) or names + "?")

@@ -234,8 +234,8 @@ class Report:
         return out
 
     def messages(self, name: str, section: str) -> list[str]:
-        return [self.speaker.render(section, s.arguments[1].name, s.arguments[2].arguments)
-                for s in _ordered(self.base.atoms(name, 3))]
+        return self.speaker.sentences(section, [(s.arguments[0].number, s.arguments[1].name, s.arguments[2].arguments)
+                                                for s in _ordered(self.base.atoms(name, 3))])
 
     def question(self, tasks: list[Task]) -> Question | None:
         found = self.base.atoms("question", 3)

@@ -151,8 +151,8 @@ def test_where_is_the_remote_is_answered(parser, house):
 
 def test_what_the_robot_says_agrees_in_number_with_what_it_is_said_of(parser, house):
     out = solve(parser.parse("what is on the nightstand?"), house)
-    assert "The keys are on the nightstand." in out.answer and "The phone is on the nightstand." in out.answer
-    assert "The keys is" not in out.answer and "The glasses is" not in out.answer, out.answer
+    assert out.answer == "The glasses, the keys and the phone are on the nightstand.", out.answer
+    assert solve(parser.parse("where are the keys?"), house).answer == "The keys are on the nightstand in the bedroom."
     note = solve(parser.parse("bring the keys to alice"), house).notes
     assert "The keys are on the nightstand." in note, note
     note = solve(parser.parse("take the slippers from the bed"), house).notes
@@ -212,6 +212,7 @@ def test_what_is_on_a_table_lists_what_the_world_has_there(parser, house):
     assert "mug" in out.answer and "bottle" in out.answer and "coke" not in out.answer, out.answer
     fridge = solve(parser.parse("what is in the fridge?"), house)
     assert "milk" in fridge.answer and "mug" not in fridge.answer, fridge.answer
+    assert fridge.answer.count(".") == 1 and fridge.answer.endswith(" and the yogurt are in the fridge."), fridge.answer
 
 
 def test_a_state_read_into_the_theme_is_answered_from_the_world(parser, house):

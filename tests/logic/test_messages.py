@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import clingo
 import pytest
 
+from build import W
+from tcar_asp import config
 from tcar_asp.errors import ConfigError
-from tcar_asp.logic.messages import fill, plural
+from tcar_asp.kb.world import load_world
+from tcar_asp.logic.messages import Speaker, fill, listed, plural
 
 
 @pytest.mark.parametrize("phrase, many", [
@@ -30,3 +34,25 @@ def test_a_template_that_cannot_be_filled_gives_way_to_the_next_and_a_bad_spec_i
     assert fill(["{Goal} first", "{0} then"], {}, ["this"]) == "this then"
     with pytest.raises(ConfigError, match="singular.plural"):
         fill("{0:frobnicate}", {}, ["the mug"])
+
+
+def _e(local: str) -> clingo.Symbol:
+    return clingo.Function("e", [clingo.String(W + local)])
+
+
+def test_what_one_message_says_of_several_individuals_is_said_once_of_all_of_them():
+    speaker = Speaker(load_world(config.kb_dir() / "worlds" / "house.ttl"))
+    here = (clingo.Function("w", [clingo.String("in")]), _e("fridge"))
+    said = speaker.sentences("answers", [(0, "located_at", (_e(x), *here)) for x in ("milk", "juice", "coke", "yogurt")]
+                             + [(0, "located_at", (_e("mug"), clingo.Function("w", [clingo.String("on")]),
+                                                   _e("kitchen_table")))]
+                             + [(1, "located_at", (_e("coke"), *here))])
+    # four names make a list spaCy does not read as plural: the list itself says it is
+    assert said == ["The milk, the juice, the coke and the yogurt are in the fridge.", "The mug is on the kitchen table.",
+                    "The coke is in the fridge."]
+
+
+def test_names_are_listed_with_the_tables_separators():
+    assert listed(["a", "b", "c"], {"separator": ", ", "last_separator": " or "}) == "a, b or c"
+    assert listed(["a", "b"], {}, " and ") == "a and b"
+    assert listed(["a"], {}) == "a"

@@ -175,6 +175,30 @@ def test_a_place_said_with_no_word_for_where_says_nothing_of_where(world):
     out = solve_checked(I("Is the remote on the bookshelf?", ("Being_located", "Is", {
         "Theme": ("the remote", "remote"), "Location": ("on the bookshelf", "bookshelf")})), world)
     assert out.status == "answered" and out.tasks[0].entities["Location"] == W + "bookshelf"
+    assert out.answer == "No, the remote is on the sofa in the living room.", out.answer
+    assert out.notes == []  # not "I'll take it from there": nothing is taken
+
+
+def test_a_place_said_of_a_thing_is_confirmed_or_denied_with_where_it_is(world):
+    def asked(text: str, theme: str, location: str) -> str:
+        out = solve_checked(I(text, ("Being_located", "Is", {"Theme": (f"the {theme}", theme),
+                                                             "Location": (location, location.split()[-1])})), world)
+        assert out.status == "answered" and out.plan == [], out.explanation
+        return out.answer
+    assert asked("Is the remote on the sofa?", "remote", "on the sofa") == \
+        "Yes, the remote is on the sofa in the living room."
+    assert asked("Is the remote in the living room?", "remote", "in the living room") == \
+        "Yes, the remote is on the sofa in the living room."
+    assert asked("Is the remote in the kitchen?", "remote", "in the kitchen") == \
+        "No, the remote is on the sofa in the living room."
+
+
+def test_a_thing_the_world_has_nowhere_is_answered_not_an_internal_error(world):
+    lost = world.copy()
+    lost.update("DELETE WHERE { w:remote tcar:at ?p }")
+    for text, args in (("Where is the remote?", {}), ("Is the remote on the sofa?", {"Location": ("on the sofa", "sofa")})):
+        out = solve(I(text, ("Being_located", "is", {"Theme": ("the remote", "remote"), **args})), lost)
+        assert out.status == "answered" and out.answer == "I do not know where the remote is.", out.answer
 
 # ---- Algorithm 1, grounding, readings ----
 
