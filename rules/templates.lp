@@ -101,6 +101,7 @@ room_last("Placing", goal).
 slot_kind("Placing", theme, thing).
 slot_kind("Placing", goal, place).
 required("Placing", (theme; goal)).
+infer_held("Placing", theme).   % "put it on the table", with nothing before it that "it" is: what the robot holds
 assume(K, "Placing", holds(O)) :- value(K, "Placing", theme, O).
 goal(K, "Placing", hasobject(G, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G), surface(G).
 goal_not(K, "Placing", holds(O)) :- value(K, "Placing", theme, O), value(K, "Placing", area, "down"),
@@ -215,6 +216,7 @@ slot_kind("Giving", theme, thing).
 slot_kind("Giving", recipient, person).
 required("Giving", (theme; recipient)).
 infer_speaker("Giving", recipient).
+infer_held("Giving", theme).
 % FrameNet's valence: the Recipient may follow "to" ("give the remote to Alice"); HuRIC says only "give
 % me the remote", so the parser seldom finds it there (world.lp marked/4)
 role_marker("Giving", "Recipient", "to").

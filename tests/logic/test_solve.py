@@ -193,6 +193,24 @@ def test_a_place_said_of_a_thing_is_confirmed_or_denied_with_where_it_is(world):
         "No, the remote is on the sofa in the living room."
 
 
+def test_what_to_put_or_give_unsaid_is_what_the_robot_holds(world):
+    holding = world.copy()
+    holding.update("DELETE { w:remote tcar:at ?p } INSERT { w:robot tcar:holds w:remote } WHERE { w:remote tcar:at ?p }")
+    out = solve_checked(I("Put it on the bookshelf.", ("Placing", "Put", {"Theme": ("it", "it"),
+                                                                        "Goal": ("on the bookshelf", "bookshelf")})),
+                        holding)
+    assert out.status == "planned" and out.tasks[0].entities["Theme"] == W + "remote", out.question
+    assert acts(out)[-1] == ("put", "remote", "bookshelf")
+    assert out.notes == ["I take it you mean the remote, which I am holding."]
+    out = solve_checked(I("Give it to Alice.", ("Giving", "Give", {"Theme": ("it", "it"), "Recipient": ("to Alice", "Alice")})),
+                        holding)
+    assert out.status == "planned" and acts(out)[-1] == ("hand", "remote", "alice"), out.question
+    # holding nothing, the robot asks
+    out = solve(I("Put it on the bookshelf.", ("Placing", "Put", {"Theme": ("it", "it"),
+                                                                "Goal": ("on the bookshelf", "bookshelf")})), world)
+    assert out.status == "needs_input" and out.question.role == "Theme"
+
+
 def test_a_thing_the_world_has_nowhere_is_answered_not_an_internal_error(world):
     lost = world.copy()
     lost.update("DELETE WHERE { w:remote tcar:at ?p }")
