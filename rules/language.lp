@@ -26,7 +26,9 @@ measure_word("bit"). measure_word("little"). measure_word("while"). measure_word
 
 % Words that ask for what fills a slot ("what is on the kitchen table?"): in an informational frame the
 % slot is the question, not a thing to find (world.lp queried/3, report.lp contents_asked/2).
-query_word("what").
+query_word("what"). query_word("who").
+% ... and what they ask for: "who" asks for people, "what" for things (report.lp people_asked/1).
+query_kind("what", thing). query_kind("who", person).
 
 % Function words that are also some thing's name ("can you ...", a can of coke): never an antecedent
 % said outside the tasks' arguments (world.lp mention/3).

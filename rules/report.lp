@@ -98,6 +98,15 @@ state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), n
                         slot_ngram(K, "Being_located", theme, W, 1, 0), literal_word(state, W, V),
                         init(current_state(E, _)).
 location_said(K) :- chosen(K, "Being_located"), chosen_value(K, location, _).
+% "are the lights on in the bedroom?": a state word starts the location said, a place after it
+state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), fills(K, "Being_located", location, Role),
+                        arg_at(K, Role, P), said(P, 1, W), literal_word(state, W, V), said(P + 1, 1, M), place_marker(M),
+                        init(current_state(E, _)).
+% "is the fridge closed?" read as whether something is in a category, the state among the words of one of its
+% slots ("the fridge closed"): the state of the device those words name
+state_asked(K, E, V) :- chosen(K, "Being_in_category"), chosen_value(K, S, E), S = (item; category),
+                        slot_ngram(K, "Being_in_category", S, W, 1, _), literal_word(state, W, V),
+                        init(current_state(E, _)).
 answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)).
 answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)).
 answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _).
@@ -135,13 +144,21 @@ answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), Key != unknown_pla
 contents_asked(K, H) :- chosen(K, "Being_located"), queried(K, "Being_located", theme),
                         chosen_value(K, location, H).
 expand(H) :- contents_asked(_, H).
-content(H, O) :- contents_asked(_, H), init(hasobject(H, O)).
-content(H, E) :- contents_asked(_, H), isa(H, room), in_room(E, H), not init(hasobject(_, E)), not isa(E, person).
-answer(K, located_at, (e(O), w(Q), e(H))) :- contents_asked(K, H), content(H, O), prep(H, Q), not isa(H, room).
-answer(K, in_room, (e(E), e(H))) :- contents_asked(K, H), content(H, E), isa(H, room).
-answer(K, nothing_at, (w(Q), e(H))) :- contents_asked(K, H), not content(H, _), prep(H, Q).
+% "who is in the kitchen?": the query word asks for people (language.lp query_kind/2), the speaker aside
+people_asked(K) :- contents_asked(K, _), main_head(K, "Being_located", theme, W), query_kind(W, person).
+things_asked(K, H) :- contents_asked(K, H), not people_asked(K).
+content(H, O) :- things_asked(_, H), init(hasobject(H, O)).
+content(H, E) :- things_asked(_, H), isa(H, room), in_room(E, H), not init(hasobject(_, E)), not isa(E, person).
+answer(K, located_at, (e(O), w(Q), e(H))) :- things_asked(K, H), content(H, O), prep(H, Q), not isa(H, room).
+answer(K, in_room, (e(E), e(H))) :- things_asked(K, H), content(H, E), isa(H, room).
+answer(K, nothing_at, (w(Q), e(H))) :- things_asked(K, H), not content(H, _), prep(H, Q).
+present(K, H, P) :- people_asked(K), contents_asked(K, H), isa(P, person), not isa(P, speaker), located(P, H).
+answer(K, in_room, (e(P), e(H))) :- present(K, H, P), isa(H, room).
+answer(K, located_at, (e(P), w("at"), e(H))) :- present(K, H, P), not isa(H, room).
+answer(K, nobody_at, (w(Q), e(H))) :- people_asked(K), contents_asked(K, H), not present(K, H, _), prep(H, Q).
 
-category_item(K, E, C) :- chosen(K, "Being_in_category"), chosen_value(K, item, E), chosen_value(K, category, C).
+category_item(K, E, C) :- chosen(K, "Being_in_category"), chosen_value(K, item, E), chosen_value(K, category, C),
+                          not state_asked(K, _, _).
 in_category(K) :- category_item(K, E, C), label(E, C).
 in_category(K) :- category_item(K, E, C), isa(E, Cl), class_word(C, Cl).
 in_category(K) :- category_item(K, E, E).

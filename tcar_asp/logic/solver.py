@@ -237,6 +237,14 @@ class Report:
         return self.speaker.sentences(section, [(s.arguments[0].number, s.arguments[1].name, s.arguments[2].arguments)
                                                 for s in _ordered(self.base.atoms(name, 3))])
 
+    def _verb(self, task: Task) -> str:
+        """The task's words as a question repeats them, in their base form ("is the door closed?" asks
+        "What should I close?", not "What should I closed?")."""
+        lemmas = self.run.parsed.lemmas
+        if 0 <= task.lu_start < task.lu_end <= len(lemmas):
+            return " ".join(lemmas[task.lu_start:task.lu_end])
+        return task.lexical_unit
+
     def question(self, tasks: list[Task]) -> Question | None:
         found = self.base.atoms("question", 3)
         if not found:
@@ -244,7 +252,7 @@ class Report:
         k, kind, role = found[0].arguments[0].number, found[0].arguments[1].name, found[0].arguments[2].string
         task = tasks[k]
         fields = {a.role: self.speaker.voiced(a.text, a.head, task.entities.get(a.role)) for a in task.arguments}
-        fields["lexical_unit"] = task.lexical_unit
+        fields["lexical_unit"] = self._verb(task)
         if kind == "which":
             cands = sorted(text_of(s.arguments[2]) for s in self.base.atoms("question_candidate", 3))
             arg = task.argument(role)

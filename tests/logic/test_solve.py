@@ -91,6 +91,40 @@ def test_a_state_asked_as_a_location_is_answered_from_the_world(world):
     assert out.status == "planned" and out.answer == "No, the tv is not on."
 
 
+def test_a_state_said_with_a_place_or_read_into_a_category_is_the_state_asked(world):
+    # "are the lights on in the bedroom?": the state before the place is what is asked, not where the lamp is
+    out = solve_checked(I("Is the light on in the bedroom?", ("Being_located", "Is", {
+        "Theme": ("the light", "light"), "Location": ("on in the bedroom", "bedroom")})), world)
+    assert out.answer == "Yes, the lamp is on.", out.answer
+    # ... while a place said with "on" is still a place ("No, the lamp is in the bedroom.")
+    out = solve_checked(I("Is the lamp on the sofa?", ("Being_located", "Is", {
+        "Theme": ("the lamp", "lamp"), "Location": ("on the sofa", "sofa")})), world)
+    assert out.answer == "No, the lamp is in the bedroom.", out.answer
+    # "is the fridge closed?" read as Being_in_category with the state in the category: not "the hallway is not
+    # a fridge" (the item inferred as the robot's place)
+    out = solve_checked(I("Is the fridge closed?", ("Being_in_category", "is", {
+        "Category": ("the fridge closed", "fridge")})), world)
+    assert out.status == "answered" and out.answer == "Yes, the fridge is closed.", out.answer
+
+
+def test_who_asks_for_the_people_there(world):
+    def who(place: str) -> str:
+        out = solve_checked(I(f"Who is in the {place}?", ("Being_located", "is", {
+            "Theme": ("who", "who"), "Location": (f"in the {place}", place)})), world)
+        assert out.status == "answered", out.explanation
+        return out.answer
+    assert who("kitchen") == "Alice is in the kitchen."
+    assert who("bedroom") == "Nobody is in the bedroom."
+
+
+def test_a_question_says_the_task_s_verb_in_its_base_form(world):
+    parsed = I("Is the door closed?", ("Closure", "closed", {"Agent": ("the door", "door")}))
+    parsed.lemmas[3] = "close"  # spaCy's lemma of the verb
+    out = solve(parsed, world)
+    assert out.status == "needs_input"
+    assert out.question.text == "What should I close?", out.question.text
+
+
 def test_absent_object_is_infeasible(world):
     out = solve(I("Bring me the umbrella.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
                                                                   "Theme": ("the umbrella", "umbrella")})), world)
