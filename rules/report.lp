@@ -179,6 +179,9 @@ entity(K, Role, V) :- chosen(K, F), inferred(K, F, S, V), slot_role(F, S, Role, 
                       P = #min { P2 : slot_role(F, S, _, P2) }.
 
 #show entity/3.
+% the arguments the rules found in the words where the parser gave none (world.lp found_span/4)
+found_arg(K, Role, A, B) :- chosen(K, F), found_span(K, Role, A, B), fills(K, F, _, Role).
+#show found_arg/4.
 % where the world moved the end of a theme's words, and which role took the rest (world.lp cut_at/3, moved/3)
 #show cut_at/3.
 #show moved/3.

@@ -52,6 +52,8 @@ slot_kind("Bringing", source, place).
 required("Bringing", (theme; recipient; source)).
 infer_holder("Bringing", source, theme).
 infer_speaker("Bringing", recipient).
+% the person after "to" that the parser left out ("bring the milk to alice and then go to the bedroom")
+role_marker("Bringing", "Beneficiary", "to").
 located_pair("Bringing", theme, source).
 assume(K, "Bringing", hasobject(S, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", source, S), not isa(S, room).
 goal(K, "Bringing", hasobject(G, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),

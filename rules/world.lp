@@ -170,8 +170,10 @@ error(K, F, operated) :- operated(K, F, _).
 % parser or the dialogue gave has a confidence
 given_role(K, Role) :- confidence(K, Role, _).
 marker_at(P, M) :- said(P, 1, M), role_marker(_, _, M).
+% (the slot the role fills has no given role at all: "bring the milk to the kitchen" keeps its Goal)
+slot_given(K, F, Role) :- role_marker(F, Role, _), slot_role(F, S, Role, _), slot_role(F, S, R2, _), given_role(K, R2).
 marked(K, Role, P + 1, W) :- marker_at(P, M), last_start(P, A), arg_start(K, A), role_marker(F, Role, M),
-                             reading(K, F, _), not given_role(K, Role), said(P + 1, 1, W), person_word(W).
+                             reading(K, F, _), not slot_given(K, F, Role), said(P + 1, 1, W), person_word(W).
 % a literal the parser did not give, said right after the task's own words where no argument starts
 % ("turn left", "go back"): the argument of the first role of the slot it fills
 arg_starts(P) :- arg_at(_, _, P).
@@ -185,6 +187,10 @@ found_role(K, Role, P, W) :- literal_after(K, _, Role, P, W).
 % slot takes; a marked person as its marker's role
 found_role(K, "Cotheme", P, W) :- companion(K, P, W).
 found_role(K, Role, P, W) :- marked(K, Role, P, W).
+% ... and the words it stands in, reported as the argument (report.lp found_arg/4): "to alice", "with me", "left"
+found_span(K, Role, P - 1, P + 1) :- marked(K, Role, P, _).
+found_span(K, "Cotheme", P - 1, P + 1) :- companion(K, P, _).
+found_span(K, Role, P, P + 1) :- literal_after(K, _, Role, P, _).
 words(K, Role, instruction, W) :- found_role(K, Role, _, W).
 head(K, Role, instruction, W) :- found_role(K, Role, _, W).
 ngram(K, Role, instruction, W, 1, 1) :- found_role(K, Role, _, W).

@@ -227,10 +227,21 @@ class Report:
             if renamed:  # the role a phrase's first words made it (world.lp led/4)
                 args = [dataclasses.replace(a, role=renamed[a.role]) if a.role in renamed else a for a in args]
                 ents = {renamed.get(role, role): e for role, e in ents.items()}
+            args += self._found(k, {a.role for a in args})
             for (hk, role), words in self.run.hints.arguments.items():
                 if hk == k:
                     args = [a for a in args if a.role != role] + [Argument(role, words, source="dialogue")]
             out.append(dataclasses.replace(task, frame=chosen.get(k, task.frame), arguments=args, entities=ents))
+        return out
+
+    def _found(self, k: int, given: set[str]) -> list[Argument]:
+        """The arguments the rules found in words the parser left out ("bring the milk [to alice]"), so that
+        the task shows every argument its entities come from."""
+        tokens, out = self.run.parsed.tokens, []
+        for s in sorted(self.base.atoms("found_arg", 4), key=str):
+            task, role, a, b = s.arguments[0].number, s.arguments[1].string, s.arguments[2].number, s.arguments[3].number
+            if task == k and role not in given:
+                out.append(Argument(role, " ".join(tokens[a:b]), a, b, tokens[b - 1].lower()))
         return out
 
     def messages(self, name: str, section: str) -> list[str]:

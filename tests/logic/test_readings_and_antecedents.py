@@ -144,6 +144,22 @@ def test_a_recipient_after_its_marker_word_that_the_parser_missed(world):
     assert solve(text, world).tasks[0].entities["Recipient"] == W + "user"
 
 
+def test_a_person_brought_something_after_to_that_the_parser_missed(world):
+    text = I("Bring the remote to Alice and then go to the bedroom.", ("Bringing", "Bring", {"Theme": ("the remote", "remote")}),
+             ("Motion", "go", {"Goal": ("to the bedroom", "bedroom")}))
+    out = solve_checked(text, world)
+    assert out.tasks[0].entities["Beneficiary"] == W + "alice", out.tasks[0].entities
+    assert ("hand", "remote", "alice") in acts(out) and acts(out)[-1] == ("move", "bedroom")
+    assert not any("for you" in n for n in out.notes), out.notes
+    # the found argument is reported with its words, as the parser's are
+    found = out.tasks[0].argument("Beneficiary")
+    assert (found.text, found.start, found.end) == ("to Alice", 3, 5)
+    # a Goal the parser gave keeps the slot: no person after "to" is sought
+    text = I("Bring the remote to the kitchen.", ("Bringing", "Bring", {"Theme": ("the remote", "remote"),
+                                                                       "Goal": ("to the kitchen", "kitchen")}))
+    assert solve_checked(text, world).tasks[0].entities["Goal"] == W + "kitchen"
+
+
 def test_a_person_pronoun_without_antecedent_is_asked_about_not_taken_for_the_speaker(world):
     for text in (I("Give her the remote.", ("Giving", "Give", {"Recipient": ("her", "her"),
                                                                 "Theme": ("the remote", "remote")})),
