@@ -65,6 +65,11 @@ first_ask(K) :- asking(K, _, _), K = #min { K2 : asking(K2, _, _) }.
 question(K, Kind, Role) :- first_ask(K), asking(K, Kind, Role),
                            Role = #min { R : asking(K, _, R) }.
 question_candidate(K, Role, E) :- question(K, which, Role), candidate(K, Role, E).
+% the word a which-question asks about: a pronoun's antecedent as said ("the cup is dirty, put it in the
+% sink": "Which cup do you mean", not "Which it"); else the argument's own head (the driver's default)
+which_word(K, Role, W) :- question(K, which, Role), chosen(K, F), fills(K, F, S, Role), said_near(K, F, S, End),
+                          said_cand(K, F, S, _, P, N), P + N = End, W = #min { W2 : said(P, N, W2) }.
+#show which_word/3.
 
 % ---- notes: corrections (Algorithm 1) and what the world told ----
 prep(H, "in")   :- isa(H, container).

@@ -299,10 +299,16 @@ pron_at(K, F, S, At) :- pron(K, F, S, _), fills(K, F, S, Role), use(K, Role, ins
 ent_kind(E, thing)  :- isa(E, object).
 ent_kind(E, place)  :- place(E), not isa(E, person).
 ent_kind(E, person) :- isa(E, person).
-said_ante(K, F, S, E, P + N) :- pron_at(K, F, S, At), pron(K, F, S, PK), not some_fitting(K, F, S),
-                                mention(E, P, N), not inner_mention(P, N), P + N <= At,
-                                ent_kind(E, EK), pronoun_fits(PK, EK), slot_kind(F, S, EK),
-                                slot_ok(F, S, C), isa(E, C).
+said_cand(K, F, S, E, P, N) :- pron_at(K, F, S, At), pron(K, F, S, PK), not some_fitting(K, F, S),
+                               mention(E, P, N), not inner_mention(P, N), P + N <= At,
+                               ent_kind(E, EK), pronoun_fits(PK, EK), slot_kind(F, S, EK),
+                               slot_ok(F, S, C), isa(E, C).
+% ... of those a mention names, the ones it names by their primary name, as for a slot's own words ("the mug
+% is dirty, put it in the sink": the mug, not also the red and the blue mug)
+named_mention(E, P, N) :- mention(E, P, N), said(P, N, W), name(E, W).
+named_cand(K, F, S, P, N) :- said_cand(K, F, S, E, P, N), named_mention(E, P, N).
+said_ante(K, F, S, E, P + N) :- said_cand(K, F, S, E, P, N), named_mention(E, P, N).
+said_ante(K, F, S, E, P + N) :- said_cand(K, F, S, E, P, N), not named_cand(K, F, S, P, N).
 some_said(K, F, S) :- said_ante(K, F, S, _, _).
 said_near(K, F, S, M) :- some_said(K, F, S), M = #max { End : said_ante(K, F, S, _, End) }.
 cand0(K, F, S, E) :- said_ante(K, F, S, E, M), said_near(K, F, S, M).

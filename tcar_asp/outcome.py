@@ -33,6 +33,9 @@ class Question:
     role: str | None = None
     frame: str | None = None
     candidates: list[str] = field(default_factory=list)
+    #: the word a ``which`` question asks about ("Which {head} do you mean"): the argument's head, or the
+    #: words a pronoun's antecedent was said with
+    head: str = ""
 
 
 @dataclass

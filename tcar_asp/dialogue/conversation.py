@@ -392,7 +392,7 @@ class Conversation:
         if doubtful is not None:
             return self._verify_reading(doubtful, out)
         if out.status == "needs_input" and out.question is not None:
-            question = self._described(out.question, out)
+            question = self._described(out.question)
             return self._finish(dataclasses.replace(out, question=question))
         if out.status == "planned" and self.execute and out.final_state:
             self.world.apply_state(out.final_state)
@@ -433,14 +433,11 @@ class Conversation:
                                                 ruled_out={k: [old.frame]}, world=self.world)
         return self._after(self._understanding.start())
 
-    def _described(self, question: Question, out: Outcome) -> Question:
+    def _described(self, question: Question) -> Question:
         """A [which] question names its candidates with where they are, so they can be told apart."""
         if question.kind != "which" or len(question.candidates) < 2:
             return question
-        task = out.tasks[question.task] if question.task is not None and question.task < len(out.tasks) else None
-        arg = task.argument(question.role) if task and question.role else None
-        head = (arg.head or arg.text) if arg else (question.role or "")
-        text = referents.which_question(self.world, head, question.candidates)
+        text = referents.which_question(self.world, question.head or question.role or "", question.candidates)
         return dataclasses.replace(question, text=text)
 
     # --- replies to the logic program's questions ------------------------------------------

@@ -267,8 +267,9 @@ class Report:
         if kind == "which":
             cands = sorted(text_of(s.arguments[2]) for s in self.base.atoms("question_candidate", 3))
             arg = task.argument(role)
-            head = (arg.head or arg.text) if arg else role
-            return Question("which", self.speaker.which(head, cands, fields), k, role, task.frame, cands)
+            said = [s.arguments[2].string for s in self.base.atoms("which_word", 3)]
+            head = said[0] if said else (arg.head or arg.text) if arg else role
+            return Question("which", self.speaker.which(head, cands, fields), k, role, task.frame, cands, head)
         return Question("missing", self.speaker.missing(task.frame, role, fields), k, role, task.frame)
 
 

@@ -123,6 +123,20 @@ def test_moving_away_from_a_place(world):
     assert ("at_robot", (W + "fridge",)) not in out.final_state
 
 
+def test_a_pronoun_s_antecedent_named_by_its_primary_name_is_that_one_and_a_which_question_says_its_word(world):
+    two = world.copy()
+    two.update('INSERT DATA { w:red_mug a tcar:Object ; rdfs:label "red mug" ; skos:altLabel "mug", "cup" ; '
+               'tcar:at w:sofa }')
+    bring = ("Bringing", "bring", {"Theme": ("it", "it"), "Beneficiary": ("to me", "me")})
+    # "the mug" is the one called so, as it would be as the slot's own words
+    out = solve_checked(I("The mug is dirty, bring it to me.", bring), two)
+    assert out.status == "planned" and out.tasks[0].entities["Theme"] == W + "mug", out.question
+    # "the cup" names both: the question asks about the cup, not about "it"
+    out = solve(I("The cup is dirty, bring it to me.", bring), two)
+    assert out.status == "needs_input" and out.question.kind == "which"
+    assert out.question.head == "cup" and out.question.text.startswith("Which cup do you mean"), out.question.text
+
+
 def test_a_side_is_a_location_said(world):
     text = I("The sofa is on the left side.", ("Being_located", "is", {
         "Theme": ("the sofa", "sofa"), "Location": ("on the left side", "side")}))
