@@ -36,6 +36,8 @@ class Question:
     #: the word a ``which`` question asks about ("Which {head} do you mean"): the argument's head, or the
     #: words a pronoun's antecedent was said with
     head: str = ""
+    #: how the rules name the individuals the question may mention ([names] classes: person, speaker, self)
+    name_classes: dict[str, str] = field(default_factory=dict)
 
 
 @dataclass

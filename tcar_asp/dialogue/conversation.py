@@ -437,7 +437,8 @@ class Conversation:
         """A [which] question names its candidates with where they are, so they can be told apart."""
         if question.kind != "which" or len(question.candidates) < 2:
             return question
-        text = referents.which_question(self.world, question.head or question.role or "", question.candidates)
+        text = referents.which_question(self.world, question.head or question.role or "", question.candidates,
+                                        question.name_classes)
         return dataclasses.replace(question, text=text)
 
     # --- replies to the logic program's questions ------------------------------------------

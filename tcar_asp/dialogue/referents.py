@@ -11,7 +11,7 @@ vocabulary (``tcar:at``, ``tcar:inRoom``, ``tcar:holds``).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Mapping, Sequence
 
 from rdflib import URIRef
 from rdflib.namespace import RDF, RDFS, SKOS
@@ -52,20 +52,25 @@ def _describe(world: World, iri: str, speaker: Speaker) -> Candidate:
         words |= {w for n in _names(world, where) for w in normalise(n).split()}
     table = section("describe")
     types = {str(t).rsplit("#", 1)[-1] for t in world.graph.objects(place, RDF.type)}
-    template = next((table[k] for k in table if k in types), table.get("default", "{name}"))
+    # "Person Furniture" before "Furniture": Bob is at the dining table, a mug on it
+    own = {str(t).rsplit("#", 1)[-1] for t in world.graph.objects(node, RDF.type)}
+    keys = [f"{o} {t}" for o in sorted(own) for t in sorted(types)] + sorted(types)
+    template = next((table[k] for k in keys if k in table), table.get("default", "{name}"))
     return Candidate(iri, fill(template, {"name": name, "place": speaker.name(str(place))}) or name, frozenset(words))
 
 
-def describe(world: World, candidates: Sequence[str]) -> list[Candidate]:
-    """Each candidate with its description; where two read the same, only the place tells them apart anyway."""
-    speaker = Speaker(world)
+def describe(world: World, candidates: Sequence[str], name_classes: Mapping[str, str] | None = None) -> list[Candidate]:
+    """Each candidate with its description; where two read the same, only the place tells them apart anyway.
+    ``name_classes`` are the rules' (report.lp name_class/2): "Alice", not "the Alice"."""
+    speaker = Speaker(world, dict(name_classes or {}))
     return [_describe(world, iri, speaker) for iri in candidates]
 
 
-def which_question(world: World, head: str, candidates: Sequence[str]) -> str:
+def which_question(world: World, head: str, candidates: Sequence[str],
+                   name_classes: Mapping[str, str] | None = None) -> str:
     """The [which] question of the logic program's wording, with candidates described by place."""
     table = section("which")
-    described = [c.description for c in describe(world, candidates)]
+    described = [c.description for c in describe(world, candidates, name_classes)]
     names = listed(described, table)
     text = fill(table.get("default", []), {"head": head, "candidates": names}) or names + "?"
     return sentence(text)

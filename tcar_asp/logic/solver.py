@@ -269,7 +269,8 @@ class Report:
             arg = task.argument(role)
             said = [s.arguments[2].string for s in self.base.atoms("which_word", 3)]
             head = said[0] if said else (arg.head or arg.text) if arg else role
-            return Question("which", self.speaker.which(head, cands, fields), k, role, task.frame, cands, head)
+            return Question("which", self.speaker.which(head, cands, fields), k, role, task.frame, cands, head,
+                            dict(self.speaker.name_classes))
         return Question("missing", self.speaker.missing(task.frame, role, fields), k, role, task.frame)
 
 

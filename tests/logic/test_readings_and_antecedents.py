@@ -137,6 +137,21 @@ def test_a_pronoun_s_antecedent_named_by_its_primary_name_is_that_one_and_a_whic
     assert out.question.head == "cup" and out.question.text.startswith("Which cup do you mean"), out.question.text
 
 
+def test_people_a_which_question_offers_are_named_as_people(world):
+    friends = world.copy()
+    friends.update('INSERT DATA { w:carol a tcar:Person ; rdfs:label "Carol" ; skos:altLabel "friend" ; '
+                   'tcar:inRoom w:kitchen . w:alice skos:altLabel "friend" . }')
+    out = solve(I("Go to my friend.", ("Motion", "Go", {"Goal": ("to my friend", "friend")})), friends)
+    assert out.status == "needs_input" and out.question.kind == "which"
+    assert sorted(out.question.candidates) == [W + "alice", W + "carol"]
+    assert out.question.name_classes[W + "alice"] == "person"
+    from tcar_asp.dialogue.referents import describe, which_question
+    assert which_question(friends, "friend", out.question.candidates, out.question.name_classes) == \
+        "Which friend do you mean: Alice in the kitchen or Carol in the kitchen?"
+    # a person at a piece of furniture is at it, not on it
+    assert describe(friends, [W + "user"], {W + "user": "speaker"})[0].description == "you at the sofa"
+
+
 def test_a_side_is_a_location_said(world):
     text = I("The sofa is on the left side.", ("Being_located", "is", {
         "Theme": ("the sofa", "sofa"), "Location": ("on the left side", "side")}))
