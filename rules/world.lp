@@ -383,9 +383,10 @@ absent(K, F, S) :- rd(K, F), slot(F, S), not spoken(K, F, S).
 
 inferred(K, F, S, H) :- infer_holder(F, S, T), absent(K, F, S), value(K, F, T, O), init(hasobject(H, O)),
                         option(world_context), not touched(K, obj(O)).
-% (not for a pronoun: "give it to her" with no one named before it is a question, not the speaker)
-inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), not pron(K, F, S, _), isa(U, speaker),
-                        option(world_context), not goes_with(K, _).
+% (not for a pronoun: "give it to her" with no one named before it is a question, not the speaker; nor for
+% words that name no one: "bring the book to someone" asks who)
+inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), not pron(K, F, S, _), not vague(K, F, S),
+                        isa(U, speaker), option(world_context), not goes_with(K, _).
 % (a list's member goes where the last one does: above)
 inferred(K, F, S, V) :- goes_with(K, K2), destination(F, S), absent(K, F, S), chosen(K2, F), value(K2, F, S, V).
 inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).

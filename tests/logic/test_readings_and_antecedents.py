@@ -195,6 +195,10 @@ def test_a_person_pronoun_without_antecedent_is_asked_about_not_taken_for_the_sp
                  I("Give the remote to her.", ("Giving", "Give", {"Theme": ("the remote", "remote")}))):
         out = solve(text, world)
         assert out.status == "needs_input" and out.question.role == "Recipient"
+    # nor is a person said with a word that names no one
+    out = solve(I("Bring the remote to someone.", ("Bringing", "Bring", {"Theme": ("the remote", "remote"),
+                                                                        "Goal": ("to someone", "someone")})), world)
+    assert out.status == "needs_input" and out.question.text == "Who should I bring the remote to?", out.question
     # named before it, the person is the antecedent
     text = I("Alice is tired, give the remote to her.", ("Giving", "give", {"Theme": ("the remote", "remote")}))
     assert solve_checked(text, world).tasks[0].entities["Recipient"] == W + "alice"
