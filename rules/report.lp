@@ -82,8 +82,8 @@ prep(H, "at")   :- place(H), not isa(H, furniture), not isa(H, room), not isa(H,
 said_at(K, O, P) :- chosen(K, F), located_pair(F, T, S), val(K, F, S, P), value(K, F, T, O), spoken(K, F, S).
 % (a frame that only asks where a thing is answers it instead: report's place_said/3)
 note(K, wrong_place, (e(O), w(Q), e(H), w(R), e(P))) :-
-    said_at(K, O, P), not located(O, P), chosen(K, F), not frame_kind(F, informational), init(hasobject(H, O)), prep(H, Q), prep(P, R),
-    option(world_context), not touched(K, obj(O)).
+    said_at(K, O, P), not located(O, P), chosen(K, F), not frame_kind(F, informational), init(hasobject(H, O)),
+    prep(H, Q), prep(P, R), option(world_context), not touched(K, obj(O)).
 note(K, assumed_at, (e(O), w(R), e(P))) :-
     said_at(K, O, P), assumed(K, hasobject(P, O)), init_state(hasobject(P, O)), not init(hasobject(P, O)),
     prep(P, R), option(world_context).
@@ -104,9 +104,9 @@ state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), n
                         init(current_state(E, _)).
 location_said(K) :- chosen(K, "Being_located"), chosen_value(K, location, _).
 % "are the lights on in the bedroom?": a state word starts the location said, a place after it
-state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), fills(K, "Being_located", location, Role),
-                        arg_at(K, Role, P), said(P, 1, W), literal_word(state, W, V), said(P + 1, 1, M), place_marker(M),
-                        init(current_state(E, _)).
+state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E),
+                        fills(K, "Being_located", location, Role), arg_at(K, Role, P), said(P, 1, W),
+                        literal_word(state, W, V), said(P + 1, 1, M), place_marker(M), init(current_state(E, _)).
 % "is the fridge closed?" read as whether something is in a category, the state among the words of one of its
 % slots ("the fridge closed"): the state of the device those words name
 state_asked(K, E, V) :- chosen(K, "Being_in_category"), chosen_value(K, S, E), S = (item; category),
@@ -117,7 +117,8 @@ answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_
 answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _).
 where_answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, furniture),
                                                 prep(H, Q), in_room(H, R).
-where_answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q), not in_room(H, _).
+where_answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q),
+                                                   not in_room(H, _).
 where_answer(K, with_person, (e(E), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, person).
 where_answer(K, with_robot, (e(E),)) :- answer_theme(K, E), init(holds(E)).
 % the robot is in a room, with a person, or at a place ("I am in the hallway", "I am with Alice", "I am at
@@ -137,12 +138,12 @@ answered(K) :- where_answer(K, Key, _), Key != unknown_place.
 where_answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
 % "is the book in the kitchen?", "there is a mug in the living room": a place said of the theme is
 % confirmed or denied, with where the theme is ("No, the book is on the coffee table in the living room.")
+% (a thing the world has nowhere is neither: "I do not know where ... is")
 place_said(K, E, P) :- answer_theme(K, E), chosen_value(K, location, P), not queried(K, "Being_located", theme).
-answer(K, Key, Args) :- where_answer(K, Key, Args), not place_said(K, _, _).
-answer(K, Key, Args) :- where_answer(K, Key, Args), Key = unknown_place.
-answer(K, yes, (m(Key, Args),)) :- where_answer(K, Key, Args), Key != unknown_place, place_said(K, E, P), located(E, P).
-answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), Key != unknown_place, place_said(K, E, P),
-                                  not located(E, P).
+confirmed(K) :- place_said(K, _, _), answered(K).
+answer(K, Key, Args) :- where_answer(K, Key, Args), not confirmed(K).
+answer(K, yes, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), located(E, P).
+answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), not located(E, P).
 % "what is on the kitchen table?", "what is in the kitchen?" (world.lp queried/3): what the world has
 % there.  What a place holds enters the Control only once asked for: expand/1 has the driver solve
 % again with the facts of the individuals around it (solver.py), which the first pass does not have.

@@ -239,7 +239,8 @@ class Report:
         the task shows every argument its entities come from."""
         tokens, out = self.run.parsed.tokens, []
         for s in sorted(self.base.atoms("found_arg", 4), key=str):
-            task, role, a, b = s.arguments[0].number, s.arguments[1].string, s.arguments[2].number, s.arguments[3].number
+            task, role, a, b = (s.arguments[0].number, s.arguments[1].string, s.arguments[2].number,
+                                s.arguments[3].number)
             if task == k and role not in given:
                 out.append(Argument(role, " ".join(tokens[a:b]), a, b, tokens[b - 1].lower()))
         return out
@@ -256,6 +257,15 @@ class Report:
             return " ".join(lemmas[task.lu_start:task.lu_end])
         return task.lexical_unit
 
+    def _which_head(self, task: Task, role: str) -> str:
+        """The word a which-question asks about: the rules' (report.lp which_word/3, a pronoun's antecedent),
+        else the argument's head or words, else the role."""
+        said = self.base.atoms("which_word", 3)
+        if said:
+            return said[0].arguments[2].string
+        arg = task.argument(role)
+        return (arg.head or arg.text) if arg else role
+
     def question(self, tasks: list[Task]) -> Question | None:
         found = self.base.atoms("question", 3)
         if not found:
@@ -266,9 +276,7 @@ class Report:
         fields["lexical_unit"] = self._verb(task)
         if kind == "which":
             cands = sorted(text_of(s.arguments[2]) for s in self.base.atoms("question_candidate", 3))
-            arg = task.argument(role)
-            said = [s.arguments[2].string for s in self.base.atoms("which_word", 3)]
-            head = said[0] if said else (arg.head or arg.text) if arg else role
+            head = self._which_head(task, role)
             return Question("which", self.speaker.which(head, cands, fields), k, role, task.frame, cands, head,
                             dict(self.speaker.name_classes))
         return Question("missing", self.speaker.missing(task.frame, role, fields), k, role, task.frame)
