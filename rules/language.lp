@@ -24,6 +24,12 @@ indefinite_word("someone").   indefinite_word("anybody").  indefinite_word("anyo
 % for a thing or a place, they name none of it, and the slot is as if unsaid (world.lp vague/3).
 measure_word("bit"). measure_word("little"). measure_word("while"). measure_word("couple").
 
+% Words that say every one of a kind ("close all the doors", "switch off every lamp"): said in a slot whose
+% words fit several individuals, they mean each of them, one task each (world.lp every/3); "both" says so
+% only of two.
+universal_word("all"). universal_word("every"). universal_word("each").
+pair_word("both").
+
 % Words that ask for what fills a slot ("what is on the kitchen table?"): in an informational frame the
 % slot is the question, not a thing to find (world.lp queried/3, report.lp contents_asked/2).
 query_word("what"). query_word("who").

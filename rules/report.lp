@@ -45,6 +45,9 @@ ask_role(K, F, S, Role) :- missing(K, F, S), slot_role(F, S, Role, P),
 asking(K, missing, Role) :- chosen(K, F), ask_role(K, F, S, Role).
 asking(K, which, Role) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role).
 candidate(K, Role, E) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role), cand(K, F, S, E).
+% a slot whose words mean every individual they fit (world.lp every/3): the task once for each of them, as
+% the driver copies it (solver.py) and solves again, each copy's slot settled as a which-answer would be
+each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), every_cand(K, F, S, E).
 
 % ---- the status: not understood > infeasible > a question > answered/planned ----
 no_task :- not task(_).
@@ -92,7 +95,17 @@ note(K, found_at, (e(O), w(Q), e(H))) :-
     not touched(K, obj(O)).
 note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, _), infer_speaker(F, S), value(K, F, theme, O).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
-note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0.
+note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0, not task(1).
+% ... of one task among several, said with what it concerns ("close all the doors", one of them closed)
+% (what tells it from the other tasks of the same words, a list's member, if any: "put all the mugs on the
+% table" is nothing to do for the red mug, not for the table)
+already_of(K, S, E) :- act(K), status(planned), chosen(K, F), pointless(K, F), task(1), required(F, S),
+                       val(K, F, S, E).
+told_apart(K, S) :- already_of(K, S, E), lu_at(K, P, Q), lu_at(K2, P, Q), K2 != K, chosen_value(K2, S, E2), E2 != E.
+some_told_apart(K) :- told_apart(K, _).
+already_of(K, E) :- already_of(K, S, E), told_apart(K, S).
+already_of(K, E) :- already_of(K, _, E), not some_told_apart(K).
+note(K, already_one, (e(E),)) :- already_of(K, _), E = #min { E2 : already_of(K, E2) }.
 
 % ---- answers to informational frames ----
 % "is the radio on?": the location said is a state (templates.lp literal_fallback/3), answered yes or no
@@ -198,6 +211,7 @@ reroled(K, Role, R2) :- chosen(K, F), led(K, F, Role, R2).
 #show chosen/2.
 #show question/3.
 #show question_candidate/3.
+#show each_of/3.
 #show explain/3.
 #show note/3.
 #show answer/3.

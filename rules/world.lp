@@ -363,6 +363,17 @@ cand(K, F, S, E) :- ok_cand(K, F, S, E), not placed_by(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
 val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
 ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
+% ... unless the words say every one of them ("close all the doors"): then each is meant, and the driver makes
+% a task of each (report.lp each_of/3). Every one the words fit, not only those they name first ("all the
+% mugs" are the red and the blue one too), of those the other words place, if they place some
+universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_word(W).
+universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), pair_word(W).
+every_cand(K, F, S, E) :- universal(K, F, S), best_fit(wide, K, F, S, M), fit(wide, K, F, S, E, M).
+every_cand(K, F, S, E) :- universal(K, F, S), fitting(K, F, S, E), not best_fit(wide, K, F, S, _).
+n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
+every(K, F, S) :- n_every(K, F, S, N), N > 1, not pair_slot(K, F, S).
+every(K, F, S) :- n_every(K, F, S, 2), pair_slot(K, F, S).
+pair_slot(K, F, S) :- slot_ngram(K, F, S, W, 1, _), pair_word(W), universal(K, F, S).
 nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S), not lit_fallback(K, F, S).
 % words naming no individual but a literal of the kind the slot may also hold ("the bathtub is on the left side")
 lit_fallback(K, F, S) :- literal_fallback(F, S, Kind), lexical(K, F, S), not cand0(K, F, S, _),

@@ -27,7 +27,7 @@ from typing import Callable, Protocol, Sequence
 
 from ..errors import InputError, TcarError
 from ..kb.world import World, load_world
-from ..logic.solver import SolveOptions, solve
+from ..logic.solver import SolveOptions, solve_run
 from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
 from . import evidence, referents
@@ -387,7 +387,10 @@ class Conversation:
     def _solve(self) -> Outcome:
         assert self._parsed is not None
         self._repeats = 0
-        out = solve(self._parsed, self.world, self._hints, self.options)
+        out, run = solve_run(self._parsed, self.world, self._hints, self.options)
+        # the instruction as solved: a task meant for each of several individuals ("close all the doors") is
+        # one task per individual there, and a later answer is about one of those
+        self._parsed, self._hints = run.parsed, run.hints
         doubtful = self._doubtful_reading(out)
         if doubtful is not None:
             return self._verify_reading(doubtful, out)
@@ -446,7 +449,8 @@ class Conversation:
     def _missing_reply(self, question: Question, reply: Reply) -> Outcome:
         if not reply.phrase or reply.kind in ("not_understood", "teach"):
             return self._reask(question)
-        self._hints.arguments[(question.task or 0, question.role or "")] = reply.phrase
+        for k in self._alike(question.task or 0, question.role or ""):
+            self._hints.arguments[(k, question.role or "")] = reply.phrase
         return self._solve()
 
     def _which_reply(self, question: Question, reply: Reply) -> Outcome:
@@ -454,8 +458,23 @@ class Conversation:
         chosen = referents.choose(self.world, question.candidates, words) if words else None
         if chosen is None:
             return self._reask(question)
-        self._hints.referents[(question.task or 0, question.role or "")] = chosen
+        for k in self._alike(question.task or 0, question.role or ""):
+            self._hints.referents[(k, question.role or "")] = chosen
         return self._solve()
+
+    def _alike(self, k: int, role: str) -> list[int]:
+        """Task ``k`` and the tasks made from the same words (the members of a list, the copies of a task meant
+        for each of several individuals: "put all the mugs on the table") that say ``role`` in the same words
+        or not at all: one answer about ``role`` is the answer for each, not a question per member."""
+        tasks = self._parsed.tasks if self._parsed is not None else []
+        if not 0 <= k < len(tasks) or tasks[k].lu_start < 0:
+            return [k]
+
+        def words(task: Task) -> tuple[int, int, tuple[int, int] | None]:
+            arg = task.argument(role)
+            return task.lu_start, task.lu_end, (arg.start, arg.end) if arg else None
+
+        return [i for i, task in enumerate(tasks) if words(task) == words(tasks[k])]
 
     def _teaching(self) -> TaskUnderstanding:
         """The task-type dialogue to teach through, made when the instruction needed none."""

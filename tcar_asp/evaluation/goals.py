@@ -30,6 +30,10 @@ class SolvedRun:
     states: dict[int, frozenset[Atom]] = field(default_factory=dict)
     #: The atoms true at the end of the whole plan.
     final: frozenset[Atom] = frozenset()
+    #: The instruction and hints as solved (a task meant for each of several individuals copied per
+    #: individual: solver.one_task_each), which a next turn's hints are about.
+    parsed: ParsedInstruction | None = None
+    hints: Hints | None = None
 
     def state_after(self, task: int | None) -> frozenset[Atom]:
         """What held when ``task``'s plan ended; the final state for a task without a plan of its own."""
@@ -45,7 +49,7 @@ def solve_goals(parsed: ParsedInstruction, world: World, hints: Hints | None,
     """:func:`tcar_asp.logic.solver.solve`, plus goals and states when the run is planned."""
     outcome, run = solve_run(parsed, world, hints, options)
     if outcome.status != "planned":
-        return SolvedRun(outcome)
+        return SolvedRun(outcome, parsed=run.parsed, hints=run.hints)
     run.ground_later("pddl")
     syms = run.solve(run.settled) or []
     goals: dict[int, set[Atom]] = {}
@@ -58,4 +62,4 @@ def solve_goals(parsed: ParsedInstruction, world: World, hints: Hints | None,
     last = max((end for _k, _s, end in run.segments), default=0)
     states = {k: frozenset(facts.get(end, ())) for k, _start, end in run.segments}
     return SolvedRun(outcome, {k: frozenset(v) for k, v in goals.items()}, states,
-                     frozenset(facts.get(last, ())))
+                     frozenset(facts.get(last, ())), run.parsed, run.hints)

@@ -40,6 +40,7 @@ def run_system(system: SystemConfig, parsed: ParsedInstruction, world: World, pa
     turns = 0
     while True:
         run = solve_goals(copy.deepcopy(parsed), world, hints, options)
+        parsed, hints = run.parsed or parsed, run.hints or hints  # as solved: the next answer is about these
         out = run.outcome
         out.dialogue = list(dialogue)
         if out.status != "needs_input" or out.question is None:

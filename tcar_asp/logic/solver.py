@@ -302,12 +302,11 @@ def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = Non
 
 def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
                options: SolveOptions) -> tuple[Outcome, "Run"]:
-    run = Run(parsed, world, hints, options)
-    base = _base(run)
-    around = _around(run, base)
-    if around:
-        run = Run(parsed, world, hints, options, around)
-        base = _base(run)
+    run, base = _grounded(parsed, world, hints, options)
+    each = _each_of(base)
+    if each:
+        parsed, hints = one_task_each(parsed, hints or Hints(), each)
+        run, base = _grounded(parsed, world, hints, options)
     report = Report(run, base)
     tasks = report.tasks()
     out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes"))
@@ -324,6 +323,52 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     if out.status == "planned":
         _plan(run, base, out)
     return out, run
+
+
+def _grounded(parsed: ParsedInstruction, world: World, hints: Hints | None,
+              options: SolveOptions) -> tuple[Run, BaseModel]:
+    """The Control and its base decision, built once more around the individuals the rules asked for."""
+    run = Run(parsed, world, hints, options)
+    base = _base(run)
+    around = _around(run, base)
+    if around:
+        run = Run(parsed, world, hints, options, around)
+        base = _base(run)
+    return run, base
+
+
+def _each_of(base: BaseModel) -> dict[int, tuple[str, list[str]]]:
+    """Task -> (role, individuals): the slots whose words mean every individual they fit (report.lp
+    ``each_of/3``, "close all the doors"), one role per task."""
+    out: dict[int, tuple[str, list[str]]] = {}
+    for s in sorted(base.atoms("each_of", 3), key=str):
+        k, role = s.arguments[0].number, s.arguments[1].string
+        if out.setdefault(k, (role, []))[0] == role:
+            out[k][1].append(text_of(s.arguments[2]))
+    return out
+
+
+def one_task_each(parsed: ParsedInstruction, hints: Hints,
+                  each: dict[int, tuple[str, list[str]]]) -> tuple[ParsedInstruction, Hints]:
+    """The instruction with each task of ``each`` copied once per individual, each copy's role settled on
+    its own individual as a which-answer settles it; the hints follow their tasks to the new indices.
+
+    Copies, not one task with several values: every template, the planner and the report
+    read one value per slot, and a robot closing all the doors closes one after another,
+    as it brings each member of a list ("the mug and the book", nlu/coordination.py).
+    """
+    tasks, starts = [], {}
+    for k, task in enumerate(parsed.tasks):
+        starts[k] = len(tasks)
+        tasks += [dataclasses.replace(task) for _ in each.get(k, ("", [""]))[1]]
+    copies = {k: range(starts[k], starts[k] + len(each.get(k, ("", [""]))[1])) for k in starts}
+    out = Hints(arguments={(c, role): v for (k, role), v in hints.arguments.items() for c in copies.get(k, ())},
+                referents={(c, role): v for (k, role), v in hints.referents.items() for c in copies.get(k, ())},
+                frames={c: v for k, v in hints.frames.items() for c in copies.get(k, ())})
+    for k, (role, individuals) in each.items():
+        for c, individual in zip(copies[k], individuals):
+            out.referents[(c, role)] = individual
+    return dataclasses.replace(parsed, tasks=tasks), out
 
 
 def _base(run: Run) -> BaseModel:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from tcar_asp import config
 from tcar_asp.dialogue.answers import classify
 from tcar_asp.dialogue.conversation import Conversation, understanding_for
 from tcar_asp.dialogue.taught import TaughtTasks
@@ -99,3 +100,25 @@ def test_refusing_every_suggestion_ends_beyond_the_robot(parser, tmp_path, monke
     assert out.status == "not_understood" and "expert" in out.explanation
     kinds = [t["robot"] for t in out.dialogue]
     assert len(kinds) == len(set(kinds)), "a task type was suggested twice"
+
+
+def test_one_answer_serves_every_task_made_from_the_same_words(parser, tmp_path):
+    """"put all the mugs on the table" is a Placing per mug, each with the same ambiguous table: the person
+    is asked which table once, and the answer is where every mug goes."""
+    house = tmp_path / "house.ttl"
+    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
+    conv = Conversation(load_world(house), parser)
+    out = conv.start("put all the mugs on the table")
+    assert out.status == "needs_input" and out.question.kind == "which", out.question
+    assert len(out.tasks) == 3
+    out = conv.reply("the dining table")
+    assert out.status == "planned", out.question
+    assert len(out.dialogue) == 1
+    assert {t.entities["Goal"] for t in out.tasks} == {W + "dining_table"}
+    assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "mug", W + "red_mug"]
+    # the members of a list, made from the same words, are one question too
+    conv = Conversation(load_world(house), parser)
+    assert len(conv.start("bring the book and the mug to the table").tasks) == 2
+    out = conv.reply("the dining table")
+    assert out.status == "planned" and len(out.dialogue) == 1, out.question
+    assert {t.entities["Goal"] for t in out.tasks} == {W + "dining_table"}

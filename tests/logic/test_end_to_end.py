@@ -265,3 +265,23 @@ def test_conformance_instructions(parser, world, text, answer, status, fluent):
     assert out.status == status, (out.explanation, out.question, [t.to_json() for t in out.tasks])
     if fluent:
         assert fluent in out.final_state
+
+
+def test_words_for_every_one_of_a_kind_make_a_task_of_each(parser, house):
+    """"all the doors" fits two doors: one Closure of each, not a which-question; the one already closed
+    needs nothing, and is said to; a room said with them narrows them ("all the mugs in the living room")."""
+    out = solve(parser.parse("close all the doors"), house)
+    assert out.status == "planned", out.question
+    assert [t.entities["Container_portal"] for t in out.tasks] == [W + "bathroom_door", W + "bedroom_door"]
+    assert acts(out) == [("move", "bedroom_door"), ("close", "bedroom_door")]
+    assert out.notes == ["Nothing to do for the bathroom door: that is already the case."]
+    assert solve(parser.parse("close the door"), house).status == "needs_input"
+    # all three mugs, though only one is called just "mug"; each handed over
+    out = solve(parser.parse("bring me all the mugs"), house)
+    assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "mug", W + "red_mug"]
+    assert sorted(a for a in acts(out) if a[0] == "hand") == [("hand", m, "user") for m in
+                                                               ("blue_mug", "mug", "red_mug")]
+    out = solve(parser.parse("bring all the mugs in the living room to the kitchen"), house)
+    assert [t.entities["Theme"] for t in out.tasks] == [W + "blue_mug"]
+    # "both" is said of two only: of three mugs it is not every one
+    assert len(solve(parser.parse("bring me both mugs"), house).tasks) == 1

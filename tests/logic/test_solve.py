@@ -426,3 +426,20 @@ def test_irrelevant_objects_do_not_change_the_plan(world):
     big = solve(BRING_BOOK, world)
     assert acts(big) == acts(base)
     assert fl("hasobject", "counter", "thing7") in big.final_state  # untouched fluents stay
+
+
+def test_a_task_meant_for_each_of_several_is_copied_with_its_hints():
+    """one_task_each: task 0 once per individual, each copy's role settled on its own; the hints of a task
+    follow it (to every copy), those of later tasks move to their new index."""
+    from tcar_asp.logic.solver import one_task_each
+
+    parsed = TAKE_AND_BRING
+    hints = Hints(arguments={(1, "Beneficiary"): "me"}, referents={(0, "Source"): W + "table"},
+                  frames={0: "Taking", 1: "Bringing"})
+    out, moved = one_task_each(parsed, hints, {0: ("Theme", [W + "mug", W + "cup"])})
+    assert [t.frame for t in out.tasks] == ["Taking", "Taking", "Bringing"]
+    assert moved.referents == {(0, "Source"): W + "table", (1, "Source"): W + "table",
+                               (0, "Theme"): W + "mug", (1, "Theme"): W + "cup"}
+    assert moved.arguments == {(2, "Beneficiary"): "me"}
+    assert moved.frames == {0: "Taking", 1: "Taking", 2: "Bringing"}
+    assert parsed.tasks == TAKE_AND_BRING.tasks and len(parsed.tasks) == 2  # the instruction given is unchanged
