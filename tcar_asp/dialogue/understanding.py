@@ -130,8 +130,8 @@ class TaskUnderstanding:
         return self.verify_new_verbs == "all" or not listed_unit(task.frame, lemmas)
 
     def _only_telling(self, task) -> bool:
-        """Whether the readings that carry most of the task's probability (all but less than the
-        threshold) only tell something from the world ("where is my phone?": telling where it is 0.39,
+        """Whether the readings that carry most of the frames' probability (all but less than the
+        threshold's share) only tell something from the world ("where is my phone?": telling where it is 0.39,
         whether it is in a category 0.24): a wrong guess among them acts on nothing, it answers
         another question, so it is not worth a verification first."""
         spread = dict(task.alternatives)
@@ -139,8 +139,11 @@ class TaskUnderstanding:
         known = catalogue.frames()
         telling = sum(p for frame, p in spread.items()
                       if frame in known and known[frame].kind == "informational")
+        # a share of the frames' probability: the rest of the word's is that it evokes no task at all
+        # ("where is alice": telling 0.43 of the frames' 0.50), which no reading acts on either
+        total = sum(spread.values())
         return known.get(task.frame) is not None and known[task.frame].kind == "informational" \
-            and telling >= 1 - self.threshold
+            and total > 0 and telling / total >= 1 - self.threshold
 
     def start(self) -> Move:
         """The first question, or SETTLED when every task is certain enough."""

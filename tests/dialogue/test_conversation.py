@@ -122,3 +122,13 @@ def test_one_answer_serves_every_task_made_from_the_same_words(parser, tmp_path)
     out = conv.reply("the dining table")
     assert out.status == "planned" and len(out.dialogue) == 1, out.question
     assert {t.entities["Goal"] for t in out.tasks} == {W + "dining_table"}
+
+
+def test_where_a_person_is_is_answered_without_a_verification(parser, tmp_path):
+    """"where is alice" without a question mark: the parser gives its frames half the word's probability, and
+    of that, telling readings nearly all: the robot answers instead of asking whether it should tell where."""
+    house = tmp_path / "house.ttl"
+    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
+    for text in ("where is alice", "where is alice?"):
+        out = Conversation(load_world(house), parser).start(text)
+        assert (out.status, out.answer) == ("answered", "Alice is in the kitchen."), (text, out.question)

@@ -53,8 +53,11 @@ def test_an_unsure_reading_that_only_tells_something_is_not_verified():
         return TaskUnderstanding(p, theme, default_ranker(), 0.4, phrase=phrase_function(p)).start()
 
     assert start(parsed([("Being_in_category", 0.24), ("Cotheme", 0.03)])).event == SETTLED
-    # an action reading with real weight is still verified
-    assert start(parsed([("Being_in_category", 0.1), ("Bringing", 0.3)])).event == ASK
+    # an action reading with the threshold's share of the frames' probability is still verified
+    assert start(parsed([("Being_in_category", 0.1), ("Bringing", 0.35)])).event == ASK
+    # the share is of the frames' probability, not of the word's: telling 0.39 + 0.04 of the frames' 0.47 (the
+    # rest: the word evokes no task; "where is alice" is so), and the action readings' 0.04 is no reason to ask
+    assert start(parsed([("Being_in_category", 0.04), ("Motion", 0.02), ("Cotheme", 0.02)])).event == SETTLED
 
 
 def test_refusals_walk_down_t_prime_without_repeating():
