@@ -30,6 +30,10 @@ measure_word("bit"). measure_word("little"). measure_word("while"). measure_word
 universal_word("all"). universal_word("every"). universal_word("each").
 pair_word("both").
 
+% Words that, right before a task's verb, say not to do it ("do not open the fridge", "don't", "never"):
+% world.lp negated/1.
+negation_word("not"). negation_word("n't"). negation_word("nt"). negation_word("never").
+
 % Words that ask for what fills a slot ("what is on the kitchen table?"): in an informational frame the
 % slot is the question, not a thing to find (world.lp queried/3, report.lp contents_asked/2).
 query_word("what"). query_word("who").
@@ -106,3 +110,4 @@ pronoun_fits(person, person).
 class_word("object", object).    class_word("thing", object).   class_word("device", device).
 class_word("furniture", furniture). class_word("room", room).    class_word("person", person).
 class_word("container", container). class_word("robot", robot).
+class_word("people", person).   % spaCy gives "people" no other lemma

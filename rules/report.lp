@@ -28,6 +28,9 @@ problem(K, unsupported, (frame(F), reason(F))) :- chosen(K, F), error(K, F, unsu
 problem(K, unlocated, (e(O),)) :- act(K), goal(K, G), mentions(G, O), isa(O, object),
                                   not init_state(hasobject(_, O)), not init_state(holds(O)).
 problem(K, static_conflict, (e(O),)) :- static_conflict(O), task(K), K = #min { K2 : assumed(K2, _) }.
+% ... none of a task the speaker said not to do (world.lp negated/1): "do not bring me the umbrella" is no
+% reason to refuse
+open_problem(K, Key, Args) :- problem(K, Key, Args), not negated(K).
 unknown(K) :- chosen(K, F), not known(F).
 unknown(K) :- task(K), not chosen(K, _).
 
@@ -42,8 +45,8 @@ kind_message("Releasing", goal, not_support).
 % ---- questions: a missing required slot, or a referent matching several individuals ----
 ask_role(K, F, S, Role) :- missing(K, F, S), slot_role(F, S, Role, P),
                            P = #min { P2 : slot_role(F, S, _, P2) }.
-asking(K, missing, Role) :- chosen(K, F), ask_role(K, F, S, Role).
-asking(K, which, Role) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role).
+asking(K, missing, Role) :- chosen(K, F), ask_role(K, F, S, Role), not negated(K).
+asking(K, which, Role) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role), not negated(K).
 candidate(K, Role, E) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role), cand(K, F, S, E).
 % a slot whose words mean every individual they fit (world.lp every/3): the task once for each of them, as
 % the driver copies it (solver.py) and solves again, each copy's slot settled as a which-answer would be
@@ -53,16 +56,19 @@ each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), every
 no_task :- not task(_).
 status(not_understood) :- no_task.
 status(not_understood) :- unknown(_).
-status(infeasible)     :- not no_task, not unknown(_), problem(_, _, _).
-status(needs_input)    :- not no_task, not unknown(_), not problem(_, _, _), asking(_, _, _).
-status(answered)       :- not no_task, not unknown(_), not problem(_, _, _), not asking(_, _, _), not act(_).
-status(planned)        :- not no_task, not unknown(_), not problem(_, _, _), not asking(_, _, _), act(_).
+status(infeasible)     :- not no_task, not unknown(_), open_problem(_, _, _).
+status(needs_input)    :- not no_task, not unknown(_), not open_problem(_, _, _), asking(_, _, _).
+status(answered)       :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), not act(_),
+                          not declined(_).
+% (a task not to be done is planned: nothing to do for it, as for one whose goal already holds)
+status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), act(_).
+status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), declined(_).
 
 explain(0, no_task, ()) :- no_task.
 explain(K, unknown_task, (frame(F),)) :- unknown(K), chosen(K, F).
 explain(K, unknown_task, (frame(F),)) :- unknown(K), not chosen(K, _), reading(K, F, W),
                                          W = #max { W2 : reading(K, _, W2) }.
-explain(K, Key, Args) :- problem(K, Key, Args), not unknown(_).
+explain(K, Key, Args) :- open_problem(K, Key, Args), not unknown(_).
 % the first question only (task order, then role)
 first_ask(K) :- asking(K, _, _), K = #min { K2 : asking(K2, _, _) }.
 question(K, Kind, Role) :- first_ask(K), asking(K, Kind, Role),
@@ -163,6 +169,9 @@ answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), plac
 contents_asked(K, H) :- chosen(K, "Being_located"), queried(K, "Being_located", theme),
                         chosen_value(K, location, H).
 expand(H) :- contents_asked(_, H).
+% ... and every individual of a class said with words for every one of it ("switch off all the devices":
+% world.lp every_cand/4), whose facts enter only once asked for: expand(Class), a class constant
+expand(C) :- class_said(_, _, _, C).
 % "who is in the kitchen?": the query word asks for people (language.lp query_kind/2), the speaker aside
 people_asked(K) :- contents_asked(K, _), main_head(K, "Being_located", theme, W), query_kind(W, person).
 things_asked(K, H) :- contents_asked(K, H), not people_asked(K).
@@ -212,6 +221,7 @@ reroled(K, Role, R2) :- chosen(K, F), led(K, F, Role, R2).
 #show question/3.
 #show question_candidate/3.
 #show each_of/3.
+#show declined/1.
 #show explain/3.
 #show note/3.
 #show answer/3.

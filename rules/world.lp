@@ -368,6 +368,12 @@ ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
 % mugs" are the red and the blue one too), of those the other words place, if they place some
 universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_word(W).
 universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), pair_word(W).
+% ... also of a class named ("switch off all the devices", "go to every room"; language.lp class_word/2),
+% when no individual's label holds the head: every individual of it that suits the slot, people but the
+% speaker ("find all the people")
+class_said(K, F, S, C) :- universal(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, 1, 1),
+                          class_word(W, C).
+cand0(K, F, S, E) :- class_said(K, F, S, C), isa(E, C), not isa(E, speaker), not isa(E, robot).
 every_cand(K, F, S, E) :- universal(K, F, S), best_fit(wide, K, F, S, M), fit(wide, K, F, S, E, M).
 every_cand(K, F, S, E) :- universal(K, F, S), fitting(K, F, S, E), not best_fit(wide, K, F, S, _).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
@@ -487,7 +493,11 @@ chosen(K, F) :- reread_weight(K, W), F = #min { F2 : reread(K, F2), weight(K, F2
 
 chosen_value(K, S, V) :- chosen(K, F), value(K, F, S, V).
 kind(K, Kd) :- chosen(K, F), frame_kind(F, Kd).
-act(K) :- kind(K, action).
+% "do not open the fridge": a task the speaker says not to do is not done (no goal, no plan, no question
+% about it, report.lp), and the robot says so (declined/1)
+negated(K) :- lu_at(K, P, _), said(P - 1, 1, W), negation_word(W).
+act(K) :- kind(K, action), not negated(K).
+declined(K) :- kind(K, action), negated(K).
 goal(K, G) :- chosen(K, F), goal(K, F, G), act(K).
 goal_not(K, G) :- chosen(K, F), goal_not(K, F, G), act(K).
 assumed(K, A) :- chosen(K, F), assume(K, F, A), act(K).

@@ -101,7 +101,7 @@ def _result(outcome: Outcome) -> list[str]:
         lines += [f"  {k}. {s.action} {' '.join(short(a) for a in s.args)}".rstrip()
                   for k, s in enumerate(outcome.plan, 1)]
     elif outcome.status == "planned":
-        lines.append("plan: (empty: the goal already holds)")
+        lines.append("plan: (empty: nothing to do)")
     if outcome.answer:
         lines.append(f"answer: {outcome.answer}")
     if outcome.question is not None and outcome.status == "needs_input":

@@ -157,6 +157,16 @@ class WorldIndex:
         ``expand/1``: a place asked about brings what is there, which no locating fact does."""
         return {m for rows in self.members.values() for ms in rows if individual in ms for m in ms}
 
+    def holding(self, constant: str) -> set[str]:
+        """The individuals of the facts that hold ``constant`` (a name with no arguments), for the rules'
+        ``expand/1`` of a class: "switch off all the devices" concerns every individual of it, which
+        no word of the instruction names."""
+        key, out = (constant, 0), set()
+        for sig, rows in self.rows.items():
+            members = self.members.get(sig, [])
+            out.update(m for n, row in enumerate(rows) if key in row and n < len(members) for m in members[n])
+        return out
+
     def facts(self, relevant: set[str]) -> dict[Signature, list[int]]:
         """Per predicate, the numbers of the facts whose individuals are all relevant (and those with none)."""
         rows: dict[Signature, set[int]] = {sig: set(ns) for sig, ns in self.plain.items()}

@@ -245,6 +245,18 @@ class Report:
                 out.append(Argument(role, " ".join(tokens[a:b]), a, b, tokens[b - 1].lower()))
         return out
 
+    def declined(self) -> list[str]:
+        """What the robot will not do, in the person's words from the verb on (rules: ``declined/1``, "do not
+        open the fridge"): "As you asked, I will not do that ("open the fridge")." (quoted: "bring me the
+        umbrella" is the person's "me")."""
+        tokens, out = self.run.parsed.tokens, []
+        for s in _ordered(self.base.atoms("declined", 1)):
+            task = self.run.parsed.tasks[s.arguments[0].number]
+            end = max([task.lu_end] + [a.end for a in task.arguments if a.start >= task.lu_start])
+            words = " ".join(tokens[task.lu_start:end]) if task.lu_start >= 0 else task.lexical_unit
+            out.append(self.speaker.render("notes", "declined", [clingo.String(words)]))
+        return out
+
     def messages(self, name: str, section: str) -> list[str]:
         return self.speaker.sentences(section, [(s.arguments[0].number, s.arguments[1].name, s.arguments[2].arguments)
                                                 for s in _ordered(self.base.atoms(name, 3))])
@@ -309,7 +321,7 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
         run, base = _grounded(parsed, world, hints, options)
     report = Report(run, base)
     tasks = report.tasks()
-    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes"))
+    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes") + report.declined())
     answers = report.messages("answer", "answers")
     out.answer = " ".join(answers) or None
     if out.status in ("infeasible", "not_understood"):
@@ -386,8 +398,12 @@ def _around(run: Run, base: BaseModel) -> list[str]:
     in the instruction names.  The rules say so, and the Control is built once more with them.
     """
     index = run.world_facts.index
-    asked = [s.arguments[0].string for s in base.atoms("expand", 1) if s.arguments[0].type == clingo.SymbolType.String]
-    return sorted({m for iri in asked for m in index.around(iri)} - set(asked))
+    said = [s.arguments[0] for s in base.atoms("expand", 1)]
+    asked = [s.string for s in said if s.type == clingo.SymbolType.String]
+    # a class (a constant: "all the devices"), every individual of it
+    kinds = [s.name for s in said if s.type == clingo.SymbolType.Function and not s.arguments]
+    return sorted(({m for iri in asked for m in index.around(iri)} - set(asked))
+                  | {m for kind in kinds for m in index.holding(kind)})
 
 
 def untouched(world: Knowledge, base: BaseModel) -> list[plans.Fluent]:
@@ -410,6 +426,8 @@ def _no_plan(run: Run, out: Outcome, failed: int) -> str:
 
 def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
     order = sorted(s.arguments[0].number for s in base.atoms("plan_task", 1))
+    if not order:  # every task is one the person said not to do: nothing to plan
+        return
     groups, last = run.plan(order)
     if groups is None:
         out.status, out.final_state, out.notes = "infeasible", [], out.notes

@@ -285,3 +285,28 @@ def test_words_for_every_one_of_a_kind_make_a_task_of_each(parser, house):
     assert [t.entities["Theme"] for t in out.tasks] == [W + "blue_mug"]
     # "both" is said of two only: of three mugs it is not every one
     assert len(solve(parser.parse("bring me both mugs"), house).tasks) == 1
+
+
+def test_a_task_said_not_to_be_done_is_not_done(parser, house):
+    """"do not open the fridge" must not open it: the task has no goal and no plan, and the robot says it
+    will not; with another task, only that one is planned; nor is a thing not to be brought looked for."""
+    out = solve(parser.parse("do not open the fridge"), house)
+    assert (out.status, out.plan) == ("planned", []), out.explanation
+    assert out.notes == ['As you asked, I will not do that ("open the fridge").']
+    assert fl("current_state", "fridge", "closed") in out.final_state
+    out = solve(parser.parse("go to the kitchen but do not open the fridge"), house)
+    assert acts(out) == [("move", "kitchen")], out.explanation
+    for text in ("don't bring me the umbrella", "never close the door"):  # no umbrella; which door is moot
+        assert solve(parser.parse(text), house).status == "planned", text
+    assert acts(solve(parser.parse("open the fridge"), house)) == [("move", "fridge"), ("open", "fridge")]
+
+
+def test_every_one_of_a_class_named_is_each_individual_of_it(parser, house):
+    """A class word said with "all"/"every" (language.lp class_word/2) is every individual of that class,
+    though no word names them and relevance loads none of them at first (report.lp expand/1 of a class)."""
+    out = solve(parser.parse("switch on all the devices in the living room"), house)
+    assert sorted(t.entities["Device"] for t in out.tasks) == [W + "radio", W + "tv"], out.explanation
+    assert sorted(a for a in acts(out) if a[0] == "switch_on") == [("switch_on", "radio"), ("switch_on", "tv")]
+    out = solve(parser.parse("find all the people"), house)
+    assert [t.entities["Sought_entity"] for t in out.tasks] == [W + "alice", W + "bob"]  # not the speaker
+    assert len(solve(parser.parse("go to every room"), house).tasks) == 6
