@@ -29,6 +29,8 @@ measure_word("bit"). measure_word("little"). measure_word("while"). measure_word
 % only of two.
 universal_word("all"). universal_word("every"). universal_word("each").
 pair_word("both").
+% ... and words after which such a slot says what is not meant ("all the doors except the bathroom door").
+exclusion_word("except"). exclusion_word("but").
 
 % Words that, right before a task's verb, say not to do it ("do not open the fridge", "don't", "never"):
 % world.lp negated/1.

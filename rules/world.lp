@@ -374,10 +374,31 @@ universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), pair_word(
 class_said(K, F, S, C) :- universal(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, 1, 1),
                           class_word(W, C).
 cand0(K, F, S, E) :- class_said(K, F, S, C), isa(E, C), not isa(E, speaker), not isa(E, robot).
-every_cand(K, F, S, E) :- universal(K, F, S), best_fit(wide, K, F, S, M), fit(wide, K, F, S, E, M).
-every_cand(K, F, S, E) :- universal(K, F, S), fitting(K, F, S, E), not best_fit(wide, K, F, S, _).
+every_cand(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), best_fit(wide, K, F, S, M),
+                          fit(wide, K, F, S, E, M).
+every_cand(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), fitting(K, F, S, E),
+                          not best_fit(wide, K, F, S, _).
+% "all the doors except the bathroom door": what the words after an exclusion word (language.lp) name is not
+% meant; of the rest, every individual the head names that suits the slot (a name the excluded words hold,
+% "bathroom door", is no evidence for the others)
+slot_span(K, F, S, A, A + N) :- fills(K, F, S, Role), arg_at(K, Role, A), use(K, Role, instruction),
+                                N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
+except_at(K, F, S, X) :- universal(K, F, S), slot_span(K, F, S, A, B), said(X, 1, W), exclusion_word(W),
+                         A < X, X < B.
+except_slot(K, F, S) :- except_at(K, F, S, _).
+% (by the longest names there: "the bathroom door" is not also the bedroom door, called "door" too)
+excluding(K, F, S, E, P, N) :- except_at(K, F, S, X), slot_span(K, F, S, _, B), said(P, N, W), P > X,
+                               P + N <= B, label(E, W).
+inner_excluding(K, F, S, P, N) :- excluding(K, F, S, _, P, N), excluding(K, F, S, _, P2, N2), P2 <= P,
+                                  P + N <= P2 + N2, N2 > N.
+excluded(K, F, S, E) :- excluding(K, F, S, E, P, N), not inner_excluding(K, F, S, P, N).
+head_cand(K, F, S, E) :- except_slot(K, F, S), slot_head(K, F, S, W), label(E, W), slot_ok(F, S, C), isa(E, C).
+head_cand(K, F, S, E) :- except_slot(K, F, S), class_said(K, F, S, C0), isa(E, C0), slot_ok(F, S, C), isa(E, C),
+                         not isa(E, speaker), not isa(E, robot).
+every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
 every(K, F, S) :- n_every(K, F, S, N), N > 1, not pair_slot(K, F, S).
+every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one left still overrides the words)
 every(K, F, S) :- n_every(K, F, S, 2), pair_slot(K, F, S).
 pair_slot(K, F, S) :- slot_ngram(K, F, S, W, 1, _), pair_word(W), universal(K, F, S).
 nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S), not lit_fallback(K, F, S).

@@ -54,6 +54,12 @@ def conjunctions(path: Path | None = None) -> frozenset[str]:
 
 
 @lru_cache(maxsize=4)
+def exclusions(path: Path | None = None) -> frozenset[str]:
+    """The words after which a list in an argument says what is not meant (``[coordination]``)."""
+    return _words(path, "coordination", "exclusions")
+
+
+@lru_cache(maxsize=4)
 def speaker_subjects(path: Path | None = None) -> frozenset[str]:
     """The words the speaker is the subject by (the catalogue's ``[speaker]``)."""
     return _words(path, "speaker", "subjects")

@@ -132,6 +132,12 @@ def ordinal(words: str, count: int) -> int | None:
     return None
 
 
+def means_every(text: str) -> bool:
+    """Whether a reply to a which-question means every candidate ("both", "all of them": ``every``)."""
+    words = " ".join(_strip_fillers(words_of(text))).lower()
+    return bool(words) and words in {normalise(e) for e in replies().get("every", [])}
+
+
 def is_quit(text: str) -> bool:
     """Whether a chat line asks to end the session."""
     return normalise(text) in {normalise(q) for q in replies().get("quit", [])}

@@ -27,11 +27,11 @@ from typing import Callable, Protocol, Sequence
 
 from ..errors import InputError, TcarError
 from ..kb.world import World, load_world
-from ..logic.solver import SolveOptions, solve_run
+from ..logic.solver import SolveOptions, one_task_each, solve_run
 from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
 from . import evidence, referents
-from .answers import Reply, classify
+from .answers import Reply, classify, means_every
 from .strategy import TaskRanker, default_ranker
 from .taught import Composite, TaughtTasks
 from .templates import say, section
@@ -454,6 +454,11 @@ class Conversation:
         return self._solve()
 
     def _which_reply(self, question: Question, reply: Reply) -> Outcome:
+        role = question.role or ""
+        if means_every(reply.text) and self._parsed is not None:  # "both": the task once for each candidate
+            each = {k: (role, list(question.candidates)) for k in self._alike(question.task or 0, role)}
+            self._parsed, self._hints = one_task_each(self._parsed, self._hints, each)
+            return self._solve()
         words = reply.phrase or reply.text
         chosen = referents.choose(self.world, question.candidates, words) if words else None
         if chosen is None:

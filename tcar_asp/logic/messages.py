@@ -155,7 +155,8 @@ class Speaker:
     def sentences(self, section: str, messages: Sequence[tuple[int, str, Sequence[clingo.Symbol]]]) -> list[str]:
         """One sentence per message (task, key, arguments), in order; messages of one task and key that
         differ only in the individual they start with are said once, of all of them ("The milk and the
-        juice are in the fridge.", [lists] joining the names), not once each."""
+        juice are in the fridge.", [lists] joining the names), not once each; a sentence two tasks give
+        alike (the copies of "put all the mugs in the dishwasher": no dishwasher) is said once."""
         groups: dict[tuple, list[Sequence[clingo.Symbol]]] = {}
         for k, key, args in messages:
             joins = bool(args) and args[0].type == clingo.SymbolType.Function and args[0].name == "e"
@@ -166,7 +167,9 @@ class Speaker:
             if len(group) > 1:
                 names = [self.argument(args[0], section) for args in group]
                 values[0] = Several(listed(names, self.texts.get("lists", {}), " and "))
-            out.append(self._render(section, key, values))
+            text = self._render(section, key, values)
+            if text not in out:
+                out.append(text)
         return out
 
     def missing(self, frame: str, role: str, fields: Mapping[str, str]) -> str:

@@ -34,12 +34,15 @@ TypeSpan = tuple[int, int, str]
 
 
 def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
-                types: Callable[[], Sequence[TypeSpan]] = lambda: ()) -> ParsedInstruction:
+                types: Callable[[], Sequence[TypeSpan]] = lambda: (),
+                exclusions: frozenset[str] = frozenset()) -> ParsedInstruction:
     """The instruction with every task whose argument is a list replaced by one task per member.
 
     ``types`` gives the argument-type spans; it is called only when some conjunction lies
     outside every argument and is not followed by another task's verb (a list the argument
     extractor cut short), since the predictor costs as much again as the rest of the parse.
+    A list after one of ``exclusions`` in an argument ("all the devices except the tv and the
+    radio") says what is not meant: it stays in the argument, which the rules read.
     """
     if not any(w.lower() in conjunctions for w in parsed.tokens):  # no list can be here: the common case
         return parsed
@@ -51,8 +54,29 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     tasks: list[Task] = []
     for task in parsed.tasks:
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
-        tasks += _per_member(task, doc, parsed.tokens, joins)
-    return dataclasses.replace(parsed, tasks=tasks) if len(tasks) != len(parsed.tasks) else parsed
+        task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
+        tasks += _per_member(task, doc, parsed.tokens, joins, exclusions)
+    return dataclasses.replace(parsed, tasks=tasks) if tasks != parsed.tasks else parsed
+
+
+def _excluding(arg: Argument, words: Sequence[str], exclusions: frozenset[str]) -> int | None:
+    """Where in the argument an exclusion word stands, if one does (not as its first word)."""
+    return next((i for i in range(arg.start + 1, arg.end) if words[i].lower() in exclusions), None)
+
+
+def _with_exclusions(task: Task, doc, words: Sequence[str], joins, exclusions: frozenset[str]) -> Task:
+    """The task with an argument that excludes ("all the devices except the tv") joined to the arguments of
+    its role the extractor cut off after it ("and the radio"): they continue what it excludes."""
+    args = list(task.arguments)
+    for role in dict.fromkeys(a.role for a in args):
+        same = sorted((a for a in args if a.role == role and a.start >= 0), key=lambda a: a.start)
+        if len(same) < 2 or _excluding(same[0], words, exclusions) is None:
+            continue
+        if _adjacent_members(same, joins, doc):
+            whole = dataclasses.replace(_member(same[0], doc, words, (same[0].start, same[-1].end)),
+                                        head=same[0].head)
+            args = [a for a in args if a not in same] + [whole]
+    return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 
 def _with_type_spans(task: Task, doc, words: Sequence[str], types: Sequence[TypeSpan],
@@ -96,13 +120,13 @@ def _only_joining(doc, start: int, end: int, joins) -> bool:
             and all(joins(i) or doc[i].pos_ == "ADV" for i in between))
 
 
-def _per_member(task: Task, doc, words: Sequence[str], joins) -> list[Task]:
+def _per_member(task: Task, doc, words: Sequence[str], joins, exclusions: frozenset[str] = frozenset()) -> list[Task]:
     """One task per member of the first argument (in spoken order) that is a list; the task itself if none is."""
     args = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
     for role in dict.fromkeys(a.role for a in args):
         same = [a for a in args if a.role == role]
         members = [m for a in (_adjacent_members(same, joins, doc) if len(same) > 1 else same)
-                   for m in (_members_within(a, doc, words, joins) or [a])]
+                   for m in (_members_within(a, doc, words, joins, _excluding(a, words, exclusions)) or [a])]
         if len(members) > 1:
             rest = [a for a in task.arguments if a.role != role]
             return [dataclasses.replace(task, arguments=rest + [m]) for m in members]
@@ -126,7 +150,7 @@ def _adjacent_members(same: list[Argument], joins, doc) -> list[Argument]:
     return same
 
 
-def _members_within(arg: Argument, doc, words: Sequence[str], joins) -> list[Argument]:
+def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: int | None = None) -> list[Argument]:
     """The members of a list inside one argument span, or [] when it is not one.
 
     The list is the span's head and what is coordinated with it, not a phrase that
@@ -137,7 +161,8 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins) -> list[Arg
     """
     head = F.semantic_head(doc, arg.start, arg.end)
     chain = _conjuncts(doc[head], range(arg.start, arg.end))
-    cuts = [i for i in range(arg.start + 1, arg.end - 1)
+    last = arg.end - 1 if excluding is None else excluding  # a list after "except" is what is not meant
+    cuts = [i for i in range(arg.start + 1, last)
             if joins(i) and doc[i].dep_ in ("cc", "punct")
             and (doc[i].head.i in chain or (i > head and not any(doc[j].pos_ == "ADP" for j in range(head + 1, i))))]
     if not any(doc[i].dep_ == "cc" for i in cuts):

@@ -395,7 +395,7 @@ class Parser:
         parsed = claim_unclaimed(parsed, doc, self.roles, types,
                                  lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
         return split_lists(parsed, doc, catalogue.conjunctions(),
-                           lambda: [(s, e, role) for s, e, role, _ in types()])
+                           lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
 
 
 def _check_length(words: int) -> None:

@@ -2,7 +2,7 @@
 
 import pytest
 
-from tcar_asp.dialogue.answers import answer_word, classify, is_quit, ordinal
+from tcar_asp.dialogue.answers import answer_word, classify, is_quit, means_every, ordinal
 
 
 @pytest.mark.parametrize("text, kind, phrase", [
@@ -46,3 +46,8 @@ def test_ordinals_and_quit():
 def test_plain_words_are_the_first_entries():
     assert classify(answer_word("yes")).is_yes
     assert classify(answer_word("no")).is_no
+
+
+def test_replies_that_mean_every_candidate():
+    assert means_every("both") and means_every("All of them, please.") and means_every("each of them")
+    assert not means_every("the red one") and not means_every("all the way") and not means_every("")

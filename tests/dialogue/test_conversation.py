@@ -132,3 +132,15 @@ def test_where_a_person_is_is_answered_without_a_verification(parser, tmp_path):
     for text in ("where is alice", "where is alice?"):
         out = Conversation(load_world(house), parser).start(text)
         assert (out.status, out.answer) == ("answered", "Alice is in the kitchen."), (text, out.question)
+
+
+def test_both_as_an_answer_to_which_means_each_candidate(parser, tmp_path):
+    """"close the doors" asks which; "both" closes each of them, the one already closed needing nothing."""
+    house = tmp_path / "house.ttl"
+    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
+    conv = Conversation(load_world(house), parser)
+    assert conv.start("close the doors").question.kind == "which"
+    out = conv.reply("both")
+    assert out.status == "planned", out.question
+    assert [t.entities["Container_portal"] for t in out.tasks] == [W + "bathroom_door", W + "bedroom_door"]
+    assert [s.action for s in out.plan][-1] == "close" and out.plan[-1].args == [W + "bedroom_door"]

@@ -310,3 +310,17 @@ def test_every_one_of_a_class_named_is_each_individual_of_it(parser, house):
     out = solve(parser.parse("find all the people"), house)
     assert [t.entities["Sought_entity"] for t in out.tasks] == [W + "alice", W + "bob"]  # not the speaker
     assert len(solve(parser.parse("go to every room"), house).tasks) == 6
+
+
+def test_what_words_for_every_one_leave_out_is_not_meant(parser, house):
+    """"except"/"but" (language.lp exclusion_word/1) after words for every one of a kind: the individuals
+    named after it are left out, by their longest names ("the bathroom door" is not also the bedroom door,
+    called "door" too); a list there is all left out, not a task of its own."""
+    out = solve(parser.parse("close all the doors except the bathroom door"), house)
+    assert [t.entities["Container_portal"] for t in out.tasks] == [W + "bedroom_door"]
+    assert acts(out) == [("move", "bedroom_door"), ("close", "bedroom_door")]
+    out = solve(parser.parse("switch on all the devices except the tv and the radio"), house)
+    devices = [t.entities["Device"] for t in out.tasks]
+    assert W + "tv" not in devices and W + "radio" not in devices and W + "oven" in devices, devices
+    out = solve(parser.parse("put all the mugs in the dishwasher"), house)  # no dishwasher: said once
+    assert (out.status, out.explanation) == ("infeasible", "There is no dishwasher in this world.")

@@ -60,3 +60,13 @@ def test_members_within_one_span(text, span, expected):
     task = Task("Bringing", words[0], 0.9, [arg], lu_start=0, lu_end=1)
     parsed = split_lists(ParsedInstruction(text, list(words), [task]), doc, frozenset({"and"}))
     assert [t.argument("Theme").text for t in parsed.tasks] == expected
+
+
+def test_a_list_after_an_exclusion_word_stays_in_its_argument(parser):
+    """"all the devices except the tv and the radio": the list says what is not meant, one argument for
+    the rules, not a task for the radio; a list without one is still split."""
+    parsed = parser.parse("switch on all the devices except the tv and the radio")
+    assert len(parsed.tasks) == 1
+    assert [a.text for a in parsed.tasks[0].arguments if a.role == "Device"] == [
+        "all the devices except the tv and the radio"]
+    assert len(parser.parse("switch on the tv and the radio").tasks) == 2
