@@ -29,7 +29,11 @@ measure_word("bit"). measure_word("little"). measure_word("while"). measure_word
 % only of two.
 universal_word("all"). universal_word("every"). universal_word("each").
 pair_word("both").
-% ... and words after which such a slot says what is not meant ("all the doors except the bathroom door").
+% ... and the pronouns that take all of them up again ("take all the mugs and put them in the sink": each
+% mug put there, world.lp every_pron/6).
+plural_pronoun("them"). plural_pronoun("they"). plural_pronoun("these"). plural_pronoun("those").
+% ... and words after which such a slot says what is not meant ("all the doors except the bathroom door";
+% the parser keeps a list after them in the argument: the same words are `exclusions` in frames/catalogue.toml).
 exclusion_word("except"). exclusion_word("but").
 
 % Words that, right before a task's verb, say not to do it ("do not open the fridge", "don't", "never"):

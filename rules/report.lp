@@ -51,6 +51,11 @@ candidate(K, Role, E) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role),
 % a slot whose words mean every individual they fit (world.lp every/3): the task once for each of them, as
 % the driver copies it (solver.py) and solves again, each copy's slot settled as a which-answer would be
 each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), every_cand(K, F, S, E).
+% ... and a plural pronoun taking them up (world.lp every_pron/6): each of them that suits its slot, done
+% with the earlier task's copy of the same individual (each_with: K with K2, the task before it)
+each_of(K, Role, E) :- chosen(K, F), every_pron(K, F, S, K2, F2, S2), fills(K, F, S, Role),
+                       every_cand(K2, F2, S2, E), slot_ok(F, S, C), isa(E, C).
+each_with(K, K2) :- chosen(K, F), every_pron(K, F, _, K2, _, _), K2 = K - 1.
 
 % ---- the status: not understood > infeasible > a question > answered/planned ----
 no_task :- not task(_).
@@ -221,6 +226,7 @@ reroled(K, Role, R2) :- chosen(K, F), led(K, F, Role, R2).
 #show question/3.
 #show question_candidate/3.
 #show each_of/3.
+#show each_with/2.
 #show declined/1.
 #show explain/3.
 #show note/3.

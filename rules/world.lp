@@ -399,6 +399,14 @@ every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
 every(K, F, S) :- n_every(K, F, S, N), N > 1, not pair_slot(K, F, S).
 every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one left still overrides the words)
+% a plural pronoun after such a slot, of the latest earlier task with one that suits it ("take all the mugs
+% and put them in the sink"), means each of those individuals too: the driver does the tasks for one
+% individual, then for the next (report.lp each_with/2)
+every_ante(K, F, S, K2, F2, S2) :- pron(K, F, S, PK), slot_head(K, F, S, W), plural_pronoun(W), rd(K, F),
+                                   every(K2, F2, S2), chosen(K2, F2), K2 < K, slot_kind(F2, S2, SK),
+                                   pronoun_fits(PK, SK).
+every_pron(K, F, S, K2, F2, S2) :- every_ante(K, F, S, K2, F2, S2),
+                                   K2 = #max { K3 : every_ante(K, F, S, K3, _, _) }.
 every(K, F, S) :- n_every(K, F, S, 2), pair_slot(K, F, S).
 pair_slot(K, F, S) :- slot_ngram(K, F, S, W, 1, _), pair_word(W), universal(K, F, S).
 nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S), not lit_fallback(K, F, S).

@@ -317,7 +317,8 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     run, base = _grounded(parsed, world, hints, options)
     each = _each_of(base)
     if each:
-        parsed, hints = one_task_each(parsed, hints or Hints(), each)
+        together = frozenset(s.arguments[0].number for s in base.atoms("each_with", 2))
+        parsed, hints = one_task_each(parsed, hints or Hints(), each, together)
         run, base = _grounded(parsed, world, hints, options)
     report = Report(run, base)
     tasks = report.tasks()
@@ -360,20 +361,29 @@ def _each_of(base: BaseModel) -> dict[int, tuple[str, list[str]]]:
     return out
 
 
-def one_task_each(parsed: ParsedInstruction, hints: Hints,
-                  each: dict[int, tuple[str, list[str]]]) -> tuple[ParsedInstruction, Hints]:
+def one_task_each(parsed: ParsedInstruction, hints: Hints, each: dict[int, tuple[str, list[str]]],
+                  together: frozenset[int] = frozenset()) -> tuple[ParsedInstruction, Hints]:
     """The instruction with each task of ``each`` copied once per individual, each copy's role settled on
     its own individual as a which-answer settles it; the hints follow their tasks to the new indices.
+    A task of ``together`` (a pronoun taking the task before it up: "take all the mugs and put them
+    in the sink") goes with that task, individual by individual: take one, put it, take the next.
 
     Copies, not one task with several values: every template, the planner and the report
     read one value per slot, and a robot closing all the doors closes one after another,
     as it brings each member of a list ("the mug and the book", nlu/coordination.py).
     """
-    tasks, starts = [], {}
-    for k, task in enumerate(parsed.tasks):
-        starts[k] = len(tasks)
-        tasks += [dataclasses.replace(task) for _ in each.get(k, ("", [""]))[1]]
-    copies = {k: range(starts[k], starts[k] + len(each.get(k, ("", [""]))[1])) for k in starts}
+    tasks: list[Task] = []
+    copies: dict[int, list[int]] = {}
+    k = 0
+    while k < len(parsed.tasks):
+        run = [k]
+        while run[-1] + 1 in together and k in each and each.get(run[-1] + 1, ("", []))[1] == each[k][1]:
+            run.append(run[-1] + 1)
+        for _ in each.get(k, ("", [""]))[1]:
+            for j in run:
+                copies.setdefault(j, []).append(len(tasks))
+                tasks.append(dataclasses.replace(parsed.tasks[j]))
+        k = run[-1] + 1
     out = Hints(arguments={(c, role): v for (k, role), v in hints.arguments.items() for c in copies.get(k, ())},
                 referents={(c, role): v for (k, role), v in hints.referents.items() for c in copies.get(k, ())},
                 frames={c: v for k, v in hints.frames.items() for c in copies.get(k, ())})

@@ -324,3 +324,18 @@ def test_what_words_for_every_one_leave_out_is_not_meant(parser, house):
     assert W + "tv" not in devices and W + "radio" not in devices and W + "oven" in devices, devices
     out = solve(parser.parse("put all the mugs in the dishwasher"), house)  # no dishwasher: said once
     assert (out.status, out.explanation) == ("infeasible", "There is no dishwasher in this world.")
+
+
+def test_a_plural_pronoun_takes_every_one_up_again_one_by_one(parser, house):
+    """"them" after "all the mugs" is each mug too, and the robot, with one hand, takes one and puts it in
+    the sink before it takes the next (solver.one_task_each's ``together``)."""
+    out = solve(parser.parse("take all the mugs and put them in the sink"), house)
+    assert [(t.frame, t.entities["Theme"].split("#")[1]) for t in out.tasks] == [
+        ("Taking", "blue_mug"), ("Placing", "blue_mug"), ("Taking", "mug"), ("Placing", "mug"),
+        ("Taking", "red_mug"), ("Placing", "red_mug")]
+    assert [a for a in acts(out) if a[0] in ("pick", "put")] == [
+        ("pick", "blue_mug", "coffee_table"), ("put", "blue_mug", "sink"), ("pick", "mug", "kitchen_table"),
+        ("put", "mug", "sink"), ("pick", "red_mug", "dining_table"), ("put", "red_mug", "sink")]
+    # "it" is one thing: the last mug, as before
+    out = solve(parser.parse("take all the mugs and put it in the sink"), house)
+    assert [t.frame for t in out.tasks].count("Placing") == 1
