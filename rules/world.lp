@@ -135,8 +135,9 @@ carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role
                      ngram(K, Role, Src, W, _, 1), label(E, W), isa(E, object), not isa(E, robot).
 % a companion: a person word right after a companion word outside the task's other arguments ("come to
 % the studio with me")
-arg_span(K, At, At + N) :- arg_at(K, Role, At), Role != "Cotheme", use(K, Role, instruction),
-                           N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
+role_span(K, Role, At, At + N) :- arg_at(K, Role, At), use(K, Role, instruction),
+                                  N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
+arg_span(K, A, B) :- role_span(K, Role, A, B), Role != "Cotheme".
 inside_arg(K, P) :- arg_span(K, A, B), said(P, 1, _), A <= P, P < B.
 person_word(W) :- pronoun(W, person).
 person_word(W) :- speaker_word(W).
@@ -381,8 +382,7 @@ every_cand(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), fitting(
 % "all the doors except the bathroom door": what the words after an exclusion word (language.lp) name is not
 % meant; of the rest, every individual the head names that suits the slot (a name the excluded words hold,
 % "bathroom door", is no evidence for the others)
-slot_span(K, F, S, A, A + N) :- fills(K, F, S, Role), arg_at(K, Role, A), use(K, Role, instruction),
-                                N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
+slot_span(K, F, S, A, B) :- fills(K, F, S, Role), role_span(K, Role, A, B).
 except_at(K, F, S, X) :- universal(K, F, S), slot_span(K, F, S, A, B), said(X, 1, W), exclusion_word(W),
                          A < X, X < B.
 except_slot(K, F, S) :- except_at(K, F, S, _).
@@ -399,6 +399,8 @@ every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
 every(K, F, S) :- n_every(K, F, S, N), N > 1, not pair_slot(K, F, S).
 every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one left still overrides the words)
+every(K, F, S) :- n_every(K, F, S, 2), pair_slot(K, F, S).
+pair_slot(K, F, S) :- slot_ngram(K, F, S, W, 1, _), pair_word(W), universal(K, F, S).
 % a plural pronoun after such a slot, of the latest earlier task with one that suits it ("take all the mugs
 % and put them in the sink"), means each of those individuals too: the driver does the tasks for one
 % individual, then for the next (report.lp each_with/2)
@@ -407,8 +409,6 @@ every_ante(K, F, S, K2, F2, S2) :- pron(K, F, S, PK), slot_head(K, F, S, W), plu
                                    pronoun_fits(PK, SK).
 every_pron(K, F, S, K2, F2, S2) :- every_ante(K, F, S, K2, F2, S2),
                                    K2 = #max { K3 : every_ante(K, F, S, K3, _, _) }.
-every(K, F, S) :- n_every(K, F, S, 2), pair_slot(K, F, S).
-pair_slot(K, F, S) :- slot_ngram(K, F, S, W, 1, _), pair_word(W), universal(K, F, S).
 nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S), not lit_fallback(K, F, S).
 % words naming no individual but a literal of the kind the slot may also hold ("the bathtub is on the left side")
 lit_fallback(K, F, S) :- literal_fallback(F, S, Kind), lexical(K, F, S), not cand0(K, F, S, _),
