@@ -29,6 +29,10 @@ measure_word("bit"). measure_word("little"). measure_word("while"). measure_word
 % only of two.
 universal_word("all"). universal_word("every"). universal_word("each").
 pair_word("both").
+% A head said in the plural means every one the words fit too ("bring me the mugs"), unless these say how many.
+quantity_word("some"). quantity_word("few"). quantity_word("several"). quantity_word("couple").
+quantity_word("two"). quantity_word("three"). quantity_word("four"). quantity_word("five").
+quantity_word("2"). quantity_word("3"). quantity_word("4"). quantity_word("5").
 % ... and the pronouns that take all of them up again ("take all the mugs and put them in the sink": each
 % mug put there, world.lp every_pron/6).
 plural_pronoun("them"). plural_pronoun("they"). plural_pronoun("these"). plural_pronoun("those").

@@ -369,6 +369,12 @@ ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
 % mugs" are the red and the blue one too), of those the other words place, if they place some
 universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_word(W).
 universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), pair_word(W).
+% ... and a head said in the plural ("bring me the mugs": its lemma a head too, not said), unless a number or
+% "some" says how many, or the words as said name an individual ("the glasses" are the glasses)
+plural_head(K, F, S) :- slot_head(K, F, S, W), slot_head(K, F, S, L), slot_lemma_gram(K, F, S, L), W != L,
+                        not slot_lemma_gram(K, F, S, W).
+counted(K, F, S) :- slot_ngram(K, F, S, W, 1, _), quantity_word(W).
+universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not counted(K, F, S), not some_said_name(K, F, S).
 % ... also of a class named ("switch off all the devices", "go to every room"; language.lp class_word/2),
 % when no individual's label holds the head: every individual of it that suits the slot, people but the
 % speaker ("find all the people")

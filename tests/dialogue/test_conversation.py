@@ -135,11 +135,11 @@ def test_where_a_person_is_is_answered_without_a_verification(parser, tmp_path):
 
 
 def test_both_as_an_answer_to_which_means_each_candidate(parser, tmp_path):
-    """"close the doors" asks which; "both" closes each of them, the one already closed needing nothing."""
+    """"close the door" asks which; "both" closes each of them, the one already closed needing nothing."""
     house = tmp_path / "house.ttl"
     house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
     conv = Conversation(load_world(house), parser)
-    assert conv.start("close the doors").question.kind == "which"
+    assert conv.start("close the door").question.kind == "which"
     out = conv.reply("both")
     assert out.status == "planned", out.question
     assert [t.entities["Container_portal"] for t in out.tasks] == [W + "bathroom_door", W + "bedroom_door"]

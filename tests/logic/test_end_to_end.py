@@ -339,3 +339,14 @@ def test_a_plural_pronoun_takes_every_one_up_again_one_by_one(parser, house):
     # "it" is one thing: the last mug, as before
     out = solve(parser.parse("take all the mugs and put it in the sink"), house)
     assert [t.frame for t in out.tasks].count("Placing") == 1
+
+
+def test_a_head_said_in_the_plural_means_every_one_the_words_fit(parser, house):
+    """"the mugs" is the three mugs, "the doors" both doors; not where a number says how many ("two mugs"),
+    nor where the words as said name one individual ("the glasses" are the glasses, not also the glass)."""
+    assert len(solve(parser.parse("bring me the mugs"), house).tasks) == 3
+    assert [t.entities["Container_portal"] for t in solve(parser.parse("close the doors"), house).tasks] == [
+        W + "bathroom_door", W + "bedroom_door"]
+    assert len(solve(parser.parse("bring me two mugs"), house).tasks) == 1
+    out = solve(parser.parse("put the glasses on the desk"), house)
+    assert [t.entities["Theme"] for t in out.tasks] == [W + "glasses"]
