@@ -27,7 +27,7 @@ measure_word("bit"). measure_word("little"). measure_word("while"). measure_word
 % Words that say every one of a kind ("close all the doors", "switch off every lamp"): said in a slot whose
 % words fit several individuals, they mean each of them, one task each (world.lp every/3); "both" says so
 % only of two.
-universal_word("all"). universal_word("every"). universal_word("each").
+universal_word("all"). universal_word("every"). universal_word("each"). universal_word("everything").
 pair_word("both").
 % A head said in the plural means every one the words fit too ("bring me the mugs"), unless these say how many.
 quantity_word("some"). quantity_word("few"). quantity_word("several"). quantity_word("couple").
@@ -121,3 +121,4 @@ class_word("object", object).    class_word("thing", object).   class_word("devi
 class_word("furniture", furniture). class_word("room", room).    class_word("person", person).
 class_word("container", container). class_word("robot", robot).
 class_word("people", person).   % spaCy gives "people" no other lemma
+class_word("everything", object).   % "take everything from the kitchen table": every object there

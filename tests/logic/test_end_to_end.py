@@ -310,6 +310,9 @@ def test_every_one_of_a_class_named_is_each_individual_of_it(parser, house):
     out = solve(parser.parse("find all the people"), house)
     assert [t.entities["Sought_entity"] for t in out.tasks] == [W + "alice", W + "bob"]  # not the speaker
     assert len(solve(parser.parse("go to every room"), house).tasks) == 6
+    # "everything" is every object, of those the other words place
+    out = solve(parser.parse("take everything from the kitchen table"), house)
+    assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "bottle", W + "mug"]
 
 
 def test_what_words_for_every_one_leave_out_is_not_meant(parser, house):
