@@ -50,13 +50,45 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     taken = [(a.start, a.end) for t in parsed.tasks for a in t.arguments if a.start >= 0]
     lus = {t.lu_start for t in parsed.tasks if t.lu_start >= 0}
     taken += [(t.lu_start, t.lu_end) for t in parsed.tasks if t.lu_start >= 0]
-    spans = types() if _loose_conjunction(doc, conjunctions, taken, lus) else ()
+    led = any(_led_by_conjunction(a, doc, joins) for t in parsed.tasks for a in t.arguments)
+    spans = types() if led or _loose_conjunction(doc, conjunctions, taken, lus) else ()
     tasks: list[Task] = []
     for task in parsed.tasks:
+        task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
         tasks += _per_member(task, doc, parsed.tokens, joins, exclusions)
     return dataclasses.replace(parsed, tasks=tasks) if tasks != parsed.tasks else parsed
+
+
+def _led_by_conjunction(arg: Argument, doc, joins) -> bool:
+    """An argument that starts with the conjunction of a list: the extractor cut the list before it."""
+    return 0 <= arg.start < arg.end - 1 and joins(arg.start) and doc[arg.start].pos_ == "CCONJ"
+
+
+def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeSpan], joins) -> Task:
+    """The task with an argument the extractor started at a list's conjunction, right after an argument,
+    made the list's next member, of that argument's role ("put [the mug] [and the book on the table]"):
+    the member is the conjunct spaCy coordinates with the argument's head, and a prepositional phrase
+    after it takes the role the argument-type predictor gives those words, when that is another role
+    ("on the table": the Goal), else stays in the member."""
+    args = list(task.arguments)
+    for a in sorted((a for a in task.arguments if _led_by_conjunction(a, doc, joins)), key=lambda a: a.start):
+        before = [p for p in args if p.start >= 0 and p.end == a.start]
+        conj = [t for t in doc[a.start + 1:a.end] if t.dep_ == "conj" and before
+                and before[0].start <= t.head.i < before[0].end]
+        if not conj:
+            continue
+        prep = [c for c in conj[0].children if c.dep_ == "prep" and c.i > conj[0].i
+                and c.right_edge.i == a.end - 1]
+        end = prep[0].i if prep else a.end
+        role = next((r for s, e, r in types if s <= end and a.end <= e and r != before[0].role), None)
+        if prep and role is None:
+            end = a.end
+        member = _member(before[0], doc, words, (a.start + 1, end))
+        rest = [_member(dataclasses.replace(a, role=role), doc, words, (end, a.end))] if end < a.end else []
+        args = [p for p in args if p is not a] + [member] + rest
+    return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 
 def _excluding(arg: Argument, words: Sequence[str], exclusions: frozenset[str]) -> int | None:

@@ -70,3 +70,13 @@ def test_a_list_after_an_exclusion_word_stays_in_its_argument(parser):
     assert [a.text for a in parsed.tasks[0].arguments if a.role == "Device"] == [
         "all the devices except the tv and the radio"]
     assert len(parser.parse("switch on the tv and the radio").tasks) == 2
+
+
+def test_an_argument_the_extractor_starts_at_the_conjunction_is_the_next_member(parser):
+    """"put [the mug] [and the book on the table]", as the extractor cuts it: the book is the list's second
+    member and "on the table" where both go (the argument-type predictor's role for those words)."""
+    for text, goal in (("put the mug and the book on the table", "on the table"),
+                       ("put the mug and the book in the sink", "in the sink")):
+        tasks = parser.parse(text).tasks
+        assert [t.argument("Theme").text for t in tasks] == ["the mug", "the book"], text
+        assert [t.argument("Goal").text if t.argument("Goal") else None for t in tasks] == [goal, goal], text
