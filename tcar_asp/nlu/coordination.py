@@ -74,18 +74,18 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
     ("on the table": the Goal), else stays in the member."""
     args = list(task.arguments)
     for a in sorted((a for a in task.arguments if _led_by_conjunction(a, doc, joins)), key=lambda a: a.start):
-        before = [p for p in args if p.start >= 0 and p.end == a.start]
-        conj = [t for t in doc[a.start + 1:a.end] if t.dep_ == "conj" and before
-                and before[0].start <= t.head.i < before[0].end]
-        if not conj:
+        prev = next((p for p in args if p.start >= 0 and p.end == a.start), None)
+        conj = next((t for t in doc[a.start + 1:a.end] if t.dep_ == "conj"
+                     and prev is not None and prev.start <= t.head.i < prev.end), None)
+        if prev is None or conj is None:
             continue
-        prep = [c for c in conj[0].children if c.dep_ == "prep" and c.i > conj[0].i
-                and c.right_edge.i == a.end - 1]
-        end = prep[0].i if prep else a.end
-        role = next((r for s, e, r in types if s <= end and a.end <= e and r != before[0].role), None)
-        if prep and role is None:
-            end = a.end
-        member = _member(before[0], doc, words, (a.start + 1, end))
+        prep = next((c for c in conj.children if c.dep_ == "prep" and c.i > conj.i and c.right_edge.i == a.end - 1),
+                    None)
+        end = prep.i if prep is not None else a.end
+        role = next((r for s, e, r in types if s <= end and a.end <= e and r != prev.role), None)
+        if role is None:
+            end = a.end  # no other role for the phrase: it stays in the member
+        member = _member(prev, doc, words, (a.start + 1, end))
         rest = [_member(dataclasses.replace(a, role=role), doc, words, (end, a.end))] if end < a.end else []
         args = [p for p in args if p is not a] + [member] + rest
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
