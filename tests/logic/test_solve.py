@@ -115,6 +115,7 @@ def test_who_asks_for_the_people_there(world):
         return out.answer
     assert who("kitchen") == "Alice is in the kitchen."
     assert who("bedroom") == "Nobody is in the bedroom."
+    assert who("living room") == "Nobody but you is in the living room."  # the speaker is on the sofa there
 
 
 def test_a_question_says_the_task_s_verb_in_its_base_form(world):
