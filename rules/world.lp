@@ -215,8 +215,12 @@ lu_full(K, F) :- rd(K, F), lu(K, W), lu_state(F, W, _).
 
 % ---- referring words: pronouns, the speaker, labels ----
 fixed_slot(K, F, S) :- fills(K, F, S, Role), hint_ref(K, Role, _), not literal(F, S, _).
-pron(K, F, S, Kind) :- slot_head(K, F, S, W), pronoun(W, Kind), not literal(F, S, _), not fixed_slot(K, F, S),
+pron(K, F, S, Kind) :- pron_head(K, F, S, W), pronoun(W, Kind), not literal(F, S, _), not fixed_slot(K, F, S),
                        not self_named(K, F, S).
+% the pronoun a slot refers by: its head, or the one after a head saying every one ("all of them", "both of them")
+pron_head(K, F, S, W) :- slot_head(K, F, S, W), pronoun(W, _).
+pron_head(K, F, S, W) :- slot_head(K, F, S, U), universal_word(U), slot_ngram(K, F, S, W, 1, _), pronoun(W, _).
+pron_head(K, F, S, W) :- slot_head(K, F, S, U), pair_word(U), slot_ngram(K, F, S, W, 1, _), pronoun(W, _).
 % "in one of the drawers": the pronoun's own words name what it refers to, an individual suiting the slot
 self_named(K, F, S) :- slot_head(K, F, S, W), pronoun(W, _), slot_ngram(K, F, S, W2, _, 0), label(E, W2),
                        slot_ok(F, S, C), isa(E, C), not literal(F, S, _).
@@ -410,7 +414,7 @@ pair_slot(K, F, S) :- slot_ngram(K, F, S, W, 1, _), pair_word(W), universal(K, F
 % a plural pronoun after such a slot, of the latest earlier task with one that suits it ("take all the mugs
 % and put them in the sink"), means each of those individuals too: the driver does the tasks for one
 % individual, then for the next (report.lp each_with/2)
-every_ante(K, F, S, K2, F2, S2) :- pron(K, F, S, PK), slot_head(K, F, S, W), plural_pronoun(W), rd(K, F),
+every_ante(K, F, S, K2, F2, S2) :- pron(K, F, S, PK), pron_head(K, F, S, W), plural_pronoun(W), rd(K, F),
                                    every(K2, F2, S2), chosen(K2, F2), K2 < K, slot_kind(F2, S2, SK),
                                    pronoun_fits(PK, SK).
 every_pron(K, F, S, K2, F2, S2) :- every_ante(K, F, S, K2, F2, S2),

@@ -339,6 +339,11 @@ def test_a_plural_pronoun_takes_every_one_up_again_one_by_one(parser, house):
     assert [a for a in acts(out) if a[0] in ("pick", "put")] == [
         ("pick", "blue_mug", "coffee_table"), ("put", "blue_mug", "sink"), ("pick", "mug", "kitchen_table"),
         ("put", "mug", "sink"), ("pick", "red_mug", "dining_table"), ("put", "red_mug", "sink")]
+    # "all of them" refers as "them" does, and alone is a question, not "There is no all in this world."
+    out = solve(parser.parse("take all the mugs and put all of them in the sink"), house)
+    assert [t.frame for t in out.tasks].count("Placing") == 3
+    out = solve(parser.parse("open all of them"), house)
+    assert (out.status, out.question.kind) == ("needs_input", "missing"), out.explanation
     # "it" is one thing: the last mug, as before
     out = solve(parser.parse("take all the mugs and put it in the sink"), house)
     assert [t.frame for t in out.tasks].count("Placing") == 1
