@@ -188,12 +188,11 @@ answer(K, nothing_at, (w(Q), e(H))) :- things_asked(K, H), not content(H, _), pr
 present(K, H, P) :- people_asked(K), contents_asked(K, H), isa(P, person), not isa(P, speaker), located(P, H).
 answer(K, in_room, (e(P), e(H))) :- present(K, H, P), isa(H, room).
 answer(K, located_at, (e(P), w("at"), e(H))) :- present(K, H, P), not isa(H, room).
-answer(K, nobody_at, (w(Q), e(H))) :- people_asked(K), contents_asked(K, H), not present(K, H, _), prep(H, Q),
-                                      not speaker_at(H).
+no_one_present(K, H) :- people_asked(K), contents_asked(K, H), not present(K, H, _).
+answer(K, nobody_at, (w(Q), e(H))) :- no_one_present(K, H), prep(H, Q), not speaker_at(H).
 % ... but the speaker, who is there ("who is in the living room?", asked from the sofa)
-speaker_at(H) :- people_asked(_), contents_asked(_, H), isa(U, speaker), located(U, H).
-answer(K, only_speaker_at, (w(Q), e(H))) :- people_asked(K), contents_asked(K, H), not present(K, H, _),
-                                            prep(H, Q), speaker_at(H).
+speaker_at(H) :- no_one_present(_, H), isa(U, speaker), located(U, H).
+answer(K, only_speaker_at, (w(Q), e(H))) :- no_one_present(K, H), prep(H, Q), speaker_at(H).
 
 category_item(K, E, C) :- chosen(K, "Being_in_category"), chosen_value(K, item, E), chosen_value(K, category, C),
                           not state_asked(K, _, _).

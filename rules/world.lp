@@ -372,7 +372,8 @@ ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
 % a task of each (report.lp each_of/3). Every one the words fit, not only those they name first ("all the
 % mugs" are the red and the blue one too), of those the other words place, if they place some
 universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_word(W).
-universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), pair_word(W).
+universal(K, F, S) :- pair_slot(K, F, S).
+pair_slot(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), pair_word(W).
 % ... and a head said in the plural ("bring me the mugs": its lemma a head too, not said), unless a number or
 % "some" says how many, or the words as said name an individual ("the glasses" are the glasses)
 plural_head(K, F, S) :- slot_head(K, F, S, W), slot_head(K, F, S, L), slot_lemma_gram(K, F, S, L), W != L,
@@ -410,7 +411,6 @@ n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, 
 every(K, F, S) :- n_every(K, F, S, N), N > 1, not pair_slot(K, F, S).
 every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one left still overrides the words)
 every(K, F, S) :- n_every(K, F, S, 2), pair_slot(K, F, S).
-pair_slot(K, F, S) :- slot_ngram(K, F, S, W, 1, _), pair_word(W), universal(K, F, S).
 % a plural pronoun after such a slot, of the latest earlier task with one that suits it ("take all the mugs
 % and put them in the sink"), means each of those individuals too: the driver does the tasks for one
 % individual, then for the next (report.lp each_with/2)

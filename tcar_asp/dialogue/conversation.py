@@ -449,8 +449,9 @@ class Conversation:
     def _missing_reply(self, question: Question, reply: Reply) -> Outcome:
         if not reply.phrase or reply.kind in ("not_understood", "teach"):
             return self._reask(question)
-        for k in self._alike(question.task or 0, question.role or ""):
-            self._hints.arguments[(k, question.role or "")] = reply.phrase
+        role = question.role or ""
+        for k in self._alike(question.task or 0, role):
+            self._hints.arguments[(k, role)] = reply.phrase
         return self._solve()
 
     def _which_reply(self, question: Question, reply: Reply) -> Outcome:
@@ -463,8 +464,8 @@ class Conversation:
         chosen = referents.choose(self.world, question.candidates, words) if words else None
         if chosen is None:
             return self._reask(question)
-        for k in self._alike(question.task or 0, question.role or ""):
-            self._hints.referents[(k, question.role or "")] = chosen
+        for k in self._alike(question.task or 0, role):
+            self._hints.referents[(k, role)] = chosen
         return self._solve()
 
     def _alike(self, k: int, role: str) -> list[int]:

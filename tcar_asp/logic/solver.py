@@ -245,21 +245,25 @@ class Report:
                 out.append(Argument(role, " ".join(tokens[a:b]), a, b, tokens[b - 1].lower()))
         return out
 
-    def declined(self) -> list[str]:
-        """What the robot will not do, in the person's words from the verb on (rules: ``declined/1``, "do not
-        open the fridge"): "As you asked, I will not do that ("open the fridge")." (quoted: "bring me the
-        umbrella" is the person's "me")."""
+    def declined(self) -> list[tuple[int, str, tuple[clingo.Symbol, ...]]]:
+        """The notes of what the robot will not do, in the person's words from the verb on (rules:
+        ``declined/1``, "do not open the fridge"): "As you asked, I will not do that ("open the fridge")."
+        (quoted: "bring me the umbrella" is the person's "me")."""
         tokens, out = self.run.parsed.tokens, []
         for s in _ordered(self.base.atoms("declined", 1)):
-            task = self.run.parsed.tasks[s.arguments[0].number]
+            k = s.arguments[0].number
+            task = self.run.parsed.tasks[k]
             end = max([task.lu_end] + [a.end for a in task.arguments if a.start >= task.lu_start])
             words = " ".join(tokens[task.lu_start:end]) if task.lu_start >= 0 else task.lexical_unit
-            out.append(self.speaker.render("notes", "declined", [clingo.String(words)]))
+            out.append((k, "declined", (clingo.String(words),)))
         return out
 
-    def messages(self, name: str, section: str) -> list[str]:
-        return self.speaker.sentences(section, [(s.arguments[0].number, s.arguments[1].name, s.arguments[2].arguments)
-                                                for s in _ordered(self.base.atoms(name, 3))])
+    def messages(self, name: str, section: str,
+                 more: Sequence[tuple[int, str, Sequence[clingo.Symbol]]] = ()) -> list[str]:
+        """The rules' messages ``name/3`` (and ``more`` after them) as sentences, each said once."""
+        said = [(s.arguments[0].number, s.arguments[1].name, s.arguments[2].arguments)
+                for s in _ordered(self.base.atoms(name, 3))]
+        return self.speaker.sentences(section, said + list(more))
 
     def _verb(self, task: Task) -> str:
         """The task's words as a question repeats them, in their base form ("is the door closed?" asks
@@ -322,7 +326,7 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
         run, base = _grounded(parsed, world, hints, options)
     report = Report(run, base)
     tasks = report.tasks()
-    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes") + report.declined())
+    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes", report.declined()))
     answers = report.messages("answer", "answers")
     out.answer = " ".join(answers) or None
     if out.status in ("infeasible", "not_understood"):
@@ -379,7 +383,7 @@ def one_task_each(parsed: ParsedInstruction, hints: Hints, each: dict[int, tuple
         run = [k]
         while run[-1] + 1 in together and k in each and each.get(run[-1] + 1, ("", []))[1] == each[k][1]:
             run.append(run[-1] + 1)
-        for _ in each.get(k, ("", [""]))[1]:
+        for _ in range(len(each[k][1]) if k in each else 1):
             for j in run:
                 copies.setdefault(j, []).append(len(tasks))
                 tasks.append(dataclasses.replace(parsed.tasks[j]))

@@ -75,9 +75,11 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
     args = list(task.arguments)
     for a in sorted((a for a in task.arguments if _led_by_conjunction(a, doc, joins)), key=lambda a: a.start):
         prev = next((p for p in args if p.start >= 0 and p.end == a.start), None)
-        conj = next((t for t in doc[a.start + 1:a.end] if t.dep_ == "conj"
-                     and prev is not None and prev.start <= t.head.i < prev.end), None)
-        if prev is None or conj is None:
+        if prev is None:
+            continue
+        conj = next((t for t in doc[a.start + 1:a.end] if t.dep_ == "conj" and prev.start <= t.head.i < prev.end),
+                    None)
+        if conj is None:
             continue
         prep = next((c for c in conj.children if c.dep_ == "prep" and c.i > conj.i and c.right_edge.i == a.end - 1),
                     None)

@@ -299,6 +299,9 @@ def test_a_task_said_not_to_be_done_is_not_done(parser, house):
     for text in ("don't bring me the umbrella", "never close the door"):  # no umbrella; which door is moot
         assert solve(parser.parse(text), house).status == "planned", text
     assert acts(solve(parser.parse("open the fridge"), house)) == [("move", "fridge"), ("open", "fridge")]
+    # one note, though "the doors" is a task per door
+    assert solve(parser.parse("do not open the doors"), house).notes == [
+        'As you asked, I will not do that ("open the doors").']
 
 
 def test_every_one_of_a_class_named_is_each_individual_of_it(parser, house):
