@@ -25,14 +25,24 @@ indefinite_word("someone").   indefinite_word("anybody").  indefinite_word("anyo
 measure_word("bit"). measure_word("little"). measure_word("while"). measure_word("couple").
 
 % Words that say every one of a kind ("close all the doors", "switch off every lamp"): said in a slot whose
-% words fit several individuals, they mean each of them, one task each (world.lp every/3); "both" says so
-% only of two.
+% words fit several individuals, they mean each of them, one task each (world.lp every/3).
 universal_word("all"). universal_word("every"). universal_word("each"). universal_word("everything").
+% Words that say how many ("bring me two mugs", "close both doors"): that many of those the words fit, one
+% task each; the robot chooses which if the world has more, and says so (world.lp counted/4, report.lp
+% count_note/3). "one" is not among them: "the red one" is no count. The robot says a count in its
+% count_word (a digit past them).
+count_word("two", 2).  count_word("three", 3). count_word("four", 4). count_word("five", 5).
+count_word("six", 6).  count_word("seven", 7). count_word("eight", 8). count_word("nine", 9).
+count_word("ten", 10).
+number_word(W, N) :- count_word(W, N).
+number_word("both", 2).
+number_word("2", 2). number_word("3", 3). number_word("4", 4). number_word("5", 5). number_word("6", 6).
+number_word("7", 7). number_word("8", 8). number_word("9", 9). number_word("10", 10).
+% "both of them", like "all of them", refers as "them" does (world.lp pron_head/4).
 pair_word("both").
-% A head said in the plural means every one the words fit too ("bring me the mugs"), unless these say how many.
+% A head said in the plural means every one the words fit too ("bring me the mugs"), unless a number or
+% these say how many.
 quantity_word("some"). quantity_word("few"). quantity_word("several"). quantity_word("couple").
-quantity_word("two"). quantity_word("three"). quantity_word("four"). quantity_word("five").
-quantity_word("2"). quantity_word("3"). quantity_word("4"). quantity_word("5").
 % ... and the pronouns that take all of them up again ("take all the mugs and put them in the sink": each
 % mug put there, world.lp every_pron/6).
 plural_pronoun("them"). plural_pronoun("they"). plural_pronoun("these"). plural_pronoun("those").

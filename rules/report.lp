@@ -50,12 +50,24 @@ asking(K, which, Role) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role)
 candidate(K, Role, E) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role), cand(K, F, S, E).
 % a slot whose words mean every individual they fit (world.lp every/3): the task once for each of them, as
 % the driver copies it (solver.py) and solves again, each copy's slot settled as a which-answer would be
-each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), every_cand(K, F, S, E).
+each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), meant(K, F, S, E).
 % ... and a plural pronoun taking them up (world.lp every_pron/6): each of them that suits its slot, done
 % with the earlier task's copy of the same individual (each_with: K with K2, the task before it)
 each_of(K, Role, E) :- chosen(K, F), every_pron(K, F, S, K2, F2, S2), fills(K, F, S, Role),
-                       every_cand(K2, F2, S2, E), slot_ok(F, S, C), isa(E, C).
+                       meant(K2, F2, S2, E), slot_ok(F, S, C), isa(E, C).
 each_with(K, K2) :- chosen(K, F), every_pron(K, F, _, K2, _, _), K2 = K - 1.
+% a number said that is not how many the words fit ("bring me two mugs", three in the world): which the robot
+% chose, or that there are fewer. Said by the pass that counted: the copies' pass has each slot settled and
+% counts nothing (solver.py keeps these notes)
+n_fit(K, F, S, M) :- chosen(K, F), counted(K, F, S, _), n_every(K, F, S, M), M > 0.
+count_said(M, W) :- n_fit(_, _, _, M), count_word(W, M).
+count_said(M, M) :- n_fit(_, _, _, M), not count_word(_, M).
+count_note(K, chose, (e(E), w(C), w(H))) :- n_fit(K, F, S, M), counted(K, F, S, N), M > N, meant(K, F, S, E),
+                                            count_said(M, C), told_head(K, F, S, H).
+count_note(K, fewer, (e(E), w(C), w(H))) :- n_fit(K, F, S, M), counted(K, F, S, N), 1 < M, M < N,
+                                            meant(K, F, S, E), count_said(M, C), told_head(K, F, S, H).
+count_note(K, only_one, (e(E), w(H))) :- n_fit(K, F, S, 1), counted(K, F, S, _), every_cand(K, F, S, E),
+                                         main_head(K, F, S, H).
 
 % ---- the status: not understood > infeasible > a question > answered/planned ----
 no_task :- not task(_).
@@ -231,6 +243,7 @@ reroled(K, Role, R2) :- chosen(K, F), led(K, F, Role, R2).
 #show question_candidate/3.
 #show each_of/3.
 #show each_with/2.
+#show count_note/3.
 #show declined/1.
 #show explain/3.
 #show note/3.

@@ -372,14 +372,16 @@ ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
 % a task of each (report.lp each_of/3). Every one the words fit, not only those they name first ("all the
 % mugs" are the red and the blue one too), of those the other words place, if they place some
 universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_word(W).
-universal(K, F, S) :- pair_slot(K, F, S).
-pair_slot(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), pair_word(W).
+% ... or as many of them as a number says ("bring me two mugs", "close both doors": language.lp number_word/2)
+counted(K, F, S, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), number_word(W, N).
+universal(K, F, S) :- counted(K, F, S, _).
 % ... and a head said in the plural ("bring me the mugs": its lemma a head too, not said), unless a number or
 % "some" says how many, or the words as said name an individual ("the glasses" are the glasses)
 plural_head(K, F, S) :- slot_head(K, F, S, W), slot_head(K, F, S, L), slot_lemma_gram(K, F, S, L), W != L,
                         not slot_lemma_gram(K, F, S, W).
-counted(K, F, S) :- slot_ngram(K, F, S, W, 1, _), quantity_word(W).
-universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not counted(K, F, S), not some_said_name(K, F, S).
+how_many(K, F, S) :- slot_ngram(K, F, S, W, 1, _), quantity_word(W).
+how_many(K, F, S) :- counted(K, F, S, _).
+universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not how_many(K, F, S), not some_said_name(K, F, S).
 % ... also of a class named ("switch off all the devices", "go to every room"; language.lp class_word/2),
 % when no individual's label holds the head: every individual of it that suits the slot, people but the
 % speaker ("find all the people")
@@ -408,9 +410,17 @@ head_cand(K, F, S, E) :- except_slot(K, F, S), class_said(K, F, S, C0), isa(E, C
                          not isa(E, speaker), not isa(E, robot).
 every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
-every(K, F, S) :- n_every(K, F, S, N), N > 1, not pair_slot(K, F, S).
+every(K, F, S) :- n_every(K, F, S, N), N > 1.
 every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one left still overrides the words)
-every(K, F, S) :- n_every(K, F, S, 2), pair_slot(K, F, S).
+% the individuals meant: every one, or of more than a number says that many, those in the robot's room
+% first, then in the order of their names (report.lp count_note/3 says which)
+meant(K, F, S, E) :- every(K, F, S), every_cand(K, F, S, E), not counted(K, F, S, _).
+meant(K, F, S, E) :- every(K, F, S), counted(K, F, S, N), every_cand(K, F, S, E), meant_rank(K, F, S, E, R), R < N.
+robot_room(R) :- init(at_robot(P)), room_of(P, R).
+meant_key(K, F, S, E, 0) :- counted(K, F, S, _), every_cand(K, F, S, E), located(E, R), robot_room(R).
+meant_key(K, F, S, E, 1) :- counted(K, F, S, _), every_cand(K, F, S, E), not meant_key(K, F, S, E, 0).
+meant_rank(K, F, S, E, R) :- meant_key(K, F, S, E, A),
+                             R = #count { E2 : meant_key(K, F, S, E2, B), (B, E2) < (A, E) }.
 % a plural pronoun after such a slot, of the latest earlier task with one that suits it ("take all the mugs
 % and put them in the sink"), means each of those individuals too: the driver does the tasks for one
 % individual, then for the next (report.lp each_with/2)

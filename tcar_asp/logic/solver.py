@@ -319,6 +319,8 @@ def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = Non
 def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
                options: SolveOptions) -> tuple[Outcome, "Run"]:
     run, base = _grounded(parsed, world, hints, options)
+    # what the counting said ("There are three mugs; I chose ..."): the copies' pass counts nothing
+    counted = Report(run, base).messages("count_note", "notes")
     each = _each_of(base)
     if each:
         together = frozenset(s.arguments[0].number for s in base.atoms("each_with", 2))
@@ -326,7 +328,8 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
         run, base = _grounded(parsed, world, hints, options)
     report = Report(run, base)
     tasks = report.tasks()
-    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=report.messages("note", "notes", report.declined()))
+    notes = counted + report.messages("note", "notes", report.declined())
+    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=notes)
     answers = report.messages("answer", "answers")
     out.answer = " ".join(answers) or None
     if out.status in ("infeasible", "not_understood"):

@@ -283,8 +283,30 @@ def test_words_for_every_one_of_a_kind_make_a_task_of_each(parser, house):
                                                                ("blue_mug", "mug", "red_mug")]
     out = solve(parser.parse("bring all the mugs in the living room to the kitchen"), house)
     assert [t.entities["Theme"] for t in out.tasks] == [W + "blue_mug"]
-    # "both" is said of two only: of three mugs it is not every one
-    assert len(solve(parser.parse("bring me both mugs"), house).tasks) == 1
+
+
+def test_a_number_says_how_many_of_those_the_words_fit(parser, house, tmp_path):
+    """"two mugs" of three is two of them, one task each, and the robot says which it chose: those in its
+    room first; "both" is two; of more than there are, all there are, and it says there are fewer."""
+    out = solve(parser.parse("bring me two mugs"), house)
+    assert out.status == "planned", out.explanation
+    mugs = [t.entities["Theme"] for t in out.tasks]
+    assert len(set(mugs)) == 2 and set(mugs) < {W + "blue_mug", W + "mug", W + "red_mug"}
+    assert sorted(a for a in acts(out) if a[0] == "hand") == sorted(("hand", m[len(W):], "user") for m in mugs)
+    assert out.notes[0].startswith("There are three mugs; I chose the ")
+    assert len(solve(parser.parse("put both mugs in the sink"), house).tasks) == 2
+    out = solve(parser.parse("bring me four mugs"), house)
+    assert len(out.tasks) == 3 and out.notes[0].startswith("There are only three mugs: ")
+    out = solve(parser.parse("bring me two books"), house)
+    assert [t.entities["Theme"] for t in out.tasks] == [W + "book"]
+    assert out.notes[0] == "There is only one book: the book."
+    # the robot in the dining room: the red mug there is one of the two
+    text = (config.kb_dir() / "worlds" / "house.ttl").read_text(encoding="utf-8")
+    moved = tmp_path / "house.ttl"
+    moved.write_text(text.replace("tcar:inRoom w:hallway ; tcar:at w:hallway", "tcar:inRoom w:dining_room ; "
+                                  "tcar:at w:dining_room", 1), encoding="utf-8")
+    out = solve(parser.parse("bring me two mugs"), load_world(moved))
+    assert W + "red_mug" in [t.entities["Theme"] for t in out.tasks], out.notes
 
 
 def test_a_task_said_not_to_be_done_is_not_done(parser, house):
@@ -353,11 +375,9 @@ def test_a_plural_pronoun_takes_every_one_up_again_one_by_one(parser, house):
 
 
 def test_a_head_said_in_the_plural_means_every_one_the_words_fit(parser, house):
-    """"the mugs" is the three mugs, "the doors" both doors; not where a number says how many ("two mugs"),
-    nor where the words as said name one individual ("the glasses" are the glasses, not also the glass)."""
+    """"the mugs" is the three mugs, "the doors" both doors; not where the words as said name one individual the words as said name one individual ("the glasses" are the glasses, not also the glass)."""
     assert len(solve(parser.parse("bring me the mugs"), house).tasks) == 3
     assert [t.entities["Container_portal"] for t in solve(parser.parse("close the doors"), house).tasks] == [
         W + "bathroom_door", W + "bedroom_door"]
-    assert len(solve(parser.parse("bring me two mugs"), house).tasks) == 1
     out = solve(parser.parse("put the glasses on the desk"), house)
     assert [t.entities["Theme"] for t in out.tasks] == [W + "glasses"]
