@@ -17,7 +17,10 @@ said_head(K, F, S, W) :- slot_head(K, F, S, W), not slot_lemma_gram(K, F, S, W).
 told_head(K, F, S, W) :- said_head(K, F, S, _), W = #min { W2 : said_head(K, F, S, W2) }.
 told_head(K, F, S, W) :- main_head(K, F, S, W), not said_head(K, F, S, _).
 problem(K, Key, (e(E), w(W)))      :- chosen(K, F), error(K, F, wrong_kind(S, E)), kind_message(F, S, Key),
-                                      kind_word(K, F, S, W).
+                                      kind_word(K, F, S, W), not person_kind(K, F, S).
+% ... but a person is no kind of thing: "Alice is a person; I can only pick up objects.", not "An alice ..."
+person_kind(K, F, S) :- error(K, F, wrong_kind(S, E)), kind_message(F, S, not_graspable), isa(E, person).
+problem(K, a_person, (e(E),)) :- chosen(K, F), error(K, F, wrong_kind(S, E)), person_kind(K, F, S).
 problem(K, wrong_kind, (e(E), w(W), frame(F))) :- chosen(K, F), error(K, F, wrong_kind(S, E)),
                                       not kind_message(F, S, _), kind_word(K, F, S, W).
 % "a table cannot be grasped": the word said, or for a pronoun a name of what it refers to

@@ -476,6 +476,10 @@ has_value(K, F, S) :- value(K, F, S, _).
 % where the theme is need not be asked when the world knows (or will tell) where it is
 waived(K, F, S) :- rd(K, F), infer_holder(F, S, _), option(world_context).
 waived(K, F, S) :- queried(K, F, S).
+% "is the bedroom door open?" read as whether something is in a category, a state among the words of one
+% slot ("the bedroom door open"): it asks for the state (report.lp state_asked/3), not for a category
+waived(K, "Being_in_category", S2) :- rd(K, "Being_in_category"), slot_ngram(K, "Being_in_category", S, W, 1, _),
+                                      S = (item; category), literal_word(state, W, _), S2 = (item; category), S2 != S.
 
 spared(K, F, S) :- rd(K, F), instead(F, S, S2), has_value(K, F, S2).
 % an unsaid lead-in slot: the next task's plan goes where that task needs to be

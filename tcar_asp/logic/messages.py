@@ -52,18 +52,28 @@ class Several(str):
 
 class _Agreeing(string.Formatter):
     """``{0:is|are}`` in a template is "is" said of argument 0, or "are" when that argument is plural
-    ("the keys"); the template holds both forms, so any word can agree ("{0:it|them}"). Any other
-    spec is str.format's."""
+    ("the keys"); the template holds both forms, so any word can agree ("{0:it|them}"). ``{1:a}`` is
+    argument 1 with the indefinite article [articles] gives it ("an oven"; none when plural: "people").
+    Any other spec is str.format's."""
 
     def format_field(self, value: Any, format_spec: str) -> str:
+        many = isinstance(value, Several) or plural(str(value))
         if "|" in format_spec:
-            one, many = format_spec.split("|", 1)
-            return many if isinstance(value, Several) or plural(str(value)) else one
+            one, more = format_spec.split("|", 1)
+            return more if many else one
+        if format_spec == "a":
+            return str(value) if many else f"{_article(str(value))} {value}"
         try:
             return super().format_field(value, format_spec)
         except ValueError:
             raise ConfigError(f"frames/questions.toml: {{:{format_spec}}} is neither a pair of forms "
-                              "(singular|plural) nor a format of its value") from None
+                              "(singular|plural), nor a (an article), nor a format of its value") from None
+
+
+def _article(word: str) -> str:
+    table = catalogue.questions().get("articles", {})
+    vowel = word[:1].lower() in table.get("before_letters", "")
+    return table.get("before" if vowel else "default", "a")
 
 
 _FORMATTER = _Agreeing()

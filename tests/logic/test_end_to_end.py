@@ -309,6 +309,21 @@ def test_a_number_says_how_many_of_those_the_words_fit(parser, house, tmp_path):
     assert W + "red_mug" in [t.entities["Theme"] for t in out.tasks], out.notes
 
 
+def test_what_cannot_take_part_is_said_in_good_english(parser, house):
+    """"An oven cannot be grasped", not "A oven"; a person is no kind of thing ("Bob is a person")."""
+    assert solve(parser.parse("pick up the oven"), house).explanation.startswith("An oven cannot be grasped")
+    assert solve(parser.parse("pick up bob"), house).explanation.startswith("Bob is a person;")
+
+
+def test_a_state_asked_as_a_category_needs_no_category(parser, house):
+    """"is the bedroom door open?" read as Being_in_category, the state in its Item: answered, and
+    "What kind of thing do you mean?" not asked as well; of two doors, which one is asked."""
+    out = solve(parser.parse("is the bedroom door open"), house)
+    assert (out.status, out.answer, out.question) == ("answered", "Yes, the bedroom door is open.", None)
+    out = solve(parser.parse("is the door open"), house)
+    assert out.status == "needs_input" and out.question.text.startswith("Which door")
+
+
 def test_a_task_said_not_to_be_done_is_not_done(parser, house):
     """"do not open the fridge" must not open it: the task has no goal and no plan, and the robot says it
     will not; with another task, only that one is planned; nor is a thing not to be brought looked for."""

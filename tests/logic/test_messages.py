@@ -30,6 +30,13 @@ def test_an_agreeing_placeholder_takes_the_plural_form_only_for_a_plural_argumen
     assert fill("I'll take {0:it|them}", {}, ["the slippers"]) == "I'll take them"
 
 
+def test_an_article_placeholder_agrees_with_the_word_it_is_said_of():
+    """"a kitchen", "an oven" ([articles]), and no article for a plural: "people cannot be grasped"."""
+    tpl = "{1:a} cannot be grasped."
+    assert [fill(tpl, {}, ["x", w]) for w in ("kitchen", "oven", "people")] == [
+        "a kitchen cannot be grasped.", "an oven cannot be grasped.", "people cannot be grasped."]
+
+
 def test_a_template_that_cannot_be_filled_gives_way_to_the_next_and_a_bad_spec_is_a_config_error():
     assert fill(["{Goal} first", "{0} then"], {}, ["this"]) == "this then"
     with pytest.raises(ConfigError, match="singular.plural"):
