@@ -54,6 +54,9 @@ cuttable(K, R1, R2) :- recut(F, R1, R2), top_reading(K, F), has_src(K, R1, instr
                        not has_src(K, R1, dialogue), option(world_context).
 top_reading(K, F) :- reading(K, F, W), W = #max { W2 : reading(K, _, W2) }.
 theme_cand(K, R1, E) :- cuttable(K, R1, _), head(K, R1, instruction, W), label(E, W), isa(E, object).
+% ... or a word for a class of them ("bring me everything on the coffee table": language.lp class_word/2)
+theme_cand(K, R1, E) :- cuttable(K, R1, _), head(K, R1, instruction, W), class_word(W, C), isa(E, C),
+                        isa(E, object).
 phrase_names(K, R1, S, H) :- region_phrase(K, R1, S, M, W), place_marker(M), cuttable(K, R1, _), label(H, W).
 % ... and a place named inside it ("near the bottle on the desk": the desk), not a room (things share rooms)
 part_names(K, R1, S, H) :- phrase_part(K, R1, S, M, W), place_marker(M), tested(K, R1, S), label(H, W),
@@ -93,6 +96,10 @@ cut_at(K, R1, X) :- first_false(K, R1, X), cut_ok(K, R1, X).
 cut_at(K, R1, X) :- cut_ok(K, R1, X), not first_false(K, R1, _), not has_src(K, after, cut(R1, X)),
                     cut(K, R1, X, R2, B), R2 != "", phrase_true(K, R1, B), merge_reading(K, R1, R2).
 merge_reading(K, R1, R2) :- cuttable(K, R1, R2), reading(K, F, _), recut(F, R1, R2), not takes_role(F, R2).
+% ... or whose slot for that goal another element the person said fills first ("bring me the mug on the
+% coffee table": "me" is where it goes, so "on the coffee table" says which mug)
+merge_reading(K, R1, R2) :- cuttable(K, R1, R2), reading(K, F, _), recut(F, R1, R2), slot_role(F, S, R2, P),
+                            slot_role(F, S, R3, P3), P3 < P, has_src(K, R3, instruction).
 takes_role(F, Role) :- slot_role(F, _, Role, _).
 recut_role(K, R1) :- cut_at(K, R1, _).
 recut_role(K, R2) :- cut_at(K, R1, X), cut(K, R1, X, R2, _), R2 != "".
@@ -361,8 +368,11 @@ later_goal_room(K2, K) :- goal_room_said(K2, _), goal_room_said(K3, _), K2 < K3,
 room_before(K, R) :- task(K), goal_room_said(K2, R), K2 < K, not later_goal_room(K2, K).
 fit(P, K, F, S, E, 0) :- pool(P, K, F, S, E), room_before(K, R), located(E, R), not isa(E, room).
 best_fit(P, K, F, S, M) :- fit(P, K, F, S, _, _), option(world_context), M = #max { N : fit(P, K, F, S, _, N) }.
-placed_by(K, F, S, narrow) :- best_fit(narrow, K, F, S, _).
-placed_by(K, F, S, wide) :- best_fit(wide, K, F, S, _), not best_fit(narrow, K, F, S, _).
+% (the narrow pool unless the wide one is placed by more of the words: "the mugs on the coffee table" is the
+% blue mug there, not the mug on the kitchen table, called "table" too)
+placed_by(K, F, S, narrow) :- best_fit(narrow, K, F, S, M), not wide_better(K, F, S, M).
+wide_better(K, F, S, M) :- best_fit(narrow, K, F, S, M), best_fit(wide, K, F, S, M2), M2 > M.
+placed_by(K, F, S, wide) :- best_fit(wide, K, F, S, _), not placed_by(K, F, S, narrow).
 cand(K, F, S, E) :- placed_by(K, F, S, P), best_fit(P, K, F, S, M), fit(P, K, F, S, E, M).
 cand(K, F, S, E) :- ok_cand(K, F, S, E), not placed_by(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
@@ -479,7 +489,8 @@ waived(K, F, S) :- queried(K, F, S).
 % "is the bedroom door open?" read as whether something is in a category, a state among the words of one
 % slot ("the bedroom door open"): it asks for the state (report.lp state_asked/3), not for a category
 waived(K, "Being_in_category", S2) :- rd(K, "Being_in_category"), slot_ngram(K, "Being_in_category", S, W, 1, _),
-                                      S = (item; category), literal_word(state, W, _), S2 = (item; category), S2 != S.
+                                      S = (item; category), literal_word(state, W, _), S2 = (item; category), S2 != S,
+                                      cand0(K, "Being_in_category", S, E), init(current_state(E, _)).
 
 spared(K, F, S) :- rd(K, F), instead(F, S, S2), has_value(K, F, S2).
 % an unsaid lead-in slot: the next task's plan goes where that task needs to be

@@ -309,6 +309,20 @@ def test_a_number_says_how_many_of_those_the_words_fit(parser, house, tmp_path):
     assert W + "red_mug" in [t.entities["Theme"] for t in out.tasks], out.notes
 
 
+def test_a_place_said_after_the_theme_of_a_task_with_a_beneficiary_says_which_thing(parser, house):
+    """"bring me the mug on the coffee table": "me" is where it goes, so the place the parser gave as a Goal
+    says which mug (the blue one there, not the one called just "mug"); so too of "the mugs", of
+    "everything", and with "all"."""
+    out = solve(parser.parse("bring me the mug on the coffee table"), house)
+    assert [t.entities["Theme"] for t in out.tasks] == [W + "blue_mug"]
+    assert ("hand", "blue_mug", "user") in acts(out)
+    for text in ("bring me the mugs on the coffee table", "bring me all the mugs on the coffee table"):
+        assert [t.entities["Theme"] for t in solve(parser.parse(text), house).tasks] == [W + "blue_mug"], text
+    out = solve(parser.parse("bring me everything on the coffee table"), house)
+    assert out.status == "planned", out.explanation
+    assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "book"]
+
+
 def test_what_cannot_take_part_is_said_in_good_english(parser, house):
     """"An oven cannot be grasped", not "A oven"; a person is no kind of thing ("Bob is a person")."""
     assert solve(parser.parse("pick up the oven"), house).explanation.startswith("An oven cannot be grasped")
@@ -316,7 +330,7 @@ def test_what_cannot_take_part_is_said_in_good_english(parser, house):
 
 
 def test_a_state_asked_as_a_category_needs_no_category(parser, house):
-    """"is the bedroom door open?" read as Being_in_category, the state in its Item: answered, and
+    """"is the bedroom door open?" read as Being_in_category, the state in its Item, of a thing that has one: answered, and
     "What kind of thing do you mean?" not asked as well; of two doors, which one is asked."""
     out = solve(parser.parse("is the bedroom door open"), house)
     assert (out.status, out.answer, out.question) == ("answered", "Yes, the bedroom door is open.", None)
