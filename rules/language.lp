@@ -59,6 +59,9 @@ negation_word("not"). negation_word("n't"). negation_word("nt"). negation_word("
 query_word("what"). query_word("who").
 % ... and what they ask for: "who" asks for people, "what" for things (report.lp people_asked/1).
 query_kind("what", thing). query_kind("who", person).
+% ... and the word that, after a motion's verb and before a task asking where something is, says the motion
+% goes there ("go where alice is", "come to where the mug is": world.lp where_lead/4).
+where_word("where").
 
 % Function words that are also some thing's name ("can you ...", a can of coke): never an antecedent
 % said outside the tasks' arguments (world.lp mention/3).

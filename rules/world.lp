@@ -495,6 +495,14 @@ waived(K, "Being_in_category", S2) :- rd(K, "Being_in_category"), slot_ngram(K, 
 spared(K, F, S) :- rd(K, F), instead(F, S, S2), has_value(K, F, S2).
 % an unsaid lead-in slot: the next task's plan goes where that task needs to be
 spared(K, F, S) :- rd(K, F), lead_in(F, S), absent(K, F, S), task(K + 1).
+% ... which, when that task asks where something is, a where_word/1 right after the verb ("go where alice
+% is"; "go and tell me where alice is" does not say to go there), goes there
+where_at(K, Q) :- lu_at(K, _, Q).
+where_at(K, Q + 1) :- lu_at(K, _, Q), said(Q, 1, M), goal_marker(M).
+where_lead(K, F, S, E) :- rd(K, F), lead_in(F, S), not fills(K, F, S, _), where_at(K, X), said(X, 1, W),
+                          where_word(W), rd(K + 1, F2), frame_kind(F2, informational), located_pair(F2, T, _),
+                          val(K + 1, F2, T, E).
+inferred(K, F, S, E) :- where_lead(K, F, S, E).
 missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S), not spared(K, F, S),
                     not ambiguous(K, F, S), not nomatch(K, F, S), not type_error(K, F, S, _).
 

@@ -323,6 +323,15 @@ def test_a_place_said_after_the_theme_of_a_task_with_a_beneficiary_says_which_th
     assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "book"]
 
 
+def test_a_motion_to_where_something_is_goes_there(parser, house):
+    """"go where alice is": the motion, with no goal of its own, goes where the next task asks about; not
+    when the where-clause does not follow the verb ("go and tell me where alice is")."""
+    out = solve(parser.parse("go where alice is"), house)
+    assert (out.status, acts(out), out.answer) == ("planned", [("move", "alice")], "Alice is in the kitchen.")
+    assert out.tasks[0].entities["Goal"] == W + "alice"
+    assert acts(solve(parser.parse("go and tell me where alice is"), house)) == []
+
+
 def test_what_cannot_take_part_is_said_in_good_english(parser, house):
     """"An oven cannot be grasped", not "A oven"; a person is no kind of thing ("Bob is a person")."""
     assert solve(parser.parse("pick up the oven"), house).explanation.startswith("An oven cannot be grasped")
