@@ -383,7 +383,8 @@ ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
 % mugs" are the red and the blue one too), of those the other words place, if they place some
 universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_word(W).
 % ... or as many of them as a number says ("bring me two mugs", "close both doors": language.lp number_word/2)
-counted(K, F, S, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), number_word(W, N).
+% (of a head said in the plural, as a count says it: "both the red mug and the blue mug" counts nothing)
+counted(K, F, S, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), number_word(W, N), plural_head(K, F, S).
 universal(K, F, S) :- counted(K, F, S, _).
 % ... and a head said in the plural ("bring me the mugs": its lemma a head too, not said), unless a number or
 % "some" says how many, or the words as said name an individual ("the glasses" are the glasses)

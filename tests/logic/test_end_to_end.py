@@ -300,6 +300,10 @@ def test_a_number_says_how_many_of_those_the_words_fit(parser, house, tmp_path):
     out = solve(parser.parse("bring me two books"), house)
     assert [t.entities["Theme"] for t in out.tasks] == [W + "book"]
     assert out.notes[0] == "There is only one book: the book."
+    # "both" of a list is no count
+    out = solve(parser.parse("bring me both the red mug and the blue mug"), house)
+    assert [t.entities["Theme"] for t in out.tasks] == [W + "red_mug", W + "blue_mug"]
+    assert not any(n.startswith("There") for n in out.notes), out.notes
     # the robot in the dining room: the red mug there is one of the two
     text = (config.kb_dir() / "worlds" / "house.ttl").read_text(encoding="utf-8")
     moved = tmp_path / "house.ttl"
