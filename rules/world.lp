@@ -18,6 +18,7 @@
 %   region_phrase(K, Role, S, "marker", "head")   a phrase from token S after Role's head
 %   phrase_part(K, Role, S, "marker", "head")     a phrase inside it
 %   hint_ref(K, Role, E), hint_frame(K, Frame)   what the dialogue settled
+%   earlier(E, R)                what the conversation's instruction before was about, R = 0 the latest
 %   option(world_context), option(coreference)   the configuration
 % World facts: kb/fluents/*.rq (isa, label, name, in_room, connected, person_at, init(F)).
 % =============================================================================
@@ -324,6 +325,12 @@ said_ante(K, F, S, E, P + N) :- said_cand(K, F, S, E, P, N), not named_cand(K, F
 some_said(K, F, S) :- said_ante(K, F, S, _, _).
 said_near(K, F, S, M) :- some_said(K, F, S), M = #max { End : said_ante(K, F, S, _, End) }.
 cand0(K, F, S, E) :- said_ante(K, F, S, E, M), said_near(K, F, S, M).
+% none there either: what the conversation's instruction before this one was about, the latest first, that
+% suits the slot ("bring me a mug", then "put it on the table": the mug)
+earlier_cand(K, F, S, E, R) :- pron(K, F, S, PK), not resolved(K, F, S, _), not some_said(K, F, S), earlier(E, R),
+                               ent_kind(E, EK), pronoun_fits(PK, EK), slot_kind(F, S, EK), slot_ok(F, S, C),
+                               isa(E, C), not isa(E, speaker), not isa(E, robot), option(coreference).
+cand0(K, F, S, E) :- earlier_cand(K, F, S, E, R), R = #min { R2 : earlier_cand(K, F, S, _, R2) }.
 
 % ---- which candidates fit: the slot's classes, then the rest of the instruction and the world ----
 fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C).

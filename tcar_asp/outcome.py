@@ -55,12 +55,15 @@ class Hints:
 
     Keys are (task index, role).  ``arguments`` are words the human supplied,
     ``referents`` individuals the human chose, ``frames`` task types the
-    human confirmed or chose.
+    human confirmed or chose.  ``earlier`` are the individuals the conversation's instruction before
+    this one was about, the latest first: a pronoun with no antecedent in this instruction may
+    take one of them up ("bring me a mug", then "put it on the table").
     """
 
     arguments: dict[tuple[int, str], str] = field(default_factory=dict)
     referents: dict[tuple[int, str], str] = field(default_factory=dict)
     frames: dict[int, str] = field(default_factory=dict)
+    earlier: tuple[str, ...] = ()
 
 
 @dataclass

@@ -251,6 +251,8 @@ class Conversation:
         self.suggester = suggester
         self.verify_new_verbs = verify_new_verbs
         self.outcome: Outcome | None = None
+        #: What the last instruction carried out or answered was about (Hints.earlier), for the next one.
+        self._earlier: tuple[str, ...] = ()
         self._reset("")
 
     # --- public turns ---------------------------------------------------------------------
@@ -283,9 +285,10 @@ class Conversation:
         self._dialogue.append({"robot": question.text, "human": text})
         reply = classify(text)
         if question.kind != "teach" and self._is_new_instruction(text, reply):
+            dialogue = self._dialogue
+            self._reset(text.strip())  # the remarks, hints and parse of the dropped instruction go with it
+            self._dialogue = dialogue
             self._notes.append(say("task_questions", "restart"))
-            self._request = text.strip()
-            self._hints = Hints()
             return self._begin(self._request)
         if question.kind in TASK_KINDS:
             return self._after(self._understanding.answer(reply))
@@ -322,7 +325,7 @@ class Conversation:
         self._request = request
         self._dialogue: list[dict[str, str]] = []
         self._notes: list[str] = []
-        self._hints = Hints()
+        self._hints = Hints(earlier=self._earlier)
         self._parsed: ParsedInstruction | None = None
         self._understanding: TaskUnderstanding | None = None
         self._composite: Composite | None = None
@@ -521,7 +524,19 @@ class Conversation:
         notes = list(self._notes) + [n for n in out.notes if n not in self._notes]
         out = dataclasses.replace(out, instruction=self._request, dialogue=list(self._dialogue), notes=notes)
         self.outcome = out
+        if out.status in ("planned", "answered"):
+            self._earlier = _about(out.tasks)
         return out
+
+
+def _about(tasks: list[Task]) -> tuple[str, ...]:
+    """The individuals tasks were about, the last task's first, each task's in the order it said them."""
+    seen: dict[str, None] = {}
+    for task in reversed(tasks):
+        said = [task.entities[a.role] for a in task.arguments if a.role in task.entities]
+        for iri in said + list(task.entities.values()):
+            seen.setdefault(iri, None)
+    return tuple(seen)
 
 
 def _reading_confidence(task: Task, frame: str) -> float:

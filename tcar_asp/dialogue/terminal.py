@@ -56,15 +56,30 @@ def _chat_words() -> dict[str, str]:
     return {"prompt": "> ", "robot": "", "greeting": "", "farewell": ""} | section("chat")
 
 
-def terminal_answerer(reader: LineReader, out: TextIO = sys.stdout) -> Callable[[Question, Outcome], str | None]:
-    """Ask each question on the terminal (``solve`` with no --answers on a terminal)."""
+def terminal_answerer(reader: LineReader, out: TextIO = sys.stdout,
+                      said: list[str] | None = None) -> Callable[[Question, Outcome], str | None]:
+    """Ask each question on the terminal (``solve`` with no --answers on a terminal).
+
+    In a chat (``said``, the remarks made so far) the robot's new remarks come before the question
+    they lead to ("I take that as a new instruction.", then what it asks of that one), not after
+    the whole exchange; ``solve`` prints them all in its account instead."""
     words = _chat_words()
 
-    def answer(question: Question, _outcome: Outcome) -> str | None:
+    def answer(question: Question, outcome: Outcome) -> str | None:
+        if said is not None:
+            _remark(outcome.notes, said, words, out)
         print(f"{words['robot']}{question.text}", file=out, flush=True)
         return reader.read(words["prompt"])
 
     return answer
+
+
+def _remark(notes: list[str], said: list[str], words: dict[str, str], out: TextIO) -> None:
+    """Say the notes not said yet, once each."""
+    for note in notes:
+        if note not in said:
+            said.append(note)
+            print(f"{words['robot']}{note}", file=out)
 
 
 # --- showing an outcome ------------------------------------------------------------------------------
@@ -137,9 +152,9 @@ def chat(conversation: Conversation, reader: LineReader, commit: bool = False, o
 
 def _one_instruction(conversation: Conversation, line: str, reader: LineReader,
                      words: dict[str, str], out: TextIO) -> Outcome:
-    outcome = conversation.run(line, terminal_answerer(reader, out))
-    for note in outcome.notes:
-        print(f"{words['robot']}{note}", file=out)
+    said: list[str] = []
+    outcome = conversation.run(line, terminal_answerer(reader, out, said))
+    _remark(outcome.notes, said, words, out)
     for text in _result(outcome):
         if not text.startswith("question:"):
             print(f"{words['robot']}{text}" if not text.startswith("  ") else text, file=out)

@@ -26,7 +26,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
-                              "region_phrase", "phrase_part", "cut"})
+                              "region_phrase", "phrase_part", "cut", "earlier"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -291,6 +291,8 @@ def hint_facts(hints: Hints) -> Iterator[Spec]:
         yield ("hint_ref", k, role, iri)
     for k, frame in sorted(hints.frames.items()):
         yield ("hint_frame", k, frame)
+    for rank, iri in enumerate(hints.earlier):
+        yield ("earlier", iri, rank)
 
 
 def option_facts(world_context: bool, coreference: bool) -> Iterator[Spec]:

@@ -391,9 +391,10 @@ def one_task_each(parsed: ParsedInstruction, hints: Hints, each: dict[int, tuple
                 copies.setdefault(j, []).append(len(tasks))
                 tasks.append(dataclasses.replace(parsed.tasks[j]))
         k = run[-1] + 1
-    out = Hints(arguments={(c, role): v for (k, role), v in hints.arguments.items() for c in copies.get(k, ())},
-                referents={(c, role): v for (k, role), v in hints.referents.items() for c in copies.get(k, ())},
-                frames={c: v for k, v in hints.frames.items() for c in copies.get(k, ())})
+    out = dataclasses.replace(
+        hints, arguments={(c, role): v for (k, role), v in hints.arguments.items() for c in copies.get(k, ())},
+        referents={(c, role): v for (k, role), v in hints.referents.items() for c in copies.get(k, ())},
+        frames={c: v for k, v in hints.frames.items() for c in copies.get(k, ())})
     for k, (role, individuals) in each.items():
         for c, individual in zip(copies[k], individuals):
             out.referents[(c, role)] = individual

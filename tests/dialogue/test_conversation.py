@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import io
+
 import pytest
 
 from tcar_asp import config
 from tcar_asp.dialogue.answers import classify
 from tcar_asp.dialogue.conversation import Conversation, understanding_for
 from tcar_asp.dialogue.taught import TaughtTasks
+from tcar_asp.dialogue.terminal import chat
 from tcar_asp.dialogue.understanding import ASK
 from tcar_asp.kb.world import load_world
 
@@ -144,3 +147,49 @@ def test_both_as_an_answer_to_which_means_each_candidate(parser, tmp_path):
     assert out.status == "planned", out.question
     assert [t.entities["Container_portal"] for t in out.tasks] == [W + "bathroom_door", W + "bedroom_door"]
     assert [s.action for s in out.plan][-1] == "close" and out.plan[-1].args == [W + "bedroom_door"]
+
+
+def _house(tmp_path):
+    house = tmp_path / "house.ttl"
+    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
+    return load_world(house)
+
+
+def test_a_pronoun_with_no_antecedent_takes_up_the_instruction_before(parser, tmp_path):
+    """"bring me a mug", then "put it on the coffee table": the mug brought, taken back from the person;
+    alone, "it" is asked about, and the person and the robot are never what "it" takes up."""
+    conv = Conversation(_house(tmp_path), parser)
+    mug = conv.start("bring me a mug").tasks[0].entities["Theme"]
+    out = conv.start("put it on the coffee table")
+    assert out.status == "planned", out.question
+    assert out.tasks[0].entities["Theme"] == mug
+    assert [(s.action, s.args) for s in out.plan][0] == ("pick", [mug, W + "user"])
+    out = Conversation(_house(tmp_path), parser).start("put it on the coffee table")
+    assert out.status == "needs_input" and out.question.kind == "missing"
+
+
+def test_starting_over_twice_is_said_once_and_drops_the_first_instructions_remarks(parser, tmp_path):
+    conv = Conversation(_house(tmp_path), parser)
+    assert conv.start("put the mug on the table").question.kind == "which"
+    assert conv.reply("put the book on the table").question.kind == "which"
+    out = conv.reply("bring me the book")
+    assert out.status == "planned" and out.instruction == "bring me the book"
+    assert out.notes.count("I take that as a new instruction.") == 1, out.notes
+    assert [t["human"] for t in out.dialogue] == ["put the book on the table", "bring me the book"]
+
+
+class _Lines:
+    def __init__(self, *lines: str):
+        self.lines = list(lines)
+
+    def read(self, _prompt: str):
+        return self.lines.pop(0) if self.lines else None
+
+
+def test_in_a_chat_the_robot_says_it_starts_over_before_it_asks_again(parser, tmp_path):
+    out = io.StringIO()
+    chat(Conversation(_house(tmp_path), parser), _Lines("put the mug on the table", "put the book on the table"),
+         out=out)
+    lines = [line for line in out.getvalue().splitlines() if line.strip()]
+    restart = next(i for i, line in enumerate(lines) if "I take that as a new instruction." in line)
+    assert "Which table" in lines[restart + 1], lines
