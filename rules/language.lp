@@ -36,8 +36,8 @@ count_word("six", 6).  count_word("seven", 7). count_word("eight", 8). count_wor
 count_word("ten", 10).
 number_word(W, N) :- count_word(W, N).
 number_word("both", 2).
-number_word("2", 2). number_word("3", 3). number_word("4", 4). number_word("5", 5). number_word("6", 6).
-number_word("7", 7). number_word("8", 8). number_word("9", 9). number_word("10", 10).
+% ... and any numeral said above one ("bring me 12 cups": numeral/2 from the driver)
+number_word(W, N) :- numeral(W, N), N > 1.
 % "both of them", like "all of them", refers as "them" does (world.lp pron_head/4).
 pair_word("both").
 % A head said in the plural means every one the words fit too ("bring me the mugs"), unless a number or

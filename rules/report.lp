@@ -63,14 +63,21 @@ each_with(K, K2) :- chosen(K, F), every_pron(K, F, _, K2, _, _), K2 = K - 1.
 % chose, or that there are fewer. Said by the pass that counted: the copies' pass has each slot settled and
 % counts nothing (solver.py keeps these notes)
 n_fit(K, F, S, M) :- chosen(K, F), counted(K, F, S, _), n_every(K, F, S, M), M > 0.
+count_case(K, F, S, chose)    :- n_fit(K, F, S, M), counted(K, F, S, N), M > N.
+count_case(K, F, S, fewer)    :- n_fit(K, F, S, M), counted(K, F, S, N), 1 < M, M < N.
+count_case(K, F, S, only_one) :- n_fit(K, F, S, 1), counted(K, F, S, _).
+count_meant(K, F, S, E) :- count_case(K, F, S, Key), Key != only_one, meant(K, F, S, E).
+count_meant(K, F, S, E) :- count_case(K, F, S, only_one), every_cand(K, F, S, E).
 count_said(M, W) :- n_fit(_, _, _, M), count_word(W, M).
 count_said(M, M) :- n_fit(_, _, _, M), not count_word(_, M).
-count_note(K, chose, (e(E), w(C), w(H))) :- n_fit(K, F, S, M), counted(K, F, S, N), M > N, meant(K, F, S, E),
-                                            count_said(M, C), told_head(K, F, S, H).
-count_note(K, fewer, (e(E), w(C), w(H))) :- n_fit(K, F, S, M), counted(K, F, S, N), 1 < M, M < N,
-                                            meant(K, F, S, E), count_said(M, C), told_head(K, F, S, H).
-count_note(K, only_one, (e(E), w(H))) :- n_fit(K, F, S, 1), counted(K, F, S, _), every_cand(K, F, S, E),
-                                         main_head(K, F, S, H).
+% the word for them as said ("There are three mugs"), of one its lemma ("There is only one book"); none when
+% the count is the head ("two of the mugs": "There are three; ...")
+count_noun(K, F, S, Key, H) :- count_case(K, F, S, Key), Key != only_one, plural_head(K, F, S), told_head(K, F, S, H).
+count_noun(K, F, S, only_one, H) :- count_case(K, F, S, only_one), plural_head(K, F, S), main_head(K, F, S, H).
+count_note(K, Key, (e(E), w(C), w(H))) :- count_case(K, F, S, Key), count_meant(K, F, S, E), n_fit(K, F, S, M),
+                                          count_said(M, C), count_noun(K, F, S, Key, H).
+count_note(K, Key, (e(E), w(C))) :- count_case(K, F, S, Key), count_meant(K, F, S, E), n_fit(K, F, S, M),
+                                    count_said(M, C), not count_noun(K, F, S, Key, _).
 
 % ---- the status: not understood > infeasible > a question > answered/planned ----
 no_task :- not task(_).

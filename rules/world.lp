@@ -13,6 +13,7 @@
 %   arg_at(K, Role, P)           the token position where an argument said in the instruction starts
 %   lu_at(K, P, Q)               the lexical unit's tokens P..Q-1
 %   said(P, N, "w..")            the instruction's N-word n-grams (words and lemmas) from token P
+%   numeral("12", 12)            a word of digits said, and its value
 %   cut(K, Role, X, Next, B)     Role's words might end at token X, not B (Next: the role said right after, or "");
 %                                the words before X are Role's from source cut(Role, X), those after role after's
 %   region_phrase(K, Role, S, "marker", "head")   a phrase from token S after Role's head
@@ -392,6 +393,8 @@ universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_
 % ... or as many of them as a number says ("bring me two mugs", "close both doors": language.lp number_word/2)
 % (of a head said in the plural, as a count says it: "both the red mug and the blue mug" counts nothing)
 counted(K, F, S, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), number_word(W, N), plural_head(K, F, S).
+% ... or as its head, of those the words after it name ("close both of the doors", "two of the mugs")
+counted(K, F, S, N) :- lexical(K, F, S), main_head(K, F, S, W), number_word(W, N).
 universal(K, F, S) :- counted(K, F, S, _).
 % ... and a head said in the plural ("bring me the mugs": its lemma a head too, not said), unless a number or
 % "some" says how many, or the words as said name an individual ("the glasses" are the glasses)

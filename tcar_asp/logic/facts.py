@@ -26,7 +26,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
-                              "region_phrase", "phrase_part", "cut", "earlier"})
+                              "region_phrase", "phrase_part", "cut", "earlier", "numeral"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -284,6 +284,17 @@ def said_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
         yield ("said", i, n, gram)
 
 
+#: The largest numeral given its value (clingo's integers are 32-bit).
+NUMERAL_MAX = 10 ** 6
+
+
+def numeral_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
+    """numeral("12", 12) for each word of digits: what a count says, which no word list can hold."""
+    for word in sorted({t for t in parsed.tokens if t.isascii() and t.isdigit()}):
+        if int(word) <= NUMERAL_MAX:
+            yield ("numeral", word, int(word))
+
+
 def hint_facts(hints: Hints) -> Iterator[Spec]:
     for (k, role), text in sorted(hints.arguments.items()):
         yield from argument_facts(k, role, DIALOGUE, text, words_of(text), [], "", 1.0)
@@ -348,6 +359,7 @@ def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_cont
             out.extend(cut_facts(k, task, parsed))
     if coreference:  # only pronoun resolution reads them
         out.extend(said_facts(parsed))
+    out.extend(numeral_facts(parsed))
     if hints:
         out.extend(hint_facts(hints))
     out.extend(option_facts(world_context, coreference))

@@ -300,6 +300,13 @@ def test_a_number_says_how_many_of_those_the_words_fit(parser, house, tmp_path):
     out = solve(parser.parse("bring me two books"), house)
     assert [t.entities["Theme"] for t in out.tasks] == [W + "book"]
     assert out.notes[0] == "There is only one book: the book."
+    # a numeral is a count whatever its size; so is a number as the head, of the words after it
+    out = solve(parser.parse("bring me 12 mugs"), house)
+    assert len(out.tasks) == 3 and out.notes[0].startswith("There are only three mugs: ")
+    out = solve(parser.parse("take two of the mugs"), house)
+    assert len(out.tasks) == 2 and out.notes[0].startswith("There are three; I chose the ")
+    out = solve(parser.parse("close both of the doors"), house)
+    assert sorted(t.entities["Container_portal"] for t in out.tasks) == [W + "bathroom_door", W + "bedroom_door"]
     # "both" of a list is no count
     out = solve(parser.parse("bring me both the red mug and the blue mug"), house)
     assert [t.entities["Theme"] for t in out.tasks] == [W + "red_mug", W + "blue_mug"]
