@@ -42,18 +42,21 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     outside every argument and is not followed by another task's verb (a list the argument
     extractor cut short), since the predictor costs as much again as the rest of the parse.
     A list after one of ``exclusions`` in an argument ("all the devices except the tv and the
-    radio") says what is not meant: it stays in the argument, which the rules read.
+    radio") says what is not meant: it stays in the argument, which the rules read; so does an
+    argument the extractor started at such a word, right after another (:func:`_exclusion_joined`).
     """
-    if not any(w.lower() in conjunctions for w in parsed.tokens):  # no list can be here: the common case
+    if not any(w.lower() in conjunctions | exclusions for w in parsed.tokens):  # the common case
         return parsed
     joins = _joiner(doc, conjunctions)
     taken = [(a.start, a.end) for t in parsed.tasks for a in t.arguments if a.start >= 0]
     lus = {t.lu_start for t in parsed.tasks if t.lu_start >= 0}
     taken += [(t.lu_start, t.lu_end) for t in parsed.tasks if t.lu_start >= 0]
     led = any(_led_by_conjunction(a, doc, joins) for t in parsed.tasks for a in t.arguments)
+    cut = any(_led_by_exclusion(a, parsed.tokens, exclusions) for t in parsed.tasks for a in t.arguments)
     spans = types() if led or _loose_conjunction(doc, conjunctions, taken, lus) else ()
     tasks: list[Task] = []
     for task in parsed.tasks:
+        task = _exclusion_joined(task, doc, parsed.tokens, exclusions) if cut else task
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
@@ -90,6 +93,30 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
         member = _member(prev, doc, words, (a.start + 1, end))
         rest = [_member(dataclasses.replace(a, role=role), doc, words, (end, a.end))] if end < a.end else []
         args = [p for p in args if p is not a] + [member] + rest
+    return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+
+
+def _led_by_exclusion(arg: Argument, words: Sequence[str], exclusions: frozenset[str]) -> bool:
+    """An argument that starts with an exclusion word: the extractor cut what it excludes from before it."""
+    return 0 <= arg.start < arg.end - 1 and words[arg.start].lower() in exclusions
+
+
+def _exclusion_joined(task: Task, doc, words: Sequence[str], exclusions: frozenset[str]) -> Task:
+    """The task with an argument the extractor started at an exclusion word, right after another argument,
+    joined to that one ("put [all the mugs] [except the red mug in the sink]": the red mug is no Goal but
+    a mug not meant); a prepositional phrase ending it, hung inside it ("in the sink"), stays an argument
+    of the role the extractor gave, which it must have seen there (the argument-type predictor, asked,
+    gives the whole span that role too)."""
+    args = list(task.arguments)
+    for a in sorted((a for a in task.arguments if _led_by_exclusion(a, words, exclusions)), key=lambda a: a.start):
+        prev = next((p for p in args if p.start >= 0 and p.end == a.start), None)
+        if prev is None:
+            continue
+        end = next((t.i for t in doc[a.start + 2:a.end]
+                    if t.dep_ == "prep" and t.right_edge.i == a.end - 1 and a.start <= t.head.i < t.i), a.end)
+        joined = dataclasses.replace(_member(prev, doc, words, (prev.start, end)), head=prev.head)
+        rest = [_member(a, doc, words, (end, a.end))] if end < a.end else []
+        args = [p for p in args if p is not a and p is not prev] + [joined] + rest
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 

@@ -358,6 +358,14 @@ def test_a_state_asked_as_a_category_needs_no_category(parser, house):
     assert out.status == "needs_input" and out.question.text.startswith("Which door")
 
 
+def test_what_an_exclusion_the_parser_cut_off_excludes_is_not_done(parser, house):
+    """"put all the mugs except the red mug in the sink", the exclusion read by the extractor as the Goal: the
+    two other mugs go in the sink, nothing is put on the red mug."""
+    out = solve(parser.parse("put all the mugs except the red mug in the sink"), house)
+    assert out.status == "planned", out.question
+    assert sorted(a for a in acts(out) if a[0] == "put") == [("put", "blue_mug", "sink"), ("put", "mug", "sink")]
+
+
 def test_a_task_said_not_to_be_done_is_not_done(parser, house):
     """"do not open the fridge" must not open it: the task has no goal and no plan, and the robot says it
     will not; with another task, only that one is planned; nor is a thing not to be brought looked for."""

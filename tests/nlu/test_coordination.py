@@ -72,6 +72,20 @@ def test_a_list_after_an_exclusion_word_stays_in_its_argument(parser):
     assert len(parser.parse("switch on the tv and the radio").tasks) == 2
 
 
+def test_an_argument_the_extractor_starts_at_an_exclusion_word_joins_the_one_before(parser):
+    """"put [all the mugs] [except the red mug and the blue mug in the sink]", as the extractor cuts it: the
+    mugs not meant join the Theme, "in the sink" stays the Goal; with no phrase after them, all of it joins
+    ("bring me all the mugs [except the red mug]", a Source to the extractor)."""
+    for text, goal in (("put all the mugs except the red mug and the blue mug in the sink", "in the sink"),
+                       ("put all the mugs except the red mug in the sink", "in the sink")):
+        tasks = parser.parse(text).tasks
+        assert len(tasks) == 1, text
+        assert tasks[0].argument("Theme").text == text[4:text.index(" in the sink")], text
+        assert tasks[0].argument("Goal").text == goal, text
+    (task,) = parser.parse("bring me all the mugs except the red mug").tasks
+    assert task.argument("Theme").text == "all the mugs except the red mug" and task.argument("Source") is None
+
+
 def test_an_argument_the_extractor_starts_at_the_conjunction_is_the_next_member(parser):
     """"put [the mug] [and the book on the table]", as the extractor cuts it: the book is the list's second
     member and "on the table" where both go (the argument-type predictor's role for those words)."""
