@@ -90,6 +90,11 @@ speaker_word("us").  speaker_word("my").  speaker_word("here").
 % in a slot that can hold it (templates.lp slot_ok/3 with class robot; world.lp robot_slot/3): "can you
 % bring it" leaves "you" to the parser's Agent, which fills no slot.
 addressee_word("you").  addressee_word("yourself").
+% ... and a part of it said with the addressee's possessive ("what is in your hand?", "is the book in your
+% gripper?"): the robot, as what holds a thing (world.lp robot_slot/3, report.lp content/2).
+robot_part_word("hand").    robot_part_word("hands").    robot_part_word("gripper").
+robot_part_word("grippers"). robot_part_word("arm").     robot_part_word("arms").
+addressee_possessive("your").
 % Adverbs that, said alone where someone or something goes, mean to the speaker, as "here" does ("bring
 % over the gray folder", "come over": HuRIC's Area), though they name no person (world.lp speaker_slot/3).
 hither_word("over").

@@ -203,8 +203,13 @@ expand(C) :- class_said(_, _, _, C).
 people_asked(K) :- contents_asked(K, _), main_head(K, "Being_located", theme, W), query_kind(W, person).
 things_asked(K, H) :- contents_asked(K, H), not people_asked(K).
 content(H, O) :- things_asked(_, H), init(hasobject(H, O)).
+% ... and what the robot holds ("what is in your hand?": world.lp robot_slot/3)
+content(H, O) :- things_asked(_, H), isa(H, robot), init(holds(O)).
+answer(K, with_robot, (e(O),)) :- things_asked(K, H), isa(H, robot), content(H, O).
+answer(K, holding_nothing, ()) :- things_asked(K, H), isa(H, robot), not content(H, _).
 content(H, E) :- things_asked(_, H), isa(H, room), in_room(E, H), not init(hasobject(_, E)), not isa(E, person).
-answer(K, located_at, (e(O), w(Q), e(H))) :- things_asked(K, H), content(H, O), prep(H, Q), not isa(H, room).
+answer(K, located_at, (e(O), w(Q), e(H))) :- things_asked(K, H), content(H, O), prep(H, Q), not isa(H, room),
+                                              not isa(H, robot).
 answer(K, in_room, (e(E), e(H))) :- things_asked(K, H), content(H, E), isa(H, room).
 answer(K, nothing_at, (w(Q), e(H))) :- things_asked(K, H), not content(H, _), prep(H, Q).
 present(K, H, P) :- people_asked(K), contents_asked(K, H), isa(P, person), not isa(P, speaker), located(P, H).

@@ -239,6 +239,9 @@ speaker_slot(K, F, S) :- slot_words(K, F, S, W), hither_word(W), slot_kind(F, S,
                          not fixed_slot(K, F, S).
 robot_slot(K, F, S) :- slot_head(K, F, S, W), addressee_word(W), slot_ok(F, S, robot), not literal(F, S, _),
                        not fixed_slot(K, F, S), not pron(K, F, S, _).
+robot_slot(K, F, S) :- slot_head(K, F, S, W), robot_part_word(W), slot_ngram(K, F, S, Y, 1, 0),
+                       addressee_possessive(Y), slot_ok(F, S, robot), not literal(F, S, _), not fixed_slot(K, F, S),
+                       not pron(K, F, S, _).
 % "something", "a little bit": said, but naming nothing, so the slot is asked about (or inferred) as an
 % unsaid one
 names_nothing(W) :- indefinite_word(W).
@@ -354,6 +357,7 @@ type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S).
 located(O, H) :- init(hasobject(H, O)).
 located(O, R) :- init(hasobject(H, O)), room_of(H, R).
 located(O, R) :- init(holds(O)), init(at_robot(P)), room_of(P, R).
+located(O, R) :- init(holds(O)), isa(R, robot).
 located(H, P) :- person_at(H, P).
 located(E, R) :- in_room(E, R).
 

@@ -193,3 +193,12 @@ def test_in_a_chat_the_robot_says_it_starts_over_before_it_asks_again(parser, tm
     lines = [line for line in out.getvalue().splitlines() if line.strip()]
     restart = next(i for i, line in enumerate(lines) if "I take that as a new instruction." in line)
     assert "Which table" in lines[restart + 1], lines
+
+
+def test_what_is_in_the_robots_hand_is_what_it_holds(parser, tmp_path):
+    """"your hand" is the robot holding things, not a hand the world lacks ("There is no hand in this world")."""
+    conv = Conversation(_house(tmp_path), parser)
+    assert conv.start("what is in your hand").answer == "I am not holding anything."
+    conv.start("take the book")
+    assert conv.start("what is in your hand").answer == "I have the book."
+    assert conv.start("is the book in your gripper").answer == "Yes, I have the book."
