@@ -356,7 +356,8 @@ type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S).
 
 located(O, H) :- init(hasobject(H, O)).
 located(O, R) :- init(hasobject(H, O)), room_of(H, R).
-located(O, R) :- init(holds(O)), init(at_robot(P)), room_of(P, R).
+located(O, R) :- init(holds(O)), robot_room(R).
+robot_room(R) :- init(at_robot(P)), room_of(P, R).
 located(O, R) :- init(holds(O)), isa(R, robot).
 located(H, P) :- person_at(H, P).
 located(E, R) :- in_room(E, R).
@@ -441,7 +442,6 @@ every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one lef
 % first, then in the order of their names (report.lp count_note/3 says which)
 meant(K, F, S, E) :- every(K, F, S), every_cand(K, F, S, E), not counted(K, F, S, _).
 meant(K, F, S, E) :- every(K, F, S), counted(K, F, S, N), every_cand(K, F, S, E), meant_rank(K, F, S, E, R), R < N.
-robot_room(R) :- init(at_robot(P)), room_of(P, R).
 meant_key(K, F, S, E, 0) :- counted(K, F, S, _), every_cand(K, F, S, E), located(E, R), robot_room(R).
 meant_key(K, F, S, E, 1) :- counted(K, F, S, _), every_cand(K, F, S, E), not meant_key(K, F, S, E, 0).
 meant_rank(K, F, S, E, R) :- meant_key(K, F, S, E, A),

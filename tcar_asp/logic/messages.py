@@ -57,12 +57,11 @@ class _Agreeing(string.Formatter):
     Any other spec is str.format's."""
 
     def format_field(self, value: Any, format_spec: str) -> str:
-        many = isinstance(value, Several) or plural(str(value))
         if "|" in format_spec:
-            one, more = format_spec.split("|", 1)
-            return more if many else one
+            one, many = format_spec.split("|", 1)
+            return many if _many(value) else one
         if format_spec == "a":
-            return str(value) if many else f"{_article(str(value))} {value}"
+            return str(value) if _many(value) else f"{_article(str(value))} {value}"
         try:
             return super().format_field(value, format_spec)
         except ValueError:
@@ -70,7 +69,12 @@ class _Agreeing(string.Formatter):
                               "(singular|plural), nor a (an article), nor a format of its value") from None
 
 
+def _many(value: Any) -> bool:
+    return isinstance(value, Several) or plural(str(value))
+
+
 def _article(word: str) -> str:
+    """The indefinite article of a word, by its first letter ([articles] of frames/questions.toml)."""
     table = catalogue.questions().get("articles", {})
     vowel = word[:1].lower() in table.get("before_letters", "")
     return table.get("before" if vowel else "default", "a")

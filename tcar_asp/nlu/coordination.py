@@ -45,7 +45,8 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     radio") says what is not meant: it stays in the argument, which the rules read; so does an
     argument the extractor started at such a word, right after another (:func:`_exclusion_joined`).
     """
-    if not any(w.lower() in conjunctions | exclusions for w in parsed.tokens):  # the common case
+    joining = conjunctions | exclusions
+    if not any(w.lower() in joining for w in parsed.tokens):  # no list can be here: the common case
         return parsed
     joins = _joiner(doc, conjunctions)
     taken = [(a.start, a.end) for t in parsed.tasks for a in t.arguments if a.start >= 0]
