@@ -4,7 +4,8 @@
 % word n-grams and head (see world.lp), never program text.
 % =============================================================================
 
-% Pronouns and elliptic references, with the kind of antecedent they take.
+% Pronouns and elliptic references, with the kind of antecedent they take. ("one", "ones" after a noun of
+% the same role are read as that noun by the driver: [anaphora] of frames/catalogue.toml.)
 pronoun("it", thing).    pronoun("them", thing).   pronoun("one", thing).
 pronoun("this", thing).  pronoun("that", thing).   pronoun("these", thing).
 pronoun("those", thing). pronoun("its", thing).    pronoun("ones", thing).

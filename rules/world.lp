@@ -13,6 +13,8 @@
 %   arg_at(K, Role, P)           the token position where an argument said in the instruction starts
 %   lu_at(K, P, Q)               the lexical unit's tokens P..Q-1
 %   said(P, N, "w..")            the instruction's N-word n-grams (words and lemmas) from token P
+%   one_gram(K, Role, Src, "w..", N)  an argument's n-grams over a one-word read as the noun it stands for
+%                                ("the blue one" after "the red mug": "blue mug"; said/3 has them too)
 %   numeral("12", 12)            a word of digits said, and its value
 %   cut(K, Role, X, Next, B)     Role's words might end at token X, not B (Next: the role said right after, or "");
 %                                the words before X are Role's from source cut(Role, X), those after role after's
@@ -233,6 +235,13 @@ pron_head(K, F, S, W) :- slot_head(K, F, S, U), pair_word(U), slot_ngram(K, F, S
 % "in one of the drawers": the pronoun's own words name what it refers to, an individual suiting the slot
 self_named(K, F, S) :- slot_head(K, F, S, W), pronoun(W, _), slot_ngram(K, F, S, W2, _, 0), label(E, W2),
                        slot_ok(F, S, C), isa(E, C), not literal(F, S, _).
+% "the blue one" after "the red mug": its words read with the noun "one" stands for (the driver's one_gram/5)
+% name an individual by more than that noun ("blue mug", not "mug"): that one, not the antecedent
+one_named(K, F, S, E, N) :- slot_head(K, F, S, W), pronoun(W, _), fills(K, F, S, Role), use(K, Role, Src, A),
+                            one_gram(K, A, Src, G, N), N > 1, label(E, G), slot_ok(F, S, C), isa(E, C),
+                            not literal(F, S, _), not fixed_slot(K, F, S).
+self_named(K, F, S) :- one_named(K, F, S, _, _).
+cand0(K, F, S, E) :- one_named(K, F, S, E, N), N = #max { N2 : one_named(K, F, S, _, N2) }.
 speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, S, _),
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
 speaker_slot(K, F, S) :- slot_words(K, F, S, W), hither_word(W), slot_kind(F, S, person), not literal(F, S, _),

@@ -60,6 +60,12 @@ def exclusions(path: Path | None = None) -> frozenset[str]:
 
 
 @lru_cache(maxsize=4)
+def one_words(path: Path | None = None) -> frozenset[str]:
+    """The words that stand for the noun of a thing said before them (the catalogue's ``[anaphora]``)."""
+    return _words(path, "anaphora", "one_words")
+
+
+@lru_cache(maxsize=4)
 def speaker_subjects(path: Path | None = None) -> frozenset[str]:
     """The words the speaker is the subject by (the catalogue's ``[speaker]``)."""
     return _words(path, "speaker", "subjects")

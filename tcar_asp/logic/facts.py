@@ -15,6 +15,7 @@ from typing import Iterable, Iterator
 
 import clingo
 
+from .. import catalogue
 from ..kb.fluents import symbol_builder
 from ..outcome import Hints
 from ..tasks import Argument, ParsedInstruction, Task
@@ -26,7 +27,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
-                              "region_phrase", "phrase_part", "cut", "earlier", "numeral"})
+                              "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -349,6 +350,47 @@ class FactSet:
         return iter(self.symbols)
 
 
+def standing_for(parsed: ParsedInstruction, one_words: frozenset[str]) -> dict[int, str]:
+    """Token position -> the noun (a lemma) a word of ``one_words`` there stands for: the head of the
+    nearest argument before it of the same role or holding it ("the red mug and the blue one": mug)."""
+    if not one_words or not any(t.lower() in one_words for t in parsed.tokens):
+        return {}
+    args = [a for t in parsed.tasks for a in t.arguments if a.source == "instruction" and 0 <= a.start < a.end]
+    heads = [(j, a) for a in args if (j := _head_at(a, parsed)) < len(parsed.lemmas)
+             and parsed.tokens[j].lower() not in one_words]
+    out = {}
+    for i, token in enumerate(parsed.tokens):
+        if token.lower() not in one_words:
+            continue
+        roles = {a.role for a in args if a.start <= i < a.end}
+        before = [(j, a) for j, a in heads if j < i and (a.role in roles or a.start <= i < a.end)]
+        if before:
+            out[i] = parsed.lemmas[max(before, key=lambda h: h[0])[0]].lower()
+    return out
+
+
+def one_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
+    """one_gram(K, Role, instruction, "w..", N) and said(P, N, "w..") for the n-grams over a one-word read as the
+    noun it stands for (:func:`standing_for`): the rules take "the blue one" for the blue mug where those words
+    name it, and "except the red one" as excluding the red mug; where they name nothing, "one" stays a pronoun."""
+    standing = standing_for(parsed, catalogue.one_words())
+    if not standing:
+        return
+    rows = [[standing.get(i, t.lower()) for i, t in enumerate(parsed.tokens)]]
+    if len(parsed.lemmas) == len(parsed.tokens):
+        rows.append([standing.get(i, l.lower()) for i, l in enumerate(parsed.lemmas)])
+    grams = {(p, n, g) for row in rows for p in range(len(row)) for n in range(1, min(SAID_MAX, len(row) - p) + 1)
+             if any(p <= i < p + n for i in standing) for g in spellings(row[p:p + n])}
+    for p, n, gram in sorted(grams):
+        yield ("said", p, n, gram)
+    for k, task in enumerate(parsed.tasks):
+        for arg in task.arguments:
+            if arg.source == "instruction" and 0 <= arg.start < arg.end:
+                for p, n, gram in sorted(grams):
+                    if arg.start <= p and p + n <= arg.end:
+                        yield ("one_gram", k, arg.role, INSTRUCTION, gram, n)
+
+
 def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_context: bool = True,
                       coreference: bool = True) -> FactSet:
     """All facts describing one instruction, its hints and the configuration."""
@@ -359,6 +401,7 @@ def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_cont
             out.extend(cut_facts(k, task, parsed))
     if coreference:  # only pronoun resolution reads them
         out.extend(said_facts(parsed))
+        out.extend(one_facts(parsed))
     out.extend(numeral_facts(parsed))
     if hints:
         out.extend(hint_facts(hints))

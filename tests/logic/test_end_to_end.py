@@ -343,6 +343,16 @@ def test_a_motion_to_where_something_is_goes_there(parser, house):
     assert acts(solve(parser.parse("go and tell me where alice is"), house)) == []
 
 
+def test_one_after_a_noun_of_the_same_role_is_that_noun(parser, house):
+    """"the blue one" after "the red mug" is the blue mug, not the red mug again; "except the red one" leaves
+    the red mug out; where the words with the noun name nothing, "one" stays a pronoun."""
+    out = solve(parser.parse("bring me the red mug and the blue one"), house)
+    assert [t.entities["Theme"] for t in out.tasks] == [W + "red_mug", W + "blue_mug"]
+    out = solve(parser.parse("bring me all the mugs except the red one"), house)
+    assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "mug"]
+    assert solve(parser.parse("take the blue one"), house).status == "needs_input"
+
+
 def test_what_cannot_take_part_is_said_in_good_english(parser, house):
     """"An oven cannot be grasped", not "A oven"; a person is no kind of thing ("Bob is a person")."""
     assert solve(parser.parse("pick up the oven"), house).explanation.startswith("An oven cannot be grasped")
