@@ -155,8 +155,7 @@ state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E),
                         literal_word(state, W, V), said(P + 1, 1, M), place_marker(M), init(current_state(E, _)).
 % "is the fridge closed?" read as whether something is in a category, the state among the words of one of its
 % slots ("the fridge closed"): the state of the device those words name
-state_asked(K, E, V) :- chosen(K, "Being_in_category"), chosen_value(K, S, E), S = (item; category),
-                        slot_ngram(K, "Being_in_category", S, W, 1, _), literal_word(state, W, V),
+state_asked(K, E, V) :- chosen(K, "Being_in_category"), category_state(K, S, V), chosen_value(K, S, E),
                         init(current_state(E, _)).
 answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)).
 answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)).

@@ -511,10 +511,12 @@ has_value(K, F, S) :- value(K, F, S, _).
 waived(K, F, S) :- rd(K, F), infer_holder(F, S, _), option(world_context).
 waived(K, F, S) :- queried(K, F, S).
 % "is the bedroom door open?" read as whether something is in a category, a state among the words of one
-% slot ("the bedroom door open"): it asks for the state (report.lp state_asked/3), not for a category
-waived(K, "Being_in_category", S2) :- rd(K, "Being_in_category"), slot_ngram(K, "Being_in_category", S, W, 1, _),
-                                      S = (item; category), literal_word(state, W, _), S2 = (item; category), S2 != S,
-                                      cand0(K, "Being_in_category", S, E), init(current_state(E, _)).
+% slot ("the bedroom door open", category_state/3, which report.lp state_asked/3 answers): it asks for the state,
+% not for a category
+category_state(K, S, V) :- rd(K, "Being_in_category"), S = (item; category),
+                           slot_ngram(K, "Being_in_category", S, W, 1, _), literal_word(state, W, V).
+waived(K, "Being_in_category", S2) :- category_state(K, S, _), cand0(K, "Being_in_category", S, E),
+                                      init(current_state(E, _)), S2 = (item; category), S2 != S.
 
 spared(K, F, S) :- rd(K, F), instead(F, S, S2), has_value(K, F, S2).
 % an unsaid lead-in slot: the next task's plan goes where that task needs to be

@@ -270,18 +270,26 @@ def _span_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, arg: Argu
     yield from argument_facts(k, role, src, arg.text, words, lemmas, arg.head, arg.confidence)
 
 
-def said_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
-    """said(P, N, "w..") for the instruction's word and lemma n-grams: the antecedents a pronoun
-    may take beyond the tasks' arguments ("i lost my ring ... can you search for it")."""
-    rows = [[t.lower() for t in parsed.tokens]]
+def _said_grams(parsed: ParsedInstruction, read_as: dict[int, str] | None = None) -> list[tuple[int, int, str]]:
+    """(P, N, "w..") for the instruction's word and lemma n-grams of at most SAID_MAX words, the words at
+    ``read_as``'s positions read as it says (then only the n-grams over one of them)."""
+    read_as = read_as or {}
+    rows = [[read_as.get(i, t.lower()) for i, t in enumerate(parsed.tokens)]]
     if len(parsed.lemmas) == len(parsed.tokens):
-        rows.append([l.lower() for l in parsed.lemmas])
+        rows.append([read_as.get(i, l.lower()) for i, l in enumerate(parsed.lemmas)])
     grams = set()
     for row in rows:
         for i in range(len(row)):
             for n in range(1, min(SAID_MAX, len(row) - i) + 1):
-                grams.update((i, n, spelling) for spelling in spellings(row[i:i + n]))
-    for i, n, gram in sorted(grams):
+                if not read_as or any(i <= j < i + n for j in read_as):
+                    grams.update((i, n, spelling) for spelling in spellings(row[i:i + n]))
+    return sorted(grams)
+
+
+def said_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
+    """said(P, N, "w..") for the instruction's word and lemma n-grams: the antecedents a pronoun
+    may take beyond the tasks' arguments ("i lost my ring ... can you search for it")."""
+    for i, n, gram in _said_grams(parsed):
         yield ("said", i, n, gram)
 
 
@@ -376,17 +384,13 @@ def one_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
     standing = standing_for(parsed, catalogue.one_words())
     if not standing:
         return
-    rows = [[standing.get(i, t.lower()) for i, t in enumerate(parsed.tokens)]]
-    if len(parsed.lemmas) == len(parsed.tokens):
-        rows.append([standing.get(i, l.lower()) for i, l in enumerate(parsed.lemmas)])
-    grams = {(p, n, g) for row in rows for p in range(len(row)) for n in range(1, min(SAID_MAX, len(row) - p) + 1)
-             if any(p <= i < p + n for i in standing) for g in spellings(row[p:p + n])}
-    for p, n, gram in sorted(grams):
+    grams = _said_grams(parsed, standing)
+    for p, n, gram in grams:
         yield ("said", p, n, gram)
     for k, task in enumerate(parsed.tasks):
         for arg in task.arguments:
             if arg.source == "instruction" and 0 <= arg.start < arg.end:
-                for p, n, gram in sorted(grams):
+                for p, n, gram in grams:
                     if arg.start <= p and p + n <= arg.end:
                         yield ("one_gram", k, arg.role, INSTRUCTION, gram, n)
 

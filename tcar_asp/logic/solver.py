@@ -319,14 +319,15 @@ def solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None = Non
 def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
                options: SolveOptions) -> tuple[Outcome, "Run"]:
     run, base = _grounded(parsed, world, hints, options)
+    report = Report(run, base)
     # what the counting said ("There are three mugs; I chose ..."): the copies' pass counts nothing
-    counted = Report(run, base).messages("count_note", "notes")
+    counted = report.messages("count_note", "notes")
     each = _each_of(base)
     if each:
         together = frozenset(s.arguments[0].number for s in base.atoms("each_with", 2))
         parsed, hints = one_task_each(parsed, hints or Hints(), each, together)
         run, base = _grounded(parsed, world, hints, options)
-    report = Report(run, base)
+        report = Report(run, base)
     tasks = report.tasks()
     notes = counted + report.messages("note", "notes", report.declined())
     out = Outcome(parsed.text, base.status(), tasks=tasks, notes=notes)

@@ -78,7 +78,7 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
     ("on the table": the Goal), else stays in the member."""
     args = list(task.arguments)
     for a in sorted((a for a in task.arguments if _led_by_conjunction(a, doc, joins)), key=lambda a: a.start):
-        prev = next((p for p in args if p.start >= 0 and p.end == a.start), None)
+        prev = _right_before(args, a)
         if prev is None:
             continue
         conj = next((t for t in doc[a.start + 1:a.end] if t.dep_ == "conj" and prev.start <= t.head.i < prev.end),
@@ -97,6 +97,11 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 
+def _right_before(args: Sequence[Argument], arg: Argument) -> Argument | None:
+    """The argument that ends where ``arg`` starts, if one does."""
+    return next((p for p in args if p.start >= 0 and p.end == arg.start), None)
+
+
 def _led_by_exclusion(arg: Argument, words: Sequence[str], exclusions: frozenset[str]) -> bool:
     """An argument that starts with an exclusion word: the extractor cut what it excludes from before it."""
     return 0 <= arg.start < arg.end - 1 and words[arg.start].lower() in exclusions
@@ -110,7 +115,7 @@ def _exclusion_joined(task: Task, doc, words: Sequence[str], exclusions: frozens
     gives the whole span that role too)."""
     args = list(task.arguments)
     for a in sorted((a for a in task.arguments if _led_by_exclusion(a, words, exclusions)), key=lambda a: a.start):
-        prev = next((p for p in args if p.start >= 0 and p.end == a.start), None)
+        prev = _right_before(args, a)
         if prev is None:
             continue
         end = next((t.i for t in doc[a.start + 2:a.end]

@@ -17,6 +17,13 @@ from tcar_asp.kb.world import load_world
 from helpers import DATA, W, solve, world_copy
 
 
+def _house(tmp_path):
+    """A copy of the bundled house the conversation may change."""
+    house = tmp_path / "house.ttl"
+    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
+    return load_world(house)
+
+
 def _replies_until(parser, text: str, frame: str) -> list[str]:
     """"no" to every task type the robot suggests before ``frame`` (which depends on the trained parser)."""
     u = understanding_for(parser, parser.parse(text))
@@ -108,9 +115,7 @@ def test_refusing_every_suggestion_ends_beyond_the_robot(parser, tmp_path, monke
 def test_one_answer_serves_every_task_made_from_the_same_words(parser, tmp_path):
     """"put all the mugs on the table" is a Placing per mug, each with the same ambiguous table: the person
     is asked which table once, and the answer is where every mug goes."""
-    house = tmp_path / "house.ttl"
-    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
-    conv = Conversation(load_world(house), parser)
+    conv = Conversation(_house(tmp_path), parser)
     out = conv.start("put all the mugs on the table")
     assert out.status == "needs_input" and out.question.kind == "which", out.question
     assert len(out.tasks) == 3
@@ -120,7 +125,7 @@ def test_one_answer_serves_every_task_made_from_the_same_words(parser, tmp_path)
     assert {t.entities["Goal"] for t in out.tasks} == {W + "dining_table"}
     assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "mug", W + "red_mug"]
     # the members of a list, made from the same words, are one question too
-    conv = Conversation(load_world(house), parser)
+    conv = Conversation(_house(tmp_path), parser)
     assert len(conv.start("bring the book and the mug to the table").tasks) == 2
     out = conv.reply("the dining table")
     assert out.status == "planned" and len(out.dialogue) == 1, out.question
@@ -130,29 +135,19 @@ def test_one_answer_serves_every_task_made_from_the_same_words(parser, tmp_path)
 def test_where_a_person_is_is_answered_without_a_verification(parser, tmp_path):
     """"where is alice" without a question mark: the parser gives its frames half the word's probability, and
     of that, telling readings nearly all: the robot answers instead of asking whether it should tell where."""
-    house = tmp_path / "house.ttl"
-    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
     for text in ("where is alice", "where is alice?"):
-        out = Conversation(load_world(house), parser).start(text)
+        out = Conversation(_house(tmp_path), parser).start(text)
         assert (out.status, out.answer) == ("answered", "Alice is in the kitchen."), (text, out.question)
 
 
 def test_both_as_an_answer_to_which_means_each_candidate(parser, tmp_path):
     """"close the door" asks which; "both" closes each of them, the one already closed needing nothing."""
-    house = tmp_path / "house.ttl"
-    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
-    conv = Conversation(load_world(house), parser)
+    conv = Conversation(_house(tmp_path), parser)
     assert conv.start("close the door").question.kind == "which"
     out = conv.reply("both")
     assert out.status == "planned", out.question
     assert [t.entities["Container_portal"] for t in out.tasks] == [W + "bathroom_door", W + "bedroom_door"]
     assert [s.action for s in out.plan][-1] == "close" and out.plan[-1].args == [W + "bedroom_door"]
-
-
-def _house(tmp_path):
-    house = tmp_path / "house.ttl"
-    house.write_bytes((config.kb_dir() / "worlds" / "house.ttl").read_bytes())
-    return load_world(house)
 
 
 def test_a_pronoun_with_no_antecedent_takes_up_the_instruction_before(parser, tmp_path):
