@@ -78,7 +78,7 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
     ("on the table": the Goal), else stays in the member."""
     args = list(task.arguments)
     for a in sorted((a for a in task.arguments if _led_by_conjunction(a, doc, joins)), key=lambda a: a.start):
-        prev = _right_before(args, a)
+        prev = right_before(args, a)
         if prev is None:
             continue
         conj = next((t for t in doc[a.start + 1:a.end] if t.dep_ == "conj" and prev.start <= t.head.i < prev.end),
@@ -91,13 +91,13 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
         role = next((r for s, e, r in types if s <= end and a.end <= e and r != prev.role), None)
         if role is None:
             end = a.end  # no other role for the phrase: it stays in the member
-        member = _member(prev, doc, words, (a.start + 1, end))
-        rest = [_member(dataclasses.replace(a, role=role), doc, words, (end, a.end))] if end < a.end else []
+        member = respan(prev, doc, words, (a.start + 1, end))
+        rest = [respan(dataclasses.replace(a, role=role), doc, words, (end, a.end))] if end < a.end else []
         args = [p for p in args if p is not a] + [member] + rest
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 
-def _right_before(args: Sequence[Argument], arg: Argument) -> Argument | None:
+def right_before(args: Sequence[Argument], arg: Argument) -> Argument | None:
     """The argument that ends where ``arg`` starts, if one does."""
     return next((p for p in args if p.start >= 0 and p.end == arg.start), None)
 
@@ -115,13 +115,13 @@ def _exclusion_joined(task: Task, doc, words: Sequence[str], exclusions: frozens
     gives the whole span that role too)."""
     args = list(task.arguments)
     for a in sorted((a for a in task.arguments if _led_by_exclusion(a, words, exclusions)), key=lambda a: a.start):
-        prev = _right_before(args, a)
+        prev = right_before(args, a)
         if prev is None:
             continue
         end = next((t.i for t in doc[a.start + 2:a.end]
                     if t.dep_ == "prep" and t.right_edge.i == a.end - 1 and a.start <= t.head.i < t.i), a.end)
-        joined = dataclasses.replace(_member(prev, doc, words, (prev.start, end)), head=prev.head)
-        rest = [_member(a, doc, words, (end, a.end))] if end < a.end else []
+        joined = dataclasses.replace(respan(prev, doc, words, (prev.start, end)), head=prev.head)
+        rest = [respan(a, doc, words, (end, a.end))] if end < a.end else []
         args = [p for p in args if p is not a and p is not prev] + [joined] + rest
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
@@ -140,7 +140,7 @@ def _with_exclusions(task: Task, doc, words: Sequence[str], joins, exclusions: f
         if len(same) < 2 or _excluding(same[0], words, exclusions) is None:
             continue
         if _adjacent_members(same, joins, doc):
-            whole = dataclasses.replace(_member(same[0], doc, words, (same[0].start, same[-1].end)),
+            whole = dataclasses.replace(respan(same[0], doc, words, (same[0].start, same[-1].end)),
                                         head=same[0].head)
             args = [a for a in args if a not in same] + [whole]
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
@@ -157,10 +157,10 @@ def _with_type_spans(task: Task, doc, words: Sequence[str], types: Sequence[Type
             if role != a.role:
                 continue
             if start <= a.start and end > a.end and any(joins(j) for j in range(a.end, end)):
-                args[i] = _member(a, doc, words, (a.start, end))  # the list the extractor cut short
+                args[i] = respan(a, doc, words, (a.start, end))  # the list the extractor cut short
             elif (start >= a.end and _only_joining(doc, a.end, start, joins)
                   and not any(s < end and start < e for s, e in taken)):
-                args.append(_member(a, doc, words, (start, end)))  # one more member, with no verb of its own
+                args.append(respan(a, doc, words, (start, end)))  # one more member, with no verb of its own
     # an argument the widened one now holds ("switch on [the tv] and [the lamp]") is one of its members
     args = [a for a in args if not any(b is not a and b.role == a.role and b.start <= a.start and a.end <= b.end
                                        and (b.start, b.end) != (a.start, a.end) for b in args)]
@@ -241,7 +241,7 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
         start = i + 1
     if len(spans) < 2 or not all(F.names_something(doc, *s) for s in spans):
         return []
-    return [_member(arg, doc, words, s) for s in spans]
+    return [respan(arg, doc, words, s) for s in spans]
 
 
 def _conjuncts(head, within: range) -> set[int]:
@@ -255,7 +255,8 @@ def _conjuncts(head, within: range) -> set[int]:
     return found
 
 
-def _member(arg: Argument, doc, words: Sequence[str], span: Span) -> Argument:
+def respan(arg: Argument, doc, words: Sequence[str], span: Span) -> Argument:
+    """The argument over other words, with their semantic head: a list's member, or a span put back together."""
     start, end = span
     head = F.semantic_head(doc, start, end)
     return dataclasses.replace(arg, text=" ".join(words[start:end]), start=start, end=end,

@@ -198,7 +198,7 @@ def semantic_head(doc, start: int, end: int) -> int:
     HuRIC corpus this agrees with the annotated head 6 times more, and never less).
     """
     within = range(start, end)
-    for root in _roots(doc, start, end):
+    for root in roots(doc, start, end):
         head = _down_to_content(root, within)
         if head.pos_ in NOMINAL:
             return head.i
@@ -237,7 +237,7 @@ def _lone_infinitive(t) -> bool:
             and all(c.i == t.i for c in head.children))
 
 
-def _roots(doc, start: int, end: int) -> list:
+def roots(doc, start: int, end: int) -> list:
     """The tokens of doc[start:end] whose head lies outside it, in word order."""
     return [t for t in doc[start:end] if t.head.i == t.i or not start <= t.head.i < end]
 

@@ -35,6 +35,7 @@ from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
+from .partitives import join_partitives
 from .pipeline import doc_from_text, docs_from_words
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
                       tune_crf_folds, untuned_folds)
@@ -309,6 +310,7 @@ class Parser:
         spans = [sp for sp in _trimmed(doc, from_iob(tags)) if sp[1] <= frame[0] or sp[0] >= frame[1]]
         if not spans:
             return []
+        spans = [part for sp in spans for part in _verb_phrases(doc, sp, F.span_root(doc, *frame))]
         dists = [self.role_classifier.distribution(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
                  for s, e, _ in spans]
         roles = _distinct_roles(doc, [(s, e) for s, e, _ in spans], dists, catalogue.conjunctions())
@@ -394,6 +396,7 @@ class Parser:
         types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
         parsed = claim_unclaimed(parsed, doc, self.roles, types,
                                  lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
+        parsed = join_partitives(parsed, doc)
         return split_lists(parsed, doc, catalogue.conjunctions(),
                            lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
 
@@ -563,6 +566,23 @@ def _recut(doc, base, run, probs, marginals, classifier, anchor, name):
         return [(s, e, probs[(s, e)]) for s, e in run]
     edges = [start, *sorted(keep), end]
     return [(s, e, _detected(marginals, s, e)) for s, e in zip(edges, edges[1:])]
+
+
+def _verb_phrases(doc, span: tuple[int, int, str], target) -> list[tuple[int, int, str]]:
+    """A span the extractor ran over two noun phrases of the task's verb, cut into them ("is [the mug a cup]").
+
+    spaCy reads "is the mug a cup" as the copula with a subject and an attribute; the extractor,
+    which rarely saw a question of category, tags the two as one argument.  No argument in HuRIC
+    is made of several nominal phrases each hung on the task's verb (0 of its 1,330 frame elements), so
+    such a span is two arguments, each then given its own role.  "the tv in the living room", with
+    the "in" phrase hung on the verb, is not cut: its second part is a preposition's.
+    """
+    s, e, label = span
+    roots = F.roots(doc, s, e)
+    if len(roots) < 2 or not all(r.pos_ in F.NOMINAL and r.head.i == target.i for r in roots):
+        return [span]
+    starts = [s] + [max(r.left_edge.i, s) for r in roots[1:]]
+    return [(a, b, label) for a, b in zip(starts, starts[1:] + [e])]
 
 
 def _trimmed(doc, spans):

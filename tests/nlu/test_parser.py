@@ -216,3 +216,10 @@ def test_a_learned_catalogue_verb_conjoined_to_a_task_verb_is_a_task_span():
     assert _conjoined_units(doc, lemmas, [(0, 1), (8, 9)], frozenset({("open",)})) == []  # already a task
     assert _conjoined_units(doc, lemmas, [(0, 1)], frozenset({("go",)})) == []  # never learned as a unit
     assert _conjoined_units(doc, lemmas, [], frozenset({("open",)})) == []  # conjoined to no task
+
+
+def test_two_noun_phrases_of_the_verb_are_two_arguments(parser):
+    """"is the kitchen a room": spaCy's subject and attribute of the copula, which the extractor runs together."""
+    task, = parser.parse("is the kitchen a room").tasks
+    assert sorted(a.text for a in task.arguments) == ["a room", "the kitchen"]
+    assert len({a.role for a in task.arguments}) == 2
