@@ -16,6 +16,9 @@ pronoun("him", person).  pronoun("her", person).
 % dialogue's person evidence (tcar_asp/dialogue/evidence.py Persons), an antecedent kind for coreference
 pronoun("he", person).   pronoun("she", person).
 
+% The indefinite articles: a category said with one is a kind ("is the mug a cup?", world.lp kind_said/3).
+indefinite_article("a"). indefinite_article("an").
+
 % Words that name no particular thing and refer to none said before ("bring me something"): the slot is
 % asked about as if unsaid (world.lp vague/3).
 indefinite_word("something"). indefinite_word("anything"). indefinite_word("somebody").
@@ -39,6 +42,9 @@ number_word(W, N) :- count_word(W, N).
 number_word("both", 2).
 % ... and any numeral said above one ("bring me 12 cups": numeral/2 from the driver)
 number_word(W, N) :- numeral(W, N), N > 1.
+% "one" counts only as the head of the words it is one of ("put one of the mugs in the sink": any one of them,
+% world.lp counted/4), not as a noun's stand-in ("the red one")
+partitive_count("one", "one of", 1).
 % "both of them", like "all of them", refers as "them" does (world.lp pron_head/4).
 pair_word("both").
 % A head said in the plural means every one the words fit too ("bring me the mugs"), unless a number or

@@ -10,6 +10,8 @@
 %   slot_kind(Frame, Slot, thing|place|person)  what a pronoun in Slot may refer back to
 %   literal(Frame, Slot, Kind)               Slot holds a literal (language.lp literal_word/3)
 %   word_fallback(Frame, Slot)               Slot's head word is its value when it names no individual
+%   kind_slot(Frame, Slot, Of)               ... and also when said with an indefinite article ("a cup") of an Of
+%                                            named by words, not by a pronoun: a kind ("this is a bedroom" names one)
 %   literal_fallback(Frame, Slot, Kind)      Slot holds a literal of Kind when its words name no individual
 %   room_last(Frame, Slot)                   a room said with a place in it means the place ("the bathroom sink")
 %   required(Frame, Slot)                    a plan needs Slot: missing -> a question
@@ -24,6 +26,8 @@
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
 %   carried_reading(Frame, Role, Other)      Role naming a carryable thing makes a Frame reading an Other one
 %   accompanied_reading(Frame, Other)        a companion ("come with me") makes a Frame reading an Other one
+%   escorted_reading(Frame, Role, Other, R2, To)  Role naming a person and no thing, To said ("take me to the
+%                                            kitchen"), makes a Frame reading an Other one, the person its R2
 %   state_reading(Frame, Role, Other)        Role's words being a state word make a Frame reading an Other one
 %   device_reading(Frame, Slot, Other)       Slot naming a device that cannot be opened makes a Frame reading an Other one
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
@@ -153,6 +157,10 @@ carried_reading("Motion", "Theme", "Bringing").
 % company: a person said after a companion word ("come with me", language.lp companion_word/1) is a
 % Cotheme, which Motion cannot hold: the reading becomes a Cotheme (world.lp accompanied/3).
 accompanied_reading("Motion", "Cotheme").
+% a person taken somewhere ("take me to the kitchen", HuRIC's "can you take me to the laundry room", a
+% Bringing of Theme "me"): the robot cannot carry a person, it goes there with them (world.lp escorted/3);
+% "bring me", "bring me both of the mugs" (the parser's Theme "me both of the mugs") are no such thing
+escorted_reading("Bringing", "Theme", "Cotheme", "Cotheme", "Goal").
 % a state said where a thing would go ("put the tv on") switches it (world.lp switched/3)
 state_reading("Placing", "Goal", "Change_operational_state").
 % ... or, said of blinds or a shutter ("put the blinds all the way down"), opens or closes it
@@ -329,6 +337,9 @@ slot_role("Being_in_category", item, "Theme", 2).
 slot_ok("Being_in_category", item, (object; person; furniture; device; openable; room)).
 slot_ok("Being_in_category", category, (object; person; furniture; device; openable; room)).
 word_fallback("Being_in_category", category).
+% "is the mug a cup?": a category said with "a" is a kind, though an individual is called so too; of "this"
+% (HuRIC's "this is a bedroom", the robot told where it is) it is the individual
+kind_slot("Being_in_category", category, item).
 slot_kind("Being_in_category", item, (thing; person)).
 required("Being_in_category", (item; category)).
 infer_here("Being_in_category", item).

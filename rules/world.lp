@@ -172,10 +172,20 @@ operated(K, F, F2) :- device_reading(F, S, F2), reading(K, F, _), slot_role(F, S
                       head(K, Role, Src, W), label(E, W), isa(E, device), not isa(E, openable).
 implied(K, F2, W - 1) :- operated(K, F, F2), reading(K, F, W).
 implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
+% a person as the thing taken somewhere: the person, its head a person word and no word of it a thing's, is
+% the other reading's element
+escorted_person(K, F, Role, A, B, W) :- escorted_reading(F, Role, _, _, To), reading(K, F, _), use(K, Role, Src),
+                                        head(K, Role, Src, W), person_word(W), role_span(K, Role, A, B),
+                                        has_role(K, To), not thing_said(K, Role).
+thing_said(K, Role) :- escorted_reading(_, Role, _, _, _), use(K, Role, Src), ngram(K, Role, Src, W, _, _),
+                       label(E, W), not isa(E, person).
+escorted(K, F, F2) :- escorted_person(K, F, _, _, _, _), escorted_reading(F, _, F2, _, _).
+implied(K, F2, W - 1) :- escorted(K, F, F2), reading(K, F, W).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
 implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).
 error(K, F, carried) :- carried(K, F, _).
 error(K, F, accompanied) :- accompanied(K, F, _).
+error(K, F, escorted) :- escorted(K, F, _).
 error(K, F, operated) :- operated(K, F, _).
 % a frame element the parser did not give, introduced by its marker word (templates.lp role_marker/3) after
 % the task's own words: the person named right after it ("give the remote to Alice"); every argument the
@@ -198,6 +208,8 @@ found_role(K, Role, P, W) :- literal_after(K, _, Role, P, W).
 % FrameNet names Cotheme (HuRIC: "come with me" has the Cotheme "with me"), which the Cotheme template's
 % slot takes; a marked person as its marker's role
 found_role(K, "Cotheme", P, W) :- companion(K, P, W).
+found_role(K, R2, A, W) :- escorted_person(K, F, _, A, _, W), escorted_reading(F, _, _, R2, _).
+found_span(K, R2, A, B) :- escorted_person(K, F, _, A, B, _), escorted_reading(F, _, _, R2, _).
 found_role(K, Role, P, W) :- marked(K, Role, P, W).
 % ... and the words it stands in, reported as the argument (report.lp found_arg/4): "to alice", "with me", "left"
 found_span(K, Role, P - 1, P + 1) :- marked(K, Role, P, _).
@@ -346,7 +358,7 @@ earlier_cand(K, F, S, E, R) :- pron(K, F, S, PK), not resolved(K, F, S, _), not 
 cand0(K, F, S, E) :- earlier_cand(K, F, S, E, R), R = #min { R2 : earlier_cand(K, F, S, _, R2) }.
 
 % ---- which candidates fit: the slot's classes, then the rest of the instruction and the world ----
-fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C).
+fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C), not kind_said(K, F, S).
 % the words are the primary name of some fitting candidate: those only
 named_as(K, F, S, E, W) :- fitting(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
                            slot_ngram(K, F, S, W, N, 1), name(E, W).
@@ -361,7 +373,7 @@ ok_cand(K, F, S, E) :- fitting(K, F, S, E), not some_by_name(K, F, S).
 ok_cand(K, F, S, E) :- by_name(K, F, S, E), not some_said_name(K, F, S).
 ok_cand(K, F, S, E) :- said_name(K, F, S, E).
 some_ok(K, F, S) :- ok_cand(K, F, S, _).
-type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S).
+type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S), not kind_said(K, F, S).
 
 located(O, H) :- init(hasobject(H, O)).
 located(O, R) :- init(hasobject(H, O)), room_of(H, R).
@@ -409,6 +421,7 @@ universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_
 counted(K, F, S, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), number_word(W, N), plural_head(K, F, S).
 % ... or as its head, of those the words after it name ("close both of the doors", "two of the mugs")
 counted(K, F, S, N) :- lexical(K, F, S), main_head(K, F, S, W), number_word(W, N).
+counted(K, F, S, N) :- lexical(K, F, S), main_head(K, F, S, W), partitive_count(W, G, N), slot_ngram(K, F, S, G, 2, _).
 universal(K, F, S) :- counted(K, F, S, _).
 % ... and a head said in the plural ("bring me the mugs": its lemma a head too, not said), unless a number or
 % "some" says how many, or the words as said name an individual ("the glasses" are the glasses)
@@ -470,6 +483,12 @@ lit_fallback(K, F, S) :- literal_fallback(F, S, Kind), lexical(K, F, S), not can
 lit(K, F, S, V) :- lit_fallback(K, F, S), literal_fallback(F, S, Kind), slot_ngram(K, F, S, W, _, _),
                    literal_word(Kind, W, V).
 word_value(K, F, S, W) :- word_fallback(F, S), lexical(K, F, S), not cand0(K, F, S, _), main_head(K, F, S, W).
+% a kind said with an indefinite article (templates.lp kind_slot/3, language.lp indefinite_article/1) of a thing
+% named by words: its head is the value whatever individuals are called so ("is the mug a cup?"; "this is a
+% bedroom", HuRIC's, and "this is the bedroom" name one)
+kind_said(K, F, S) :- kind_slot(F, S, I), lexical(K, F, S), slot_span(K, F, S, A, _), said(A, 1, W),
+                      indefinite_article(W), lexical(K, F, I).
+word_value(K, F, S, W) :- kind_said(K, F, S), cand0(K, F, S, _), main_head(K, F, S, W).
 
 % ---- values, and what the world infers (use_world_context) ----
 value(K, F, S, E) :- val(K, F, S, E).

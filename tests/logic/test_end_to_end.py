@@ -305,6 +305,15 @@ def test_a_number_says_how_many_of_those_the_words_fit(parser, house, tmp_path):
     assert len(out.tasks) == 3 and out.notes[0].startswith("There are only three mugs: ")
     out = solve(parser.parse("take two of the mugs"), house)
     assert len(out.tasks) == 2 and out.notes[0].startswith("There are three; I chose the ")
+    # ... also where the extractor ended the theme at the number (tcar_asp/nlu/partitives.py), and of one
+    out = solve(parser.parse("put two of the mugs in the sink"), house)
+    assert len(out.tasks) == 2 and {t.entities["Goal"] for t in out.tasks} == {W + "sink"}, out.explanation
+    assert out.notes[0].startswith("There are three; I chose the ")
+    out = solve(parser.parse("put one of the mugs in the sink"), house)
+    assert len(out.tasks) == 1 and out.status == "planned" and acts(out)[-1][::2] == ("put", "sink"), out.explanation
+    assert out.notes[0].startswith("There are three; I chose the ")
+    out = solve(parser.parse("put everything from the coffee table in the sink"), house)
+    assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "book"], out.explanation
     out = solve(parser.parse("close both of the doors"), house)
     assert sorted(t.entities["Container_portal"] for t in out.tasks) == [W + "bathroom_door", W + "bedroom_door"]
     # "both" of a list is no count
@@ -366,6 +375,45 @@ def test_a_state_asked_as_a_category_needs_no_category(parser, house):
     assert (out.status, out.answer, out.question) == ("answered", "Yes, the bedroom door is open.", None)
     out = solve(parser.parse("is the door open"), house)
     assert out.status == "needs_input" and out.question.text.startswith("Which door")
+
+
+@pytest.mark.parametrize("text, answer", [
+    ("is the kitchen a room", "Yes, the kitchen is a room."),
+    ("is the mug a cup", "Yes, the mug is a cup."),
+    ("is the red mug a mug", "Yes, the red mug is a mug."),
+    ("is the sofa a device", "No, the sofa is not a device."),
+])
+def test_whether_a_thing_is_of_a_kind_is_answered(parser, house, text, answer):
+    """"is the kitchen a room": the extractor's one argument over the item and the category is two (parser.py
+    _verb_phrases), and "a cup" is a kind though the mug is called "cup" too (world.lp kind_said/3), not a
+    question which cup is meant."""
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+
+
+def test_this_said_to_be_of_a_kind_names_the_individual(parser, house):
+    """HuRIC's "this is a bedroom" tells the robot where it is: the category is the room, not the word."""
+    out = solve(parser.parse("this is a kitchen"), house)
+    assert out.tasks[0].entities["Category"] == W + "kitchen"
+
+
+@pytest.mark.parametrize("text, person, room", [("take me to the kitchen", "user", "kitchen"),
+                                                ("take alice to the bedroom", "alice", "bedroom")])
+def test_a_person_taken_somewhere_is_gone_along_with(parser, house, text, person, room):
+    """The parser's Bringing of Theme "me": the robot cannot carry a person ("You are a person; I can only pick
+    up objects."), so it goes there with them (templates.lp escorted_reading/4)."""
+    out = solve(parser.parse(text), house)
+    assert out.status == "planned", out.explanation
+    assert out.tasks[0].frame == "Cotheme" and out.tasks[0].entities["Cotheme"] == W + person
+    assert ("follow", person) in acts(out) and acts(out)[-1] == ("move", room)
+    assert not any(a[0] == "pick" for a in acts(out))
+
+
+@pytest.mark.parametrize("text", ["bring me", "bring me both of the mugs"])
+def test_a_person_with_nowhere_to_go_or_with_a_thing_is_not_gone_along_with(parser, house, text):
+    """No place said, or a thing among the words (the parser's Theme "me both of the mugs"): no following."""
+    out = solve(parser.parse(text), house)
+    assert all(t.frame != "Cotheme" for t in out.tasks) and ("follow", "user") not in acts(out)
 
 
 def test_what_an_exclusion_the_parser_cut_off_excludes_is_not_done(parser, house):
