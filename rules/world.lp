@@ -174,12 +174,13 @@ implied(K, F2, W - 1) :- operated(K, F, F2), reading(K, F, W).
 implied(K, F2, W - 1) :- accompanied(K, F, F2), reading(K, F, W).
 % a person as the thing taken somewhere: the person, its head a person word and no word of it a thing's, is
 % the other reading's element
-escorted_person(K, F, Role, A, B, W) :- escorted_reading(F, Role, _, _, To), reading(K, F, _), use(K, Role, Src),
-                                        head(K, Role, Src, W), person_word(W), role_span(K, Role, A, B),
-                                        has_role(K, To), not thing_said(K, Role).
+% (F2's element R2, over the words A..B, the person word W)
+escorted_person(K, F, F2, R2, A, B, W) :- escorted_reading(F, Role, F2, R2, To), reading(K, F, _), use(K, Role, Src),
+                                          head(K, Role, Src, W), person_word(W), role_span(K, Role, A, B),
+                                          has_role(K, To), not thing_said(K, Role).
 thing_said(K, Role) :- escorted_reading(_, Role, _, _, _), use(K, Role, Src), ngram(K, Role, Src, W, _, _),
                        label(E, W), not isa(E, person).
-escorted(K, F, F2) :- escorted_person(K, F, _, _, _, _), escorted_reading(F, _, F2, _, _).
+escorted(K, F, F2) :- escorted_person(K, F, F2, _, _, _, _).
 implied(K, F2, W - 1) :- escorted(K, F, F2), reading(K, F, W).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
 implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).
@@ -208,8 +209,8 @@ found_role(K, Role, P, W) :- literal_after(K, _, Role, P, W).
 % FrameNet names Cotheme (HuRIC: "come with me" has the Cotheme "with me"), which the Cotheme template's
 % slot takes; a marked person as its marker's role
 found_role(K, "Cotheme", P, W) :- companion(K, P, W).
-found_role(K, R2, A, W) :- escorted_person(K, F, _, A, _, W), escorted_reading(F, _, _, R2, _).
-found_span(K, R2, A, B) :- escorted_person(K, F, _, A, B, _), escorted_reading(F, _, _, R2, _).
+found_role(K, R2, A, W) :- escorted_person(K, _, _, R2, A, _, W).
+found_span(K, R2, A, B) :- escorted_person(K, _, _, R2, A, B, _).
 found_role(K, Role, P, W) :- marked(K, Role, P, W).
 % ... and the words it stands in, reported as the argument (report.lp found_arg/4): "to alice", "with me", "left"
 found_span(K, Role, P - 1, P + 1) :- marked(K, Role, P, _).
@@ -421,7 +422,7 @@ universal(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), universal_
 counted(K, F, S, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), number_word(W, N), plural_head(K, F, S).
 % ... or as its head, of those the words after it name ("close both of the doors", "two of the mugs")
 counted(K, F, S, N) :- lexical(K, F, S), main_head(K, F, S, W), number_word(W, N).
-counted(K, F, S, N) :- lexical(K, F, S), main_head(K, F, S, W), partitive_count(W, G, N), slot_ngram(K, F, S, G, 2, _).
+counted(K, F, S, N) :- lexical(K, F, S), main_head(K, F, S, W), partitive_count(W, G, N), slot_ngram(K, F, S, G, _, _).
 universal(K, F, S) :- counted(K, F, S, _).
 % ... and a head said in the plural ("bring me the mugs": its lemma a head too, not said), unless a number or
 % "some" says how many, or the words as said name an individual ("the glasses" are the glasses)
@@ -488,7 +489,7 @@ word_value(K, F, S, W) :- word_fallback(F, S), lexical(K, F, S), not cand0(K, F,
 % bedroom", HuRIC's, and "this is the bedroom" name one)
 kind_said(K, F, S) :- kind_slot(F, S, I), lexical(K, F, S), slot_span(K, F, S, A, _), said(A, 1, W),
                       indefinite_article(W), lexical(K, F, I).
-word_value(K, F, S, W) :- kind_said(K, F, S), cand0(K, F, S, _), main_head(K, F, S, W).
+word_value(K, F, S, W) :- kind_said(K, F, S), main_head(K, F, S, W).
 
 % ---- values, and what the world infers (use_world_context) ----
 value(K, F, S, E) :- val(K, F, S, E).

@@ -91,8 +91,8 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
         role = next((r for s, e, r in types if s <= end and a.end <= e and r != prev.role), None)
         if role is None:
             end = a.end  # no other role for the phrase: it stays in the member
-        member = respan(prev, doc, words, (a.start + 1, end))
-        rest = [respan(dataclasses.replace(a, role=role), doc, words, (end, a.end))] if end < a.end else []
+        member = _respan(prev, doc, words, (a.start + 1, end))
+        rest = [_respan(dataclasses.replace(a, role=role), doc, words, (end, a.end))] if end < a.end else []
         args = [p for p in args if p is not a] + [member] + rest
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
@@ -120,10 +120,19 @@ def _exclusion_joined(task: Task, doc, words: Sequence[str], exclusions: frozens
             continue
         end = next((t.i for t in doc[a.start + 2:a.end]
                     if t.dep_ == "prep" and t.right_edge.i == a.end - 1 and a.start <= t.head.i < t.i), a.end)
-        joined = dataclasses.replace(respan(prev, doc, words, (prev.start, end)), head=prev.head)
-        rest = [respan(a, doc, words, (end, a.end))] if end < a.end else []
-        args = [p for p in args if p is not a and p is not prev] + [joined] + rest
+        args = rejoined(args, prev, a, end, doc, words, head=prev.head)
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+
+
+def rejoined(args: Sequence[Argument], prev: Argument, cut: Argument, end: int, doc, words: Sequence[str],
+             head: str | None = None) -> list[Argument]:
+    """The arguments with ``cut``'s words before ``end`` given back to ``prev``, the argument it was cut off
+    (with ``head`` as its head if given, else the joined words' own), the rest of ``cut`` kept in its role."""
+    joined = _respan(prev, doc, words, (prev.start, end))
+    if head is not None:
+        joined = dataclasses.replace(joined, head=head)
+    rest = [_respan(cut, doc, words, (end, cut.end))] if end < cut.end else []
+    return [p for p in args if p is not cut and p is not prev] + [joined] + rest
 
 
 def _excluding(arg: Argument, words: Sequence[str], exclusions: frozenset[str]) -> int | None:
@@ -140,7 +149,7 @@ def _with_exclusions(task: Task, doc, words: Sequence[str], joins, exclusions: f
         if len(same) < 2 or _excluding(same[0], words, exclusions) is None:
             continue
         if _adjacent_members(same, joins, doc):
-            whole = dataclasses.replace(respan(same[0], doc, words, (same[0].start, same[-1].end)),
+            whole = dataclasses.replace(_respan(same[0], doc, words, (same[0].start, same[-1].end)),
                                         head=same[0].head)
             args = [a for a in args if a not in same] + [whole]
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
@@ -157,10 +166,10 @@ def _with_type_spans(task: Task, doc, words: Sequence[str], types: Sequence[Type
             if role != a.role:
                 continue
             if start <= a.start and end > a.end and any(joins(j) for j in range(a.end, end)):
-                args[i] = respan(a, doc, words, (a.start, end))  # the list the extractor cut short
+                args[i] = _respan(a, doc, words, (a.start, end))  # the list the extractor cut short
             elif (start >= a.end and _only_joining(doc, a.end, start, joins)
                   and not any(s < end and start < e for s, e in taken)):
-                args.append(respan(a, doc, words, (start, end)))  # one more member, with no verb of its own
+                args.append(_respan(a, doc, words, (start, end)))  # one more member, with no verb of its own
     # an argument the widened one now holds ("switch on [the tv] and [the lamp]") is one of its members
     args = [a for a in args if not any(b is not a and b.role == a.role and b.start <= a.start and a.end <= b.end
                                        and (b.start, b.end) != (a.start, a.end) for b in args)]
@@ -241,7 +250,7 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
         start = i + 1
     if len(spans) < 2 or not all(F.names_something(doc, *s) for s in spans):
         return []
-    return [respan(arg, doc, words, s) for s in spans]
+    return [_respan(arg, doc, words, s) for s in spans]
 
 
 def _conjuncts(head, within: range) -> set[int]:
@@ -255,7 +264,7 @@ def _conjuncts(head, within: range) -> set[int]:
     return found
 
 
-def respan(arg: Argument, doc, words: Sequence[str], span: Span) -> Argument:
+def _respan(arg: Argument, doc, words: Sequence[str], span: Span) -> Argument:
     """The argument over other words, with their semantic head: a list's member, or a span put back together."""
     start, end = span
     head = F.semantic_head(doc, start, end)

@@ -310,7 +310,8 @@ class Parser:
         spans = [sp for sp in _trimmed(doc, from_iob(tags)) if sp[1] <= frame[0] or sp[0] >= frame[1]]
         if not spans:
             return []
-        spans = [part for sp in spans for part in _verb_phrases(doc, sp, F.span_root(doc, *frame))]
+        target = F.span_root(doc, *frame)
+        spans = [part for sp in spans for part in _verb_phrases(doc, sp, target)]
         dists = [self.role_classifier.distribution(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
                  for s, e, _ in spans]
         roles = _distinct_roles(doc, [(s, e) for s, e, _ in spans], dists, catalogue.conjunctions())

@@ -19,7 +19,7 @@ import dataclasses
 from typing import Sequence
 
 from ..tasks import Argument, ParsedInstruction, Task
-from .coordination import respan, right_before
+from .coordination import rejoined, right_before
 
 #: Penn tags of personal and possessive pronouns: "it", "them" name a thing by themselves.
 _PERSONAL = frozenset({"PRP", "PRP$"})
@@ -40,10 +40,7 @@ def _joined(task: Task, doc, words: Sequence[str]) -> Task:
         cut = _last_phrase(doc, a)
         if cut is None and not prev.start <= doc[a.start].head.i < prev.end:
             continue  # one phrase, hung elsewhere by spaCy: it may well be where the thing goes
-        end = a.end if cut is None else cut
-        joined = respan(prev, doc, words, (prev.start, end))
-        rest = [respan(a, doc, words, (end, a.end))] if end < a.end else []
-        args = [p for p in args if p is not a and p is not prev] + [joined] + rest
+        args = rejoined(args, prev, a, a.end if cut is None else cut, doc, words)
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 
