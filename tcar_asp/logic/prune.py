@@ -36,6 +36,9 @@ Values = list[Optional[set]]
 
 _CONST, _VAR, _ANY = 0, 1, 2
 _ANY_ARG = (_ANY, None)
+#: the anonymous variable: any value too, but in a negated literal one not bound elsewhere ("not p(_)": no p at
+#: all), where a computed term ("not task(K+1)") or a part's parameter depends on the values bound
+_ANON_ARG = (_ANY, "_")
 
 
 def key(sym: clingo.Symbol) -> Key:
@@ -182,7 +185,7 @@ class _Compiler:
     def arg(self, term: ast.AST) -> tuple:
         kind = term.ast_type
         if kind == ast.ASTType.Variable:
-            return _ANY_ARG if term.name == "_" else (_VAR, term.name)
+            return _ANON_ARG if term.name == "_" else (_VAR, term.name)
         if kind == ast.ASTType.SymbolicTerm:
             sym = term.symbol
             if sym.type == clingo.SymbolType.Function and not sym.arguments and sym.name in self.params:
@@ -220,7 +223,8 @@ class _Compiler:
         for lit in literals:
             if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.Negation:
                 found = self.atom(lit.atom)
-                if found is not None and all(k == _ANY or (k == _CONST and _exact(v)) for k, v in found.args):
+                if found is not None and all(x == _ANON_ARG or (x[0] == _CONST and _exact(x[1]))
+                                             for x in found.args):
                     out.append(found)
         return out
 
@@ -230,7 +234,8 @@ class _Compiler:
             if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.Negation:
                 found = self.atom(lit.atom)
                 if (found is not None and any(k == _VAR for k, _v in found.args)
-                        and all(k != _CONST or _exact(v) for k, v in found.args)):
+                        and all(x == _ANON_ARG or x[0] == _VAR or (x[0] == _CONST and _exact(x[1]))
+                                for x in found.args)):
                     out.append(found)
         return out
 

@@ -64,6 +64,28 @@ def test_a_rule_whose_body_meets_no_fact_is_left_out():
     assert demand[("q", 2)] == {0, 1}  # no rule left can match q(3, "d")
 
 
+def test_a_negated_computed_term_is_not_taken_for_the_anonymous_variable():
+    """"not task(K+1)" is false only where task(K+1) is a fact, not wherever some task is, as "not task(_)" is: the
+    rule for the last task's words (world.lp loose_name/2) was left out whenever the instruction had a task."""
+    statements: list = []
+    clingo.ast.parse_string("""
+        n(K) :- q(K), not task(K+1).  m :- not task(_).  o(K, X) :- q(K), r(X), not pair(X, K+1).
+        p(X) :- r(X), not pair(X, _).""", statements.append)
+    num, fn = clingo.Number, clingo.Function
+    facts = [fn("q", [num(0)]), fn("task", [num(0)]), fn("r", [num(1)]), fn("pair", [num(1), num(5)])]
+    keep, _ = prune.live(prune.analyse(statements, ["base"]), prune.Known.of(facts), [("task", 1), ("pair", 2)],
+                         certain=[("task", 1), ("pair", 2)])
+    assert [str(s) for i, s in enumerate(statements) if i in keep] == [
+        "#program base.", "n(K) :- q(K); not task((K+1)).", "o(K,X) :- q(K); r(X); not pair(X,(K+1))."]
+    ctl = clingo.Control()
+    ctl.add("base", [], "".join(f"{f}." for f in facts) + "".join(str(s) for i, s in enumerate(statements)
+                                                                 if i in keep and i))
+    ctl.ground([("base", [])])
+    with ctl.solve(yield_=True) as models:
+        shown = {str(a) for a in next(iter(models)).symbols(atoms=True)}
+    assert {"n(0)", "o(0,1)"} <= shown  # what the rules left in derive
+
+
 def test_a_negated_fact_or_an_impossible_comparison_leaves_a_rule_out():
     statements: list = []
     clingo.ast.parse_string("""
