@@ -70,10 +70,19 @@ count_meant(K, F, S, E) :- count_case(K, F, S, Key), Key != only_one, meant(K, F
 count_meant(K, F, S, E) :- count_case(K, F, S, only_one), every_cand(K, F, S, E).
 count_said(M, W) :- n_fit(_, _, _, M), count_word(W, M).
 count_said(M, M) :- n_fit(_, _, _, M), not count_word(_, M).
-% the word for them as said ("There are three mugs"), of one its lemma ("There is only one book"); none when
-% the count is the head ("two of the mugs": "There are three; ...")
+% the word for them as said ("There are three mugs"), of one its lemma ("There is only one book"); when the
+% count is the head, the first word after it said in the plural ("two of the mugs": "There are three mugs"),
+% found by its position, so only where the instruction's words are known (said/3); none when there is none
 count_noun(K, F, S, Key, H) :- count_case(K, F, S, Key), Key != only_one, plural_head(K, F, S), told_head(K, F, S, H).
 count_noun(K, F, S, only_one, H) :- count_case(K, F, S, only_one), plural_head(K, F, S), main_head(K, F, S, H).
+plural_after(K, F, S, P, W, L) :- count_case(K, F, S, _), not plural_head(K, F, S), slot_span(K, F, S, A, B),
+                                  A < P, P < B, said(P, 1, W), said(P, 1, L), W != L, slot_lemma_gram(K, F, S, L),
+                                  slot_ngram(K, F, S, W, 1, _), not slot_lemma_gram(K, F, S, W).
+first_plural(K, F, S, P) :- plural_after(K, F, S, _, _, _), P = #min { P2 : plural_after(K, F, S, P2, _, _) }.
+count_noun(K, F, S, Key, W) :- count_case(K, F, S, Key), Key != only_one, first_plural(K, F, S, P),
+                               plural_after(K, F, S, P, W, _).
+count_noun(K, F, S, only_one, L) :- count_case(K, F, S, only_one), first_plural(K, F, S, P),
+                                    plural_after(K, F, S, P, _, L).
 count_note(K, Key, (e(E), w(C), w(H))) :- count_case(K, F, S, Key), count_meant(K, F, S, E), n_fit(K, F, S, M),
                                           count_said(M, C), count_noun(K, F, S, Key, H).
 count_note(K, Key, (e(E), w(C))) :- count_case(K, F, S, Key), count_meant(K, F, S, E), n_fit(K, F, S, M),
@@ -250,6 +259,9 @@ found_arg(K, Role, A, B) :- chosen(K, F), found_span(K, Role, A, B), fills(K, F,
 #show moved/3.
 % the element a phrase's first words made an argument, in the reading chosen (world.lp led/4)
 reroled(K, Role, R2) :- chosen(K, F), led(K, F, Role, R2).
+% ... and the person taken somewhere, in the reading that goes there with them ("take [me] to the kitchen": the
+% Cotheme, not also the Theme; world.lp escorted_person/7)
+reroled(K, Role, R2) :- chosen(K, F2), escorted_person(K, F, F2, R2, _, _, _), escorted_reading(F, Role, F2, R2, _).
 #show reroled/3.
 #show status/1.
 #show chosen/2.

@@ -333,6 +333,10 @@ frame_kind("Being_in_category", informational).
 slot_role("Being_in_category", item, "Item", 1).
 slot_role("Being_in_category", category, "Category", 1).
 slot_role("Being_in_category", item, "Theme", 2).
+% "is alice a person", read as where something is (Location "alice", Theme "a person"): the phrase said with "a"
+% is the category, the other the item
+lead_role("Being_in_category", A, "Category") :- indefinite_article(A).
+slot_role("Being_in_category", item, "Location", 3).
 % the category is an individual ("this is the bedroom") or, naming none, words ("is the mug an object?")
 slot_ok("Being_in_category", item, (object; person; furniture; device; openable; room)).
 slot_ok("Being_in_category", category, (object; person; furniture; device; openable; room)).

@@ -131,8 +131,10 @@ error(K, F, unplaced(list)) :- goes_with(K, _), rd(K, F), not destination(F, _).
 led(K, F, Role, R2) :- lead_role(F, M, R2), rd(K, F), arg_at(K, Role, P), said(P, _, M), use(K, Role, instruction),
                        Role != R2, not has_role(K, R2).
 led_slot(K, F, S) :- led(K, F, _, R2), slot_role(F, S, R2, _).
+% (of the roles left: a phrase led to another slot leaves its own to the next role)
 fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role), not led(K, F, Role, _),
-                        not led_slot(K, F, S), P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2) }.
+                        not led_slot(K, F, S),
+                        P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2), not led(K, F, R2, _) }.
 fills(K, F, S, Role) :- led(K, F, Role, R2), slot_role(F, S, R2, _).
 slot_head(K, F, S, W)          :- fills(K, F, S, Role), use(K, Role, Src, A), head(K, A, Src, W).
 slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src, A), ngram(K, A, Src, W, N, H).
@@ -461,12 +463,22 @@ every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
 every(K, F, S) :- n_every(K, F, S, N), N > 1.
 every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one left still overrides the words)
-% the individuals meant: every one, or of more than a number says that many, those in the robot's room
-% first, then in the order of their names (report.lp count_note/3 says which)
+% the individuals meant: every one, or of more than a number says that many, those for which the task is
+% still to be done first ("put one of the mugs on the coffee table": not the mug already there), then those
+% in the robot's room, then in the order of their names (report.lp count_note/3 says which)
 meant(K, F, S, E) :- every(K, F, S), every_cand(K, F, S, E), not counted(K, F, S, _).
 meant(K, F, S, E) :- every(K, F, S), counted(K, F, S, N), every_cand(K, F, S, E), meant_rank(K, F, S, E, R), R < N.
-meant_key(K, F, S, E, 0) :- counted(K, F, S, _), every_cand(K, F, S, E), located(E, R), robot_room(R).
-meant_key(K, F, S, E, 1) :- counted(K, F, S, _), every_cand(K, F, S, E), not meant_key(K, F, S, E, 0).
+meant_key(K, F, S, E, 0) :- counted(K, F, S, _), every_cand(K, F, S, E), not done_with(K, F, S, E),
+                            located(E, R), robot_room(R).
+meant_key(K, F, S, E, 1) :- counted(K, F, S, _), every_cand(K, F, S, E), not done_with(K, F, S, E),
+                            not meant_key(K, F, S, E, 0).
+meant_key(K, F, S, E, 2) :- done_with(K, F, S, E).
+% (the task's goal as the templates give it with that individual in the slot, the other slots as they are;
+% trial/2 is no task: no rule takes it for one)
+value(trial(K, E), F, S, E) :- counted(K, F, S, _), every_cand(K, F, S, E).
+value(trial(K, E), F, S2, V) :- counted(K, F, S, _), every_cand(K, F, S, E), value(K, F, S2, V), S2 != S.
+done_with(K, F, S, E) :- counted(K, F, S, _), every_cand(K, F, S, E), has_goal(trial(K, E), F),
+                         not unmet(trial(K, E), F).
 meant_rank(K, F, S, E, R) :- meant_key(K, F, S, E, A),
                              R = #count { E2 : meant_key(K, F, S, E2, B), (B, E2) < (A, E) }.
 % a plural pronoun after such a slot, of the latest earlier task with one that suits it ("take all the mugs
@@ -516,8 +528,11 @@ inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), op
 % on the bed", the parser having tagged nothing there; the speaker's words and the tasks' verbs name none)
 loose_word(P, N, E) :- said(P, N, W), label(E, W), not not_a_mention(W), not speaker_word(W),
                        not inside_arg(_, P), not inside_arg(_, P + N - 1), option(world_context).
-loose_name(K, E) :- lu_at(K, _, Q), loose_word(P, N, E), P >= Q, lu_at(K + 1, S2, _), P + N <= S2.
-loose_name(K, E) :- lu_at(K, _, Q), loose_word(P, _, E), P >= Q, not task(K + 1).
+% (by the longest names there: "go where the red mug is" names the red mug, not also the mug, called "mug")
+inner_loose(P, N) :- loose_word(P, N, _), loose_word(P2, N2, _), P2 <= P, P + N <= P2 + N2, N2 > N.
+loose_name(K, E) :- lu_at(K, _, Q), loose_word(P, N, E), P >= Q, lu_at(K + 1, S2, _), P + N <= S2,
+                    not inner_loose(P, N).
+loose_name(K, E) :- lu_at(K, _, Q), loose_word(P, N, E), P >= Q, not task(K + 1), not inner_loose(P, N).
 infers(F, S) :- infer_holder(F, S, _).
 infers(F, S) :- infer_speaker(F, S).
 infers(F, S) :- infer_held(F, S).

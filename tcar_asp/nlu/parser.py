@@ -576,13 +576,20 @@ def _verb_phrases(doc, span: tuple[int, int, str], target) -> list[tuple[int, in
     which rarely saw a question of category, tags the two as one argument.  No argument in HuRIC
     is made of several nominal phrases each hung on the task's verb (0 of its 1,330 frame elements), so
     such a span is two arguments, each then given its own role.  "the tv in the living room", with
-    the "in" phrase hung on the verb, is not cut: its second part is a preposition's.
+    the "in" phrase hung on the verb, is not cut: its second part is a preposition's.  Nor is any
+    made of such a phrase and an apposition spaCy hangs on it (spaCy finds none in HuRIC's 656
+    commands), which is how it reads the same two phrases when it misses the second's own link
+    to the verb: "bring [me] [both of the mugs]", "is [the book] [a mug]".
     """
     s, e, label = span
     roots = F.roots(doc, s, e)
-    if len(roots) < 2 or not all(r.pos_ in F.NOMINAL and r.head.i == target.i for r in roots):
+    if not all(r.pos_ in F.NOMINAL and r.head.i == target.i for r in roots):
         return [span]
-    starts = [s] + [max(r.left_edge.i, s) for r in roots[1:]]
+    parts = sorted(roots + [t for r in roots for t in r.children if t.dep_ == "appos" and s < t.left_edge.i < e],
+                   key=lambda t: t.i)
+    if len(parts) < 2:
+        return [span]
+    starts = [s] + [max(t.left_edge.i, s) for t in parts[1:]]
     return [(a, b, label) for a, b in zip(starts, starts[1:] + [e])]
 
 

@@ -304,14 +304,26 @@ def test_a_number_says_how_many_of_those_the_words_fit(parser, house, tmp_path):
     out = solve(parser.parse("bring me 12 mugs"), house)
     assert len(out.tasks) == 3 and out.notes[0].startswith("There are only three mugs: ")
     out = solve(parser.parse("take two of the mugs"), house)
-    assert len(out.tasks) == 2 and out.notes[0].startswith("There are three; I chose the ")
+    assert len(out.tasks) == 2 and out.notes[0].startswith("There are three mugs; I chose the ")
     # ... also where the extractor ended the theme at the number (tcar_asp/nlu/partitives.py), and of one
     out = solve(parser.parse("put two of the mugs in the sink"), house)
     assert len(out.tasks) == 2 and {t.entities["Goal"] for t in out.tasks} == {W + "sink"}, out.explanation
-    assert out.notes[0].startswith("There are three; I chose the ")
+    assert out.notes[0].startswith("There are three mugs; I chose the ")
     out = solve(parser.parse("put one of the mugs in the sink"), house)
     assert len(out.tasks) == 1 and out.status == "planned" and acts(out)[-1][::2] == ("put", "sink"), out.explanation
-    assert out.notes[0].startswith("There are three; I chose the ")
+    assert out.notes[0].startswith("There are three mugs; I chose the ")
+    out = solve(parser.parse("take one of the mugs from the coffee table"), house)
+    assert out.notes[0] == "There is only one mug: the blue mug.", out.notes
+    # ... also where spaCy hangs the count on the person (parser.py _verb_phrases)
+    out = solve(parser.parse("bring me both of the mugs"), house)
+    assert len(out.tasks) == 2 and {t.entities["Beneficiary"] for t in out.tasks} == {W + "user"}, out.explanation
+    assert len([a for a in acts(out) if a[0] == "hand"]) == 2
+    # a count chooses first those the task is still to be done for: the blue mug is on the coffee table
+    out = solve(parser.parse("put one of the mugs on the coffee table"), house)
+    assert out.status == "planned" and out.tasks[0].entities["Theme"] != W + "blue_mug", out.notes
+    assert acts(out)[-1][0::2] == ("put", "coffee_table") and "That is already the case." not in out.notes
+    out = solve(parser.parse("put two of the mugs on the coffee table"), house)
+    assert sorted(a[1] for a in acts(out) if a[0] == "put") == ["mug", "red_mug"], out.notes
     out = solve(parser.parse("put everything from the coffee table in the sink"), house)
     assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "book"], out.explanation
     out = solve(parser.parse("close both of the doors"), house)
@@ -350,6 +362,12 @@ def test_a_motion_to_where_something_is_goes_there(parser, house):
     assert (out.status, acts(out), out.answer) == ("planned", [("move", "alice")], "Alice is in the kitchen.")
     assert out.tasks[0].entities["Goal"] == W + "alice"
     assert acts(solve(parser.parse("go and tell me where alice is"), house)) == []
+    # ... also with no task after it, the clause's words naming one thing by its longest name (world.lp loose_name/2:
+    # "red mug", not also "mug", which all three mugs are called)
+    out = solve(parser.parse("go where the red mug is"), house)
+    assert (out.status, acts(out)[-1], out.tasks[0].entities["Goal"]) == ("planned", ("move", "dining_table"),
+                                                                         W + "red_mug"), out.question
+    assert solve(parser.parse("go where the mug is"), house).status == "needs_input"  # which of the three
 
 
 def test_one_after_a_noun_of_the_same_role_is_that_noun(parser, house):
@@ -382,6 +400,9 @@ def test_a_state_asked_as_a_category_needs_no_category(parser, house):
     ("is the mug a cup", "Yes, the mug is a cup."),
     ("is the red mug a mug", "Yes, the red mug is a mug."),
     ("is the sofa a device", "No, the sofa is not a device."),
+    # the parser's Being_located, Location "alice", Theme "a person": no person is called so, and the category
+    # reading takes the phrase said with "a" for its category (templates.lp lead_role/3), the other for the item
+    ("is alice a person", "Yes, Alice is a person."),
 ])
 def test_whether_a_thing_is_of_a_kind_is_answered(parser, house, text, answer):
     """"is the kitchen a room": the extractor's one argument over the item and the category is two (parser.py
@@ -407,11 +428,12 @@ def test_a_person_taken_somewhere_is_gone_along_with(parser, house, text, person
     assert out.tasks[0].frame == "Cotheme" and out.tasks[0].entities["Cotheme"] == W + person
     assert ("follow", person) in acts(out) and acts(out)[-1] == ("move", room)
     assert not any(a[0] == "pick" for a in acts(out))
+    assert sorted(a.role for a in out.tasks[0].arguments) == ["Cotheme", "Goal"]  # the person not also the Theme
 
 
 @pytest.mark.parametrize("text", ["bring me", "bring me both of the mugs"])
 def test_a_person_with_nowhere_to_go_or_with_a_thing_is_not_gone_along_with(parser, house, text):
-    """No place said, or a thing among the words (the parser's Theme "me both of the mugs"): no following."""
+    """No place said, or a thing among the words ("both of the mugs"): no following."""
     out = solve(parser.parse(text), house)
     assert all(t.frame != "Cotheme" for t in out.tasks) and ("follow", "user") not in acts(out)
 

@@ -223,3 +223,24 @@ def test_two_noun_phrases_of_the_verb_are_two_arguments(parser):
     task, = parser.parse("is the kitchen a room").tasks
     assert sorted(a.text for a in task.arguments) == ["a room", "the kitchen"]
     assert len({a.role for a in task.arguments}) == 2
+
+
+@pytest.mark.parametrize("text, parts", [("bring me both of the mugs", ["both of the mugs", "me"]),
+                                         ("is the book a mug", ["a mug", "the book"])])
+def test_an_apposition_spacy_hangs_on_a_phrase_of_the_verb_is_an_argument_of_its_own(parser, text, parts):
+    """spaCy reads "both" as an apposition of "me", "a mug" of "the book"; the extractor runs them together."""
+    task, = parser.parse(text).tasks
+    assert sorted(a.text for a in task.arguments) == parts
+    assert len({a.role for a in task.arguments}) == 2
+
+
+def test_the_cut_at_an_apposition_needs_the_verbs_phrase():
+    """The apposition is cut off only a phrase hung on the task's verb, at the apposition's first word."""
+    from tcar_asp.nlu.parser import _verb_phrases
+    from tcar_asp.nlu.pipeline import doc_from_text
+
+    doc, _ = doc_from_text("bring me both of the mugs")
+    assert [t.dep_ for t in doc][1:3] == ["dobj", "appos"]  # spaCy's reading, which the cut answers
+    assert _verb_phrases(doc, (1, 6, "x"), doc[0]) == [(1, 2, "x"), (2, 6, "x")]
+    assert _verb_phrases(doc, (1, 6, "x"), doc[3]) == [(1, 6, "x")]  # not the verb's phrase
+    assert _verb_phrases(doc, (2, 6, "x"), doc[0]) == [(2, 6, "x")]  # the apposition alone
