@@ -34,6 +34,8 @@
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
 %   lead_role(Frame, "words", Role)          a phrase starting with the words is Role, whatever the parser said
+%   kind_reading(Frame, Slot, Other)         Slot said with an indefinite article ("is the book [a mug]") makes a
+%                                            Frame reading an Other one: whether something is of that kind
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
 % A new task type: a block here, its frame in frames/catalogue.toml, its
 % questions in frames/questions.toml.
@@ -324,6 +326,9 @@ located_pair("Being_located", theme, location).
 literal_fallback("Being_located", location, direction).
 % "is the radio on?" as the parser often reads it (Location "on"): a state, asked about (report.lp)
 literal_fallback("Being_located", location, state).
+% "is the book a mug", read as where the book is (Location "a mug"): a place is not said with "a" right at its
+% start (no HuRIC Location is), a kind is (world.lp kind_asked/3)
+kind_reading("Being_located", location, "Being_in_category").
 slot_kind("Being_located", theme, (thing; person)).
 required("Being_located", theme).
 % the thing asked about is the same whichever of the two the parser took "is the tv on?" for

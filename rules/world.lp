@@ -184,11 +184,16 @@ thing_said(K, Role) :- escorted_reading(_, Role, _, _, _), use(K, Role, Src), ng
                        label(E, W), not isa(E, person).
 escorted(K, F, F2) :- escorted_person(K, F, F2, _, _, _, _).
 implied(K, F2, W - 1) :- escorted(K, F, F2), reading(K, F, W).
+% a slot said with an indefinite article asks whether something is of a kind (templates.lp kind_reading/3)
+kind_asked(K, F, F2) :- kind_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), arg_at(K, Role, P),
+                        use(K, Role, instruction), said(P, 1, A), indefinite_article(A).
+implied(K, F2, W - 1) :- kind_asked(K, F, F2), reading(K, F, W).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
 implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).
 error(K, F, carried) :- carried(K, F, _).
 error(K, F, accompanied) :- accompanied(K, F, _).
 error(K, F, escorted) :- escorted(K, F, _).
+error(K, F, kind_asked) :- kind_asked(K, F, _).
 error(K, F, operated) :- operated(K, F, _).
 % a frame element the parser did not give, introduced by its marker word (templates.lp role_marker/3) after
 % the task's own words: the person named right after it ("give the remote to Alice"); every argument the

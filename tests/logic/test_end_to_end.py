@@ -403,6 +403,9 @@ def test_a_state_asked_as_a_category_needs_no_category(parser, house):
     # the parser's Being_located, Location "alice", Theme "a person": no person is called so, and the category
     # reading takes the phrase said with "a" for its category (templates.lp lead_role/3), the other for the item
     ("is alice a person", "Yes, Alice is a person."),
+    # Being_located again, Location "a mug": a place is not said with "a", so the reading is whether it is of a kind
+    # (templates.lp kind_reading/3)
+    ("is the book a mug", "No, the book is not a mug."),
 ])
 def test_whether_a_thing_is_of_a_kind_is_answered(parser, house, text, answer):
     """"is the kitchen a room": the extractor's one argument over the item and the category is two (parser.py
