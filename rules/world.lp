@@ -151,6 +151,8 @@ carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role
 role_span(K, Role, At, At + N) :- arg_at(K, Role, At), use(K, Role, instruction),
                                   N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
 arg_span(K, A, B) :- role_span(K, Role, A, B), Role != "Cotheme".
+% an argument said with an indefinite article first ("a cup": language.lp indefinite_article/1)
+article_led(K, Role) :- role_span(K, Role, A, _), said(A, 1, W), indefinite_article(W).
 inside_arg(K, P) :- arg_span(K, A, B), said(P, 1, _), A <= P, P < B.
 person_word(W) :- pronoun(W, person).
 person_word(W) :- speaker_word(W).
@@ -185,8 +187,7 @@ thing_said(K, Role) :- escorted_reading(_, Role, _, _, _), use(K, Role, Src), ng
 escorted(K, F, F2) :- escorted_person(K, F, F2, _, _, _, _).
 implied(K, F2, W - 1) :- escorted(K, F, F2), reading(K, F, W).
 % a slot said with an indefinite article asks whether something is of a kind (templates.lp kind_reading/3)
-kind_asked(K, F, F2) :- kind_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), arg_at(K, Role, P),
-                        use(K, Role, instruction), said(P, 1, A), indefinite_article(A).
+kind_asked(K, F, F2) :- kind_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), article_led(K, Role).
 implied(K, F2, W - 1) :- kind_asked(K, F, F2), reading(K, F, W).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
 implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).
@@ -478,12 +479,12 @@ meant_key(K, F, S, E, 0) :- counted(K, F, S, _), every_cand(K, F, S, E), not don
 meant_key(K, F, S, E, 1) :- counted(K, F, S, _), every_cand(K, F, S, E), not done_with(K, F, S, E),
                             not meant_key(K, F, S, E, 0).
 meant_key(K, F, S, E, 2) :- done_with(K, F, S, E).
-% (the task's goal as the templates give it with that individual in the slot, the other slots as they are;
-% trial/2 is no task: no rule takes it for one)
+% (the task with that individual in the slot, the other slots as they are, would already be the case:
+% pointless/2 of the templates' goal; trial/2 is no task, so no earlier task changes it and no rule takes it
+% for one)
 value(trial(K, E), F, S, E) :- counted(K, F, S, _), every_cand(K, F, S, E).
 value(trial(K, E), F, S2, V) :- counted(K, F, S, _), every_cand(K, F, S, E), value(K, F, S2, V), S2 != S.
-done_with(K, F, S, E) :- counted(K, F, S, _), every_cand(K, F, S, E), has_goal(trial(K, E), F),
-                         not unmet(trial(K, E), F).
+done_with(K, F, S, E) :- counted(K, F, S, _), every_cand(K, F, S, E), pointless(trial(K, E), F).
 meant_rank(K, F, S, E, R) :- meant_key(K, F, S, E, A),
                              R = #count { E2 : meant_key(K, F, S, E2, B), (B, E2) < (A, E) }.
 % a plural pronoun after such a slot, of the latest earlier task with one that suits it ("take all the mugs
@@ -504,8 +505,8 @@ word_value(K, F, S, W) :- word_fallback(F, S), lexical(K, F, S), not cand0(K, F,
 % a kind said with an indefinite article (templates.lp kind_slot/3, language.lp indefinite_article/1) of a thing
 % named by words: its head is the value whatever individuals are called so ("is the mug a cup?"; "this is a
 % bedroom", HuRIC's, and "this is the bedroom" name one)
-kind_said(K, F, S) :- kind_slot(F, S, I), lexical(K, F, S), slot_span(K, F, S, A, _), said(A, 1, W),
-                      indefinite_article(W), lexical(K, F, I).
+kind_said(K, F, S) :- kind_slot(F, S, I), lexical(K, F, S), fills(K, F, S, Role), article_led(K, Role),
+                      lexical(K, F, I).
 word_value(K, F, S, W) :- kind_said(K, F, S), main_head(K, F, S, W).
 
 % ---- values, and what the world infers (use_world_context) ----
