@@ -16,6 +16,10 @@ pronoun("him", person).  pronoun("her", person).
 % dialogue's person evidence (tcar_asp/dialogue/evidence.py Persons), an antecedent kind for coreference
 pronoun("he", person).   pronoun("she", person).
 
+% Words that start a relative clause ("the mug [that is on the table]"): a question said that way after a
+% thing says which thing is meant, and asks nothing (report.lp relative_clause/1).
+relative_word("which"). relative_word("that"). relative_word("who").
+
 % The indefinite articles: a category said with one is a kind ("is the mug a cup?", world.lp kind_said/3).
 indefinite_article("a"). indefinite_article("an").
 

@@ -51,6 +51,11 @@ ask_role(K, F, S, Role) :- missing(K, F, S), slot_role(F, S, Role, P),
 asking(K, missing, Role) :- chosen(K, F), ask_role(K, F, S, Role), not negated(K).
 asking(K, which, Role) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role), not negated(K).
 candidate(K, Role, E) :- chosen(K, F), ambiguous(K, F, S), fills(K, F, S, Role), cand(K, F, S, E).
+% several named by words no argument took (world.lp loose_several/3): asked of the slot's first role
+loose_which(K, F, S, Role) :- chosen(K, F), loose_several(K, F, S), slot_role(F, S, Role, P),
+                              P = #min { P2 : slot_role(F, S, _, P2) }.
+asking(K, which, Role) :- loose_which(K, _, _, Role), not negated(K).
+candidate(K, Role, E) :- loose_which(K, F, S, Role), loose_fit(K, F, S, E).
 % a slot whose words mean every individual they fit (world.lp every/3): the task once for each of them, as
 % the driver copies it (solver.py) and solves again, each copy's slot settled as a which-answer would be
 each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), meant(K, F, S, E).
@@ -114,6 +119,13 @@ question_candidate(K, Role, E) :- question(K, which, Role), candidate(K, Role, E
 % sink": "Which cup do you mean", not "Which it"); else the argument's own head (the driver's default)
 which_word(K, Role, W) :- question(K, which, Role), chosen(K, F), fills(K, F, S, Role), said_near(K, F, S, End),
                           said_cand(K, F, S, _, P, N), P + N = End, W = #min { W2 : said(P, N, W2) }.
+% ... or, where no name holds the head, the words that named the candidates ("go to the left of the table":
+% "Which table do you mean", not "Which left")
+which_word(K, Role, W) :- question(K, which, Role), chosen(K, F), fills(K, F, S, Role), best_side(K, F, S, N),
+                          W = #min { W2 : side_match(K, F, S, E, N), slot_ngram(K, F, S, W2, N, 0), label(E, W2) }.
+% ... or the words no argument took that named them
+which_word(K, Role, W) :- question(K, which, Role), loose_which(K, F, S, Role),
+                          W = #min { W2 : loose_fit(K, F, S, E), loose_named(P, N, E), said(P, N, W2), label(E, W2) }.
 #show which_word/3.
 
 % ---- notes: corrections (Algorithm 1) and what the world told ----
@@ -126,15 +138,20 @@ prep(H, "at")   :- place(H), not isa(H, furniture), not isa(H, room), not isa(H,
 % the instruction placed the theme where the world says it is not
 said_at(K, O, P) :- chosen(K, F), located_pair(F, T, S), val(K, F, S, P), value(K, F, T, O), spoken(K, F, S).
 % (a frame that only asks where a thing is answers it instead: report's place_said/3)
-note(K, wrong_place, (e(O), w(Q), e(H), w(R), e(P))) :-
+% (said as what a task takes the thing from, "I'll take it from there"; else only where it is: "find the keys
+% on the sofa" is no taking)
+wrong_key(K, wrong_place) :- chosen(K, F), infer_holder(F, _, _).
+wrong_key(K, wrong_place_seen) :- chosen(K, F), not taken_from(F).
+taken_from(F) :- infer_holder(F, _, _).
+note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :-
     said_at(K, O, P), not located(O, P), chosen(K, F), not frame_kind(F, informational), init(hasobject(H, O)),
-    prep(H, Q), prep(P, R), option(world_context), not touched(K, obj(O)).
+    prep(H, Q), prep(P, R), option(world_context), not touched(K, obj(O)), wrong_key(K, Key).
 note(K, assumed_at, (e(O), w(R), e(P))) :-
     said_at(K, O, P), assumed(K, hasobject(P, O)), init_state(hasobject(P, O)), not init(hasobject(P, O)),
     prep(P, R), option(world_context).
 note(K, found_at, (e(O), w(Q), e(H))) :-
     chosen(K, F), inferred(K, F, S, H), infer_holder(F, S, T), value(K, F, T, O), prep(H, Q),
-    not touched(K, obj(O)).
+    not touched(K, obj(O)), not clause_wrong(_, O, _).
 note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, _), infer_speaker(F, S), value(K, F, theme, O).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0, not task(1).
@@ -150,6 +167,12 @@ already_of(K, E) :- already_of(K, _, E), not some_told_apart(K).
 note(K, already_one, (e(E),)) :- already_of(K, _), E = #min { E2 : already_of(K, E2) }.
 
 % ---- answers to informational frames ----
+% a relative clause: an informational task whose argument is a relative word said in or right after another
+% task's argument ("bring me the mug [that is on the table]", "look for the keys [which are on the
+% nightstand]"): it says which thing is meant (world.lp grounds the thing by it), and gets no answer
+relative_of(K, K2) :- chosen(K, F), frame_kind(F, informational), fills(K, F, S, Role), slot_head(K, F, S, W),
+                       relative_word(W), arg_at(K, Role, P), parser_span(K2, _, A, B), K2 != K, A < P, P <= B.
+relative_clause(K) :- relative_of(K, _).
 % "is the radio on?": the location said is a state (templates.lp literal_fallback/3), answered yes or no
 state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), chosen_value(K, location, V),
                         literal_word(state, _, V).
@@ -194,6 +217,11 @@ where_answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
 % confirmed or denied, with where the theme is ("No, the book is on the coffee table in the living room.")
 % (a thing the world has nowhere is neither: "I do not know where ... is")
 place_said(K, E, P) :- answer_theme(K, E), chosen_value(K, location, P), not queried(K, "Being_located", theme).
+% ... a relative clause the world contradicts ("bring me the mug [that is on the sofa]") is corrected as a
+% place said wrongly is (Algorithm 1), and the thing is taken from where it is
+clause_wrong(K, O, P) :- relative_clause(K), place_said(K, O, P), not located(O, P), option(world_context).
+note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :- clause_wrong(K, O, P), init(hasobject(H, O)), prep(H, Q),
+                                                prep(P, R), relative_of(K, K2), wrong_key(K2, Key).
 confirmed(K) :- place_said(K, _, _), answered(K).
 answer(K, Key, Args) :- where_answer(K, Key, Args), not confirmed(K).
 answer(K, yes, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), located(E, P).
@@ -273,7 +301,7 @@ reroled(K, Role, R2) :- chosen(K, F2), escorted_person(K, F, F2, R2, _, _, _), e
 #show declined/1.
 #show explain/3.
 #show note/3.
-#show answer/3.
+#show answer(K, Key, Args) : answer(K, Key, Args), not relative_clause(K).
 #show expand/1.
 #show name_class/2.
 #show act/1.

@@ -110,8 +110,16 @@ recut_role(K, R2) :- cut_at(K, R1, X), cut(K, R1, X, R2, _), R2 != "".
 use(K, R1, cut(R1, X), R1) :- cut_at(K, R1, X).
 use(K, R2, cut(R1, X), after) :- cut_at(K, R1, X), cuttable(K, R1, R2), has_src(K, after, cut(R1, X)),
                                  not has_src(K, R2, dialogue).
+% a noun compound the parser cut in two ("open [the bathroom] [door]": spaCy's parse hangs "door" apart, and the
+% extractor makes it a second element): the next element's words are the first's when some individual's
+% name starts in the first and ends with the next, and that individual suits a slot the first fills
+% (what the words name, not a thing and its place: "the bathroom door" is no door in a bathroom)
+compound_cut(K, R1, X) :- cut(K, R1, X, R2, B), R2 != "", X > B, not cuttable(K, R1, _), arg_at(K, R1, A),
+                          said(P, N, W), A <= P, P < B, P + N = X, label(E, W), reading(K, F, _),
+                          slot_role(F, S, R1, _), slot_ok(F, S, C), isa(E, C).
+cut_at(K, R1, X) :- compound_cut(K, R1, X), X = #max { X2 : compound_cut(K, R1, X2) }.
 % the parser's goal taken into the theme: its reading no longer has the goal it was chosen for
-merged(K) :- cut_at(K, R1, X), not has_src(K, after, cut(R1, X)).
+merged(K) :- cut_at(K, R1, X), not has_src(K, after, cut(R1, X)), not compound_cut(K, R1, X).
 % the role the words after a cut at X became (report.lp shows it); words said for a role no slot of a
 % reading takes, once the world moved them there: not that reading
 moved(K, R2, X) :- use(K, R2, cut(_, X), after).
@@ -148,8 +156,9 @@ carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role
                      ngram(K, Role, Src, W, _, 1), label(E, W), isa(E, object), not isa(E, robot).
 % a companion: a person word right after a companion word outside the task's other arguments ("come to
 % the studio with me")
-role_span(K, Role, At, At + N) :- arg_at(K, Role, At), use(K, Role, instruction),
-                                  N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
+% (where the parser's words of an argument end, and the words of those the world did not cut)
+parser_span(K, Role, At, At + N) :- arg_at(K, Role, At), N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
+role_span(K, Role, A, B) :- parser_span(K, Role, A, B), use(K, Role, instruction).
 arg_span(K, A, B) :- role_span(K, Role, A, B), Role != "Cotheme".
 % an argument said with an indefinite article first ("a cup": language.lp indefinite_article/1)
 article_led(K, Role) :- role_span(K, Role, A, _), said(A, 1, W), indefinite_article(W).
@@ -309,7 +318,13 @@ cand0(K, F, S, E) :- in_room_match(K, F, S, E, N), N = #max { N2 : in_room_match
 % no label holds the head ("to the left of the table", "the mobile phone"): the longest
 % other n-gram naming an individual that suits the slot
 side_match(K, F, S, E, N) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, N, 0),
-                             label(E, W), slot_ok(F, S, C), isa(E, C).
+                             label(E, W), slot_ok(F, S, C), isa(E, C), not clause_gram(K, F, S, W).
+% ... but not in a clause of another task said inside the words ("find the black cushion [which is on the
+% bed]": the bed is where the cushion is, not what is sought); the clause's own task says that
+clause_at(K, Role, Q, B) :- role_span(K, Role, A, B), lu_at(K2, Q, _), K2 != K, A < Q, Q < B.
+clause_gram(K, F, S, W) :- fills(K, F, S, Role), clause_at(K, Role, Q, B), slot_ngram(K, F, S, W, _, 0),
+                           said(P, N, W), Q < P, P + N <= B, not before_clause(K, Role, W).
+before_clause(K, Role, W) :- clause_at(K, Role, Q, _), role_span(K, Role, A, _), said(P, N, W), A <= P, P + N <= Q.
 best_side(K, F, S, N) :- side_match(K, F, S, _, _), N = #max { N2 : side_match(K, F, S, _, N2) }.
 cand0(K, F, S, E) :- side_match(K, F, S, E, N), best_side(K, F, S, N).
 cand0(K, F, S, U) :- speaker_slot(K, F, S), isa(U, speaker).
@@ -403,6 +418,14 @@ fit(P, K, F, T, O, 100) :- located_pair(F, T, S), pool(P, K, F, T, O), pool(P, K
 fit(P, K, F, S, H, 100) :- located_pair(F, T, S), pool(P, K, F, S, H), pool(P, K, F, T, O), located(O, H).
 modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label(H, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), modifier(K, F, S, H, N), located(E, H).
+% ... and the place a relative clause right after the words says ("put [the mug] [which is on the coffee
+% table] ...": the parser's Being_located, its theme a relative word, language.lp relative_word/1)
+clause_modifier(K, F, S, H, N) :- lexical(K, F, S), fills(K, F, S, Role), parser_span(K, Role, _, B),
+                                  located_pair(F2, T2, L2), reading(K2, F2, _), K2 != K,
+                                  slot_role(F2, T2, RT, _), arg_at(K2, RT, B), head(K2, RT, instruction, Wr),
+                                  relative_word(Wr), slot_role(F2, L2, RL, _), ngram(K2, RL, instruction, W, N, _),
+                                  label(H, W).
+fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), clause_modifier(K, F, S, H, N), located(E, H).
 % "go to the bathroom and open the cabinet": an earlier task of the instruction takes the robot to a room
 % its words name (the latest such task), so of the individuals that fit, those in that room fit a little
 % better (weight 0: any word of the slot's own that places them still decides)
@@ -536,9 +559,15 @@ loose_word(P, N, E) :- said(P, N, W), label(E, W), not not_a_mention(W), not spe
                        not inside_arg(_, P), not inside_arg(_, P + N - 1), option(world_context).
 % (by the longest names there: "go where the red mug is" names the red mug, not also the mug, called "mug")
 inner_loose(P, N) :- loose_word(P, N, _), loose_word(P2, N2, _), P2 <= P, P + N <= P2 + N2, N2 > N.
-loose_name(K, E) :- lu_at(K, _, Q), loose_word(P, N, E), P >= Q, lu_at(K + 1, S2, _), P + N <= S2,
+% (and of those a name says, the one it is the primary name of, as for an argument's words: "go where the mug
+% is" is the mug, not also the red and the blue mug, called "mug" too)
+loose_primary(P, N, E) :- loose_word(P, N, E), said(P, N, W), name(E, W).
+some_loose_primary(P, N) :- loose_primary(P, N, _).
+loose_named(P, N, E) :- loose_primary(P, N, E).
+loose_named(P, N, E) :- loose_word(P, N, E), not some_loose_primary(P, N).
+loose_name(K, E) :- lu_at(K, _, Q), loose_named(P, N, E), P >= Q, lu_at(K + 1, S2, _), P + N <= S2,
                     not inner_loose(P, N).
-loose_name(K, E) :- lu_at(K, _, Q), loose_word(P, N, E), P >= Q, not task(K + 1), not inner_loose(P, N).
+loose_name(K, E) :- lu_at(K, _, Q), loose_named(P, N, E), P >= Q, not task(K + 1), not inner_loose(P, N).
 infers(F, S) :- infer_holder(F, S, _).
 infers(F, S) :- infer_speaker(F, S).
 infers(F, S) :- infer_held(F, S).
@@ -546,6 +575,9 @@ infers(F, S) :- infer_here(F, S).
 loose_fit(K, F, S, E) :- loose_name(K, E), rd(K, F), required(F, S), not infers(F, S), not literal(F, S, _),
                          not fills(K, F, S, _), slot_ok(F, S, C), isa(E, C).
 inferred(K, F, S, E) :- loose_fit(K, F, S, E), absent(K, F, S), #count { E2 : loose_fit(K, F, S, E2) } = 1.
+% ... several: which of them is asked, not what fills the slot ("go where the cup is", three mugs called "cup":
+% "Which cup do you mean", report.lp loose_which/4)
+loose_several(K, F, S) :- loose_fit(K, F, S, _), absent(K, F, S), #count { E : loose_fit(K, F, S, E) } > 1.
 value(K, F, S, V) :- inferred(K, F, S, V).
 has_value(K, F, S) :- value(K, F, S, _).
 % where the theme is need not be asked when the world knows (or will tell) where it is
@@ -571,7 +603,9 @@ where_lead(K, F, S, E) :- rd(K, F), lead_in(F, S), not fills(K, F, S, _), where_
                           val(K + 1, F2, T, E).
 inferred(K, F, S, E) :- where_lead(K, F, S, E).
 missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S), not spared(K, F, S),
-                    not ambiguous(K, F, S), not nomatch(K, F, S), not type_error(K, F, S, _).
+                    not ambiguous(K, F, S), not nomatch(K, F, S), not type_error(K, F, S, _),
+                    not loose_several(K, F, S).
+incomplete(K, F) :- loose_several(K, F, _).
 
 % ---- what is wrong with a reading ----
 error(K, F, no_such(S)) :- nomatch(K, F, S).

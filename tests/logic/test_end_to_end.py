@@ -367,7 +367,16 @@ def test_a_motion_to_where_something_is_goes_there(parser, house):
     out = solve(parser.parse("go where the red mug is"), house)
     assert (out.status, acts(out)[-1], out.tasks[0].entities["Goal"]) == ("planned", ("move", "dining_table"),
                                                                          W + "red_mug"), out.question
-    assert solve(parser.parse("go where the mug is"), house).status == "needs_input"  # which of the three
+    # "mug" is the primary name of the mug alone, as in "take the mug" (world.lp loose_named/3; it asked "Where
+    # should I go?"); "cup", a name of all three, asks which (loose_several/3), and the answer is where it goes
+    out = solve(parser.parse("go where the mug is"), house)
+    assert (out.status, acts(out)) == ("planned", [("move", "kitchen_table")]), out.question
+    out = solve(parser.parse("go where the cup is"), house)
+    assert out.status == "needs_input" and out.question.text.startswith("Which cup do you mean:"), out.question
+    assert set(out.question.candidates) == {W + "mug", W + "red_mug", W + "blue_mug"}
+    q = out.question
+    out = solve_checked(parser.parse("go where the cup is"), house, Hints(referents={(q.task, q.role): W + "red_mug"}))
+    assert (out.status, acts(out)[-1]) == ("planned", ("move", "dining_table"))
 
 
 def test_one_after_a_noun_of_the_same_role_is_that_noun(parser, house):
@@ -521,3 +530,57 @@ def test_a_head_said_in_the_plural_means_every_one_the_words_fit(parser, house):
         W + "bathroom_door", W + "bedroom_door"]
     out = solve(parser.parse("put the glasses on the desk"), house)
     assert [t.entities["Theme"] for t in out.tasks] == [W + "glasses"]
+
+
+def test_a_noun_compound_the_parser_cut_in_two_is_one_name(parser, house):
+    """"close the bathroom door": spaCy hangs "door" apart, the extractor makes "the bathroom" the
+    Containing_object and "door" the Container_portal; together they name the bathroom door, which is
+    closed already (world.lp compound_cut/3), not a bathroom that cannot be closed."""
+    out = solve(parser.parse("close the bathroom door"), house)
+    assert [t.entities for t in out.tasks] == [{"Containing_object": W + "bathroom_door"}], out.explanation
+    assert (out.status, out.plan, out.notes) == ("planned", [], ["That is already the case."])
+    out = solve(parser.parse("open the bathroom door"), house)
+    assert acts(out) == [("move", "bathroom_door"), ("open", "bathroom_door")]
+    # words naming no one thing together stay the parser's: "tomorrow" is no part of the book
+    out = solve(parser.parse("bring me the book tomorrow"), house)
+    assert out.tasks[0].argument("Theme").text == "the book"
+
+
+def test_a_relative_clause_says_which_thing_and_asks_nothing(parser, house):
+    """HuRIC's Being_located of "the mug [that is on the table]" describes the thing; answered, it said
+    "Yes, the blue mug is on the coffee table in the living room." after the plan (report.lp
+    relative_clause/1); a clause the world contradicts is corrected as a wrong place is."""
+    out = solve(parser.parse("bring me the cup that is on the coffee table"), house)
+    assert (out.status, out.answer) == ("planned", None)
+    assert out.tasks[0].entities["Theme"] == W + "blue_mug"
+    out = solve(parser.parse("bring me the mug that is on the sofa"), house)
+    assert out.answer is None
+    assert out.notes == ["The mug is on the kitchen table, not on the sofa; I'll take it from there."]
+    # a finding takes nothing: where the thing is, only
+    out = solve(parser.parse("look for the keys which are on the sofa"), house)
+    assert out.answer is None and out.notes == ["The keys are on the nightstand, not on the sofa."]
+    out = solve(parser.parse("find the keys on the sofa"), house)
+    assert out.notes == ["The keys are on the nightstand, not on the sofa."]
+    # a clause the parser left out of the theme still says which thing (world.lp clause_modifier/5: it was the mug,
+    # "not on the coffee table"); its Location ran over where the mug goes, so that is asked
+    out = solve(parser.parse("put the mug which is on the coffee table in the sink"), house)
+    assert out.tasks[0].entities["Theme"] == W + "blue_mug" and out.notes == []
+    assert (out.question.kind, out.question.role) == ("missing", "Goal")
+    # a question is still answered
+    out = solve(parser.parse("is the book on the sofa"), house)
+    assert out.answer == "No, the book is on the coffee table in the living room."
+
+
+def test_a_clause_inside_the_words_names_no_other_thing(parser, house):
+    """"find the black cushion which is on the bed": no label holds "cushion", and the other words'
+    longest name was the bed, inside the clause that says where the cushion is: the robot went to find the
+    bed (world.lp clause_gram/4)."""
+    out = solve(parser.parse("please find me the black cushion which is on the bed"), house)
+    assert (out.status, out.explanation) == ("infeasible", "There is no cushion in this world.")
+    assert "Sought_entity" not in out.tasks[0].entities
+
+
+def test_a_which_question_names_the_words_that_named_the_candidates(parser, house):
+    """No label holds the head "left": the question is which table (report.lp which_word/3), not "Which left"."""
+    out = solve(parser.parse("go to the left of the table"), house)
+    assert out.question.text.startswith("Which table do you mean:"), out.question.text
