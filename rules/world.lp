@@ -318,7 +318,8 @@ cand0(K, F, S, E) :- in_room_match(K, F, S, E, N), N = #max { N2 : in_room_match
 % no label holds the head ("to the left of the table", "the mobile phone"): the longest
 % other n-gram naming an individual that suits the slot
 side_match(K, F, S, E, N) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, N, 0),
-                             label(E, W), slot_ok(F, S, C), isa(E, C), not clause_gram(K, F, S, W).
+                             label(E, W), slot_ok(F, S, C), isa(E, C), not clause_gram(K, F, S, W),
+                             not class_said(K, F, S, _).
 % ... but not in a clause of another task said inside the words ("find the black cushion [which is on the
 % bed]": the bed is where the cushion is, not what is sought); the clause's own task says that
 clause_at(K, Role, Q, B) :- role_span(K, Role, A, B), lu_at(K2, Q, _), K2 != K, A < Q, Q < B.
@@ -465,7 +466,9 @@ universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not how_many(K, F,
 % ... also of a class named ("switch off all the devices", "go to every room"; language.lp class_word/2),
 % when no individual's label holds the head: every individual of it that suits the slot, people but the
 % speaker ("find all the people")
-class_said(K, F, S, C) :- universal(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, 1, 1),
+% ... and of one such head said of one ("bring the book to the person who is in the kitchen"), those of the
+% class, the other words and the world choosing among them as among those a label names
+class_said(K, F, S, C) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, 1, 1),
                           class_word(W, C).
 cand0(K, F, S, E) :- class_said(K, F, S, C), isa(E, C), not isa(E, speaker), not isa(E, robot).
 every_cand(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), best_fit(wide, K, F, S, M),

@@ -584,3 +584,14 @@ def test_a_which_question_names_the_words_that_named_the_candidates(parser, hous
     """No label holds the head "left": the question is which table (report.lp which_word/3), not "Which left"."""
     out = solve(parser.parse("go to the left of the table"), house)
     assert out.question.text.startswith("Which table do you mean:"), out.question.text
+
+
+def test_a_class_word_said_of_one_is_one_of_that_class(parser, house):
+    """"the person" is no label: "There is no person in this world." (world.lp class_said/4 was for "all the
+    devices" only); now one of the class, the other words and the world choosing as among a label's."""
+    out = solve(parser.parse("bring the book to the person who is in the kitchen"), house)
+    assert out.status == "planned", out.explanation
+    assert (out.answer, acts(out)[-1]) == (None, ("hand", "book", "alice"))
+    out = solve(parser.parse("turn on the device in the bedroom"), house)
+    assert out.question.text.startswith("Which device do you mean:")
+    assert set(out.question.candidates) == {W + "computer", W + "lamp"}
