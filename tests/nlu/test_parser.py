@@ -185,6 +185,11 @@ def test_an_auxiliary_counts_for_the_fallback_only_where_it_asks():
     assert asking("the kitchen is nice") == []
     assert asking("there is a mug in the kitchen") == []
     assert asking("take the mug") == []
+    # ... also one asked as the complement of a verb ("tell me where the book is", "do you know where the keys
+    # are": "no task found"); a clause said so with its subject after it is no question
+    assert asking("can you tell me where the book is") == ["is"]
+    assert asking("do you know where the keys are") == ["are"]
+    assert asking("i think the kitchen is nice") == []
 
 
 def test_a_question_the_tagger_misses_is_still_a_request_to_be_told(parser):
@@ -196,6 +201,8 @@ def test_a_question_the_tagger_misses_is_still_a_request_to_be_told(parser):
     assert [t.lexical_unit for t in parsed.tasks] == ["is"]
     assert catalogue.frames()[parsed.tasks[0].frame].kind == "informational"
     assert parser.parse("the kitchen is nice").tasks == []
+    parsed = parser.parse("can you tell me where the book is")
+    assert [(t.lexical_unit, t.frame) for t in parsed.tasks] == [("is", "Being_located")]
 
 
 def test_the_parser_knows_the_units_it_learned(parser):
