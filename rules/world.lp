@@ -317,9 +317,9 @@ in_room_side(K, F, S) :- in_room_match(K, F, S, _, _).
 cand0(K, F, S, E) :- in_room_match(K, F, S, E, N), N = #max { N2 : in_room_match(K, F, S, _, N2) }.
 % no label holds the head ("to the left of the table", "the mobile phone"): the longest
 % other n-gram naming an individual that suits the slot
-side_match(K, F, S, E, N) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, N, 0),
-                             label(E, W), slot_ok(F, S, C), isa(E, C), not clause_gram(K, F, S, W),
-                             not class_said(K, F, S, _).
+side_name(K, F, S, E, N) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, N, 0),
+                            label(E, W), not clause_gram(K, F, S, W), not class_said(K, F, S, _).
+side_match(K, F, S, E, N) :- side_name(K, F, S, E, N), slot_ok(F, S, C), isa(E, C).
 % ... but not in a clause of another task said inside the words ("find the black cushion [which is on the
 % bed]": the bed is where the cushion is, not what is sought); the clause's own task says that
 clause_at(K, Role, Q, B) :- role_span(K, Role, A, B), lu_at(K2, Q, _), K2 != K, A < Q, Q < B.
@@ -328,6 +328,12 @@ clause_gram(K, F, S, W) :- fills(K, F, S, Role), clause_at(K, Role, Q, B), slot_
 before_clause(K, Role, W) :- clause_at(K, Role, Q, _), role_span(K, Role, A, _), said(P, N, W), A <= P, P + N <= Q.
 best_side(K, F, S, N) :- side_match(K, F, S, _, _), N = #max { N2 : side_match(K, F, S, _, N2) }.
 cand0(K, F, S, E) :- side_match(K, F, S, E, N), best_side(K, F, S, N).
+% ... none suiting it: the longest of those, which the slot's kind then rules out ("put the remote next to the
+% tv": "I cannot put things on the tv.", not "There is no next in this world.")
+some_side(K, F, S) :- side_match(K, F, S, _, _).
+side_unfit(K, F, S, N) :- side_name(K, F, S, _, _), not some_side(K, F, S),
+                          N = #max { N2 : side_name(K, F, S, _, N2) }.
+cand0(K, F, S, E) :- side_unfit(K, F, S, N), side_name(K, F, S, E, N).
 cand0(K, F, S, U) :- speaker_slot(K, F, S), isa(U, speaker).
 cand0(K, F, S, U) :- robot_slot(K, F, S), isa(U, robot).
 cand0(K, F, S, E) :- fills(K, F, S, Role), hint_ref(K, Role, E), not literal(F, S, _).

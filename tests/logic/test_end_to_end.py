@@ -584,6 +584,10 @@ def test_a_which_question_names_the_words_that_named_the_candidates(parser, hous
     """No label holds the head "left": the question is which table (report.lp which_word/3), not "Which left"."""
     out = solve(parser.parse("go to the left of the table"), house)
     assert out.question.text.startswith("Which table do you mean:"), out.question.text
+    # ... and where none of those words names one that suits the slot, the one they name is ruled out by its kind
+    # (world.lp side_unfit/4), not the head said to name nothing
+    out = solve(parser.parse("put the remote next to the tv"), house)
+    assert (out.status, out.explanation) == ("infeasible", "I cannot put things on the tv.")
 
 
 def test_a_class_word_said_of_one_is_one_of_that_class(parser, house):
