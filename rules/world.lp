@@ -347,7 +347,15 @@ ante_fits(K, F, S, K2, S2) :- ante(K, F, S, K2, S2), chosen_value(K2, S2, E), sl
 some_fitting(K, F, S) :- ante_fits(K, F, S, _, _).
 ante_ok(K, F, S, K2, S2) :- ante_fits(K, F, S, K2, S2).
 ante_ok(K, F, S, K2, S2) :- ante(K, F, S, K2, S2), not some_fitting(K, F, S), not some_said(K, F, S).
-ante_task(K, F, S, KM) :- ante_ok(K, F, S, _, _), KM = #max { K2 : ante_ok(K, F, S, K2, _) }.
+ante_task(K, F, S, KM) :- ante_ok(K, F, S, _, _), not some_rel_ante(K, F, S),
+                          KM = #max { K2 : ante_ok(K, F, S, K2, _) }.
+% ... but a relative word's is the task whose argument it is said in or right after ("take the mug [that is
+% on the table] and the book": the mug, not the book, whose task comes later; language.lp relative_word/1)
+relative_after(K, Role, K2) :- arg_at(K, Role, P), head(K, Role, instruction, W), relative_word(W),
+                               parser_span(K2, _, A, B), K2 != K, A < P, P <= B.
+rel_ante(K, F, S, K2) :- pron(K, F, S, _), fills(K, F, S, Role), relative_after(K, Role, K2), ante_ok(K, F, S, K2, _).
+some_rel_ante(K, F, S) :- rel_ante(K, F, S, _).
+ante_task(K, F, S, KM) :- some_rel_ante(K, F, S), KM = #max { K2 : rel_ante(K, F, S, K2) }.
 ante_rank(K, F, S, K2, S2, 0) :- ante_ok(K, F, S, K2, S2), ante_task(K, F, S, K2), S2 = S.
 ante_rank(K, F, S, K2, S2, 1) :- ante_ok(K, F, S, K2, S2), ante_task(K, F, S, K2), S2 != S.
 best_rank(K, F, S, R) :- ante_rank(K, F, S, _, _, _), R = #min { R2 : ante_rank(K, F, S, _, _, R2) }.

@@ -58,6 +58,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     tasks: list[Task] = []
     for task in parsed.tasks:
         task = _exclusion_joined(task, doc, parsed.tokens, exclusions) if cut else task
+        task = _trailing_joined(task, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
@@ -68,6 +69,22 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
 def _led_by_conjunction(arg: Argument, doc, joins) -> bool:
     """An argument that starts with the conjunction of a list: the extractor cut the list before it."""
     return 0 <= arg.start < arg.end - 1 and joins(arg.start) and doc[arg.start].pos_ == "CCONJ"
+
+
+def _trailing_joined(task: Task, doc, words: Sequence[str], joins) -> Task:
+    """The task with an argument the extractor ended at a list's conjunction, another right after it, made
+    two members of the first's role ("take [the mug that is on the table and] [the book]", the book tagged a
+    Source): a list's conjunction joins what stands on either side of it, and no HuRIC argument ends in one."""
+    args = list(task.arguments)
+    for a in sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start):
+        last = a.end - 1
+        nxt = next((b for b in args if b.start == a.end and b.role != a.role), None)
+        if (nxt is None or last <= a.start or not joins(last) or doc[last].pos_ != "CCONJ"
+                or not F.names_something(doc, nxt.start, nxt.end)):
+            continue
+        args = [p for p in args if p is not a and p is not nxt] + [
+            _respan(a, doc, words, (a.start, last)), dataclasses.replace(nxt, role=a.role)]
+    return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 
 def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeSpan], joins) -> Task:

@@ -599,3 +599,13 @@ def test_a_class_word_said_of_one_is_one_of_that_class(parser, house):
     out = solve(parser.parse("turn on the device in the bedroom"), house)
     assert out.question.text.startswith("Which device do you mean:")
     assert set(out.question.candidates) == {W + "computer", W + "lamp"}
+
+
+def test_a_relative_word_refers_to_the_argument_it_follows(parser, house):
+    """"take the mug that is on the coffee table and the book": two Takings (the parser's Source "the book"
+    is the list's next member, coordination.py _trailing_joined), and "that" is the mug, not the book whose
+    task comes after it (world.lp rel_ante/4); the mug there is the blue mug."""
+    out = solve(parser.parse("take the mug that is on the coffee table and the book"), house)
+    assert [(t.frame, t.entities.get("Theme", "").split("#")[-1]) for t in out.tasks] == [
+        ("Taking", "blue_mug"), ("Taking", "book"), ("Being_located", "blue_mug")], out.explanation
+    assert ("pick", "book", "coffee_table") in acts(out)

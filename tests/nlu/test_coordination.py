@@ -94,3 +94,23 @@ def test_an_argument_the_extractor_starts_at_the_conjunction_is_the_next_member(
         tasks = parser.parse(text).tasks
         assert [t.argument("Theme").text for t in tasks] == ["the mug", "the book"], text
         assert [t.argument("Goal").text if t.argument("Goal") else None for t in tasks] == [goal, goal], text
+
+
+def test_an_argument_the_extractor_ends_at_the_conjunction_and_the_next_are_members(parser):
+    """"take [the mug that is on the coffee table and] [the book]", the book tagged a Source: two Themes,
+    one Taking each (the book was something "the book cannot take part in" as a Source)."""
+    tasks = parser.parse("take the mug that is on the coffee table and the book").tasks
+    assert [(t.frame, t.argument("Theme").text) for t in tasks if t.argument("Theme") and t.frame == "Taking"] == [
+        ("Taking", "the mug that is on the coffee table"), ("Taking", "the book")]
+    assert not any(t.argument("Source") for t in tasks)
+
+
+def test_the_words_after_a_trailing_conjunction_are_the_next_member():
+    """A hand-built cut ("bring [the mug and] [the book]", the book a Goal): the conjunction joins the two,
+    the book takes the first's role, and each is one task."""
+    words = ["bring", "the", "mug", "and", "the", "book"]
+    doc, _ = doc_from_text(" ".join(words))
+    task = Task("Bringing", "bring", 1.0, [Argument("Theme", "the mug and", 1, 4, "mug", 1.0),
+                                           Argument("Goal", "the book", 4, 6, "book", 1.0)], lu_start=0, lu_end=1)
+    out = split_lists(ParsedInstruction(" ".join(words), words, [task]), doc, frozenset({"and"}))
+    assert [[(a.role, a.text) for a in t.arguments] for t in out.tasks] == [[("Theme", "the mug")], [("Theme", "the book")]]
