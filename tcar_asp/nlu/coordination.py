@@ -72,14 +72,15 @@ def _led_by_conjunction(arg: Argument, doc, joins) -> bool:
 
 
 def _trailing_joined(task: Task, doc, words: Sequence[str], joins) -> Task:
-    """The task with an argument the extractor ended at a list's conjunction, another right after it, made
-    two members of the first's role ("take [the mug that is on the table and] [the book]", the book tagged a
-    Source): a list's conjunction joins what stands on either side of it, and no HuRIC argument ends in one."""
+    """The task with an argument the extractor ended at a list's conjunction or comma, another right after
+    it, made two members of the first's role ("take [the mug that is on the table and] [the book]", the book
+    tagged a Source; "bring me [the book ,] [the pen and the notebook]", a Goal): a list's conjunction joins
+    what stands on either side of it, and no HuRIC argument ends in one or in a comma."""
     args = list(task.arguments)
     for a in sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start):
         last = a.end - 1
         nxt = next((b for b in args if b.start == a.end and b.role != a.role), None)
-        if (nxt is None or last <= a.start or not joins(last) or doc[last].pos_ != "CCONJ"
+        if (nxt is None or last <= a.start or not joins(last) or doc[last].pos_ not in ("CCONJ", "PUNCT")
                 or not F.names_something(doc, nxt.start, nxt.end)):
             continue
         args = [p for p in args if p is not a and p is not nxt] + [
@@ -222,8 +223,24 @@ def _per_member(task: Task, doc, words: Sequence[str], joins, exclusions: frozen
                    for m in (_members_within(a, doc, words, joins, _excluding(a, words, exclusions)) or [a])]
         if len(members) > 1:
             rest = [a for a in task.arguments if a.role != role]
-            return [dataclasses.replace(task, arguments=rest + [m]) for m in members]
+            return [dataclasses.replace(task, arguments=_gapped(rest, members, m, doc, words)) for m in members]
     return [task]
+
+
+def _gapped(rest: list[Argument], members: list[Argument], member: Argument, doc, words: Sequence[str]) -> list[Argument]:
+    """A member's task's arguments: the others and the member, or, where the list's first member is a
+    prepositional phrase right after another argument and this one a noun phrase and then a prepositional
+    phrase, that noun phrase in the other's place ("put [the mug] [in the sink] and [the plate on the table]":
+    the plate goes on the table, the verb left out of the second clause)."""
+    first = members[0]
+    before = next((a for a in rest if a.start >= 0 and a.end == first.start and doc[a.start].pos_ != "ADP"), None)
+    if member is first or before is None or doc[first.start].pos_ != "ADP" or doc[member.start].pos_ == "ADP":
+        return rest + [member]
+    cut = next((i for i in range(member.start + 1, member.end) if doc[i].pos_ == "ADP"), None)
+    if cut is None or not F.names_something(doc, member.start, cut):
+        return rest + [member]
+    return ([a for a in rest if a is not before] + [_respan(before, doc, words, (member.start, cut))]
+            + [_respan(member, doc, words, (cut, member.end))])
 
 
 def _joiner(doc, conjunctions: frozenset[str]) -> Callable[[int], bool]:

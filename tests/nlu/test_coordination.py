@@ -114,3 +114,21 @@ def test_the_words_after_a_trailing_conjunction_are_the_next_member():
                                            Argument("Goal", "the book", 4, 6, "book", 1.0)], lu_start=0, lu_end=1)
     out = split_lists(ParsedInstruction(" ".join(words), words, [task]), doc, frozenset({"and"}))
     assert [[(a.role, a.text) for a in t.arguments] for t in out.tasks] == [[("Theme", "the mug")], [("Theme", "the book")]]
+
+
+def test_an_argument_the_extractor_ends_at_a_comma_and_the_next_are_members(parser):
+    """"bring me [the book ,] [the pen and the notebook]", the rest tagged a Goal: three Bringings."""
+    tasks = parser.parse("bring me the book, the pen and the notebook").tasks
+    assert [(t.argument("Theme").text, t.argument("Goal")) for t in tasks] == [
+        ("the book", None), ("the pen", None), ("the notebook", None)]
+
+
+def test_a_second_clause_without_its_verb_has_its_own_theme(parser):
+    """"put the mug in the sink and the plate on the table": the Goal's list's second member was "the plate on
+    the table", the mug put there too; the plate is the second Placing's Theme (coordination.py _gapped)."""
+    tasks = parser.parse("put the mug in the sink and the plate on the table").tasks
+    assert [(t.argument("Theme").text, t.argument("Goal").text) for t in tasks] == [
+        ("the mug", "in the sink"), ("the plate", "on the table")]
+    # a list of places alone keeps the one theme
+    tasks = parser.parse("put the mug in the sink and on the table").tasks
+    assert {t.argument("Theme").text for t in tasks} == {"the mug"}
