@@ -62,7 +62,8 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
-        tasks += _per_member(task, doc, parsed.tokens, joins, exclusions)
+        tasks += [m for c in _clauses(task, doc, parsed.tokens, joins)
+                  for m in _per_member(c, doc, parsed.tokens, joins, exclusions)]
     return dataclasses.replace(parsed, tasks=tasks) if tasks != parsed.tasks else parsed
 
 
@@ -224,6 +225,35 @@ def _per_member(task: Task, doc, words: Sequence[str], joins, exclusions: frozen
         if len(members) > 1:
             rest = [a for a in task.arguments if a.role != role]
             return [dataclasses.replace(task, arguments=_gapped(rest, members, m, doc, words)) for m in members]
+    return [task]
+
+
+def _clauses(task: Task, doc, words: Sequence[str], joins) -> list[Task]:
+    """The task, or the two clauses of one said twice with the verb left out of the second: an argument of a
+    role it already has right after a conjunction, only arguments of other roles between the two ("take
+    [the mug] [from the table] and [the book from the desk]"). The second takes the words before, shared
+    ("bring [me] ..."); where the earlier arguments between end in a prepositional phrase, the second's own
+    prepositional phrase takes that one's role ("from the desk": the Source)."""
+    said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+    for a2 in said:
+        j = a2.start - 1
+        a1 = next((a for a in said if a.role == a2.role and a.end <= j), None)
+        if a1 is None or j < 0 or not joins(j) or doc[j].pos_ != "CCONJ":
+            continue
+        mids = [a for a in said if a1.end <= a.start and a.end <= j]
+        if (not mids or any(a.role == a2.role for a in mids) or mids[0].start != a1.end or mids[-1].end != j
+                or any(x.end != y.start for x, y in zip(mids, mids[1:]))):
+            continue
+        shared = [a for a in task.arguments if a.start < a1.start]
+        after = [a for a in said if a.start > a2.start]
+        own = [a2]
+        cut = next((i for i in range(a2.start + 1, a2.end) if doc[i].pos_ == "ADP"), None)
+        if (cut is not None and doc[mids[-1].start].pos_ == "ADP" and F.names_something(doc, a2.start, cut)
+                and not any(a.role == mids[-1].role for a in after)):
+            own = [_respan(a2, doc, words, (a2.start, cut)),
+                   _respan(dataclasses.replace(a2, role=mids[-1].role), doc, words, (cut, a2.end))]
+        return [dataclasses.replace(task, arguments=shared + [a1] + mids),
+                dataclasses.replace(task, arguments=shared + own + after)]
     return [task]
 
 

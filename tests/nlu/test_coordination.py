@@ -132,3 +132,15 @@ def test_a_second_clause_without_its_verb_has_its_own_theme(parser):
     # a list of places alone keeps the one theme
     tasks = parser.parse("put the mug in the sink and on the table").tasks
     assert {t.argument("Theme").text for t in tasks} == {"the mug"}
+
+
+def test_a_task_said_twice_without_its_second_verb_is_two_tasks(parser):
+    """"take the mug from the table and the book from the desk": the extractor gives one Taking two Themes
+    with the Source between; each Theme is a task, the second's own phrase its Source (coordination.py
+    _clauses), words before both shared."""
+    tasks = parser.parse("take the mug from the table and the book from the desk").tasks
+    assert [(t.argument("Theme").text, t.argument("Source").text) for t in tasks] == [
+        ("the mug", "from the table"), ("the book", "from the desk")]
+    tasks = parser.parse("bring me the mug from the kitchen table and the book from the coffee table").tasks
+    assert [(t.argument("Beneficiary").text, t.argument("Theme").text, t.argument("Source").text) for t in tasks] == [
+        ("me", "the mug", "from the kitchen table"), ("me", "the book", "from the coffee table")]
