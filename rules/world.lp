@@ -159,7 +159,8 @@ carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role
 % (where the parser's words of an argument end, and the words of those the world did not cut)
 parser_span(K, Role, At, At + N) :- arg_at(K, Role, At), N = #max { N2 : ngram(K, Role, instruction, _, N2, _) }.
 role_span(K, Role, A, B) :- parser_span(K, Role, A, B), use(K, Role, instruction).
-arg_span(K, A, B) :- role_span(K, Role, A, B), Role != "Cotheme".
+% (the parser's words, also of an argument the world cut or the dialogue replaced: they are no loose words)
+arg_span(K, A, B) :- parser_span(K, Role, A, B), Role != "Cotheme".
 % an argument said with an indefinite article first ("a cup": language.lp indefinite_article/1)
 article_led(K, Role) :- role_span(K, Role, A, _), said(A, 1, W), indefinite_article(W).
 inside_arg(K, P) :- arg_span(K, A, B), said(P, 1, _), A <= P, P < B.

@@ -609,3 +609,21 @@ def test_a_relative_word_refers_to_the_argument_it_follows(parser, house):
     assert [(t.frame, t.entities.get("Theme", "").split("#")[-1]) for t in out.tasks] == [
         ("Taking", "blue_mug"), ("Taking", "book"), ("Being_located", "blue_mug")], out.explanation
     assert ("pick", "book", "coffee_table") in acts(out)
+
+
+def test_words_of_an_argument_the_world_cut_are_no_loose_words(parser, house, tmp_path, monkeypatch):
+    """An argument whose words the world cut ("take the glass | near the book", "close [the bathroom door]")
+    has its words from a cut, and they counted as said outside every argument (world.lp arg_span/3 read
+    only the uncut ones): loose words that fill an empty slot of another reading (world.lp loose_name/2)."""
+    from tcar_asp.logic import solver
+    shown = tmp_path / "rules"
+    shown.mkdir()
+    (shown / "show.lp").write_text("#show loose_name/2.\n")
+    monkeypatch.setenv("TCAR_ASP_USER_RULES", str(shown))
+
+    def loose(text):
+        _, base = solver._grounded(parser.parse(text), house, None, solver.SolveOptions())
+        return sorted(s.arguments[1].string for s in base.atoms("loose_name", 2))
+    assert loose("take the glass near the book") == []
+    assert loose("close the bathroom door") == []
+    assert loose("go where the red mug is") == [W + "red_mug"]
