@@ -170,7 +170,8 @@ note(K, already_one, (e(E),)) :- already_of(K, _), E = #min { E2 : already_of(K,
 % a relative clause: an informational task whose argument is a relative word said in or right after another
 % task's argument ("bring me the mug [that is on the table]", "look for the keys [which are on the
 % nightstand]"): it says which thing is meant (world.lp grounds the thing by it), and gets no answer
-relative_of(K, K2) :- chosen(K, F), frame_kind(F, informational), fills(K, F, _, Role), relative_after(K, Role, K2).
+relative_of(K, K2) :- chosen(K, F), frame_kind(F, informational), fills(K, F, _, Role),
+                       relative_after(K, Role, K2, _).
 relative_clause(K) :- relative_of(K, _).
 % "is the radio on?": the location said is a state (templates.lp literal_fallback/3), answered yes or no
 state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), chosen_value(K, location, V),

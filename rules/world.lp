@@ -352,9 +352,11 @@ ante_task(K, F, S, KM) :- ante_ok(K, F, S, _, _), not some_rel_ante(K, F, S),
                           KM = #max { K2 : ante_ok(K, F, S, K2, _) }.
 % ... but a relative word's is the task whose argument it is said in or right after ("take the mug [that is
 % on the table] and the book": the mug, not the book, whose task comes later; language.lp relative_word/1)
-relative_after(K, Role, K2) :- arg_at(K, Role, P), head(K, Role, instruction, W), relative_word(W),
-                               parser_span(K2, _, A, B), K2 != K, A < P, P <= B.
-rel_ante(K, F, S, K2) :- pron(K, F, S, _), fills(K, F, S, Role), relative_after(K, Role, K2), ante_ok(K, F, S, K2, _).
+% (relative_after(K, Role, K2, R2): K's Role is a relative word said in or right after K2's R2)
+relative_after(K, Role, K2, R2) :- arg_at(K, Role, P), head(K, Role, instruction, W), relative_word(W),
+                                   parser_span(K2, R2, A, B), K2 != K, A < P, P <= B.
+rel_ante(K, F, S, K2) :- pron(K, F, S, _), fills(K, F, S, Role), relative_after(K, Role, K2, _),
+                         ante_ok(K, F, S, K2, _).
 some_rel_ante(K, F, S) :- rel_ante(K, F, S, _).
 ante_task(K, F, S, KM) :- some_rel_ante(K, F, S), KM = #max { K2 : rel_ante(K, F, S, K2) }.
 ante_rank(K, F, S, K2, S2, 0) :- ante_ok(K, F, S, K2, S2), ante_task(K, F, S, K2), S2 = S.
@@ -436,11 +438,9 @@ modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), modifier(K, F, S, H, N), located(E, H).
 % ... and the place a relative clause right after the words says ("put [the mug] [which is on the coffee
 % table] ...": the parser's Being_located, its theme a relative word, language.lp relative_word/1)
-clause_modifier(K, F, S, H, N) :- lexical(K, F, S), fills(K, F, S, Role), parser_span(K, Role, _, B),
-                                  located_pair(F2, T2, L2), reading(K2, F2, _), K2 != K,
-                                  slot_role(F2, T2, RT, _), arg_at(K2, RT, B), head(K2, RT, instruction, Wr),
-                                  relative_word(Wr), slot_role(F2, L2, RL, _), ngram(K2, RL, instruction, W, N, _),
-                                  label(H, W).
+clause_modifier(K, F, S, H, N) :- lexical(K, F, S), fills(K, F, S, Role), relative_after(K2, RT, K, Role),
+                                  reading(K2, F2, _), located_pair(F2, T2, L2), slot_role(F2, T2, RT, _),
+                                  slot_role(F2, L2, RL, _), ngram(K2, RL, instruction, W, N, _), label(H, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), clause_modifier(K, F, S, H, N), located(E, H).
 % "go to the bathroom and open the cabinet": an earlier task of the instruction takes the robot to a room
 % its words name (the latest such task), so of the individuals that fit, those in that room fit a little

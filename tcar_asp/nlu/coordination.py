@@ -18,6 +18,10 @@ with only a conjunction and adverbs between, is one more member even with no
 verb of its own ("go to the kitchen and then [to the bedroom]").
 Every member must hold a noun or pronoun (a list of things, not "come and see");
 a member keeps the argument's role and confidence, and its own semantic head.
+A second clause said without its verb is a task of its own: "put the mug in the
+sink and the plate on the table" (the plate takes the mug's role in it), "take the
+mug from the table and the book from the desk" (the extractor's second Theme and
+its own phrase, the Source).
 """
 
 from __future__ import annotations
@@ -247,14 +251,21 @@ def _clauses(task: Task, doc, words: Sequence[str], joins) -> list[Task]:
         shared = [a for a in task.arguments if a.start < a1.start]
         after = [a for a in said if a.start > a2.start]
         own = [a2]
-        cut = next((i for i in range(a2.start + 1, a2.end) if doc[i].pos_ == "ADP"), None)
-        if (cut is not None and doc[mids[-1].start].pos_ == "ADP" and F.names_something(doc, a2.start, cut)
-                and not any(a.role == mids[-1].role for a in after)):
-            own = [_respan(a2, doc, words, (a2.start, cut)),
-                   _respan(dataclasses.replace(a2, role=mids[-1].role), doc, words, (cut, a2.end))]
+        if doc[mids[-1].start].pos_ == "ADP" and not any(a.role == mids[-1].role for a in after):
+            own = _noun_then_phrase(a2, a2.role, mids[-1].role, doc, words) or own
         return [dataclasses.replace(task, arguments=shared + [a1] + mids),
                 dataclasses.replace(task, arguments=shared + own + after)]
     return [task]
+
+
+def _noun_then_phrase(arg: Argument, noun_role: str, phrase_role: str, doc, words: Sequence[str]) -> list[Argument]:
+    """An argument that is a noun phrase and then a prepositional phrase ("the plate on the table") as two,
+    of the roles given; [] if it is not one."""
+    cut = next((i for i in range(arg.start + 1, arg.end) if doc[i].pos_ == "ADP"), None)
+    if cut is None or doc[arg.start].pos_ == "ADP" or not F.names_something(doc, arg.start, cut):
+        return []
+    return [_respan(dataclasses.replace(arg, role=noun_role), doc, words, (arg.start, cut)),
+            _respan(dataclasses.replace(arg, role=phrase_role), doc, words, (cut, arg.end))]
 
 
 def _gapped(rest: list[Argument], members: list[Argument], member: Argument, doc, words: Sequence[str]) -> list[Argument]:
@@ -264,13 +275,10 @@ def _gapped(rest: list[Argument], members: list[Argument], member: Argument, doc
     the plate goes on the table, the verb left out of the second clause)."""
     first = members[0]
     before = next((a for a in rest if a.start >= 0 and a.end == first.start and doc[a.start].pos_ != "ADP"), None)
-    if member is first or before is None or doc[first.start].pos_ != "ADP" or doc[member.start].pos_ == "ADP":
+    if member is first or before is None or doc[first.start].pos_ != "ADP":
         return rest + [member]
-    cut = next((i for i in range(member.start + 1, member.end) if doc[i].pos_ == "ADP"), None)
-    if cut is None or not F.names_something(doc, member.start, cut):
-        return rest + [member]
-    return ([a for a in rest if a is not before] + [_respan(before, doc, words, (member.start, cut))]
-            + [_respan(member, doc, words, (cut, member.end))])
+    parts = _noun_then_phrase(member, before.role, member.role, doc, words)
+    return [a for a in rest if a is not before] + parts if parts else rest + [member]
 
 
 def _joiner(doc, conjunctions: frozenset[str]) -> Callable[[int], bool]:

@@ -632,7 +632,8 @@ def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str,
 
 def _question_copulas(doc) -> frozenset[int]:
     """The auxiliaries that head a question: a wh-word before them in their phrase ("where is
-    bob", "which cup is mine") or their subject after them ("is the fridge open", "are there any apples").
+    bob", "which cup is mine"; also in a clause a verb takes, "tell me where the book is") or, heading
+    the sentence, their subject after them ("is the fridge open", "are there any apples").
 
     A copula that states something ("the kitchen is nice") evokes no task, but one that asks
     is a request to be told, which the tagger misses where HuRIC has few questions of that
