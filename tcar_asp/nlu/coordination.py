@@ -21,7 +21,8 @@ a member keeps the argument's role and confidence, and its own semantic head.
 A second clause said without its verb is a task of its own: "put the mug in the
 sink and the plate on the table" (the plate takes the mug's role in it), "take the
 mug from the table and the book from the desk" (the extractor's second Theme and
-its own phrase, the Source).
+its own phrase, the Source).  Between two members may stand another task said wholly
+there, a relative clause: "bring me the book which is on the table and the mug".
 """
 
 from __future__ import annotations
@@ -62,12 +63,15 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     tasks: list[Task] = []
     for task in parsed.tasks:
         task = _exclusion_joined(task, doc, parsed.tokens, exclusions) if cut else task
+        task = _before_next_verb(task, lus, doc, parsed.tokens, joins)
         task = _trailing_joined(task, doc, parsed.tokens, joins)
+        task = _clause_member(task, parsed.tasks, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
+        others = [_extent(t) for t in parsed.tasks if t is not task]
         tasks += [m for c in _clauses(task, doc, parsed.tokens, joins)
-                  for m in _per_member(c, doc, parsed.tokens, joins, exclusions)]
+                  for m in _per_member(c, doc, parsed.tokens, joins, exclusions, others)]
     return dataclasses.replace(parsed, tasks=tasks) if tasks != parsed.tasks else parsed
 
 
@@ -91,6 +95,36 @@ def _trailing_joined(task: Task, doc, words: Sequence[str], joins) -> Task:
         args = [p for p in args if p is not a and p is not nxt] + [
             _respan(a, doc, words, (a.start, last)), dataclasses.replace(nxt, role=a.role)]
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+
+
+def _before_next_verb(task: Task, lus: set[int], doc, words: Sequence[str], joins) -> Task:
+    """The task with an argument the extractor ran on over a conjunction and another task's verb ended at the
+    conjunction ("bring me [the book which is on the table and open the fridge]": the fridge is the next
+    task's)."""
+    args = list(task.arguments)
+    for i, a in enumerate(args):
+        cut = next((j for j in range(a.start + 1, a.end - 1) if a.start >= 0 and j + 1 in lus and joins(j)
+                    and doc[j].pos_ == "CCONJ"), None)
+        if cut is not None:
+            args[i] = _respan(a, doc, words, (a.start, cut))
+    return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+
+
+def _clause_member(task: Task, tasks: Sequence[Task], doc, words: Sequence[str], joins) -> Task:
+    """The task with the words after a clause said right after one of its arguments and a conjunction, that
+    no argument and no verb took, as one more argument of that role ("bring me [the book] [which is on the
+    coffee table] and the mug": the mug, which neither tagger reads, was dropped)."""
+    taken = [(a.start, a.end) for t in tasks for a in t.arguments if a.start >= 0]
+    taken += [(t.lu_start, t.lu_end) for t in tasks if t.lu_start >= 0]
+    for a in (a for a in task.arguments if a.start >= 0):
+        for other in (t for t in tasks if t is not task):
+            start, end = _extent(other)
+            if start != a.end or end >= len(doc) or not joins(end) or doc[end].pos_ != "CCONJ":
+                continue
+            stop = next((i for i in range(end + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
+            if stop > end + 1 and doc[end + 1].pos_ != "VERB" and F.names_something(doc, end + 1, stop):
+                return dataclasses.replace(task, arguments=[*task.arguments, _respan(a, doc, words, (end + 1, stop))])
+    return task
 
 
 def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeSpan], joins) -> Task:
@@ -219,12 +253,14 @@ def _only_joining(doc, start: int, end: int, joins) -> bool:
             and all(joins(i) or doc[i].pos_ == "ADV" for i in between))
 
 
-def _per_member(task: Task, doc, words: Sequence[str], joins, exclusions: frozenset[str] = frozenset()) -> list[Task]:
-    """One task per member of the first argument (in spoken order) that is a list; the task itself if none is."""
+def _per_member(task: Task, doc, words: Sequence[str], joins, exclusions: frozenset[str] = frozenset(),
+                others: Sequence[Span] = ()) -> list[Task]:
+    """One task per member of the first argument (in spoken order) that is a list; the task itself if none is
+    (``others``: the other tasks' extents; one said wholly between two members may stand there)."""
     args = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
     for role in dict.fromkeys(a.role for a in args):
         same = [a for a in args if a.role == role]
-        members = [m for a in (_adjacent_members(same, joins, doc) if len(same) > 1 else same)
+        members = [m for a in (_adjacent_members(same, joins, doc, others) if len(same) > 1 else same)
                    for m in (_members_within(a, doc, words, joins, _excluding(a, words, exclusions)) or [a])]
         if len(members) > 1:
             rest = [a for a in task.arguments if a.role != role]
@@ -289,13 +325,23 @@ def _joiner(doc, conjunctions: frozenset[str]) -> Callable[[int], bool]:
     return joins
 
 
-def _adjacent_members(same: list[Argument], joins, doc) -> list[Argument]:
-    """Arguments of one role with nothing but joining words (a conjunction, commas, "then") between them."""
+def _adjacent_members(same: list[Argument], joins, doc, others: Sequence[Span] = ()) -> list[Argument]:
+    """Arguments of one role with nothing but joining words (a conjunction, commas, "then") between them, and
+    the words of another task said wholly between them ("the book [which is on the table] and the mug", not
+    "here [and put them on the table next] to the couch", where the second is inside the other task)."""
     for a, b in zip(same, same[1:]):
         between = range(a.end, b.start)
-        if not between or not all(joins(i) or doc[i].pos_ == "ADV" for i in between):
+        inside = {i for s, e in others if a.end <= s and e <= b.start for i in range(s, e)}
+        if not between or not all(joins(i) or doc[i].pos_ == "ADV" or i in inside for i in between):
             return []
     return same
+
+
+def _extent(task: Task) -> Span:
+    """From the first to the last word of the task's verb and of its arguments said ((0, 0) if none is)."""
+    spans = [(a.start, a.end) for a in task.arguments if a.start >= 0]
+    spans += [(task.lu_start, task.lu_end)] if task.lu_start >= 0 else []
+    return (min(s for s, _ in spans), max(e for _, e in spans)) if spans else (0, 0)
 
 
 def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: int | None = None) -> list[Argument]:

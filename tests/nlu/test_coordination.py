@@ -144,3 +144,34 @@ def test_a_task_said_twice_without_its_second_verb_is_two_tasks(parser):
     tasks = parser.parse("bring me the mug from the kitchen table and the book from the coffee table").tasks
     assert [(t.argument("Beneficiary").text, t.argument("Theme").text, t.argument("Source").text) for t in tasks] == [
         ("me", "the mug", "from the kitchen table"), ("me", "the book", "from the coffee table")]
+
+
+def test_words_after_a_clause_and_a_conjunction_are_the_next_member(parser):
+    """"bring me [the book] which is on the coffee table and the mug": neither tagger reads "the mug", which
+    was dropped; it is the Theme's next member (coordination.py _clause_member), the clause between them."""
+    tasks = parser.parse("bring me the book which is on the coffee table and the mug").tasks
+    assert [t.argument("Theme").text for t in tasks if t.frame == "Bringing"] == ["the book", "the mug"]
+    assert [t.frame for t in tasks].count("Being_located") == 1
+
+
+def test_an_argument_ends_before_a_conjunction_and_the_next_task_s_verb(parser):
+    """The extractor ran the Theme on over "and open the fridge" (coordination.py _before_next_verb)."""
+    tasks = parser.parse("bring me the book which is on the coffee table and open the fridge").tasks
+    assert tasks[0].argument("Theme").text == "the book which is on the coffee table"
+    assert [t.frame for t in tasks][-1] == "Closure"
+
+
+def test_a_task_around_a_second_argument_is_no_clause_between_members():
+    """HuRIC 3042 under cross-validation: the Bringing of "bring the beers here and put them on the table next
+    to the couch" has Goals "here" and "to the couch", the second inside the Placing; no list (it was two
+    Bringings, the second to the couch, once another task's words could stand between members)."""
+    words = "bring the beers here and put them on the table next to the couch".split()
+    doc, _ = doc_from_text(" ".join(words))
+    bring = Task("Bringing", "bring", 1.0, [Argument("Theme", "the beers", 1, 3, "beers", 1.0),
+                                            Argument("Goal", "here", 3, 4, "here", 1.0),
+                                            Argument("Goal", "to the couch", 11, 14, "couch", 1.0)], lu_start=0, lu_end=1)
+    put = Task("Placing", "put", 1.0, [Argument("Theme", "them", 6, 7, "them", 1.0),
+                                       Argument("Goal", "on the table next to the couch", 7, 14, "table", 1.0)],
+               lu_start=5, lu_end=6)
+    out = split_lists(ParsedInstruction(" ".join(words), words, [bring, put]), doc, frozenset({"and"}))
+    assert [t.frame for t in out.tasks] == ["Bringing", "Placing"]
