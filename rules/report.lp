@@ -152,7 +152,10 @@ note(K, assumed_at, (e(O), w(R), e(P))) :-
 note(K, found_at, (e(O), w(Q), e(H))) :-
     chosen(K, F), inferred(K, F, S, H), infer_holder(F, S, T), value(K, F, T, O), prep(H, Q),
     not touched(K, obj(O)), not clause_wrong(_, O, _).
-note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, _), infer_speaker(F, S), value(K, F, theme, O).
+% (the speaker inferred, not a place a list's last member goes to: "take the apple, the bread and the knife to
+% the dining table" said "I take it the apple is for you.")
+note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, U), isa(U, speaker), infer_speaker(F, S),
+                                 value(K, F, theme, O).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0, not task(1).
 % ... of one task among several, said with what it concerns ("close all the doors", one of them closed)

@@ -51,7 +51,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     argument the extractor started at such a word, right after another (:func:`_exclusion_joined`).
     """
     joining = conjunctions | exclusions
-    if not any(w.lower() in joining for w in parsed.tokens):  # no list can be here: the common case
+    if not any(w.lower() in joining or w == "," for w in parsed.tokens):  # no list can be here: the common case
         return parsed
     joins = _joiner(doc, conjunctions)
     taken = [(a.start, a.end) for t in parsed.tasks for a in t.arguments if a.start >= 0]

@@ -627,3 +627,13 @@ def test_words_of_an_argument_the_world_cut_are_no_loose_words(parser, house, tm
     assert loose("take the glass near the book") == []
     assert loose("close the bathroom door") == []
     assert loose("go where the red mug is") == [W + "red_mug"]
+
+
+def test_a_list_s_members_go_where_the_last_one_goes_without_a_note_for_the_speaker(parser, house):
+    """The extractor's one Theme over "the apple, the bread, and the knife to the dining table": the world cuts
+    the Goal off the last member and the others go there too (world.lp goes_with/2), which the robot said as
+    "I take it the apple is for you." (report.lp's for_speaker note, for any value inferred in the slot)."""
+    out = solve(parser.parse("take the apple, the bread, and the knife to the dining table"), house)
+    assert [a for a in acts(out) if a[0] == "put"] == [("put", x, "dining_table") for x in ("apple", "bread", "knife")]
+    assert not any("for you" in n for n in out.notes), out.notes
+    assert "I take it the apple is for you." in solve(parser.parse("bring the apple"), house).notes

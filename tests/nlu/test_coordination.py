@@ -175,3 +175,10 @@ def test_a_task_around_a_second_argument_is_no_clause_between_members():
                lu_start=5, lu_end=6)
     out = split_lists(ParsedInstruction(" ".join(words), words, [bring, put]), doc, frozenset({"and"}))
     assert [t.frame for t in out.tasks] == ["Bringing", "Placing"]
+
+
+def test_a_list_joined_by_a_comma_alone_is_split(parser):
+    """"bring me the mug, the book": no conjunction, so the splitter had returned at once (Theme "the mug ,",
+    Goal "the book")."""
+    tasks = parser.parse("bring me the mug, the book").tasks
+    assert [t.argument("Theme").text for t in tasks] == ["the mug", "the book"]
