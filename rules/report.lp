@@ -31,6 +31,10 @@ problem(K, unsupported, (frame(F), reason(F))) :- chosen(K, F), error(K, F, unsu
 problem(K, unlocated, (e(O),)) :- act(K), goal(K, G), mentions(G, O), isa(O, object),
                                   not init_state(hasobject(_, O)), not init_state(holds(O)).
 problem(K, static_conflict, (e(O),)) :- static_conflict(O), task(K), K = #min { K2 : assumed(K2, _) }.
+% a world with no robot (CONTRACT.md: one per world) has no one to act: said of the first task to act, not as
+% "I found no plan within the horizon"; what is asked about is still answered
+some_robot :- isa(_, robot).
+problem(K, no_robot, ()) :- act(K), not some_robot, K = #min { K2 : act(K2) }.
 % ... none of a task the speaker said not to do (world.lp negated/1): "do not bring me the umbrella" is no
 % reason to refuse
 open_problem(K, Key, Args) :- problem(K, Key, Args), not negated(K).

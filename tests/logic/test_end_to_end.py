@@ -637,3 +637,19 @@ def test_a_list_s_members_go_where_the_last_one_goes_without_a_note_for_the_spea
     assert [a for a in acts(out) if a[0] == "put"] == [("put", x, "dining_table") for x in ("apple", "bread", "knife")]
     assert not any("for you" in n for n in out.notes), out.notes
     assert "I take it the apple is for you." in solve(parser.parse("bring the apple"), house).notes
+
+
+def test_a_world_with_no_robot_says_so(parser, tmp_path):
+    """No tcar:Robot: "go to the kitchen" said "I found no plan within the horizon of 25 steps for moving."
+    (report.lp no_robot); a question about the world is still answered."""
+    path = tmp_path / "no-robot.ttl"
+    path.write_text("@prefix tcar: <https://w3id.org/tcar-asp/vocab#> .\n"
+                    "@prefix w: <https://w3id.org/tcar-asp/world/x#> .\n"
+                    "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
+                    'w:kitchen a tcar:Room ; rdfs:label "kitchen" .\n'
+                    'w:hall a tcar:Room ; rdfs:label "hall" .\n'
+                    'w:mug a tcar:Object ; rdfs:label "mug" ; tcar:inRoom w:kitchen .\n')
+    world = load_world(path)
+    out = solve(parser.parse("go to the kitchen"), world)
+    assert (out.status, out.explanation) == ("infeasible", "This world has no robot (tcar:Robot) to do that.")
+    assert solve(parser.parse("where is the mug"), world).answer == "The mug is in the kitchen."
