@@ -343,6 +343,10 @@ cand0(K, F, S, E) :- fills(K, F, S, Role), hint_ref(K, Role, E), not literal(F, 
 % (the same slot first: "take the pen and bring it to me")
 ante(K, F, S, K2, S2) :- pron(K, F, S, PK), option(coreference), chosen(K2, F2), K2 < K,
                          fills(K2, F2, S2, _), slot_kind(F2, S2, SK), pronoun_fits(PK, SK), chosen_value(K2, S2, _).
+% (a relative word: the argument it follows, a thing or a place: "what is on [the table] [that is in the
+% kitchen]", relative_after/4 below)
+ante(K, F, S, K2, S2) :- pron(K, F, S, _), option(coreference), fills(K, F, S, Role), relative_after(K, Role, K2, R2),
+                         chosen(K2, F2), fills(K2, F2, S2, R2), chosen_value(K2, S2, _).
 % antecedents whose individual suits this slot come first ("put the keys in the fridge and close it")
 ante_fits(K, F, S, K2, S2) :- ante(K, F, S, K2, S2), chosen_value(K2, S2, E), slot_ok(F, S, C), isa(E, C).
 some_fitting(K, F, S) :- ante_fits(K, F, S, _, _).

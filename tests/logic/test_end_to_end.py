@@ -653,3 +653,12 @@ def test_a_world_with_no_robot_says_so(parser, tmp_path):
     out = solve(parser.parse("go to the kitchen"), world)
     assert (out.status, out.explanation) == ("infeasible", "This world has no robot (tcar:Robot) to do that.")
     assert solve(parser.parse("where is the mug"), world).answer == "The mug is in the kitchen."
+
+
+def test_a_relative_word_after_a_place_refers_to_the_place(parser, house):
+    """"what is on the table that is in the kitchen": "that", a pronoun for things, found no antecedent in the
+    Location and the clause asked "What are you looking for?"; a relative word refers to the argument it
+    follows, whatever its kind (world.lp ante/5), so only the question is answered."""
+    out = solve(parser.parse("what is on the table that is in the kitchen"), house)
+    assert (out.status, out.question) == ("answered", None)
+    assert out.answer == "The bottle and the mug are on the kitchen table."
