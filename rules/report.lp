@@ -144,9 +144,9 @@ said_at(K, O, P) :- chosen(K, F), located_pair(F, T, S), val(K, F, S, P), value(
 % (a frame that only asks where a thing is answers it instead: report's place_said/3)
 % (said as what a task takes the thing from, "I'll take it from there"; else only where it is: "find the keys
 % on the sofa" is no taking)
-wrong_key(K, wrong_place) :- chosen(K, F), infer_holder(F, _, _).
-wrong_key(K, wrong_place_seen) :- chosen(K, F), not taken_from(F).
 taken_from(F) :- infer_holder(F, _, _).
+wrong_key(K, wrong_place) :- chosen(K, F), taken_from(F).
+wrong_key(K, wrong_place_seen) :- chosen(K, F), not taken_from(F).
 note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :-
     said_at(K, O, P), not located(O, P), chosen(K, F), not frame_kind(F, informational), init(hasobject(H, O)),
     prep(H, Q), prep(P, R), option(world_context), not touched(K, obj(O)), wrong_key(K, Key).

@@ -60,16 +60,17 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     led = any(_led_by_conjunction(a, doc, joins) for t in parsed.tasks for a in t.arguments)
     cut = any(_led_by_exclusion(a, parsed.tokens, exclusions) for t in parsed.tasks for a in t.arguments)
     spans = types() if led or _loose_conjunction(doc, conjunctions, taken, lus) else ()
+    extents = [_extent(t) for t in parsed.tasks]
     tasks: list[Task] = []
-    for task in parsed.tasks:
+    for k, task in enumerate(parsed.tasks):
+        others = extents[:k] + extents[k + 1:]  # the other tasks' words, as the parser said them
         task = _exclusion_joined(task, doc, parsed.tokens, exclusions) if cut else task
         task = _before_next_verb(task, lus, doc, parsed.tokens, joins)
         task = _trailing_joined(task, doc, parsed.tokens, joins)
-        task = _clause_member(task, parsed.tasks, doc, parsed.tokens, joins)
+        task = _clause_member(task, others, taken, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
-        others = [_extent(t) for t in parsed.tasks if t is not task]
         tasks += [m for c in _clauses(task, doc, parsed.tokens, joins)
                   for m in _per_member(c, doc, parsed.tokens, joins, exclusions, others)]
     return dataclasses.replace(parsed, tasks=tasks) if tasks != parsed.tasks else parsed
@@ -103,22 +104,23 @@ def _before_next_verb(task: Task, lus: set[int], doc, words: Sequence[str], join
     task's)."""
     args = list(task.arguments)
     for i, a in enumerate(args):
-        cut = next((j for j in range(a.start + 1, a.end - 1) if a.start >= 0 and j + 1 in lus and joins(j)
-                    and doc[j].pos_ == "CCONJ"), None)
+        if a.start < 0:
+            continue
+        cut = next((j for j in range(a.start + 1, a.end - 1) if j + 1 in lus and joins(j) and doc[j].pos_ == "CCONJ"),
+                   None)
         if cut is not None:
             args[i] = _respan(a, doc, words, (a.start, cut))
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 
-def _clause_member(task: Task, tasks: Sequence[Task], doc, words: Sequence[str], joins) -> Task:
+def _clause_member(task: Task, others: Sequence[Span], taken: Sequence[Span], doc, words: Sequence[str],
+                   joins) -> Task:
     """The task with the words after a clause said right after one of its arguments and a conjunction, that
-    no argument and no verb took, as one more argument of that role ("bring me [the book] [which is on the
-    coffee table] and the mug": the mug, which neither tagger reads, was dropped)."""
-    taken = [(a.start, a.end) for t in tasks for a in t.arguments if a.start >= 0]
-    taken += [(t.lu_start, t.lu_end) for t in tasks if t.lu_start >= 0]
+    no argument and no verb took (``taken``), as one more argument of that role ("bring me [the book] [which is
+    on the coffee table] and the mug": the mug, which neither tagger reads, was dropped); ``others``: the other
+    tasks' extents."""
     for a in (a for a in task.arguments if a.start >= 0):
-        for other in (t for t in tasks if t is not task):
-            start, end = _extent(other)
+        for start, end in others:
             if start != a.end or end >= len(doc) or not joins(end) or doc[end].pos_ != "CCONJ":
                 continue
             stop = next((i for i in range(end + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
