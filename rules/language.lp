@@ -93,6 +93,9 @@ place_marker("on"). place_marker("in"). place_marker("at"). place_marker("near")
 place_marker("close to"). place_marker("beside"). place_marker("by"). place_marker("under").
 place_marker("underneath"). place_marker("below"). place_marker("beneath"). place_marker("above").
 place_marker("over"). place_marker("inside"). place_marker("behind"). place_marker("between").
+% Of those, the ones that put a thing in, on or at a place, as the world's own facts do (tcar:at, tcar:inRoom): a
+% place said with one of them that the world contradicts is corrected (report.lp wrong_said/5).
+within_marker("on"). within_marker("in"). within_marker("at"). within_marker("inside").
 
 % Words for the speaker (the world labels the speaker "me" as well).
 speaker_word("me").  speaker_word("i").  speaker_word("myself").

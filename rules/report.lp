@@ -148,14 +148,44 @@ taken_from(F) :- infer_holder(F, _, _).
 wrong_key(K, wrong_place) :- chosen(K, F), taken_from(F).
 wrong_key(K, wrong_place_seen) :- chosen(K, F), not taken_from(F).
 note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :-
-    said_at(K, O, P), not located(O, P), chosen(K, F), not frame_kind(F, informational), init(hasobject(H, O)),
+    said_at(K, O, P), not located(O, P), chosen(K, F), not frame_kind(F, informational), world_place(O, H),
     prep(H, Q), prep(P, R), option(world_context), not touched(K, obj(O)), wrong_key(K, Key).
+% ... or in the words of the slot itself ("switch off the light [in the kitchen]", "open the fridge [in the
+% bedroom]"), after the thing's name: no individual those words name is there (world.lp would have chosen
+% it), so the one named is still meant, and the speaker is told where it is.  Only a phrase that puts the
+% thing in, on or at a place (language.lp within_marker/1) and the longest name in it, of one place.
+slot_extent(K, F, S, A, B) :- fills(K, F, S, Role), role_span(K, Role, A, B).
+slot_extent(K, F, S, A, X) :- fills(K, F, S, Role), use(K, Role, cut(Role, X), Role), arg_at(K, Role, A).
+said_within(K, F, S, P, N, W) :- chosen(K, F), slot_extent(K, F, S, A, B), fills(K, F, S, Role),
+                                 region_phrase(K, Role, X, M, _), within_marker(M), A <= X, X <= P, P + N <= B,
+                                 said(P, N, W), label(H, W), place(H).
+inner_within(K, F, S, P, N) :- said_within(K, F, S, P, N, _), said_within(K, F, S, P2, N2, _), P2 <= P,
+                               P + N <= P2 + N2, N2 > N.
+place_in_words(K, F, S, W) :- said_within(K, F, S, P, N, W), not inner_within(K, F, S, P, N).
+placed_right(K, F, S, W) :- place_in_words(K, F, S, W), value(K, F, S, E), label(H, W), located(E, H).
+wrong_said(K, F, S, E, P) :- place_in_words(K, F, S, W), not placed_right(K, F, S, W), value(K, F, S, E),
+                             label(P, W), could_be_at(E, P), #count { P2 : label(P2, W), place(P2) } = 1,
+                             option(world_context).
+% (a place that could hold it: a thing anywhere, furniture and devices in a room, a person also by furniture;
+% "put the book on the sofa in the sink" says nothing wrong of the sofa)
+could_be_at(E, P) :- isa(E, object), place(P), value(_, _, _, E).
+could_be_at(E, P) :- place(E), not isa(E, room), not isa(E, object), isa(P, room), value(_, _, _, E).
+could_be_at(E, P) :- isa(E, person), isa(P, furniture), value(_, _, _, E).
+% (where it is: what holds it, else its room)
+world_place(E, H) :- init(hasobject(H, E)).
+world_place(E, R) :- room_of(E, R), not init(hasobject(_, E)), not isa(E, room).
+note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :- wrong_said(K, F, S, O, P), world_place(O, H), prep(H, Q),
+                                                prep(P, R), not touched(K, obj(O)), wrong_slot_key(K, F, S, Key).
+% (what the task takes is taken from where it is; of anything else, only where it is: "bring the book to alice
+% in the living room")
+wrong_slot_key(K, F, S, wrong_place) :- wrong_said(K, F, S, _, _), infer_holder(F, _, S).
+wrong_slot_key(K, F, S, wrong_place_seen) :- wrong_said(K, F, S, _, _), not infer_holder(F, _, S).
 note(K, assumed_at, (e(O), w(R), e(P))) :-
     said_at(K, O, P), assumed(K, hasobject(P, O)), init_state(hasobject(P, O)), not init(hasobject(P, O)),
     prep(P, R), option(world_context).
 note(K, found_at, (e(O), w(Q), e(H))) :-
     chosen(K, F), inferred(K, F, S, H), infer_holder(F, S, T), value(K, F, T, O), prep(H, Q),
-    not touched(K, obj(O)), not clause_wrong(_, O, _).
+    not touched(K, obj(O)), not clause_wrong(_, O, _), not wrong_said(K, _, _, O, _).
 % (the speaker inferred, not a place a list's last member goes to: "take the apple, the bread and the knife to
 % the dining table" said "I take it the apple is for you.")
 note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, U), isa(U, speaker), infer_speaker(F, S),

@@ -208,6 +208,7 @@ literal("Closure", state, state).
 % ... also read from a placing's words ("put [the blinds] [all the way down]": state_reading/3), where a
 % position word says the state (language.lp portal_state)
 slot_role("Closure", container, "Theme", 3).
+slot_role("Closure", container, "Device", 4).  % a switching's ("shut the fridge"), closed instead
 slot_role("Closure", state, "Degree", 1).  % HuRIC's element for "all the way down"
 slot_role("Closure", state, "Goal", 2).
 literal("Closure", state, portal_state).

@@ -154,6 +154,15 @@ main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W
 % reading ruled out ----
 carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src),
                      ngram(K, Role, Src, W, _, 1), label(E, W), isa(E, object), not isa(E, robot).
+% ... and a Theme naming anything else but the robot, or nothing the world has ("move the sofa to the kitchen",
+% "move the chair ..."): still what the robot is to move, which the Bringing reading then rules out by its kind or
+% finds missing, not words Motion drops (a single word naming nothing, HuRIC's "let 's go", is no such thing)
+carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src),
+                     ngram(K, Role, Src, W, _, 1), label(E, W), not isa(E, robot), not isa(E, speaker).
+carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), head(K, Role, Src, W),
+                     not label(_, W), not addressee_word(W), not pronoun(W, _), ngram(K, Role, Src, _, 2, _),
+                     not named_in(K, Role, Src).
+named_in(K, Role, Src) :- carried_reading(_, Role, _), ngram(K, Role, Src, W, _, _), label(_, W).
 % a companion: a person word right after a companion word outside the task's other arguments ("come to
 % the studio with me")
 % (where the parser's words of an argument end, and the words of those the world did not cut)
@@ -670,8 +679,14 @@ kept(K) :- parser_frame(K, F), tier(K, F, 3), not presumed(K, F).
 kept(K) :- parser_frame(K, F), frame_kind(F, unsupported).
 ruled_out(K) :- parser_frame(K, F), tier(K, F, 0).
 close_reading(K, F) :- parser_frame(K, F0), weight(K, F0, W0), weight(K, F, W), F != F0, 2 * W >= W0.
-best_alternative(K, T) :- ruled_out(K), not kept(K), parser_frame(K, F0), T = #max { T2 : tier(K, F, T2), F != F0 }.
-reread(K, F) :- best_alternative(K, T), T > 0, tier(K, F, T), parser_frame(K, F0), F != F0.
+% (of the alternatives the world does not rule out, none with under a quarter of the weight of the likeliest: "shut
+% the fridge", not a switching, is a closing (0.21), already the case, not a releasing (0.017) the world could do)
+alternative(K, F) :- ruled_out(K), not kept(K), parser_frame(K, F0), tier(K, F, T), T > 0, F != F0.
+likeliest_alternative(K, M) :- alternative(K, _), M = #max { W : alternative(K, F), weight(K, F, W) }.
+far_fetched(K, F) :- alternative(K, F), weight(K, F, W), likeliest_alternative(K, M), 4 * W < M.
+best_alternative(K, T) :- ruled_out(K), not kept(K), parser_frame(K, F0),
+                          T = #max { T2 : tier(K, F, T2), F != F0, not far_fetched(K, F) }.
+reread(K, F) :- best_alternative(K, T), T > 0, tier(K, F, T), parser_frame(K, F0), F != F0, not far_fetched(K, F).
 reread(K, F) :- not kept(K), tier(K, F, 3), close_reading(K, F), not presumed(K, F).
 % the parser's reading is complete only by the default: a complete reading with a third of its
 % weight is as close ("take my wristwatch": Bringing 0.73 / Taking 0.27)
@@ -680,6 +695,10 @@ reread(K, F) :- parser_frame(K, F0), presumed(K, F0), not kept(K), weight(K, F0,
 % the goal the parser's reading was chosen for was where the thing already is: any complete reading it gave
 reread(K, F) :- merged(K), not kept(K), tier(K, F, 3), reading(K, F, _), parser_frame(K, F0), F != F0,
                 not presumed(K, F).
+% the parser's reading moved what it cannot (world.lp carried/3) and no reading is without a fault: the reading
+% that moves it, whose fault is what the robot says ("move the sofa to the kitchen": "A sofa cannot be grasped",
+% not a move of the robot alone)
+reread(K, F) :- best_alternative(K, 0), parser_frame(K, F0), carried(K, F0, F), tier(K, F, 0).
 some_reread(K) :- reread(K, _).
 reread_weight(K, W) :- some_reread(K), W = #max { W2 : reread(K, F), weight(K, F, W2) }.
 chosen(K, F) :- hint_frame(K, F).

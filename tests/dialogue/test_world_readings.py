@@ -47,6 +47,37 @@ def test_a_carryable_theme_of_a_motion_is_carried_there():
     assert ("pick", W + "book") in {(s.action, s.args[0]) for s in out.plan}
 
 
+def test_a_theme_of_a_motion_the_robot_cannot_carry_is_refused_not_dropped():
+    """"move the sofa to the kitchen" moved the robot alone, the sofa unsaid (world.lp carried/3 only for
+    objects); now the moving reading says why it cannot be done, and so does a thing the world lacks."""
+    parsed = _parse("move the sofa to the kitchen", "Motion", "move", {"Theme": "the sofa", "Goal": "to the kitchen"},
+                    alternatives=[("Bringing", 0.3)])
+    out = solve(parsed, _house())
+    assert (out.status, out.explanation) == ("infeasible", "A sofa cannot be grasped; I can only pick up objects.")
+    parsed = _parse("move the chair to the kitchen", "Motion", "move", {"Theme": "the chair", "Goal": "to the kitchen"})
+    out = solve(parsed, _house())
+    assert (out.status, out.explanation) == ("infeasible", "There is no chair in this world.")
+
+
+def test_shutting_what_cannot_be_switched_closes_it():
+    """"shut" evokes switching off and closing; the parser's switching of the fridge is ruled out, and the
+    closing took no Device, and then, already the case, lost to a far-fetched complete reading (the releasing,
+    0.017). Now the closing takes the Device (templates.lp slot_role/4), and no alternative with under a quarter
+    of the likeliest one's weight is chosen (world.lp far_fetched/2)."""
+    def parsed():
+        return _parse("shut the fridge", "Change_operational_state", "shut", {"Device": "the fridge"},
+                      confidence=0.64, alternatives=[("Closure", 0.21), ("Releasing", 0.017), ("Arriving", 0.016)])
+    out = solve(parsed(), _house())  # the fridge is closed
+    assert (out.status, out.tasks[0].frame, out.plan, out.notes) == ("planned", "Closure", [],
+                                                                     ["That is already the case."])
+    world = _house()
+    world.update('PREFIX tcar: <https://w3id.org/tcar-asp/vocab#> PREFIX w: <%s> '
+                 'DELETE { w:fridge tcar:state ?s } INSERT { w:fridge tcar:state "open" } '
+                 'WHERE { w:fridge tcar:state ?s }' % W)
+    out = solve(parsed(), world)
+    assert [(s.action, *s.args) for s in out.plan] == [("move", W + "fridge"), ("close", W + "fridge")]
+
+
 def test_the_robot_as_the_theme_of_a_motion_stays_a_motion():
     parsed = _parse("you move to the bedroom", "Motion", "move", {"Theme": "you", "Goal": "to the bedroom"})
     out = solve(parsed, _house())

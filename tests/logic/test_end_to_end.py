@@ -571,6 +571,25 @@ def test_a_relative_clause_says_which_thing_and_asks_nothing(parser, house):
     assert out.answer == "No, the book is on the coffee table in the living room."
 
 
+def test_a_place_said_in_the_words_the_world_contradicts_is_corrected(parser, house):
+    """"switch off the light in the kitchen": the only light is in the bedroom; the robot switched it off
+    and said nothing of the kitchen (report.lp wrong_said/5). Now the speaker is told, as of a clause."""
+    out = solve(parser.parse("switch off the light in the kitchen"), house)
+    assert acts(out) == [("move", "lamp"), ("switch_off", "lamp")]
+    assert out.notes == ["The lamp is in the bedroom, not in the kitchen."]
+    out = solve(parser.parse("go to the sofa in the kitchen"), house)
+    assert (acts(out), out.notes) == ([("move", "sofa")], ["The sofa is in the living room, not in the kitchen."])
+    # what a task takes is taken from where it is; of a person, where they are
+    out = solve(parser.parse("take the remote in the kitchen and bring it to me"), house)
+    assert out.notes == ["The remote is on the sofa, not in the kitchen; I'll take it from there."]
+    out = solve(parser.parse("find alice in the bedroom"), house)
+    assert out.notes == ["Alice is in the kitchen, not in the bedroom."]
+    # a place the words say rightly, or one naming several, is no correction
+    for text in ("turn on the computer in the bedroom", "go to the table in the kitchen",
+                 "put the mug on the table in the living room"):
+        assert not any("not" in n for n in solve(parser.parse(text), house).notes), text
+
+
 def test_a_clause_inside_the_words_names_no_other_thing(parser, house):
     """"find the black cushion which is on the bed": no label holds "cushion", and the other words'
     longest name was the bed, inside the clause that says where the cushion is: the robot went to find the
