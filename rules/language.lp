@@ -97,6 +97,10 @@ place_marker("over"). place_marker("inside"). place_marker("behind"). place_mark
 % place said with one of them that the world contradicts is corrected (report.lp wrong_said/5).
 within_marker("on"). within_marker("in"). within_marker("at"). within_marker("inside").
 
+% Verbs that stand for the task said before them, not for one of their own ("follow that person and do it
+% slowly"): said as a command alongside the tasks, they are no task left out (report.lp unattended_after/2).
+pro_verb("do").
+
 % Words for the speaker (the world labels the speaker "me" as well).
 speaker_word("me").  speaker_word("i").  speaker_word("myself").
 speaker_word("us").  speaker_word("my").  speaker_word("here").

@@ -156,9 +156,8 @@ note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :-
 % thing in, on or at a place (language.lp within_marker/1) and the longest name in it, of one place.
 slot_extent(K, F, S, A, B) :- fills(K, F, S, Role), role_span(K, Role, A, B).
 slot_extent(K, F, S, A, X) :- fills(K, F, S, Role), use(K, Role, cut(Role, X), Role), arg_at(K, Role, A).
-said_within(K, F, S, P, N, W) :- chosen(K, F), slot_extent(K, F, S, A, B), fills(K, F, S, Role),
-                                 region_phrase(K, Role, X, M, _), within_marker(M), A <= X, X <= P, P + N <= B,
-                                 said(P, N, W), label(H, W), place(H).
+said_within(K, F, S, P, N, W) :- chosen(K, F), slot_extent(K, F, S, A, B), said(X, 1, M), within_marker(M),
+                                 A < X, X < P, P + N <= B, said(P, N, W), label(H, W), place(H).
 inner_within(K, F, S, P, N) :- said_within(K, F, S, P, N, _), said_within(K, F, S, P2, N2, _), P2 <= P,
                                P + N <= P2 + N2, N2 > N.
 place_in_words(K, F, S, W) :- said_within(K, F, S, P, N, W), not inner_within(K, F, S, P, N).
@@ -174,12 +173,18 @@ could_be_at(E, P) :- isa(E, person), isa(P, furniture), value(_, _, _, E).
 % (where it is: what holds it, else its room)
 world_place(E, H) :- init(hasobject(H, E)).
 world_place(E, R) :- room_of(E, R), not init(hasobject(_, E)), not isa(E, room).
-note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :- wrong_said(K, F, S, O, P), world_place(O, H), prep(H, Q),
+note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :- wrong_said(K, F, S, O, P), not frame_kind(F, informational),
+                                                world_place(O, H), prep(H, Q),
                                                 prep(P, R), not touched(K, obj(O)), wrong_slot_key(K, F, S, Key).
 % (what the task takes is taken from where it is; of anything else, only where it is: "bring the book to alice
 % in the living room")
 wrong_slot_key(K, F, S, wrong_place) :- wrong_said(K, F, S, _, _), infer_holder(F, _, S).
 wrong_slot_key(K, F, S, wrong_place_seen) :- wrong_said(K, F, S, _, _), not infer_holder(F, _, S).
+% a command verb said with the tasks' own that evokes none of them (the driver's unattended/2: "go to the bathroom
+% and wash the towel", a washing no task type knows): left out, which the speaker is told with the latest task
+% said before it; not a verb that stands for that task (language.lp pro_verb/1: "and do it slowly")
+unattended_after(P, K) :- unattended(P, V, _), not pro_verb(V), lu_at(K, Q, _), Q < P.
+note(K, unattended, (w(W),)) :- unattended(P, _, W), unattended_after(P, K), not unattended_after(P, K + 1).
 note(K, assumed_at, (e(O), w(R), e(P))) :-
     said_at(K, O, P), assumed(K, hasobject(P, O)), init_state(hasobject(P, O)), not init(hasobject(P, O)),
     prep(P, R), option(world_context).
@@ -254,6 +259,11 @@ where_answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
 % confirmed or denied, with where the theme is ("No, the book is on the coffee table in the living room.")
 % (a thing the world has nowhere is neither: "I do not know where ... is")
 place_said(K, E, P) :- answer_theme(K, E), chosen_value(K, location, P), not queried(K, "Being_located", theme).
+% ... also in the theme's own words ("is bob in the dining room", spaCy's "bob" an adjective and the words the
+% parser's Category: templates.lp), where no location is said
+place_said(K, E, P) :- answer_theme(K, E), not location_said(K), wrong_said(K, _, theme, E, P).
+place_said(K, E, P) :- answer_theme(K, E), not location_said(K), place_in_words(K, F, theme, W),
+                       placed_right(K, F, theme, W), label(P, W), located(E, P).
 % ... a relative clause the world contradicts ("bring me the mug [that is on the sofa]") is corrected as a
 % place said wrongly is (Algorithm 1), and the thing is taken from where it is
 clause_wrong(K, O, P) :- relative_clause(K), place_said(K, O, P), not located(O, P), option(world_context).

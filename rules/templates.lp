@@ -334,6 +334,9 @@ slot_kind("Being_located", theme, (thing; person)).
 required("Being_located", theme).
 % the thing asked about is the same whichever of the two the parser took "is the tv on?" for
 slot_role("Being_located", theme, "Item", 2).
+% ... and a category's words that name a person or a thing where the question has no item ("is bob in the dining
+% room", spaCy's "bob" an adjective): where it is (world.lp named_elsewhere/4 leaves the item unsaid)
+slot_role("Being_located", theme, "Category", 3).
 
 frame_kind("Being_in_category", informational).
 slot_role("Being_in_category", item, "Item", 1).

@@ -582,7 +582,14 @@ inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), not pron(K, F, S, 
 % (a list's member goes where the last one does: above)
 inferred(K, F, S, V) :- goes_with(K, K2), destination(F, S), absent(K, F, S), chosen(K2, F), value(K2, F, S, V).
 inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).
-inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), option(world_context).
+inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), option(world_context),
+                        not named_elsewhere(K, F, S, P).
+% (not when the task's other words name a person or a thing the robot is not at: "is bob in the dining room",
+% spaCy's "bob" an adjective, the Category "bob in the dining room", was answered "No, the hallway is not a bob.")
+named_elsewhere(K, F, S, P) :- infer_here(F, S), init(at_robot(P)), val(K, F, S2, E), S2 != S, E != P,
+                               1 { isa(E, person); isa(E, object) }.
+% ... and that reading, which says something of the place the robot is at, is not what was said
+error(K, F, not_here) :- named_elsewhere(K, F, S, _), absent(K, F, S).
 % a required slot no words fill, when the words after the task's own (and before the next task's) that no
 % argument took name just one individual suiting it: that one ("please find me [the black cushion] which is
 % on the bed", the parser having tagged nothing there; the speaker's words and the tasks' verbs name none)
@@ -684,6 +691,14 @@ close_reading(K, F) :- parser_frame(K, F0), weight(K, F0, W0), weight(K, F, W), 
 alternative(K, F) :- ruled_out(K), not kept(K), parser_frame(K, F0), tier(K, F, T), T > 0, F != F0.
 likeliest_alternative(K, M) :- alternative(K, _), M = #max { W : alternative(K, F), weight(K, F, W) }.
 far_fetched(K, F) :- alternative(K, F), weight(K, F, W), likeliest_alternative(K, M), 4 * W < M.
+% ... nor, where the parser's reading fails only for words that name nothing the world has, one that needs a
+% question with under a quarter of its weight: that the world lacks the thing is said instead ("is john in the
+% kitchen": "There is no john in this world.", where it asked "Is this task similar to moving?" of a 0.015 motion;
+% "put on the tv", a placing on what cannot hold things, still verifies the switching)
+far_fetched(K, F) :- alternative(K, F), tier(K, F, 2), weight(K, F, W), parser_frame(K, F0), weight(K, F0, W0),
+                     4 * W < W0, error(K, F0, no_such(_)), not other_fault(K, F0).
+other_fault(K, F) :- error(K, F, E), not missing_thing(E).
+missing_thing(no_such(S)) :- error(_, _, no_such(S)).
 best_alternative(K, T) :- ruled_out(K), not kept(K), parser_frame(K, F0),
                           T = #max { T2 : tier(K, F, T2), F != F0, not far_fetched(K, F) }.
 reread(K, F) :- best_alternative(K, T), T > 0, tier(K, F, T), parser_frame(K, F0), F != F0, not far_fetched(K, F).

@@ -62,6 +62,9 @@ class ParsedInstruction:
     lemmas: list[str] = field(default_factory=list)
     #: prepositional phrases (start, end, head token, marker words): where a thing's description may end
     phrases: list[tuple[int, int, int, str]] = field(default_factory=list)
+    #: the words (start, end) of command verbs said alongside the tasks that evoke none, from the verb on
+    #: (nlu/unattended.py)
+    unattended: list[tuple[int, int]] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         return {"instruction": self.text, "tasks": [t.to_json() for t in self.tasks]}

@@ -27,7 +27,8 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 #: depends on them is decided per instruction, the rest once per world (program.py).
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
-                              "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram"})
+                              "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram",
+                              "unattended"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -377,6 +378,15 @@ def standing_for(parsed: ParsedInstruction, one_words: frozenset[str]) -> dict[i
     return out
 
 
+def unattended_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
+    """unattended(P, "lemma", "words") for the command verbs said alongside the tasks that evoke none, with the
+    words from the verb on (nlu/unattended.py)."""
+    lemmas = parsed.lemmas if len(parsed.lemmas) == len(parsed.tokens) else parsed.tokens
+    for start, end in parsed.unattended:
+        if 0 <= start < end <= len(parsed.tokens):
+            yield ("unattended", start, lemmas[start].lower(), " ".join(parsed.tokens[start:end]).lower())
+
+
 def one_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
     """one_gram(K, Role, instruction, "w..", N) and said(P, N, "w..") for the n-grams over a one-word read as the
     noun it stands for (:func:`standing_for`): the rules take "the blue one" for the blue mug where those words
@@ -407,6 +417,7 @@ def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_cont
         out.extend(said_facts(parsed))
         out.extend(one_facts(parsed))
     out.extend(numeral_facts(parsed))
+    out.extend(unattended_facts(parsed))
     if hints:
         out.extend(hint_facts(hints))
     out.extend(option_facts(world_context, coreference))

@@ -40,6 +40,7 @@ from .pipeline import doc_from_text, docs_from_words
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
                       tune_crf_folds, untuned_folds)
 from .unasked import drop_unasked
+from .unattended import mark_unattended
 from .unclaimed import claim_unclaimed
 
 #: Alternatives below this probability are not worth offering to the logic program.
@@ -398,8 +399,9 @@ class Parser:
         parsed = claim_unclaimed(parsed, doc, self.roles, types,
                                  lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
         parsed = join_partitives(parsed, doc)
-        return split_lists(parsed, doc, catalogue.conjunctions(),
-                           lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
+        parsed = split_lists(parsed, doc, catalogue.conjunctions(),
+                             lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
+        return mark_unattended(parsed, doc)
 
 
 def _check_length(words: int) -> None:

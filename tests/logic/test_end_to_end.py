@@ -590,6 +590,27 @@ def test_a_place_said_in_the_words_the_world_contradicts_is_corrected(parser, ho
         assert not any("not" in n for n in solve(parser.parse(text), house).notes), text
 
 
+def test_is_a_person_somewhere_is_answered_whatever_spacy_tags_the_name(parser, house):
+    """spaCy tags "bob" an adjective, so the parser reads "is bob in the dining room" as a category question with
+    no item, which the robot's place filled: "No, the hallway is not a bob." (world.lp named_elsewhere/4)."""
+    for text in ("is bob in the dining room", "is Bob in the kitchen?"):
+        out = solve(parser.parse(text), house)
+        assert out.status == "answered", out.question
+        assert out.answer.endswith("Bob is at the dining table in the dining room."), out.answer
+    assert solve(parser.parse("is bob in the dining room"), house).answer.startswith("Yes")
+    assert solve(parser.parse("is bob in the kitchen"), house).answer.startswith("No")
+    # a name the world lacks is said to be missing, not taken for a far-fetched motion to verify (far_fetched/2)
+    out = solve(parser.parse("is john in the kitchen"), house)
+    assert (out.status, out.explanation) == ("infeasible", "There is no john in this world.")
+
+
+def test_a_verb_no_task_evokes_is_said_to_be_left_out(parser, house):
+    """"go to the bathroom and wash the towel" went to the bathroom and said nothing of the towel."""
+    out = solve(parser.parse("go to the bathroom and wash the towel"), house)
+    assert (out.status, acts(out)) == ("planned", [("move", "bathroom")])
+    assert out.notes == ["I do not know how to wash the towel, so I have left that out."]
+
+
 def test_a_clause_inside_the_words_names_no_other_thing(parser, house):
     """"find the black cushion which is on the bed": no label holds "cushion", and the other words'
     longest name was the bed, inside the clause that says where the cushion is: the robot went to find the

@@ -6,6 +6,8 @@ on rules/domain.pddl by unified-planning (checking.solve_checked).
 
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
 from build import W, instruction as I
@@ -444,3 +446,15 @@ def test_a_task_meant_for_each_of_several_is_copied_with_its_hints():
     assert moved.arguments == {(2, "Beneficiary"): "me"}
     assert moved.frames == {0: "Taking", 1: "Taking", 2: "Bringing"}
     assert parsed.tasks == TAKE_AND_BRING.tasks and len(parsed.tasks) == 2  # the instruction given is unchanged
+
+
+def test_a_command_verb_no_task_evokes_is_left_out_and_said_to_be(world):
+    """"go to the kitchen and wash the mug": the tagger knows no washing, and the robot went to the kitchen
+    saying nothing of the mug; the parser's unattended words now make a note (report.lp unattended_after/2)."""
+    parsed = I("go to the kitchen and wash the mug", ("Motion", "go", {"Goal": ("to the kitchen", "kitchen")}))
+    out = solve(dataclasses.replace(parsed, unattended=[(5, 8)]), world)
+    assert [s.action for s in out.plan] == ["move"] and out.status == "planned"
+    assert out.notes == ["I do not know how to wash the mug, so I have left that out."]
+    # a verb that stands for the task said before it is none left out (language.lp pro_verb/1)
+    parsed = I("follow alice and do it slowly", ("Cotheme", "follow", {"Cotheme": ("alice", "alice")}))
+    assert solve(dataclasses.replace(parsed, unattended=[(3, 6)]), world).notes == []

@@ -1,0 +1,51 @@
+"""Verbs said as commands alongside the tasks that evoke no task of their own.
+
+"go to the bathroom and wash the towel": the task tagger has never seen
+washing, so it tags "go" alone, and the robot would go to the bathroom and
+say nothing of the rest.  A verb the catalogue lists is made a task by the
+parser (``_conjoined_units``); any other that is conjoined to a task's verb
+and is, like it, a command (the verb's base form, spaCy's VB: not "thank you",
+not a noun misread as "stands") is kept here by position, for the rules to say
+what the robot leaves out (report.lp ``unattended/2``).  Which such verbs stand
+for a task said before them ("do it slowly") is the rules' to say, not this
+module's.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from ..tasks import ParsedInstruction
+
+#: spaCy's fine-grained tag of a verb's base form, which an imperative has
+_IMPERATIVE = "VB"
+
+
+def mark_unattended(parsed: ParsedInstruction, doc) -> ParsedInstruction:
+    """The instruction with the words of its unattended command verbs, from each verb on (none: unchanged)."""
+    if not parsed.tasks or len(doc) != len(parsed.tokens):
+        return parsed
+    taken = {i for task in parsed.tasks for i in range(max(task.lu_start, 0), max(task.lu_end, 0))}
+    taken |= {i for task in parsed.tasks for a in task.arguments if a.source == "instruction"
+              for i in range(max(a.start, 0), max(a.end, 0))}
+    lus = {i for task in parsed.tasks for i in range(max(task.lu_start, 0), max(task.lu_end, 0))}
+    found = [_said_with(t) for t in doc if t.tag_ == _IMPERATIVE and t.i not in taken and _conjoined_to(t, lus)]
+    return dataclasses.replace(parsed, unattended=found) if found else parsed
+
+
+def _said_with(verb) -> tuple[int, int]:
+    """The verb and the words that belong to it ("wash the towel"), up to a verb conjoined to it."""
+    later = {t.i for c in verb.children if c.dep_ in ("conj", "cc") for t in c.subtree}
+    end = max(t.i for t in verb.subtree if t.i not in later and t.i >= verb.i)
+    return verb.i, end + 1
+
+
+def _conjoined_to(tok, lus: set[int]) -> bool:
+    """Whether a chain of conjunct links leads from the verb up to a task's own words."""
+    seen = set()
+    while tok.dep_ == "conj" and tok.i not in seen:
+        seen.add(tok.i)
+        tok = tok.head
+        if tok.i in lus:
+            return True
+    return False
