@@ -53,6 +53,8 @@ partitive_count("one", "one of", 1).
 pair_word("both").
 % A head said in the plural means every one the words fit too ("bring me the mugs"), unless a number or
 % these say how many.
+% Words that ask how many there are ("how many mugs are there?": report.lp count_answer/3).
+count_question("how many").
 quantity_word("some"). quantity_word("few"). quantity_word("several"). quantity_word("couple").
 % ... and the pronouns that take all of them up again ("take all the mugs and put them in the sink": each
 % mug put there, world.lp every_pron/6).
@@ -157,4 +159,6 @@ class_word("object", object).    class_word("thing", object).   class_word("devi
 class_word("furniture", furniture). class_word("room", room).    class_word("person", person).
 class_word("container", container). class_word("robot", robot).
 class_word("people", person).   % spaCy gives "people" no other lemma
-class_word("everything", object).   % "take everything from the kitchen table": every object there
+% Words for whatever suits the slot they are said in (world.lp class_said/4): "take everything from the kitchen
+% table" is every object there, "switch off everything in the living room" every device there.
+any_word("everything").

@@ -188,9 +188,11 @@ note(K, unattended, (w(W),)) :- unattended(P, _, W), unattended_after(P, K), not
 note(K, assumed_at, (e(O), w(R), e(P))) :-
     said_at(K, O, P), assumed(K, hasobject(P, O)), init_state(hasobject(P, O)), not init(hasobject(P, O)),
     prep(P, R), option(world_context).
+% (not of a task already done: "bring the notebook and the pen to the desk" said "Nothing to do for the notebook:
+% that is already the case." and then "The notebook is on the desk.")
 note(K, found_at, (e(O), w(Q), e(H))) :-
     chosen(K, F), inferred(K, F, S, H), infer_holder(F, S, T), value(K, F, T, O), prep(H, Q),
-    not touched(K, obj(O)), not clause_wrong(_, O, _), not wrong_said(K, _, _, O, _).
+    not touched(K, obj(O)), not clause_wrong(_, O, _), not wrong_said(K, _, _, O, _), not pointless(K, F).
 % (the speaker inferred, not a place a list's last member goes to: "take the apple, the bread and the knife to
 % the dining table" said "I take it the apple is for you.")
 note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, U), isa(U, speaker), infer_speaker(F, S),
@@ -218,9 +220,10 @@ relative_clause(K) :- relative_of(K, _).
 % "is the radio on?": the location said is a state (templates.lp literal_fallback/3), answered yes or no
 state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), chosen_value(K, location, V),
                         literal_word(state, _, V).
-% "is the tv on?" read with the state in the theme ("the tv on") and no location: a device's state
+% "is the tv on?" read with the state in the theme ("the tv on") and no location: a device's state (also where the
+% state word is the words' head: "is the kitchen window open" answered "The kitchen window is in the kitchen.")
 state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not location_said(K),
-                        slot_ngram(K, "Being_located", theme, W, 1, 0), literal_word(state, W, V),
+                        slot_ngram(K, "Being_located", theme, W, 1, _), literal_word(state, W, V),
                         init(current_state(E, _)).
 location_said(K) :- chosen(K, "Being_located"), chosen_value(K, location, _).
 % "are the lights on in the bedroom?": a state word starts the location said, a place after it
@@ -230,6 +233,9 @@ state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E),
 % "is the fridge closed?" read as whether something is in a category, the state among the words of one of its
 % slots ("the fridge closed"): the state of the device those words name
 state_asked(K, E, V) :- chosen(K, "Being_in_category"), category_state(K, S, V), chosen_value(K, S, E),
+                        init(current_state(E, _)).
+% ... and one a check is to see ("check if the oven is off"), said with the plan that goes to look
+state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground, E), chosen_value(K, state, V),
                         init(current_state(E, _)).
 answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)).
 answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)).
@@ -270,6 +276,16 @@ clause_wrong(K, O, P) :- relative_clause(K), place_said(K, O, P), not located(O,
 note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :- clause_wrong(K, O, P), init(hasobject(H, O)), prep(H, Q),
                                                 prep(P, R), relative_of(K, K2), wrong_key(K2, Key).
 confirmed(K) :- place_said(K, _, _), answered(K).
+% "how many mugs are there?": how many individuals the words fit, said before where each is (the driver keeps
+% the counting pass's count_answer/3, as its count notes: the copies' pass counts nothing)
+count_asked(K, F, S) :- chosen(K, F), frame_kind(F, informational), slot_ngram(K, F, S, W, _, _), count_question(W),
+                        n_every(K, F, S, N), N > 0.
+count_told(K, F, S, W) :- count_asked(K, F, S), n_every(K, F, S, N), count_word(W, N).
+count_told(K, F, S, N) :- count_asked(K, F, S), n_every(K, F, S, N), not count_word(_, N).
+count_answer(K, how_many, (w(C), w(H))) :- count_asked(K, F, S), n_every(K, F, S, N), N > 1, count_told(K, F, S, C),
+                                           told_head(K, F, S, H).
+count_answer(K, how_many_one, (w(H),)) :- count_asked(K, F, S), n_every(K, F, S, 1), main_head(K, F, S, H).
+#show count_answer/3.
 answer(K, Key, Args) :- where_answer(K, Key, Args), not confirmed(K).
 answer(K, yes, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), located(E, P).
 answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), not located(E, P).

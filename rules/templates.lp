@@ -288,6 +288,9 @@ slot_ok("Inspecting", ground, (room; furniture; device; openable; person; object
 slot_kind("Inspecting", ground, (place; thing)).
 required("Inspecting", ground).
 goal(K, "Inspecting", done(inspected, X)) :- value(K, "Inspecting", ground, X).
+% "check if the oven is off": the state to check, which the robot then reports (report.lp state_asked/3)
+slot_role("Inspecting", state, "Desired_state", 1).
+literal("Inspecting", state, state).
 
 % ---- Perception_active(Phenomenon): {} -> done(seen, phenomenon)
 frame_kind("Perception_active", action).

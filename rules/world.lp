@@ -498,6 +498,8 @@ universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not how_many(K, F,
 % class, the other words and the world choosing among them as among those a label names
 class_said(K, F, S, C) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, 1, 1),
                           class_word(W, C).
+class_said(K, F, S, C) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, 1, 1),
+                          any_word(W), slot_ok(F, S, C).
 cand0(K, F, S, E) :- class_said(K, F, S, C), isa(E, C), not isa(E, speaker), not isa(E, robot).
 every_cand(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), best_fit(wide, K, F, S, M),
                           fit(wide, K, F, S, E, M).
@@ -747,6 +749,10 @@ atom(A) :- goal_not(_, _, A).
 % a later task's assumption about something an earlier task changes is the planner's business
 touched(K, Ky) :- goal(K2, G), key(G, Ky), task(K), K2 < K.
 touched(K, Ky) :- goal_not(K2, G), key(G, Ky), task(K), K2 < K.
+% ... and so is the state of what an earlier task takes a thing out of or puts one into, which it may open ("bring
+% me the coke and close the fridge": the fridge closed now is opened first, so closing it is still to do)
+touched(K, state(C)) :- goal(K2, G), key(G, obj(O)), init(hasobject(C, O)), isa(C, openable), task(K), K2 < K.
+touched(K, state(C)) :- goal(K2, hasobject(C, _)), isa(C, openable), task(K), K2 < K.
 applies(K, A) :- assumed(K, A), key(A, Ky), not touched(K, Ky).
 contradicted(K, A, B) :- applies(K, A), key(A, Ky), init(B), key(B, Ky), B != A.
 contradicted(K, A) :- contradicted(K, A, _).

@@ -320,8 +320,10 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
                options: SolveOptions) -> tuple[Outcome, "Run"]:
     run, base = _grounded(parsed, world, hints, options)
     report = Report(run, base)
-    # what the counting said ("There are three mugs; I chose ..."): the copies' pass counts nothing
+    # what the counting said ("There are three mugs; I chose ...", "There are three mugs."): the copies' pass
+    # counts nothing
     counted = report.messages("count_note", "notes")
+    how_many = report.messages("count_answer", "answers")
     each = _each_of(base)
     if each:
         together = frozenset(s.arguments[0].number for s in base.atoms("each_with", 2))
@@ -331,7 +333,7 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     tasks = report.tasks()
     notes = counted + report.messages("note", "notes", report.declined())
     out = Outcome(parsed.text, base.status(), tasks=tasks, notes=notes)
-    answers = report.messages("answer", "answers")
+    answers = how_many + report.messages("answer", "answers")
     out.answer = " ".join(answers) or None
     if out.status in ("infeasible", "not_understood"):
         out.explanation = " ".join(report.messages("explain", "explanations")) or None

@@ -140,8 +140,7 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
         prev = right_before(args, a)
         if prev is None:
             continue
-        conj = next((t for t in doc[a.start + 1:a.end] if t.dep_ == "conj" and prev.start <= t.head.i < prev.end),
-                    None)
+        conj = next((t for t in doc[a.start + 1:a.end] if t.dep_ == "conj" and _conjoined_with(t, prev, task)), None)
         if conj is None:
             continue
         prep = next((c for c in conj.children if c.dep_ == "prep" and c.i > conj.i and c.right_edge.i == a.end - 1),
@@ -154,6 +153,14 @@ def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeS
         rest = [_respan(dataclasses.replace(a, role=role), doc, words, (end, a.end))] if end < a.end else []
         args = [p for p in args if p is not a] + [member] + rest
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+
+
+def _conjoined_with(tok, prev: Argument, task: Task) -> bool:
+    """Whether spaCy coordinates ``tok`` with the argument's head, or, a noun, with the task's verb where it should
+    have with the argument ("put [the plate] [and the glass on the dining table]": "glass" a conjunct of "put")."""
+    if prev.start <= tok.head.i < prev.end:
+        return True
+    return tok.pos_ in F.NOMINAL and task.lu_start <= tok.head.i < task.lu_end
 
 
 def right_before(args: Sequence[Argument], arg: Argument) -> Argument | None:

@@ -611,6 +611,45 @@ def test_a_verb_no_task_evokes_is_said_to_be_left_out(parser, house):
     assert out.notes == ["I do not know how to wash the towel, so I have left that out."]
 
 
+def test_everything_is_whatever_suits_the_slot(parser, house):
+    """"everything" named every object (language.lp class_word/2), so "switch off everything in the living room"
+    said "An everything cannot be switched on or off."; now every device there (any_word/1)."""
+    out = solve(parser.parse("turn on everything in the living room"), house)
+    assert sorted(a for a in acts(out) if a[0] == "switch_on") == [("switch_on", "radio"), ("switch_on", "tv")]
+    out = solve(parser.parse("bring me everything on the coffee table"), house)
+    assert sorted(a for a in acts(out) if a[0] == "hand") == [("hand", "blue_mug", "user"), ("hand", "book", "user")]
+
+
+def test_a_task_already_done_is_not_also_told_where_its_thing_is(parser, house):
+    out = solve(parser.parse("bring the notebook and the pen to the desk"), house)
+    assert (out.plan, out.notes) == ([], ["Nothing to do for the notebook: that is already the case.",
+                                          "Nothing to do for the pen: that is already the case."])
+
+
+def test_how_many_is_answered_with_the_count(parser, house):
+    """"how many mugs are there" said where each mug is, and not how many (report.lp count_answer/3)."""
+    out = solve(parser.parse("how many mugs are there"), house)
+    assert out.answer.startswith("There are three mugs. The blue mug is on the coffee table"), out.answer
+    assert solve(parser.parse("how many books are there"), house).answer.startswith("There is one book. ")
+    # a state word as the words' head ("the kitchen window open") is the state asked (report.lp state_asked/3)
+    assert solve(parser.parse("is the kitchen window open"), house).answer == "No, the kitchen window is not open."
+
+
+def test_a_container_an_earlier_task_opens_is_still_to_close(parser, house):
+    """"bring me the coke and close the fridge" closed the fridge it had opened, and said "Nothing to do for the
+    fridge: that is already the case." (world.lp touched/2 of what is taken out of an openable)."""
+    out = solve(parser.parse("bring me the coke and close the fridge"), house)
+    assert acts(out)[-1] == ("close", "fridge") and not any("already" in n for n in out.notes), out.notes
+
+
+def test_a_check_of_a_state_goes_to_look_and_says_what_the_world_has(parser, house):
+    """"check if the fridge is open" went to inspect the fridge and said nothing (templates.lp Desired_state)."""
+    out = solve(parser.parse("check if the fridge is open"), house)
+    assert (out.status, acts(out), out.answer) == ("planned", [("move", "fridge"), ("inspect", "fridge")],
+                                                   "No, the fridge is not open.")
+    assert solve(parser.parse("can you check if the oven is off"), house).answer == "Yes, the oven is off."
+
+
 def test_a_clause_inside_the_words_names_no_other_thing(parser, house):
     """"find the black cushion which is on the bed": no label holds "cushion", and the other words'
     longest name was the bed, inside the clause that says where the cushion is: the robot went to find the

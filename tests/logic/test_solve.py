@@ -155,6 +155,11 @@ def test_something_is_asked_about_in_the_robots_voice(world):
                     world)
         assert out.status == "needs_input" and (out.question.task, out.question.role) == (0, "Theme")
         assert out.question.text == ("What should I bring you?" if words == "me" else "What should I bring to you?")
+    # ... in the verb said, whatever the frame's usual one ("take it to the kitchen" asked "What should I bring ...")
+    out = solve(I("Take something to the kitchen.", ("Bringing", "Take", {"Theme": ("something", "something"),
+                                                                         "Goal": ("to the kitchen", "kitchen")})),
+                world)
+    assert out.question.text == "What should I take to the kitchen?"
     out = solve_checked(I("Bring me something.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
                                                                       "Theme": ("something", "something")})),
                         world, Hints(arguments={(0, "Theme"): "the keys"}))

@@ -89,10 +89,13 @@ def test_an_argument_the_extractor_starts_at_an_exclusion_word_joins_the_one_bef
 def test_an_argument_the_extractor_starts_at_the_conjunction_is_the_next_member(parser):
     """"put [the mug] [and the book on the table]", as the extractor cuts it: the book is the list's second
     member and "on the table" where both go (the argument-type predictor's role for those words)."""
-    for text, goal in (("put the mug and the book on the table", "on the table"),
-                       ("put the mug and the book in the sink", "in the sink")):
+    for text, themes, goal in (("put the mug and the book on the table", ["the mug", "the book"], "on the table"),
+                               ("put the mug and the book in the sink", ["the mug", "the book"], "in the sink"),
+                               # spaCy coordinates "glass" with the verb, not with "plate" (_conjoined_with)
+                               ("put the plate and the glass on the dining table", ["the plate", "the glass"],
+                                "on the dining table")):
         tasks = parser.parse(text).tasks
-        assert [t.argument("Theme").text for t in tasks] == ["the mug", "the book"], text
+        assert [t.argument("Theme").text for t in tasks] == themes, text
         assert [t.argument("Goal").text if t.argument("Goal") else None for t in tasks] == [goal, goal], text
 
 
