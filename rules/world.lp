@@ -341,9 +341,16 @@ cand0(K, F, S, E) :- side_match(K, F, S, E, N), best_side(K, F, S, N).
 % ... none suiting it: the longest of those, which the slot's kind then rules out ("put the remote next to the
 % tv": "I cannot put things on the tv.", not "There is no next in this world.")
 some_side(K, F, S) :- side_match(K, F, S, _, _).
-side_unfit(K, F, S, N) :- side_name(K, F, S, _, _), not some_side(K, F, S),
-                          N = #max { N2 : side_name(K, F, S, _, N2) }.
-cand0(K, F, S, E) :- side_unfit(K, F, S, N), side_name(K, F, S, E, N).
+% (not a place said after the head to say where the thing is: "give the book to the man [in the kitchen]", no man,
+% said "The kitchen is not a person."; such a place that suits the slot stays its side match: "take my jacket from
+% the jacket hook [in my bedroom]" takes it from the bedroom)
+unfit_name(K, F, S, E, N) :- side_name(K, F, S, E, N), slot_ngram(K, F, S, W, N, 0), label(E, W),
+                             not placing_gram(K, F, S, W).
+placing_gram(K, F, S, W) :- fills(K, F, S, Role), role_span(K, Role, _, B), region_phrase(K, Role, X, M, _),
+                            within_marker(M), slot_ngram(K, F, S, W, _, 0), said(P, _, W), X < P, P < B.
+side_unfit(K, F, S, N) :- unfit_name(K, F, S, _, _), not some_side(K, F, S),
+                          N = #max { N2 : unfit_name(K, F, S, _, N2) }.
+cand0(K, F, S, E) :- side_unfit(K, F, S, N), unfit_name(K, F, S, E, N).
 cand0(K, F, S, U) :- speaker_slot(K, F, S), isa(U, speaker).
 cand0(K, F, S, U) :- robot_slot(K, F, S), isa(U, robot).
 cand0(K, F, S, E) :- fills(K, F, S, Role), hint_ref(K, Role, E), not literal(F, S, _).
@@ -700,6 +707,14 @@ far_fetched(K, F) :- alternative(K, F), weight(K, F, W), likeliest_alternative(K
 far_fetched(K, F) :- alternative(K, F), tier(K, F, 2), weight(K, F, W), parser_frame(K, F0), weight(K, F0, W0),
                      4 * W < W0, error(K, F0, no_such(_)), not other_fault(K, F0).
 other_fault(K, F) :- error(K, F, E), not missing_thing(E).
+% ... nor a complete one that only leaves out the words the parser's reading could not ground ("take the mug to the
+% garage", no garage: a taking, 0.04, that drops "to the garage", where the bringing, 0.96, says there is none); one
+% that needs a question is verified and reads the words anew ("switch to the left": a turn)
+far_fetched(K, F) :- alternative(K, F), tier(K, F, 3), failed_role(K, Role), not takes_role(F, Role).
+% (the role of a slot the parser's reading found naming nothing, or nothing that suits it: "give the book to the man
+% in the kitchen", no man, was a bringing that gave the book to the speaker)
+failed_role(K, Role) :- parser_frame(K, F0), error(K, F0, no_such(S)), fills(K, F0, S, Role).
+failed_role(K, Role) :- parser_frame(K, F0), error(K, F0, wrong_kind(S, _)), fills(K, F0, S, Role).
 missing_thing(no_such(S)) :- error(_, _, no_such(S)).
 best_alternative(K, T) :- ruled_out(K), not kept(K), parser_frame(K, F0),
                           T = #max { T2 : tier(K, F, T2), F != F0, not far_fetched(K, F) }.

@@ -602,6 +602,13 @@ def test_is_a_person_somewhere_is_answered_whatever_spacy_tags_the_name(parser, 
     # a name the world lacks is said to be missing, not taken for a far-fetched motion to verify (far_fetched/2)
     out = solve(parser.parse("is john in the kitchen"), house)
     assert (out.status, out.explanation) == ("infeasible", "There is no john in this world.")
+    # ... nor left out by a reading with no place for those words ("to the garage": a taking picked the mug up)
+    out = solve(parser.parse("take the mug to the garage"), house)
+    assert (out.status, out.explanation) == ("infeasible", "There is no garage in this world.")
+    # ... or a reading the parser rates close, which gave the book to the speaker; and the place said after the head
+    # is where the man would be, not the man (world.lp placing_gram/4: "The kitchen is not a person.")
+    out = solve(parser.parse("give the book to the man in the kitchen"), house)
+    assert (out.status, out.explanation) == ("infeasible", "There is no man in this world.")
 
 
 def test_a_verb_no_task_evokes_is_said_to_be_left_out(parser, house):

@@ -58,11 +58,14 @@ def test_a_confident_reading_is_not_traded_for_an_unlikely_one(world):
     text.tasks[0].confidence, text.tasks[0].alternatives = 0.95, [("Taking", 0.03)]
     out = solve(text, world)
     assert out.tasks[0].frame == "Placing" and out.status == "needs_input" and out.question.role == "Goal"
-    # ruled out by the world (a book does not go in a washing machine): the best other reading
+    # ruled out by the world (this world has no washing machine): not a reading that only leaves those words out
+    # (world.lp far_fetched/2; the taking picked the book up), but what is wrong with the words
     text = I("Put the book in the washing machine.", ("Placing", "Put", {
         "Theme": ("the book", "book"), "Goal": ("in the washing machine", "machine")}))
     text.tasks[0].confidence, text.tasks[0].alternatives = 0.95, [("Taking", 0.03)]
-    assert solve(text, world).tasks[0].frame == "Taking"
+    out = solve(text, world)
+    assert (out.tasks[0].frame, out.status) == ("Placing", "infeasible"), out.explanation
+    assert out.explanation == "There is no machine in this world."  # (the head the hand-built parse gives)
 
 
 def test_a_reading_already_true_stays_unless_another_is_as_likely(world):
