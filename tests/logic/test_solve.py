@@ -160,6 +160,9 @@ def test_something_is_asked_about_in_the_robots_voice(world):
                                                                          "Goal": ("to the kitchen", "kitchen")})),
                 world)
     assert out.question.text == "What should I take to the kitchen?"
+    out = solve(I("Take me something.", ("Bringing", "Take", {"Beneficiary": ("me", "me"),
+                                                             "Theme": ("something", "something")})), world)
+    assert out.question.text == "What should I bring you?"  # not "take you"
     out = solve_checked(I("Bring me something.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
                                                                       "Theme": ("something", "something")})),
                         world, Hints(arguments={(0, "Theme"): "the keys"}))
