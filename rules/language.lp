@@ -51,10 +51,10 @@ number_word(W, N) :- numeral(W, N), N > 1.
 partitive_count("one", "one of", 1).
 % "both of them", like "all of them", refers as "them" does (world.lp pron_head/4).
 pair_word("both").
-% A head said in the plural means every one the words fit too ("bring me the mugs"), unless a number or
-% these say how many.
 % Words that ask how many there are ("how many mugs are there?": report.lp count_answer/3).
 count_question("how many").
+% A head said in the plural means every one the words fit too ("bring me the mugs"), unless a number or
+% these say how many.
 quantity_word("some"). quantity_word("few"). quantity_word("several"). quantity_word("couple").
 % ... and the pronouns that take all of them up again ("take all the mugs and put them in the sink": each
 % mug put there, world.lp every_pron/6).

@@ -147,9 +147,14 @@ said_at(K, O, P) :- chosen(K, F), located_pair(F, T, S), val(K, F, S, P), value(
 taken_from(F) :- infer_holder(F, _, _).
 wrong_key(K, wrong_place) :- chosen(K, F), taken_from(F).
 wrong_key(K, wrong_place_seen) :- chosen(K, F), not taken_from(F).
+% (of a slot: what the task takes is taken from where it is; of anything else, only where it is: "bring the book to
+% alice in the living room")
+slot_key(F, S, wrong_place) :- infer_holder(F, _, S).
+slot_key(F, S, wrong_place_seen) :- slot(F, S), not infer_holder(F, _, S).
 note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :-
     said_at(K, O, P), not located(O, P), chosen(K, F), not frame_kind(F, informational), world_place(O, H),
-    prep(H, Q), prep(P, R), option(world_context), not touched(K, obj(O)), wrong_key(K, Key).
+    prep(H, Q), prep(P, R), option(world_context), not touched(K, obj(O)), located_pair(F, T, _),
+    value(K, F, T, O), slot_key(F, T, Key).
 % ... or in the words of the slot itself ("switch off the light [in the kitchen]", "open the fridge [in the
 % bedroom]"), after the thing's name: no individual those words name is there (world.lp would have chosen
 % it), so the one named is still meant, and the speaker is told where it is.  Only a phrase that puts the
@@ -174,12 +179,8 @@ could_be_at(E, P) :- isa(E, person), isa(P, furniture), value(_, _, _, E).
 world_place(E, H) :- init(hasobject(H, E)).
 world_place(E, R) :- room_of(E, R), not init(hasobject(_, E)), not isa(E, room).
 note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :- wrong_said(K, F, S, O, P), not frame_kind(F, informational),
-                                                world_place(O, H), prep(H, Q),
-                                                prep(P, R), not touched(K, obj(O)), wrong_slot_key(K, F, S, Key).
-% (what the task takes is taken from where it is; of anything else, only where it is: "bring the book to alice
-% in the living room")
-wrong_slot_key(K, F, S, wrong_place) :- wrong_said(K, F, S, _, _), infer_holder(F, _, S).
-wrong_slot_key(K, F, S, wrong_place_seen) :- wrong_said(K, F, S, _, _), not infer_holder(F, _, S).
+                                                world_place(O, H), prep(H, Q), prep(P, R), not touched(K, obj(O)),
+                                                slot_key(F, S, Key).
 % a command verb said with the tasks' own that evokes none of them (the driver's unattended/2: "go to the bathroom
 % and wash the towel", a washing no task type knows): left out, which the speaker is told with the latest task
 % said before it; not a verb that stands for that task (language.lp pro_verb/1: "and do it slowly")

@@ -152,11 +152,9 @@ main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W
 % ---- readings a frame implies (templates.lp carried_reading/3, accompanied_reading/2, state_reading/3,
 % device_reading/3), each with a permille less than the parser's reading it comes from, the parser's own
 % reading ruled out ----
-carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src),
-                     ngram(K, Role, Src, W, _, 1), label(E, W), isa(E, object), not isa(E, robot).
-% ... and a Theme naming anything else but the robot, or nothing the world has ("move the sofa to the kitchen",
-% "move the chair ..."): still what the robot is to move, which the Bringing reading then rules out by its kind or
-% finds missing, not words Motion drops (a single word naming nothing, HuRIC's "let 's go", is no such thing)
+% (a Theme naming anything but the robot, or nothing the world has, "move the sofa to the kitchen", "move the chair
+% ...": still what the robot is to move, which the Bringing reading then rules out by its kind or finds missing,
+% not words Motion drops; a single word naming nothing, HuRIC's "let 's go", is no such thing)
 carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src),
                      ngram(K, Role, Src, W, _, 1), label(E, W), not isa(E, robot), not isa(E, speaker).
 carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), head(K, Role, Src, W),

@@ -6,7 +6,7 @@ say nothing of the rest.  A verb the catalogue lists is made a task by the
 parser (``_conjoined_units``); any other that is conjoined to a task's verb
 and is, like it, a command (the verb's base form, spaCy's VB: not "thank you",
 not a noun misread as "stands") is kept here by position, for the rules to say
-what the robot leaves out (report.lp ``unattended/2``).  Which such verbs stand
+what the robot leaves out (the driver's ``unattended/3``, report.lp ``unattended_after/2``).  Which such verbs stand
 for a task said before them ("do it slowly") is the rules' to say, not this
 module's.
 """
@@ -25,10 +25,9 @@ def mark_unattended(parsed: ParsedInstruction, doc) -> ParsedInstruction:
     """The instruction with the words of its unattended command verbs, from each verb on (none: unchanged)."""
     if not parsed.tasks or len(doc) != len(parsed.tokens):
         return parsed
-    taken = {i for task in parsed.tasks for i in range(max(task.lu_start, 0), max(task.lu_end, 0))}
-    taken |= {i for task in parsed.tasks for a in task.arguments if a.source == "instruction"
-              for i in range(max(a.start, 0), max(a.end, 0))}
     lus = {i for task in parsed.tasks for i in range(max(task.lu_start, 0), max(task.lu_end, 0))}
+    taken = lus | {i for task in parsed.tasks for a in task.arguments if a.source == "instruction"
+                   for i in range(max(a.start, 0), max(a.end, 0))}
     found = [_said_with(t) for t in doc if t.tag_ == _IMPERATIVE and t.i not in taken and _conjoined_to(t, lus)]
     return dataclasses.replace(parsed, unattended=found) if found else parsed
 
