@@ -131,6 +131,7 @@ slot_ok("Motion", goal, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", goal, (place; person)).
 slot_role("Motion", source, "Source", 1).   % "move away from the oven"
 lead_role(("Motion"; "Bringing"; "Taking"), "away from", "Source").
+lead_role("Motion", ("back to"; "back here"), "Goal").   % "come back [to me]": where to, not a turn ("go back": around)
 slot_ok("Motion", source, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", source, (place; person)).
 literal("Motion", direction, direction).

@@ -657,6 +657,14 @@ def test_a_check_of_a_state_goes_to_look_and_says_what_the_world_has(parser, hou
     assert solve(parser.parse("can you check if the oven is off"), house).answer == "Yes, the oven is off."
 
 
+def test_come_back_to_someone_goes_there(parser, house):
+    """The parser reads "back to me" as one Direction, "back" a turn: "come back to me" turned around
+    (templates.lp lead_role/3 "back to", "back here": the Goal)."""
+    for text, place in (("come back to me", "user"), ("go back to the kitchen", "kitchen"), ("come back here", "user")):
+        assert acts(solve(parser.parse(text), house))[-1] == ("move", place), text
+    assert acts(solve(parser.parse("go back"), house)) == [("go", "around")]
+
+
 def test_a_clause_inside_the_words_names_no_other_thing(parser, house):
     """"find the black cushion which is on the bed": no label holds "cushion", and the other words'
     longest name was the bed, inside the clause that says where the cushion is: the robot went to find the
