@@ -199,6 +199,9 @@ note(K, found_at, (e(O), w(Q), e(H))) :-
 note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, U), isa(U, speaker), infer_speaker(F, S),
                                  value(K, F, theme, O).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
+% one of several the words fit, the only one the task is still to be done for (world.lp one_to_do/3)
+note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(K, F, S, E),
+                                    D = #min { D2 : done_for(K, F, S, D2) }.
 note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0, not task(1).
 % ... of one task among several, said with what it concerns ("close all the doors", one of them closed)
 % (what tells it from the other tasks of the same words, a list's member, if any: "put all the mugs on the

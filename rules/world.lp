@@ -477,7 +477,24 @@ cand(K, F, S, E) :- placed_by(K, F, S, P), best_fit(P, K, F, S, M), fit(P, K, F,
 cand(K, F, S, E) :- ok_cand(K, F, S, E), not placed_by(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
 val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
-ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1.
+ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1, not one_to_do(K, F, S).
+% ... unless the task is already done for all of them but one ("close the door", the bathroom door closed, the
+% bedroom door open): that one (report.lp says so).  The task is tried with each in the slot and the other slots
+% as the words fix them (pick/3, no task: the values the world infers from this slot's are left out, so that
+% no choice waits on itself)
+several(K, F, S) :- n_cand(K, F, S, N), N > 1, not universal(K, F, S), option(world_context).
+fixed_value(K, F, S, V) :- val(K, F, S, V), n_cand(K, F, S, 1).
+fixed_value(K, F, S, V) :- lit_value(K, F, S, V).
+fixed_value(K, F, S, V) :- lu_value(K, F, S, V).
+value(pick(K, S, E), F, S, E) :- several(K, F, S), cand(K, F, S, E).
+value(pick(K, S, E), F, S2, V) :- several(K, F, S), cand(K, F, S, E), fixed_value(K, F, S2, V), S2 != S.
+% (what an earlier task changes is still to be done: "take the plates and bring them to the side table", the plates
+% on it now)
+touched(pick(K, S, E), Ky) :- several(K, F, S), cand(K, F, S, E), touched(K, Ky).
+to_do_for(K, F, S, E) :- several(K, F, S), cand(K, F, S, E), not pointless(pick(K, S, E), F).
+done_for(K, F, S, E) :- several(K, F, S), cand(K, F, S, E), pointless(pick(K, S, E), F).
+one_to_do(K, F, S) :- several(K, F, S), done_for(K, F, S, _), #count { E : to_do_for(K, F, S, E) } = 1.
+val(K, F, S, E) :- one_to_do(K, F, S), to_do_for(K, F, S, E).
 % ... unless the words say every one of them ("close all the doors"): then each is meant, and the driver makes
 % a task of each (report.lp each_of/3). Every one the words fit, not only those they name first ("all the
 % mugs" are the red and the blue one too), of those the other words place, if they place some

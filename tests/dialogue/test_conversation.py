@@ -141,13 +141,13 @@ def test_where_a_person_is_is_answered_without_a_verification(parser, tmp_path):
 
 
 def test_both_as_an_answer_to_which_means_each_candidate(parser, tmp_path):
-    """"close the door" asks which; "both" closes each of them, the one already closed needing nothing."""
+    """"open the cabinet" asks which (both are closed); "both" opens each of them."""
     conv = Conversation(_house(tmp_path), parser)
-    assert conv.start("close the door").question.kind == "which"
+    assert conv.start("open the cabinet").question.kind == "which"
     out = conv.reply("both")
     assert out.status == "planned", out.question
-    assert [t.entities["Container_portal"] for t in out.tasks] == [W + "bathroom_door", W + "bedroom_door"]
-    assert [s.action for s in out.plan][-1] == "close" and out.plan[-1].args == [W + "bedroom_door"]
+    assert sorted(t.entities["Containing_object"] for t in out.tasks) == [W + "bathroom_cabinet", W + "kitchen_cabinet"]
+    assert sorted(s.args[0] for s in out.plan if s.action == "open") == [W + "bathroom_cabinet", W + "kitchen_cabinet"]
 
 
 def test_a_pronoun_with_no_antecedent_takes_up_the_instruction_before(parser, tmp_path):

@@ -275,7 +275,14 @@ def test_words_for_every_one_of_a_kind_make_a_task_of_each(parser, house):
     assert [t.entities["Container_portal"] for t in out.tasks] == [W + "bathroom_door", W + "bedroom_door"]
     assert acts(out) == [("move", "bedroom_door"), ("close", "bedroom_door")]
     assert out.notes == ["Nothing to do for the bathroom door: that is already the case."]
-    assert solve(parser.parse("close the door"), house).status == "needs_input"
+    # one door said: the one still to close (world.lp one_to_do/3), where it asked which; of two still to open, which
+    out = solve(parser.parse("close the door"), house)
+    assert (acts(out), out.notes) == ([("move", "bedroom_door"), ("close", "bedroom_door")],
+                                      ["I take it you mean the bedroom door: for the bathroom door that is already "
+                                       "the case."])
+    assert solve(parser.parse("open the cabinet"), house).question.kind == "which"
+    # ... as of what an earlier task changes: the bathroom door, opened first, is to close too (HuRIC 3503 lost its plan)
+    assert solve(parser.parse("open the bathroom door and then close the door"), house).question.kind == "which"
     # all three mugs, though only one is called just "mug"; each handed over
     out = solve(parser.parse("bring me all the mugs"), house)
     assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "mug", W + "red_mug"]
@@ -690,9 +697,11 @@ def test_a_class_word_said_of_one_is_one_of_that_class(parser, house):
     out = solve(parser.parse("bring the book to the person who is in the kitchen"), house)
     assert out.status == "planned", out.explanation
     assert (out.answer, acts(out)[-1]) == (None, ("hand", "book", "alice"))
+    # (the lamp is on already: the computer, the one still to switch on)
     out = solve(parser.parse("turn on the device in the bedroom"), house)
-    assert out.question.text.startswith("Which device do you mean:")
-    assert set(out.question.candidates) == {W + "computer", W + "lamp"}
+    assert acts(out) == [("move", "computer"), ("switch_on", "computer")], out.question
+    out = solve(parser.parse("turn off the device in the bedroom"), house)
+    assert acts(out) == [("move", "lamp"), ("switch_off", "lamp")], out.question
 
 
 def test_a_relative_word_refers_to_the_argument_it_follows(parser, house):
