@@ -454,6 +454,8 @@ fit(P, K, F, T, O, 100) :- located_pair(F, T, S), pool(P, K, F, T, O), pool(P, K
 fit(P, K, F, S, H, 100) :- located_pair(F, T, S), pool(P, K, F, S, H), pool(P, K, F, T, O), located(O, H).
 modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label(H, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), modifier(K, F, S, H, N), located(E, H).
+% ... and a word of its own name said with another of its names ("the red cup": the red mug, also called "cup")
+fit(P, K, F, S, E, 1) :- pool(P, K, F, S, E), lexical(K, F, S), slot_ngram(K, F, S, W, 1, 0), label_word(E, W).
 % ... and the place a relative clause right after the words says ("put [the mug] [which is on the coffee
 % table] ...": the parser's Being_located, its theme a relative word, language.lp relative_word/1)
 clause_modifier(K, F, S, H, N) :- lexical(K, F, S), fills(K, F, S, Role), relative_after(K2, RT, K, Role),

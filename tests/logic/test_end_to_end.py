@@ -672,6 +672,13 @@ def test_come_back_to_someone_goes_there(parser, house):
     assert acts(solve(parser.parse("go back"), house)) == [("go", "around")]
 
 
+def test_a_word_of_a_name_said_with_another_says_which_one(parser, house):
+    """"the red cup": three individuals are called "cup", one of them "red mug" (kb/fluents/label_word.rq)."""
+    out = solve(parser.parse("bring me the red cup"), house)
+    assert out.tasks[0].entities["Theme"] == W + "red_mug", out.question
+    assert solve(parser.parse("bring me the cup"), house).question.kind == "which"
+
+
 def test_a_clause_inside_the_words_names_no_other_thing(parser, house):
     """"find the black cushion which is on the bed": no label holds "cushion", and the other words'
     longest name was the bed, inside the clause that says where the cushion is: the robot went to find the
