@@ -68,6 +68,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _before_next_verb(task, lus, doc, parsed.tokens, joins)
         task = _trailing_joined(task, doc, parsed.tokens, joins)
         task = _clause_member(task, others, taken, doc, parsed.tokens, joins)
+        task = _gapped_member(task, taken, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
@@ -126,6 +127,25 @@ def _clause_member(task: Task, others: Sequence[Span], taken: Sequence[Span], do
             stop = next((i for i in range(end + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
             if stop > end + 1 and doc[end + 1].pos_ != "VERB" and F.names_something(doc, end + 1, stop):
                 return dataclasses.replace(task, arguments=[*task.arguments, _respan(a, doc, words, (end + 1, stop))])
+    return task
+
+
+def _gapped_member(task: Task, taken: Sequence[Span], doc, words: Sequence[str], joins) -> Task:
+    """The task with the words between a conjunction right after its arguments and another of its arguments,
+    that no argument and no verb took, as one more argument of the first argument's role, when other arguments
+    stand between that one and the conjunction ("bring [the remote] [to alice] and the newspaper [to me]": the
+    newspaper, which the extractor left out, was dropped and the remote brought to the speaker); :func:`_clauses`
+    then makes the second clause its own task."""
+    said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+    for prev, nxt in zip(said, said[1:]):
+        j = prev.end
+        if nxt.start <= j + 1 or not joins(j) or doc[j].pos_ != "CCONJ" or prev is said[0]:
+            continue
+        if any(s < nxt.start and j < e for s, e in taken) or any(t.pos_ == "VERB" for t in doc[j + 1:nxt.start]):
+            continue
+        if F.names_something(doc, j + 1, nxt.start):
+            member = _respan(said[0], doc, words, (j + 1, nxt.start))
+            return dataclasses.replace(task, arguments=[*task.arguments, member])
     return task
 
 

@@ -185,3 +185,13 @@ def test_a_list_joined_by_a_comma_alone_is_split(parser):
     Goal "the book")."""
     tasks = parser.parse("bring me the mug, the book").tasks
     assert [t.argument("Theme").text for t in tasks] == ["the mug", "the book"]
+
+
+def test_words_after_a_conjunction_no_argument_took_before_another_argument_are_a_second_clause(parser):
+    """"bring [the remote] [to alice] and the newspaper [to me]": the extractor tags no argument over "the
+    newspaper", and "to me" is a Beneficiary, not a second Goal; the remote went to the speaker and the newspaper
+    nowhere (coordination._gapped_member)."""
+    tasks = parser.parse("bring the remote to alice and the newspaper to me").tasks
+    assert [t.argument("Theme").text for t in tasks] == ["the remote", "the newspaper"]
+    assert [(a.role, a.text) for a in tasks[1].arguments if a.role != "Theme"] == [("Beneficiary", "to me")]
+    assert tasks[0].argument("Beneficiary") is None and tasks[0].argument("Goal").text == "to alice"
