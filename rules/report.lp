@@ -77,8 +77,10 @@ count_case(K, F, S, fewer)    :- n_fit(K, F, S, M), counted(K, F, S, N), 1 < M, 
 count_case(K, F, S, only_one) :- n_fit(K, F, S, 1), counted(K, F, S, _).
 count_meant(K, F, S, E) :- count_case(K, F, S, Key), Key != only_one, meant(K, F, S, E).
 count_meant(K, F, S, E) :- count_case(K, F, S, only_one), every_cand(K, F, S, E).
-count_said(M, W) :- n_fit(_, _, _, M), count_word(W, M).
-count_said(M, M) :- n_fit(_, _, _, M), not count_word(_, M).
+counted_number(M) :- n_fit(_, _, _, M).
+counted_number(N) :- count_asked(K, F, S), n_every(K, F, S, N).
+count_said(M, W) :- counted_number(M), count_word(W, M).
+count_said(M, M) :- counted_number(M), not count_word(_, M).
 % the word for them as said ("There are three mugs"), of one its lemma ("There is only one book"); when the
 % count is the head, the first word after it said in the plural ("two of the mugs": "There are three mugs"),
 % found by its position, so only where the instruction's words are known (said/3); none when there is none
@@ -159,7 +161,7 @@ note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :-
 % bedroom]"), after the thing's name: no individual those words name is there (world.lp would have chosen
 % it), so the one named is still meant, and the speaker is told where it is.  Only a phrase that puts the
 % thing in, on or at a place (language.lp within_marker/1) and the longest name in it, of one place.
-slot_extent(K, F, S, A, B) :- fills(K, F, S, Role), role_span(K, Role, A, B).
+slot_extent(K, F, S, A, B) :- slot_span(K, F, S, A, B).
 slot_extent(K, F, S, A, X) :- fills(K, F, S, Role), use(K, Role, cut(Role, X), Role), arg_at(K, Role, A).
 said_within(K, F, S, P, N, W) :- chosen(K, F), slot_extent(K, F, S, A, B), said(X, 1, M), within_marker(M),
                                  A < X, X < P, P + N <= B, said(P, N, W), label(H, W), place(H).
@@ -284,9 +286,7 @@ confirmed(K) :- place_said(K, _, _), answered(K).
 % the counting pass's count_answer/3, as its count notes: the copies' pass counts nothing)
 count_asked(K, F, S) :- chosen(K, F), frame_kind(F, informational), slot_ngram(K, F, S, W, _, _), count_question(W),
                         n_every(K, F, S, N), N > 0.
-count_told(K, F, S, W) :- count_asked(K, F, S), n_every(K, F, S, N), count_word(W, N).
-count_told(K, F, S, N) :- count_asked(K, F, S), n_every(K, F, S, N), not count_word(_, N).
-count_answer(K, how_many, (w(C), w(H))) :- count_asked(K, F, S), n_every(K, F, S, N), N > 1, count_told(K, F, S, C),
+count_answer(K, how_many, (w(C), w(H))) :- count_asked(K, F, S), n_every(K, F, S, N), N > 1, count_said(N, C),
                                            told_head(K, F, S, H).
 count_answer(K, how_many_one, (w(H),)) :- count_asked(K, F, S), n_every(K, F, S, 1), main_head(K, F, S, H).
 #show count_answer/3.

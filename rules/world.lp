@@ -325,8 +325,9 @@ in_room_side(K, F, S) :- in_room_match(K, F, S, _, _).
 cand0(K, F, S, E) :- in_room_match(K, F, S, E, N), N = #max { N2 : in_room_match(K, F, S, _, N2) }.
 % no label holds the head ("to the left of the table", "the mobile phone"): the longest
 % other n-gram naming an individual that suits the slot
-side_name(K, F, S, E, N) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, N, 0),
-                            label(E, W), not clause_gram(K, F, S, W), not class_said(K, F, S, _).
+side_gram(K, F, S, E, N, W) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, N, 0),
+                               label(E, W), not clause_gram(K, F, S, W), not class_said(K, F, S, _).
+side_name(K, F, S, E, N) :- side_gram(K, F, S, E, N, _).
 side_match(K, F, S, E, N) :- side_name(K, F, S, E, N), slot_ok(F, S, C), isa(E, C).
 % ... but not in a clause of another task said inside the words ("find the black cushion [which is on the
 % bed]": the bed is where the cushion is, not what is sought); the clause's own task says that
@@ -342,9 +343,8 @@ some_side(K, F, S) :- side_match(K, F, S, _, _).
 % (not a place said after the head to say where the thing is: "give the book to the man [in the kitchen]", no man,
 % said "The kitchen is not a person."; such a place that suits the slot stays its side match: "take my jacket from
 % the jacket hook [in my bedroom]" takes it from the bedroom)
-unfit_name(K, F, S, E, N) :- side_name(K, F, S, E, N), slot_ngram(K, F, S, W, N, 0), label(E, W),
-                             not placing_gram(K, F, S, W).
-placing_gram(K, F, S, W) :- fills(K, F, S, Role), role_span(K, Role, _, B), region_phrase(K, Role, X, M, _),
+unfit_name(K, F, S, E, N) :- side_gram(K, F, S, E, N, W), not placing_gram(K, F, S, W).
+placing_gram(K, F, S, W) :- slot_span(K, F, S, _, B), fills(K, F, S, Role), region_phrase(K, Role, X, M, _),
                             within_marker(M), slot_ngram(K, F, S, W, _, 0), said(P, _, W), X < P, P < B.
 side_unfit(K, F, S, N) :- unfit_name(K, F, S, _, _), not some_side(K, F, S),
                           N = #max { N2 : unfit_name(K, F, S, _, N2) }.

@@ -79,7 +79,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
 
 def _led_by_conjunction(arg: Argument, doc, joins) -> bool:
     """An argument that starts with the conjunction of a list: the extractor cut the list before it."""
-    return 0 <= arg.start < arg.end - 1 and joins(arg.start) and doc[arg.start].pos_ == "CCONJ"
+    return 0 <= arg.start < arg.end - 1 and _conjunction_at(doc, joins, arg.start)
 
 
 def _trailing_joined(task: Task, doc, words: Sequence[str], joins) -> Task:
@@ -107,8 +107,7 @@ def _before_next_verb(task: Task, lus: set[int], doc, words: Sequence[str], join
     for i, a in enumerate(args):
         if a.start < 0:
             continue
-        cut = next((j for j in range(a.start + 1, a.end - 1) if j + 1 in lus and joins(j) and doc[j].pos_ == "CCONJ"),
-                   None)
+        cut = next((j for j in range(a.start + 1, a.end - 1) if j + 1 in lus and _conjunction_at(doc, joins, j)), None)
         if cut is not None:
             args[i] = _respan(a, doc, words, (a.start, cut))
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
@@ -122,7 +121,7 @@ def _clause_member(task: Task, others: Sequence[Span], taken: Sequence[Span], do
     tasks' extents."""
     for a in (a for a in task.arguments if a.start >= 0):
         for start, end in others:
-            if start != a.end or end >= len(doc) or not joins(end) or doc[end].pos_ != "CCONJ":
+            if start != a.end or not _conjunction_at(doc, joins, end):
                 continue
             stop = next((i for i in range(end + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
             if stop > end + 1 and doc[end + 1].pos_ != "VERB" and F.names_something(doc, end + 1, stop):
@@ -139,7 +138,7 @@ def _gapped_member(task: Task, taken: Sequence[Span], doc, words: Sequence[str],
     said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
     for prev, nxt in zip(said, said[1:]):
         j = prev.end
-        if nxt.start <= j + 1 or not joins(j) or doc[j].pos_ != "CCONJ" or prev is said[0]:
+        if nxt.start <= j + 1 or not _conjunction_at(doc, joins, j) or prev is said[0]:
             continue
         if any(s < nxt.start and j < e for s, e in taken) or any(t.pos_ == "VERB" for t in doc[j + 1:nxt.start]):
             continue
@@ -278,7 +277,7 @@ def _loose_conjunction(doc, conjunctions: frozenset[str], taken: list[Span], lus
 def _only_joining(doc, start: int, end: int, joins) -> bool:
     """Between two members: a conjunction, and besides it only commas and adverbs ("and then")."""
     between = range(start, end)
-    return (any(joins(i) and doc[i].pos_ == "CCONJ" for i in between)
+    return (any(_conjunction_at(doc, joins, i) for i in between)
             and all(joins(i) or doc[i].pos_ == "ADV" for i in between))
 
 
@@ -307,7 +306,7 @@ def _clauses(task: Task, doc, words: Sequence[str], joins) -> list[Task]:
     for a2 in said:
         j = a2.start - 1
         a1 = next((a for a in said if a.role == a2.role and a.end <= j), None)
-        if a1 is None or j < 0 or not joins(j) or doc[j].pos_ != "CCONJ":
+        if a1 is None or not _conjunction_at(doc, joins, j):
             continue
         mids = [a for a in said if a1.end <= a.start and a.end <= j]
         if (not mids or any(a.role == a2.role for a in mids) or mids[0].start != a1.end or mids[-1].end != j
@@ -344,6 +343,11 @@ def _gapped(rest: list[Argument], members: list[Argument], member: Argument, doc
         return rest + [member]
     parts = _noun_then_phrase(member, before.role, member.role, doc, words)
     return [a for a in rest if a is not before] + parts if parts else rest + [member]
+
+
+def _conjunction_at(doc, joins, i: int) -> bool:
+    """Whether token i is a list's conjunction ("and"), not a comma: where one clause or member ends and the next begins."""
+    return 0 <= i < len(doc) and joins(i) and doc[i].pos_ == "CCONJ"
 
 
 def _joiner(doc, conjunctions: frozenset[str]) -> Callable[[int], bool]:
