@@ -16,3 +16,5 @@ plan_task(K) :- act(K).
 #external query(t).
 :- query(t), current(K), goal(K, G), not holds(G, t).
 :- query(t), current(K), goal_not(K, G), holds(G, t).
+% what an earlier task left in a room (world.lp stay_put/2) is still there when the current task's plan ends
+:- query(t), current(K), stay_put(K, in_room(O, R)), not in_room(O, R, t).

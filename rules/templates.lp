@@ -24,6 +24,8 @@
 %   located_pair(Frame, Theme, Where)        Theme is said to be at Where (Algorithm 1 checks it)
 %   assume(K, Frame, Atom)                   assumed initial atom of task K read as Frame
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
+%   stays(K, Frame, in_room(O, R))           what task K leaves in room R stays there while later tasks are done
+%                                            (unless one of them moves O itself): planner.lp
 %   carried_reading(Frame, Role, Other)      Role naming a carryable thing makes a Frame reading an Other one
 %   accompanied_reading(Frame, Other)        a companion ("come with me") makes a Frame reading an Other one
 %   escorted_reading(Frame, Role, Other, R2, To)  Role naming a person and no thing, To said ("take me to the
@@ -71,6 +73,10 @@ goal(K, "Bringing", holds(O))     :- value(K, "Bringing", theme, O), value(K, "B
                                      not holder_for(G), place(G).
 goal(K, "Bringing", at_robot(G))  :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
                                      not holder_for(G), place(G).
+% ... and it stays in that room: a later task that needs the hand sets it down there first ("bring the mug to
+% the kitchen and the book to the bedroom" leaves the mug in the kitchen, not wherever the book is fetched from)
+stays(K, "Bringing", in_room(O, R)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
+                                       not holder_for(G), place(G), room_of(G, R).
 % brought next to another object: where that object is
 goal(K, "Bringing", hasobject(H, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
                                         not place(G), init(hasobject(H, G)), O != G.

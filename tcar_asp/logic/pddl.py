@@ -102,6 +102,8 @@ def build(parsed: ParsedInstruction, world: World, hints: Hints | None = None,
                           if s.arguments[0].number == start]
         goal = [names.atom(s.arguments[1], s.arguments[2]) for s in syms
                 if s.match("pddl_goal", 3) and s.arguments[0].number == k]
+        goal += [names.atom(s.arguments[2], s.arguments[3]) for s in syms
+                 if s.match("pddl_kept", 4) and s.arguments[0].number == k and s.arguments[1].number == end]
         objects = sorted(n for n in names.to_term)
         text = _problem_text(f"task{k}", objects, init, goal)
         problems.append(TaskProblem(k, text, outcome.plan[start:end]))

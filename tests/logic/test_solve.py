@@ -60,6 +60,25 @@ def test_take_the_mug_and_bring_it_to_me(world):
     assert not any(name == "holds" for name, _ in out.final_state)
 
 
+TWO_TO_ROOMS = I("Bring the mug to the kitchen and the book to the bedroom.",
+                 ("Bringing", "Bring", {"Theme": ("the mug", "mug"), "Goal": ("to the kitchen", "kitchen")}),
+                 ("Bringing", "Bring", {"Theme": ("the book", "book"), "Goal": ("to the bedroom", "bedroom")}))
+
+
+def test_what_was_brought_to_a_room_stays_there_while_later_tasks_are_done(world):
+    out = solve_checked(TWO_TO_ROOMS, world)
+    assert out.status == "planned"
+    assert fl("hasobject", "kitchen", "mug") in out.final_state  # set down in the kitchen, not on the way
+    assert fl("holds", "book") in out.final_state and fl("at_robot", "bedroom") in out.final_state
+    # a later task that moves the thing itself is not held back by it
+    again = I("Bring the mug to the kitchen and put it on the nightstand.",
+              ("Bringing", "Bring", {"Theme": ("the mug", "mug"), "Goal": ("to the kitchen", "kitchen")}),
+              ("Placing", "put", {"Theme": ("it", "it"), "Goal": ("on the nightstand", "nightstand")}))
+    out = solve_checked(again, world)
+    assert out.status == "planned"
+    assert fl("hasobject", "nightstand", "mug") in out.final_state
+
+
 def test_bring_me_the_coke_opens_the_fridge(world):
     out = solve_checked(I("Bring me the coke.", ("Bringing", "Bring", {"Beneficiary": ("me", "me"),
                                                                       "Theme": ("the coke", "coke")})), world)
