@@ -13,6 +13,7 @@
 %   arg_at(K, Role, P)           the token position where an argument said in the instruction starts
 %   lu_at(K, P, Q)               the lexical unit's tokens P..Q-1
 %   said(P, N, "w..")            the instruction's N-word n-grams (words and lemmas) from token P
+%   attribute(K, Role, Src, "w") an adjective or noun said before the argument's head ("green" of "the green mug")
 %   one_gram(K, Role, Src, "w..", N)  an argument's n-grams over a one-word read as the noun it stands for
 %                                ("the blue one" after "the red mug": "blue mug"; said/3 has them too)
 %   numeral("12", 12)            a word of digits said, and its value
@@ -432,6 +433,14 @@ some_said_name(K, F, S) :- said_name(K, F, S, _).
 ok_cand(K, F, S, E) :- fitting(K, F, S, E), not some_by_name(K, F, S).
 ok_cand(K, F, S, E) :- by_name(K, F, S, E), not some_said_name(K, F, S).
 ok_cand(K, F, S, E) :- said_name(K, F, S, E).
+% ... but a word said before the head that no name has ("bring me the green mug": the mug, the red mug and
+% the blue mug) says the speaker tells them apart by something the world does not know: the primary name does not
+% decide for them (a which-question, unless other words say which); the words as said still do ("the horn glasses"
+% is the glasses, not the glass)
+slot_attribute(K, F, S, W) :- fills(K, F, S, Role), use(K, Role, Src, A), attribute(K, A, Src, W).
+unknown_attribute(K, F, S) :- lexical(K, F, S), slot_attribute(K, F, S, W), not label(_, W), not label_word(_, W).
+ok_cand(K, F, S, E) :- fitting(K, F, S, E), unknown_attribute(K, F, S), label(E, W), slot_ngram(K, F, S, W, _, 1),
+                       not slot_lemma_gram(K, F, S, W).
 some_ok(K, F, S) :- ok_cand(K, F, S, _).
 type_error(K, F, S, E) :- cand0(K, F, S, E), not some_ok(K, F, S), not kind_said(K, F, S).
 

@@ -60,6 +60,8 @@ class ParsedInstruction:
     tokens: list[str]
     tasks: list[Task]
     lemmas: list[str] = field(default_factory=list)
+    #: each token's universal part of speech ("ADJ"), where the parser gave one (logic/facts.py attribute/4)
+    tags: list[str] = field(default_factory=list)
     #: prepositional phrases (start, end, head token, marker words): where a thing's description may end
     phrases: list[tuple[int, int, int, str]] = field(default_factory=list)
     #: the words (start, end) of command verbs said alongside the tasks that evoke none, from the verb on

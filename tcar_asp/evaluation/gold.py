@@ -38,7 +38,17 @@ def gold_instruction(command: Command) -> ParsedInstruction:
                 for el in frame.elements]
         tasks.append(Task(frame=frame.name, lexical_unit=" ".join(words[frame.start:frame.end]),
                           confidence=1.0, arguments=args, lu_start=frame.start, lu_end=frame.end))
-    return ParsedInstruction(text=" ".join(words), tokens=words, tasks=tasks, lemmas=lemmas)
+    tags = [_universal(t.pos) for t in command.tokens]
+    return ParsedInstruction(text=" ".join(words), tokens=words, tasks=tasks, lemmas=lemmas, tags=tags)
+
+
+def _universal(penn: str) -> str:
+    """A HuRIC (Penn) tag as the universal part of speech the rules read (only adjectives and nouns matter)."""
+    if penn.startswith("JJ"):
+        return "ADJ"
+    if penn.startswith("NNP"):
+        return "PROPN"
+    return "NOUN" if penn.startswith("NN") else penn
 
 
 def _core(command: Command, start: int, end: int) -> tuple[int, int]:

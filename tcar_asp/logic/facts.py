@@ -28,10 +28,14 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
                               "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram",
-                              "unattended"})
+                              "unattended", "attribute"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
+
+#: The parts of speech of the words before a head that describe the thing (spaCy tags lower-cased
+#: "green mug" PROPN PROPN as often as ADJ NOUN).
+DESCRIBING = frozenset({"ADJ", "NOUN", "PROPN"})
 
 #: Where an argument's words came from (the ``Src`` column of ``words/4``).
 INSTRUCTION = clingo.Function("instruction")
@@ -269,6 +273,11 @@ def _span_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, arg: Argu
     """argument_facts of an argument's own words (a task's, or a piece of one cut by the rules) as ``role``."""
     words, lemmas = _span_words(arg, parsed)
     yield from argument_facts(k, role, src, arg.text, words, lemmas, arg.head, arg.confidence)
+    if len(parsed.tags) == len(parsed.tokens) and 0 <= arg.start < arg.end <= len(parsed.tokens):
+        head = _head_at(arg, parsed)
+        for p in range(arg.start, head):  # "the green mug": what the world must know of the thing to tell it
+            if parsed.tags[p] in DESCRIBING:
+                yield ("attribute", k, role, src, parsed.tokens[p].lower())
 
 
 def _said_grams(parsed: ParsedInstruction, read_as: dict[int, str] | None = None) -> list[tuple[int, int, str]]:

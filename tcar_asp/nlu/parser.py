@@ -393,7 +393,8 @@ class Parser:
                               confidence=round(p.confidence, 4), arguments=args,
                               lu_start=p.start, lu_end=p.end, alternatives=p.alternatives))
         parsed = ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
-                                   lemmas=[t.lemma_.lower() for t in doc], phrases=F.phrases(doc))
+                                   lemmas=[t.lemma_.lower() for t in doc], tags=[t.pos_ for t in doc],
+                                   phrases=F.phrases(doc))
         parsed = drop_unasked(parsed, doc, catalogue.speaker_subjects())
         types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
         parsed = claim_unclaimed(parsed, doc, self.roles, types,

@@ -679,6 +679,18 @@ def test_a_word_of_a_name_said_with_another_says_which_one(parser, house):
     assert solve(parser.parse("bring me the cup"), house).question.kind == "which"
 
 
+def test_a_word_no_name_has_does_not_let_the_primary_name_decide(parser, house):
+    """"bring me the green mug": the mug (so named), the red mug and the blue mug (also "mug"), none green; the
+    plain mug was brought as if "green" were not said (world.lp unknown_attribute/3, facts.py attribute/4)."""
+    out = solve(parser.parse("bring me the green mug"), house)
+    assert out.question is not None and out.question.kind == "which", out.explanation
+    assert "red mug" in out.question.text and "blue mug" in out.question.text
+    assert solve(parser.parse("bring me the mug"), house).tasks[0].entities["Theme"] == W + "mug"
+    # ... other words still say which
+    out = solve(parser.parse("bring me the green mug from the coffee table"), house)
+    assert out.tasks[0].entities["Theme"] == W + "blue_mug"
+
+
 def test_a_clause_inside_the_words_names_no_other_thing(parser, house):
     """"find the black cushion which is on the bed": no label holds "cushion", and the other words'
     longest name was the bed, inside the clause that says where the cushion is: the robot went to find the
