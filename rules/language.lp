@@ -118,6 +118,8 @@ addressee_possessive("your").
 % Adverbs that, said alone where someone or something goes, mean to the speaker, as "here" does ("bring
 % over the gray folder", "come over": HuRIC's Area), though they name no person (world.lp speaker_slot/3).
 hither_word("over").
+% Said alone where a thing goes, out of what holds it ("take out the milk": templates.lp particle_reading/3).
+out_word("out").
 
 % Literal arguments: words -> the value they stand for, per kind of slot.
 literal_word(state, "on", "on").          literal_word(state, "off", "off").

@@ -31,6 +31,8 @@
 %   escorted_reading(Frame, Role, Other, R2, To)  Role naming a person and no thing, To said ("take me to the
 %                                            kitchen"), makes a Frame reading an Other one, the person its R2
 %   state_reading(Frame, Role, Other)        Role's words being a state word make a Frame reading an Other one
+%   particle_reading(Frame, Role, Other)     Role's words being only a word of taking out (language.lp out_word/1),
+%                                            of a thing the world has inside something, make a Frame reading an Other one
 %   device_reading(Frame, Slot, Other)       Slot naming a device that cannot be opened makes a Frame reading an Other one
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
@@ -170,6 +172,9 @@ accompanied_reading("Motion", "Cotheme").
 % Bringing of Theme "me"): the robot cannot carry a person, it goes there with them (world.lp escorted/3);
 % "bring me", "bring me both of the mugs" (the parser's Theme "me both of the mugs") are no such thing
 escorted_reading("Bringing", "Theme", "Cotheme", "Cotheme", "Goal").
+% "take out the milk", the milk in the fridge: taking it out of there, not bringing it to an "out" (world.lp
+% taken_out/3; HuRIC's "take out the garbage", a Bringing to Goal "out", is of a thing in no container)
+particle_reading("Bringing", "Goal", "Taking").
 % a state said where a thing would go ("put the tv on") switches it (world.lp switched/3)
 state_reading("Placing", "Goal", "Change_operational_state").
 % ... or, said of blinds or a shutter ("put the blinds all the way down"), opens or closes it

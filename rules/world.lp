@@ -151,7 +151,7 @@ slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src, A), wo
 main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W2) }, slot_head(K, F, S, _).
 
 % ---- readings a frame implies (templates.lp carried_reading/3, accompanied_reading/2, state_reading/3,
-% device_reading/3), each with a permille less than the parser's reading it comes from, the parser's own
+% particle_reading/3, device_reading/3), each with a permille less than the parser's reading it comes from, the parser's own
 % reading ruled out ----
 % (a Theme naming anything but the robot, or nothing the world has, "move the sofa to the kitchen", "move the chair
 % ...": still what the robot is to move, which the Bringing reading then rules out by its kind or finds missing,
@@ -190,6 +190,11 @@ implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
 switched(K, F, F2) :- state_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), head(K, Role, Src, W),
                       literal_word(state, W, _).
 implied(K, F2, W - 1) :- switched(K, F, F2), reading(K, F, W).
+% (the words only the particle, another argument naming a thing the world has in something that opens)
+taken_out(K, F, F2) :- particle_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), words(K, Role, Src, W),
+                       out_word(W), ngram(K, R2, Src2, N, _, 1), R2 != Role, label(E, N), init(hasobject(H, E)),
+                       isa(H, openable).
+implied(K, F2, W - 1) :- taken_out(K, F, F2), reading(K, F, W).
 operated(K, F, F2) :- device_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), use(K, Role, Src),
                       head(K, Role, Src, W), label(E, W), isa(E, device), not isa(E, openable).
 implied(K, F2, W - 1) :- operated(K, F, F2), reading(K, F, W).

@@ -691,6 +691,15 @@ def test_a_word_no_name_has_does_not_let_the_primary_name_decide(parser, house):
     assert out.tasks[0].entities["Theme"] == W + "blue_mug"
 
 
+def test_taking_out_a_thing_inside_something_takes_it_out(parser, house):
+    """"take out the milk": the parser's Bringing to a Goal "out" said "There is no out in this world."; the milk is
+    in the fridge, so it is taken out of it (templates.lp particle_reading/3, world.lp taken_out/3)."""
+    out = solve(parser.parse("open the fridge and take out the milk"), house)
+    assert out.status == "planned", out.explanation
+    assert [t.frame for t in out.tasks] == ["Closure", "Taking"]
+    assert acts(out)[-1] == ("pick", "milk", "fridge")
+
+
 def test_a_clause_inside_the_words_names_no_other_thing(parser, house):
     """"find the black cushion which is on the bed": no label holds "cushion", and the other words'
     longest name was the bed, inside the clause that says where the cushion is: the robot went to find the
