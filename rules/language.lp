@@ -118,6 +118,9 @@ addressee_possessive("your").
 % Adverbs that, said alone where someone or something goes, mean to the speaker, as "here" does ("bring
 % over the gray folder", "come over": HuRIC's Area), though they name no person (world.lp speaker_slot/3).
 hither_word("over").
+% ... and, said with one of these verbs, "back" ("come back", templates.lp verb_lead_role/4; "bring the book back"),
+% not with others ("go back": around, whether a direction or a goal)
+hither_with("come", "back").  hither_with("bring", "back").
 % Said alone where a thing goes, out of what holds it ("take out the milk": templates.lp particle_reading/3).
 out_word("out").
 

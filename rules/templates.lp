@@ -38,6 +38,7 @@
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
 %   lead_role(Frame, "words", Role)          a phrase starting with the words is Role, whatever the parser said
+%   verb_lead_role(Frame, "verb", "words", Role)  ... and so, said after a lexical unit with the verb
 %   kind_reading(Frame, Slot, Other)         Slot said with an indefinite article ("is the book [a mug]") makes a
 %                                            Frame reading an Other one: whether something is of that kind
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
@@ -140,6 +141,8 @@ slot_kind("Motion", goal, (place; person)).
 slot_role("Motion", source, "Source", 1).   % "move away from the oven"
 lead_role(("Motion"; "Bringing"; "Taking"), "away from", "Source").
 lead_role("Motion", ("back to"; "back here"), "Goal").   % "come back [to me]": where to, not a turn ("go back": around)
+% "come back": to the speaker, "come" being towards them ("back" said with it a hither word, language.lp hither_with/2)
+verb_lead_role("Motion", "come", "back", "Goal").
 slot_ok("Motion", source, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", source, (place; person)).
 literal("Motion", direction, direction).

@@ -139,6 +139,8 @@ error(K, F, unplaced(list)) :- goes_with(K, _), rd(K, F), not destination(F, _).
 % says that element nowhere else: it fills that element's slot, not its own
 led(K, F, Role, R2) :- lead_role(F, M, R2), rd(K, F), arg_at(K, Role, P), said(P, _, M), use(K, Role, instruction),
                        Role != R2, not has_role(K, R2).
+led(K, F, Role, R2) :- verb_lead_role(F, V, M, R2), lu_word(K, V), rd(K, F), arg_at(K, Role, P), said(P, _, M),
+                       use(K, Role, instruction), Role != R2, not has_role(K, R2).
 led_slot(K, F, S) :- led(K, F, _, R2), slot_role(F, S, R2, _).
 % (of the roles left: a phrase led to another slot leaves its own to the next role)
 fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role), not led(K, F, Role, _),
@@ -290,6 +292,8 @@ speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, 
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
 speaker_slot(K, F, S) :- slot_words(K, F, S, W), hither_word(W), slot_kind(F, S, person), not literal(F, S, _),
                          not fixed_slot(K, F, S).
+speaker_slot(K, F, S) :- slot_words(K, F, S, W), lu_word(K, V), hither_with(V, W), slot_kind(F, S, person),
+                         not literal(F, S, _), not fixed_slot(K, F, S).
 robot_slot(K, F, S) :- slot_head(K, F, S, W), addressee_word(W), slot_ok(F, S, robot), not literal(F, S, _),
                        not fixed_slot(K, F, S), not pron(K, F, S, _).
 robot_slot(K, F, S) :- slot_head(K, F, S, W), robot_part_word(W), slot_ngram(K, F, S, Y, 1, 0),

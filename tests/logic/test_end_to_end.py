@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import pytest
 
-from build import W
+from build import W, instruction as I
 from checking import solve_checked
 from tcar_asp import config
 from tcar_asp.kb.world import load_world
@@ -667,8 +667,13 @@ def test_a_check_of_a_state_goes_to_look_and_says_what_the_world_has(parser, hou
 def test_come_back_to_someone_goes_there(parser, house):
     """The parser reads "back to me" as one Direction, "back" a turn: "come back to me" turned around
     (templates.lp lead_role/3 "back to", "back here": the Goal)."""
-    for text, place in (("come back to me", "user"), ("go back to the kitchen", "kitchen"), ("come back here", "user")):
+    for text, place in (("come back to me", "user"), ("go back to the kitchen", "kitchen"), ("come back here", "user"),
+                        ("come back", "user"), ("go to the kitchen, take the mug and come back", "user")):
         assert acts(solve(parser.parse(text), house))[-1] == ("move", place), text
+    # "come" is towards the speaker, and so is "back" said with "bring" (templates.lp verb_lead_role/4,
+    # language.lp hither_with/2), but not with "go", even where the parser gives it as the Goal (HuRIC 3513)
+    assert acts(solve(parser.parse("bring the book back"), house))[-1] == ("hand", "book", "user")
+    assert acts(solve(I("please go back", ("Motion", "go", {"Goal": ("back", "back")})), house)) == [("go", "around")]
     assert acts(solve(parser.parse("go back"), house)) == [("go", "around")]
 
 
