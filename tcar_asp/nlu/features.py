@@ -24,8 +24,11 @@ NOMINAL = frozenset({"NOUN", "PROPN", "PRON", "NUM"})
 
 
 def names_something(doc, start: int, end: int) -> bool:
-    """Whether the words start..end hold a noun, a name, a pronoun or a number."""
-    return any(doc[i].pos_ in NOMINAL for i in range(start, end))
+    """Whether the words start..end hold a noun, a name, a pronoun or a number, or end in an adjective
+    after a determiner: spaCy's small pipeline tags "remote" in "the book and the remote" an adjective."""
+    if any(doc[i].pos_ in NOMINAL for i in range(start, end)):
+        return True
+    return end - start >= 2 and doc[end - 1].pos_ == "ADJ" and any(doc[i].pos_ == "DET" for i in range(start, end - 1))
 
 
 #: Universal POS tags of words that only introduce a phrase ("to" the kitchen, "the" mug).

@@ -21,6 +21,12 @@ def test_a_list_of_things_to_bring_is_one_bringing_each(parser):
     assert all(t.argument("Beneficiary") is not None for t in parsed.tasks)  # the other arguments are kept
 
 
+def test_a_member_whose_noun_spacy_tags_an_adjective_is_still_a_member(parser):
+    """spaCy's small pipeline tags "remote" an adjective here: the list was one Theme, the remote dropped."""
+    parsed = parser.parse("bring me the book and the remote")
+    assert [t.argument("Theme").text for t in parsed.tasks] == ["the book", "the remote"]
+
+
 def test_arguments_of_one_role_joined_by_a_conjunction_are_members(parser):
     parsed = parser.parse("switch on the tv and the lamp")
     assert [t.argument("Device").text for t in parsed.tasks] == ["the tv", "the lamp"]
