@@ -242,6 +242,8 @@ slot_ok("Giving", recipient, person).
 slot_ok("Giving", donor, (person; furniture; robot)).
 slot_kind("Giving", theme, thing).
 slot_kind("Giving", recipient, person).
+% "give the book to the person in the kitchen", the parser's Theme "the book to the person": to whom it goes
+recut("Giving", "Theme", "Recipient").
 required("Giving", (theme; recipient)).
 infer_speaker("Giving", recipient).
 infer_held("Giving", theme).

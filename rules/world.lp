@@ -95,6 +95,9 @@ carried_on(K) :- cuttable(K, _, _), task(K + 1), reading(K + 1, F, _), slot_role
 first_false(K, R1, X) :- goal_start(K, R1, _), X = #min { S : goal_start(K, R1, S) }.
 cut_ok(K, R1, X) :- cut(K, R1, X, "", _), cuttable(K, R1, _).
 cut_ok(K, R1, X) :- cut(K, R1, X, R2, _), cuttable(K, R1, R2).
+% ... or one no slot of the reading takes, its words then the goal's too ("give [the book to the person] [in the
+% kitchen]", the parser's Reason: the recipient is the person in the kitchen)
+cut_ok(K, R1, X) :- cut(K, R1, X, R2, _), R2 != "", cuttable(K, R1, _), top_reading(K, F), not takes_role(F, R2).
 cut_at(K, R1, X) :- first_false(K, R1, X), cut_ok(K, R1, X).
 % the parser's goal taken into the theme: only when its first phrase is true, and when the task has a
 % reading that takes the theme but has no slot for that goal ("take": Taking)

@@ -618,6 +618,16 @@ def test_is_a_person_somewhere_is_answered_whatever_spacy_tags_the_name(parser, 
     assert (out.status, out.explanation) == ("infeasible", "There is no man in this world.")
 
 
+def test_a_giving_theme_that_runs_over_to_whom_is_cut_there(parser, house):
+    """The parser gives "give the book to the person in the kitchen" a Theme "the book to the person" and a Reason
+    "in the kitchen"; the robot handed the book to the speaker ("I take it the book is for you.").  Now "to ..."
+    starts the Recipient, the Reason's words with it (templates.lp recut/3 of Giving, world.lp cut_ok/3)."""
+    out = solve(parser.parse("give the book to the person in the kitchen"), house)
+    assert out.status == "planned", out.explanation
+    assert acts(out)[-1] == ("hand", "book", "alice")
+    assert out.tasks[0].entities["Recipient"] == W + "alice"
+
+
 def test_a_verb_no_task_evokes_is_said_to_be_left_out(parser, house):
     """"go to the bathroom and wash the towel" went to the bathroom and said nothing of the towel."""
     out = solve(parser.parse("go to the bathroom and wash the towel"), house)
