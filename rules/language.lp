@@ -72,6 +72,9 @@ negation_word("not"). negation_word("n't"). negation_word("nt"). negation_word("
 query_word("what"). query_word("who").
 % ... and what they ask for: "who" asks for people, "what" for things (report.lp people_asked/1).
 query_kind("what", thing). query_kind("who", person).
+% ... and the words that ask which place something is in or on ("which room is the sofa in?"): where it is
+% (templates.lp lead_role/3 and which_reading/3 of Being_located, world.lp queried/3)
+which_phrase("which room"). which_phrase("what room").
 % ... and the word that, after a motion's verb and before a task asking where something is, says the motion
 % goes there ("go where alice is", "come to where the mug is": world.lp where_lead/4).
 where_word("where").

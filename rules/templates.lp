@@ -39,6 +39,8 @@
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
 %   lead_role(Frame, "words", Role)          a phrase starting with the words is Role, whatever the parser said
 %   verb_lead_role(Frame, "verb", "words", Role)  ... and so, said after a lexical unit with the verb
+%   which_reading(Frame, Role, Other)        Role's words asking which place (language.lp which_phrase/1) make a
+%                                            Frame reading an Other one
 %   kind_reading(Frame, Slot, Other)         Slot said with an indefinite article ("is the book [a mug]") makes a
 %                                            Frame reading an Other one: whether something is of that kind
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
@@ -357,6 +359,10 @@ slot_role("Being_located", theme, "Item", 2).
 % ... and a category's words that name a person or a thing where the question has no item ("is bob in the dining
 % room", spaCy's "bob" an adjective): where it is (world.lp named_elsewhere/4 leaves the item unsaid)
 slot_role("Being_located", theme, "Category", 3).
+% "which room is the sofa in" (the parser's Being_in_category, Item "which room", Category "the sofa in"): where the
+% sofa is (world.lp which_asked/3); the words asking which room are the location asked for, not a thing
+which_reading("Being_in_category", "Item", "Being_located").
+lead_role("Being_located", M, "Location") :- which_phrase(M).
 
 frame_kind("Being_in_category", informational).
 slot_role("Being_in_category", item, "Item", 1).

@@ -217,6 +217,11 @@ implied(K, F2, W - 1) :- escorted(K, F, F2), reading(K, F, W).
 % a slot said with an indefinite article asks whether something is of a kind (templates.lp kind_reading/3)
 kind_asked(K, F, F2) :- kind_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), article_led(K, Role).
 implied(K, F2, W - 1) :- kind_asked(K, F, F2), reading(K, F, W).
+% ... and one whose words ask which place (templates.lp which_reading/3: "which room is the sofa in")
+which_asked(K, F, F2) :- which_reading(F, Role, F2), reading(K, F, _), arg_at(K, Role, P), said(P, 2, M),
+                         which_phrase(M), use(K, Role, instruction).
+implied(K, F2, W - 1) :- which_asked(K, F, F2), reading(K, F, W).
+error(K, F, which_asked) :- which_asked(K, F, _).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
 implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).
 error(K, F, carried) :- carried(K, F, _).
@@ -320,6 +325,8 @@ vague(K, F, S) :- where_slot(F, S), fills(K, F, S, Role), arg_at(K, Role, P), no
 % "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing
 queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informational), not literal(F, S, _),
                     not fixed_slot(K, F, S).
+queried(K, F, S) :- fills(K, F, S, Role), arg_at(K, Role, P), said(P, 2, M), which_phrase(M),
+                    frame_kind(F, informational), not literal(F, S, _), not fixed_slot(K, F, S).
 lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
                     not speaker_slot(K, F, S), not robot_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S),
                     not queried(K, F, S).

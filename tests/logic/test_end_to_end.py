@@ -628,6 +628,14 @@ def test_a_giving_theme_that_runs_over_to_whom_is_cut_there(parser, house):
     assert out.tasks[0].entities["Recipient"] == W + "alice"
 
 
+def test_which_room_something_is_in_is_where_it_is(parser, house):
+    """"which room is the sofa in", the parser's Being_in_category with the Item "which room", asked which room was
+    meant (templates.lp which_reading/3, world.lp which_asked/3)."""
+    out = solve(parser.parse("which room is the sofa in"), house)
+    assert (out.status, out.answer) == ("answered", "The sofa is in the living room."), out.question
+    assert solve(parser.parse("which room is the book in"), house).answer.endswith("in the living room.")
+
+
 def test_a_verb_no_task_evokes_is_said_to_be_left_out(parser, house):
     """"go to the bathroom and wash the towel" went to the bathroom and said nothing of the towel."""
     out = solve(parser.parse("go to the bathroom and wash the towel"), house)
