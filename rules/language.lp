@@ -78,6 +78,9 @@ which_phrase("which room"). which_phrase("what room").
 % ... and the word that, after a motion's verb and before a task asking where something is, says the motion
 % goes there ("go where alice is", "come to where the mug is": world.lp where_lead/4).
 where_word("where").
+% ... and, opening the instruction with an auxiliary after it, asks where the theme of the task said next is
+% ("where did i put the book": templates.lp where_reading/2, world.lp where_asked/3)
+question_aux("did"). question_aux("have"). question_aux("has"). question_aux("had").
 
 % Function words that are also some thing's name ("can you ...", a can of coke): never an antecedent
 % said outside the tasks' arguments (world.lp mention/3).

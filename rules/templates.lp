@@ -39,6 +39,8 @@
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
 %   lead_role(Frame, "words", Role)          a phrase starting with the words is Role, whatever the parser said
 %   verb_lead_role(Frame, "verb", "words", Role)  ... and so, said after a lexical unit with the verb
+%   where_reading(Frame, Other)              a Frame task after a where-word and an auxiliary opening the
+%                                            instruction ("where did i put ...") makes it an Other one
 %   which_reading(Frame, Role, Other)        Role's words asking which place (language.lp which_phrase/1) make a
 %                                            Frame reading an Other one
 %   kind_reading(Frame, Slot, Other)         Slot said with an indefinite article ("is the book [a mug]") makes a
@@ -362,6 +364,8 @@ slot_role("Being_located", theme, "Category", 3).
 % "which room is the sofa in" (the parser's Being_in_category, Item "which room", Category "the sofa in"): where the
 % sofa is (world.lp which_asked/3); the words asking which room are the location asked for, not a thing
 which_reading("Being_in_category", "Item", "Being_located").
+% "where did i put the book", "where have you put the remote": where the book is, not a placing to be done
+where_reading(F, "Being_located") :- frame_kind(F, action).
 lead_role("Being_located", M, "Location") :- which_phrase(M).
 
 frame_kind("Being_in_category", informational).

@@ -222,6 +222,12 @@ which_asked(K, F, F2) :- which_reading(F, Role, F2), reading(K, F, _), arg_at(K,
                          which_phrase(M), use(K, Role, instruction).
 implied(K, F2, W - 1) :- which_asked(K, F, F2), reading(K, F, W).
 error(K, F, which_asked) :- which_asked(K, F, _).
+% ... and the first task after a where-word and an auxiliary that open the instruction (templates.lp
+% where_reading/2: "where did i put the book" asks where it is; it asked "Where should I put the book?")
+where_asked(0, F, F2) :- where_reading(F, F2), reading(0, F, _), lu_at(0, P, _), P >= 2, said(0, 1, Q), where_word(Q),
+                         said(1, 1, A), question_aux(A).
+implied(K, F2, W - 1) :- where_asked(K, F, F2), reading(K, F, W).
+error(K, F, where_asked) :- where_asked(K, F, _).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
 implied(K, F2, W - 1) :- cut_reading(F, F2), reading(K, F, W), error(K, F, unplaced(_)).
 error(K, F, carried) :- carried(K, F, _).

@@ -636,6 +636,15 @@ def test_which_room_something_is_in_is_where_it_is(parser, house):
     assert solve(parser.parse("which room is the book in"), house).answer.endswith("in the living room.")
 
 
+def test_where_did_someone_put_a_thing_asks_where_it_is(parser, house):
+    """"where did i put the book" asked "Where should I put the book?" of the parser's Placing (templates.lp
+    where_reading/2, world.lp where_asked/3)."""
+    out = solve(parser.parse("where did i put the book"), house)
+    assert (out.status, out.answer) == ("answered", "The book is on the coffee table in the living room.")
+    assert solve(parser.parse("where have you put the remote"), house).answer.startswith("The remote is on the sofa")
+    assert solve(parser.parse("put the book on the sofa"), house).status == "planned"
+
+
 def test_a_verb_no_task_evokes_is_said_to_be_left_out(parser, house):
     """"go to the bathroom and wash the towel" went to the bathroom and said nothing of the towel."""
     out = solve(parser.parse("go to the bathroom and wash the towel"), house)
