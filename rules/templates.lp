@@ -24,8 +24,8 @@
 %   located_pair(Frame, Theme, Where)        Theme is said to be at Where (Algorithm 1 checks it)
 %   assume(K, Frame, Atom)                   assumed initial atom of task K read as Frame
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
-%   stays(K, Frame, in_room(O, R))           what task K leaves in room R stays there while later tasks are done
-%                                            (unless one of them moves O itself): planner.lp
+%   stays(K, Frame, Atom)                    what task K makes so (in_room(O, R): O left in room R; a state) stays
+%                                            so while later tasks are done (unless one of them has a goal for it): planner.lp
 %   carried_reading(Frame, Role, Other)      Role naming a carryable thing makes a Frame reading an Other one
 %   accompanied_reading(Frame, Other)        a companion ("come with me") makes a Frame reading an Other one
 %   escorted_reading(Frame, Role, Other, R2, To)  Role naming a person and no thing, To said ("take me to the
@@ -216,6 +216,7 @@ state_ok("Change_operational_state", ("on"; "off")).
 assume(K, "Change_operational_state", at_robot(D)) :- value(K, "Change_operational_state", device, D), place(D).
 goal(K, "Change_operational_state", current_state(D, S)) :-
     value(K, "Change_operational_state", device, D), value(K, "Change_operational_state", state, S).
+stays(K, "Change_operational_state", G) :- goal(K, "Change_operational_state", G).
 
 % ---- Closure(Containing_object, Container_portal): the lexical unit says open or closed
 frame_kind("Closure", action).
@@ -234,6 +235,9 @@ literal("Closure", state, portal_state).
 required("Closure", (container; state)).
 state_ok("Closure", ("open"; "closed")).
 goal(K, "Closure", current_state(D, S)) :- value(K, "Closure", container, D), value(K, "Closure", state, S).
+% the state asked for stays so while the later tasks are done ("close the fridge and bring me the coke": closed
+% again once the coke is out; planner.lp), as a switching's does
+stays(K, "Closure", G) :- goal(K, "Closure", G).
 
 % ---- Giving(Theme, Recipient, Donor): hasobject(donor, theme) -> hasobject(recipient, theme)
 frame_kind("Giving", action).

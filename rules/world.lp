@@ -797,11 +797,14 @@ act(K) :- kind(K, action), not negated(K).
 declined(K) :- kind(K, action), negated(K).
 goal(K, G) :- chosen(K, F), goal(K, F, G), act(K).
 goal_not(K, G) :- chosen(K, F), goal_not(K, F, G), act(K).
-% what an earlier task left in a room stays there during task K, unless a task up to K has a goal for the thing
+% what an earlier task left in a room, or the state it set, stays so during task K, unless a task up to K has a
+% goal for the same thing (its key: one place per object, one state per thing)
 stays(K, G) :- chosen(K, F), stays(K, F, G), act(K).
-stay_put(K, in_room(O, R)) :- stays(K2, in_room(O, R)), task(K), K2 < K, not moved_again(K2, K, O).
-moved_again(K2, K, O) :- stays(K2, in_room(O, _)), goal(K3, G), key(G, obj(O)), K2 < K3, K3 <= K, task(K).
-moved_again(K2, K, O) :- stays(K2, in_room(O, _)), goal_not(K3, G), key(G, obj(O)), K2 < K3, K3 <= K, task(K).
+stay_key(in_room(O, R), obj(O)) :- stays(_, in_room(O, R)).
+stay_key(G, Ky) :- stays(_, G), key(G, Ky).
+stay_put(K, G) :- stays(K2, G), task(K), K2 < K, not moved_again(K2, K, G).
+moved_again(K2, K, G) :- stays(K2, G), stay_key(G, Ky), goal(K3, G3), key(G3, Ky), K2 < K3, K3 <= K, task(K).
+moved_again(K2, K, G) :- stays(K2, G), stay_key(G, Ky), goal_not(K3, G3), key(G3, Ky), K2 < K3, K3 <= K, task(K).
 assumed(K, A) :- chosen(K, F), assume(K, F, A), act(K).
 
 % ---- Algorithm 1: assumed atoms enter the initial state unless the world contradicts them ----

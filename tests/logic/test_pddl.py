@@ -35,6 +35,9 @@ SAMPLES = [
     I("Bring the mug to the kitchen and the book to the bedroom.",  # the mug stays in the kitchen
       ("Bringing", "Bring", {"Theme": ("the mug", "mug"), "Goal": ("to the kitchen", "kitchen")}),
       ("Bringing", "Bring", {"Theme": ("the book", "book"), "Goal": ("to the bedroom", "bedroom")})),
+    I("Close the fridge and bring me the coke.",  # the fridge closed again after the coke is out
+      ("Closure", "Close", {"Container_portal": ("the fridge", "fridge")}),
+      ("Bringing", "bring", {"Beneficiary": ("me", "me"), "Theme": ("the coke", "coke")})),
 ]
 
 

@@ -65,7 +65,7 @@ TWO_TO_ROOMS = I("Bring the mug to the kitchen and the book to the bedroom.",
                  ("Bringing", "Bring", {"Theme": ("the book", "book"), "Goal": ("to the bedroom", "bedroom")}))
 
 
-def test_what_was_brought_to_a_room_stays_there_while_later_tasks_are_done(world):
+def test_what_a_task_made_so_stays_so_while_later_tasks_are_done(world):
     out = solve_checked(TWO_TO_ROOMS, world)
     assert out.status == "planned"
     assert fl("hasobject", "kitchen", "mug") in out.final_state  # set down in the kitchen, not on the way
@@ -77,6 +77,13 @@ def test_what_was_brought_to_a_room_stays_there_while_later_tasks_are_done(world
     out = solve_checked(again, world)
     assert out.status == "planned"
     assert fl("hasobject", "nightstand", "mug") in out.final_state
+    # ... and so does a state asked for: the fridge, closed already, is closed again once the coke is out
+    out = solve_checked(I("Close the fridge and bring me the coke.",
+                          ("Closure", "Close", {"Container_portal": ("the fridge", "fridge")}),
+                          ("Bringing", "bring", {"Beneficiary": ("me", "me"), "Theme": ("the coke", "coke")})), world)
+    assert out.status == "planned"
+    assert fl("current_state", "fridge", "closed") in out.final_state and fl("hasobject", "user", "coke") in out.final_state
+    assert ("close", "fridge") in acts(out)
 
 
 def test_bring_me_the_coke_opens_the_fridge(world):
