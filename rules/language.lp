@@ -170,6 +170,11 @@ class_word("object", object).    class_word("thing", object).   class_word("devi
 class_word("furniture", furniture). class_word("room", room).    class_word("person", person).
 class_word("container", container). class_word("robot", robot).
 class_word("people", person).   % spaCy gives "people" no other lemma
+% Plurals whose lemma is the word itself, so no other head says it is one ("how many people are there": world.lp
+% plural_head/3)
+plural_word("people").
+% ... and the word for one of them ("There is one person.": report.lp count_answer/3)
+singular_of("people", "person").
 % Words for whatever suits the slot they are said in (world.lp class_said/4): "take everything from the kitchen
 % table" is every object there, "switch off everything in the living room" every device there.
 any_word("everything").

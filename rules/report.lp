@@ -288,7 +288,9 @@ count_asked(K, F, S) :- chosen(K, F), frame_kind(F, informational), slot_ngram(K
                         n_every(K, F, S, N), N > 0.
 count_answer(K, how_many, (w(C), w(H))) :- count_asked(K, F, S), n_every(K, F, S, N), N > 1, count_said(N, C),
                                            told_head(K, F, S, H).
-count_answer(K, how_many_one, (w(H),)) :- count_asked(K, F, S), n_every(K, F, S, 1), main_head(K, F, S, H).
+count_answer(K, how_many_one, (w(H),)) :- count_asked(K, F, S), n_every(K, F, S, 1), one_word(K, F, S, H).
+one_word(K, F, S, H) :- count_asked(K, F, S), main_head(K, F, S, W), singular_of(W, H).
+one_word(K, F, S, H) :- count_asked(K, F, S), main_head(K, F, S, H), not singular_of(H, _).
 #show count_answer/3.
 answer(K, Key, Args) :- where_answer(K, Key, Args), not confirmed(K).
 answer(K, yes, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), located(E, P).

@@ -546,6 +546,7 @@ universal(K, F, S) :- counted(K, F, S, _).
 % "some" says how many, or the words as said name an individual ("the glasses" are the glasses)
 plural_head(K, F, S) :- slot_head(K, F, S, W), slot_head(K, F, S, L), slot_lemma_gram(K, F, S, L), W != L,
                         not slot_lemma_gram(K, F, S, W).
+plural_head(K, F, S) :- slot_head(K, F, S, W), plural_word(W).
 how_many(K, F, S) :- slot_ngram(K, F, S, W, 1, _), quantity_word(W).
 how_many(K, F, S) :- counted(K, F, S, _).
 universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not how_many(K, F, S), not some_said_name(K, F, S).

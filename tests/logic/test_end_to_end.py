@@ -672,6 +672,10 @@ def test_how_many_is_answered_with_the_count(parser, house):
     out = solve(parser.parse("how many mugs are there"), house)
     assert out.answer.startswith("There are three mugs. The blue mug is on the coffee table"), out.answer
     assert solve(parser.parse("how many books are there"), house).answer.startswith("There is one book. ")
+    # ... also of a plural whose lemma is itself (language.lp plural_word/1, singular_of/2): it asked "Which people
+    # do you mean", and "how many people are in the kitchen" said only "Yes, Alice is in the kitchen."
+    assert solve(parser.parse("how many people are there"), house).answer.startswith("There are two people. ")
+    assert solve(parser.parse("how many people are in the kitchen"), house).answer.startswith("There is one person. ")
     # a state word as the words' head ("the kitchen window open") is the state asked (report.lp state_asked/3)
     assert solve(parser.parse("is the kitchen window open"), house).answer == "No, the kitchen window is not open."
 
