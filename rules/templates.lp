@@ -143,7 +143,7 @@ slot_role("Motion", direction, "Area", 2).    % "move a little bit to the right"
 slot_ok("Motion", goal, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", goal, (place; person)).
 slot_role("Motion", source, "Source", 1).   % "move away from the oven"
-lead_role(("Motion"; "Bringing"; "Taking"), "away from", "Source").
+lead_role(("Motion"; "Bringing"; "Taking"), ("away from"; "out of"), "Source").   % "go out of the bathroom"
 lead_role("Motion", ("back to"; "back here"), "Goal").   % "come back [to me]": where to, not a turn ("go back": around)
 % "come back": to the speaker, "come" being towards them ("back" said with it a hither word, language.lp hither_with/2)
 verb_lead_role("Motion", "come", "back", "Goal").

@@ -636,6 +636,16 @@ def test_which_room_something_is_in_is_where_it_is(parser, house):
     assert solve(parser.parse("which room is the book in"), house).answer.endswith("in the living room.")
 
 
+def test_out_of_a_place_is_where_from_and_a_length_names_no_place(parser, house):
+    """"go out of the bathroom" went into the bathroom (templates.lp lead_role/3 "out of": the Source; the robot is
+    in the hallway already), and "go forward two meters" said "There are no meters in this world." (language.lp
+    measure_word/1)."""
+    out = solve(parser.parse("go out of the bathroom"), house)
+    assert (out.status, acts(out)) == ("planned", []), out.explanation
+    assert out.tasks[0].argument("Source") is not None
+    assert acts(solve(parser.parse("go forward two meters"), house)) == [("go", "forward")]
+
+
 def test_where_did_someone_put_a_thing_asks_where_it_is(parser, house):
     """"where did i put the book" asked "Where should I put the book?" of the parser's Placing (templates.lp
     where_reading/2, world.lp where_asked/3)."""
