@@ -150,8 +150,8 @@ near(X, t) :- holds(at_robot(H), t), holds(hasobject(H, X), t).
 near(X, t) :- holds(holds(X), t).
 
 % Which room an object is in, on a holder there or in the robot's hand (derived, not inert: planner.lp stay_put/2).
-in_room(O, R, t) :- holds(hasobject(H, O), t), rel_obj(O), room_of(H, R).
-in_room(O, R, t) :- holds(holds(O), t), holds(at_robot(P), t), room_of(P, R).
+object_in(O, R, t) :- holds(hasobject(H, O), t), rel_obj(O), room_of(H, R).
+object_in(O, R, t) :- holds(holds(O), t), holds(at_robot(P), t), room_of(P, R).
 
 % The state after each step, for the driver (markers are not world state).
 marker(done(K, X), t) :- holds(done(K, X), t).

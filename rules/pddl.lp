@@ -5,9 +5,9 @@
 %   pddl_fact(T, Name, Args)   fluent Name(Args) true at step T
 %   pddl_static(Name, Args)    static fact
 %   pddl_goal(K, Name, Args)   goal of task K
-%   pddl_kept(K, T, Name, Args) what keeps a thing an earlier task left in a room there, or the state it set, at step T (planner.lp
-%                              stay_put/2, a disjunction STRIPS has not: the exporter adds the facts of the
-%                              step task K's plan ends at to its goal)
+%   pddl_kept(K, T, Name, Args) at step T, what keeps a thing an earlier task left in a room there, or the
+%                              state it set (planner.lp stay_put/2, a disjunction STRIPS has not: the
+%                              exporter adds the facts of the step task K's plan ends at to its goal)
 % =============================================================================
 
 #program pddl.
@@ -46,9 +46,10 @@ pddl_goal(K, N, A) :- goal(K, G), pddl_of(G, N, A).
 % letting go of the one object held empties the hand
 pddl_goal(K, handempty, ()) :- goal_not(K, holds(_)).
 
-pddl_kept(K, T, hasobject, (H, O)) :- stay_put(K, in_room(O, R)), holds(hasobject(H, O), T), room_of(H, R).
-pddl_kept(K, T, holds, (O,)) :- stay_put(K, in_room(O, R)), holds(holds(O), T), holds(at_robot(P), T), room_of(P, R).
-pddl_kept(K, T, at_robot, (P,)) :- stay_put(K, in_room(O, R)), holds(holds(O), T), holds(at_robot(P), T),
+pddl_kept(K, T, hasobject, (H, O)) :- stay_put(K, object_in(O, R)), holds(hasobject(H, O), T), room_of(H, R).
+pddl_kept(K, T, holds, (O,)) :- stay_put(K, object_in(O, R)), holds(holds(O), T), holds(at_robot(P), T),
+                                room_of(P, R).
+pddl_kept(K, T, at_robot, (P,)) :- stay_put(K, object_in(O, R)), holds(holds(O), T), holds(at_robot(P), T),
                                    room_of(P, R).
 pddl_kept(K, T, N, A) :- stay_put(K, current_state(D, S)), holds(current_state(D, S), T),
                         pddl_of(current_state(D, S), N, A).

@@ -18,5 +18,5 @@ plan_task(K) :- act(K).
 :- query(t), current(K), goal_not(K, G), holds(G, t).
 % what an earlier task left in a room, or the state it set (world.lp stay_put/2), is still so when the current
 % task's plan ends
-:- query(t), current(K), stay_put(K, in_room(O, R)), not in_room(O, R, t).
+:- query(t), current(K), stay_put(K, object_in(O, R)), not object_in(O, R, t).
 :- query(t), current(K), stay_put(K, current_state(D, S)), not holds(current_state(D, S), t).

@@ -24,15 +24,17 @@
 %   located_pair(Frame, Theme, Where)        Theme is said to be at Where (Algorithm 1 checks it)
 %   assume(K, Frame, Atom)                   assumed initial atom of task K read as Frame
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
-%   stays(K, Frame, Atom)                    what task K makes so (in_room(O, R): O left in room R; a state) stays
-%                                            so while later tasks are done (unless one of them has a goal for it): planner.lp
+%   stays(K, Frame, Atom)                    what task K makes so (object_in(O, R): O left in room R; a state)
+%                                            stays so while later tasks are done, unless one of them has a goal
+%                                            for it (planner.lp)
 %   carried_reading(Frame, Role, Other)      Role naming a carryable thing makes a Frame reading an Other one
 %   accompanied_reading(Frame, Other)        a companion ("come with me") makes a Frame reading an Other one
 %   escorted_reading(Frame, Role, Other, R2, To)  Role naming a person and no thing, To said ("take me to the
 %                                            kitchen"), makes a Frame reading an Other one, the person its R2
 %   state_reading(Frame, Role, Other)        Role's words being a state word make a Frame reading an Other one
-%   particle_reading(Frame, Role, Other)     Role's words being only a word of taking out (language.lp out_word/1),
-%                                            of a thing the world has inside something, make a Frame reading an Other one
+%   particle_reading(Frame, Role, Other)     Role's words being only a word of taking out (language.lp
+%                                            out_word/1), of a thing the world has inside something, make a Frame
+%                                            reading an Other one
 %   device_reading(Frame, Slot, Other)       Slot naming a device that cannot be opened makes a Frame reading an Other one
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
@@ -82,7 +84,7 @@ goal(K, "Bringing", at_robot(G))  :- value(K, "Bringing", theme, O), value(K, "B
                                      not holder_for(G), place(G).
 % ... and it stays in that room: a later task that needs the hand sets it down there first ("bring the mug to
 % the kitchen and the book to the bedroom" leaves the mug in the kitchen, not wherever the book is fetched from)
-stays(K, "Bringing", in_room(O, R)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
+stays(K, "Bringing", object_in(O, R)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
                                        not holder_for(G), place(G), room_of(G, R).
 % brought next to another object: where that object is
 goal(K, "Bringing", hasobject(H, O)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
@@ -145,7 +147,7 @@ slot_kind("Motion", goal, (place; person)).
 slot_role("Motion", source, "Source", 1).   % "move away from the oven"
 lead_role(("Motion"; "Bringing"; "Taking"), ("away from"; "out of"), "Source").   % "go out of the bathroom"
 lead_role("Motion", ("back to"; "back here"), "Goal").   % "come back [to me]": where to, not a turn ("go back": around)
-% "come back": to the speaker, "come" being towards them ("back" said with it a hither word, language.lp hither_with/2)
+% "come back": to the speaker, "come" being towards them ("back" with it hither, language.lp hither_with/2)
 verb_lead_role("Motion", "come", "back", "Goal").
 slot_ok("Motion", source, (room; furniture; device; openable; person; object)).
 slot_kind("Motion", source, (place; person)).

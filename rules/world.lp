@@ -156,8 +156,8 @@ slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src, A), wo
 main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W2) }, slot_head(K, F, S, _).
 
 % ---- readings a frame implies (templates.lp carried_reading/3, accompanied_reading/2, state_reading/3,
-% particle_reading/3, device_reading/3), each with a permille less than the parser's reading it comes from, the parser's own
-% reading ruled out ----
+% particle_reading/3, device_reading/3), each with a permille less than the parser's reading it comes from, the
+% parser's own reading ruled out ----
 % (a Theme naming anything but the robot, or nothing the world has, "move the sofa to the kitchen", "move the chair
 % ...": still what the robot is to move, which the Bringing reading then rules out by its kind or finds missing,
 % not words Motion drops; a single word naming nothing, HuRIC's "let 's go", is no such thing)
@@ -197,7 +197,7 @@ switched(K, F, F2) :- state_reading(F, Role, F2), reading(K, F, _), use(K, Role,
 implied(K, F2, W - 1) :- switched(K, F, F2), reading(K, F, W).
 % (the words only the particle, another argument naming a thing the world has in something that opens)
 taken_out(K, F, F2) :- particle_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), words(K, Role, Src, W),
-                       out_word(W), ngram(K, R2, Src2, N, _, 1), R2 != Role, label(E, N), init(hasobject(H, E)),
+                       out_word(W), ngram(K, R2, _, N, _, 1), R2 != Role, label(E, N), init(hasobject(H, E)),
                        isa(H, openable).
 implied(K, F2, W - 1) :- taken_out(K, F, F2), reading(K, F, W).
 operated(K, F, F2) :- device_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), use(K, Role, Src),
@@ -224,8 +224,8 @@ implied(K, F2, W - 1) :- which_asked(K, F, F2), reading(K, F, W).
 error(K, F, which_asked) :- which_asked(K, F, _).
 % ... and the first task after a where-word and an auxiliary that open the instruction (templates.lp
 % where_reading/2: "where did i put the book" asks where it is; it asked "Where should I put the book?")
-where_asked(0, F, F2) :- where_reading(F, F2), reading(0, F, _), lu_at(0, P, _), P >= 2, said(0, 1, Q), where_word(Q),
-                         said(1, 1, A), question_aux(A).
+where_asked(0, F, F2) :- where_reading(F, F2), reading(0, F, _), lu_at(0, P, _), P >= 2, said(0, 1, Q),
+                         where_word(Q), said(1, 1, A), question_aux(A).
 implied(K, F2, W - 1) :- where_asked(K, F, F2), reading(K, F, W).
 error(K, F, where_asked) :- where_asked(K, F, _).
 % a reading the words moved by a cut imply (templates.lp cut_reading/2: what is taken to a place is brought)
@@ -801,7 +801,7 @@ goal_not(K, G) :- chosen(K, F), goal_not(K, F, G), act(K).
 % what an earlier task left in a room, or the state it set, stays so during task K, unless a task up to K has a
 % goal for the same thing (its key: one place per object, one state per thing)
 stays(K, G) :- chosen(K, F), stays(K, F, G), act(K).
-stay_key(in_room(O, R), obj(O)) :- stays(_, in_room(O, R)).
+stay_key(object_in(O, R), obj(O)) :- stays(_, object_in(O, R)).
 stay_key(G, Ky) :- stays(_, G), key(G, Ky).
 stay_put(K, G) :- stays(K2, G), task(K), K2 < K, not moved_again(K2, K, G).
 moved_again(K2, K, G) :- stays(K2, G), stay_key(G, Ky), goal(K3, G3), key(G3, Ky), K2 < K3, K3 <= K, task(K).

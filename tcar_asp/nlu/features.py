@@ -28,7 +28,8 @@ def names_something(doc, start: int, end: int) -> bool:
     after a determiner: spaCy's small pipeline tags "remote" in "the book and the remote" an adjective."""
     if any(doc[i].pos_ in NOMINAL for i in range(start, end)):
         return True
-    return end - start >= 2 and doc[end - 1].pos_ == "ADJ" and any(doc[i].pos_ == "DET" for i in range(start, end - 1))
+    last = end - 1
+    return last > start and doc[last].pos_ == "ADJ" and any(doc[i].pos_ == "DET" for i in range(start, last))
 
 
 #: Universal POS tags of words that only introduce a phrase ("to" the kitchen, "the" mug).
