@@ -69,6 +69,9 @@ exclusion_word("except"). exclusion_word("but").
 % Words that, right before a task's verb, say not to do it ("do not open the fridge", "don't", "never"):
 % world.lp negated/1.
 negation_word("not"). negation_word("n't"). negation_word("nt"). negation_word("never").
+% ... and verbs that, said alone as a task right before another task's verb, say to stop doing it ("stop following
+% me": world.lp ceasing/1), no task of their own
+cessation_word("stop").
 
 % Words that ask for what fills a slot ("what is on the kitchen table?"): in an informational frame the
 % slot is the question, not a thing to find (world.lp queried/3, report.lp contents_asked/2).

@@ -794,8 +794,13 @@ kind(K, Kd) :- chosen(K, F), frame_kind(F, Kd).
 % "do not open the fridge": a task the speaker says not to do is not done (no goal, no plan, no question
 % about it, report.lp), and the robot says so (declined/1)
 negated(K) :- lu_at(K, P, _), said(P - 1, 1, W), negation_word(W).
+% ... and one said right after a cessation word the parser took for a task of no arguments ("stop following me", not
+% a switching with nothing to switch): that word is no task either
+ceasing(K) :- lu(K, W), cessation_word(W), not has_role(K, _), lu_at(K, _, Q), lu_at(K + 1, Q, _).
+negated(K + 1) :- ceasing(K).
+negated(K) :- ceasing(K).
 act(K) :- kind(K, action), not negated(K).
-declined(K) :- kind(K, action), negated(K).
+declined(K) :- kind(K, action), negated(K), not ceasing(K).
 goal(K, G) :- chosen(K, F), goal(K, F, G), act(K).
 goal_not(K, G) :- chosen(K, F), goal_not(K, F, G), act(K).
 % what an earlier task left in a room, or the state it set, stays so during task K, unless a task up to K has a

@@ -646,6 +646,14 @@ def test_out_of_a_place_is_where_from_and_a_length_names_no_place(parser, house)
     assert acts(solve(parser.parse("go forward two meters"), house)) == [("go", "forward")]
 
 
+def test_stop_doing_something_is_not_to_do_it(parser, house):
+    """"stop following me": the parser's switching of nothing before the Cotheme asked "What should I switch on or
+    off?" (language.lp cessation_word/1, world.lp ceasing/1)."""
+    out = solve(parser.parse("stop following me"), house)
+    assert (out.status, acts(out), out.question) == ("planned", [], None)
+    assert out.notes == ['As you asked, I will not do that ("following me").']
+
+
 def test_where_did_someone_put_a_thing_asks_where_it_is(parser, house):
     """"where did i put the book" asked "Where should I put the book?" of the parser's Placing (templates.lp
     where_reading/2, world.lp where_asked/3)."""
