@@ -550,6 +550,9 @@ plural_head(K, F, S) :- slot_head(K, F, S, W), plural_word(W).
 how_many(K, F, S) :- slot_ngram(K, F, S, W, 1, _), quantity_word(W).
 how_many(K, F, S) :- counted(K, F, S, _).
 universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not how_many(K, F, S), not some_said_name(K, F, S).
+% ... and where what is asked for is what is there ("what is on the table", three tables): each place the words
+% fit, answered in turn, not a question which
+universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), located_pair(F, T, S), queried(K, F, T).
 % ... also of a class named ("switch off all the devices", "go to every room"; language.lp class_word/2),
 % when no individual's label holds the head: every individual of it that suits the slot, people but the
 % speaker ("find all the people")

@@ -646,6 +646,14 @@ def test_out_of_a_place_is_where_from_and_a_length_names_no_place(parser, house)
     assert acts(solve(parser.parse("go forward two meters"), house)) == [("go", "forward")]
 
 
+def test_what_is_on_a_place_the_words_fit_several_of_is_said_of_each(parser, house):
+    """"what is on the table", three tables, asked "Which table do you mean: ..." (world.lp universal/3)."""
+    out = solve(parser.parse("what is on the table"), house)
+    assert (out.status, out.question) == ("answered", None)
+    assert out.answer.startswith("The blue mug and the book are on the coffee table. "), out.answer
+    assert "on the dining table" in out.answer and "on the kitchen table" in out.answer
+
+
 def test_stop_doing_something_is_not_to_do_it(parser, house):
     """"stop following me": the parser's switching of nothing before the Cotheme asked "What should I switch on or
     off?" (language.lp cessation_word/1, world.lp ceasing/1)."""
