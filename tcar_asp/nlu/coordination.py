@@ -133,19 +133,35 @@ def _gapped_member(task: Task, taken: Sequence[Span], doc, words: Sequence[str],
     """The task with the words between a conjunction right after its arguments and another of its arguments,
     that no argument and no verb took, as one more argument of the first argument's role, when other arguments
     stand between that one and the conjunction ("bring [the remote] [to alice] and the newspaper [to me]": the
-    newspaper, which the extractor left out, was dropped and the remote brought to the speaker); :func:`_clauses`
-    then makes the second clause its own task."""
+    newspaper, which the extractor left out, was dropped and the remote brought to the speaker), or where the first
+    argument ends in a phrase parallel to the other (:func:`_parallel_phrase`); :func:`_clauses` then makes the
+    second clause its own task."""
     said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
     for prev, nxt in zip(said, said[1:]):
         j = prev.end
-        if nxt.start <= j + 1 or not _conjunction_at(doc, joins, j) or prev is said[0]:
+        if nxt.start <= j + 1 or not _conjunction_at(doc, joins, j):
             continue
         if any(s < nxt.start and j < e for s, e in taken) or any(t.pos_ == "VERB" for t in doc[j + 1:nxt.start]):
             continue
-        if F.names_something(doc, j + 1, nxt.start):
-            member = _respan(said[0], doc, words, (j + 1, nxt.start))
+        if not F.names_something(doc, j + 1, nxt.start):
+            continue
+        member = _respan(said[0], doc, words, (j + 1, nxt.start))
+        if prev is not said[0]:
             return dataclasses.replace(task, arguments=[*task.arguments, member])
+        parts = _parallel_phrase(prev, nxt, doc, words)
+        if parts:
+            return dataclasses.replace(task, arguments=[a for a in task.arguments if a is not prev] + parts + [member])
     return task
+
+
+def _parallel_phrase(first: Argument, nxt: Argument, doc, words: Sequence[str]) -> list[Argument]:
+    """The first argument as a noun phrase and a phrase of ``nxt``'s role, where its own phrase starts with the
+    preposition ``nxt`` starts with ("give [the remote to alice] and the newspaper [to me]": the extractor ran the
+    first clause's recipient into its theme); [] otherwise ("the book on the table and the pen to me" stays)."""
+    parts = _noun_then_phrase(first, first.role, nxt.role, doc, words)
+    if not parts or nxt.role == first.role or doc[nxt.start].pos_ != "ADP":
+        return []
+    return parts if doc[parts[1].start].lower_ == doc[nxt.start].lower_ else []
 
 
 def _conjunct_split(task: Task, doc, words: Sequence[str], types: Sequence[TypeSpan], joins) -> Task:

@@ -201,3 +201,11 @@ def test_words_after_a_conjunction_no_argument_took_before_another_argument_are_
     assert [t.argument("Theme").text for t in tasks] == ["the remote", "the newspaper"]
     assert [(a.role, a.text) for a in tasks[1].arguments if a.role != "Theme"] == [("Beneficiary", "to me")]
     assert tasks[0].argument("Beneficiary") is None and tasks[0].argument("Goal").text == "to alice"
+
+
+def test_a_first_argument_ending_in_a_phrase_parallel_to_the_second_clause_s_is_cut_there(parser):
+    """"give [the remote to alice] and the newspaper [to me]": the extractor ran the first clause's recipient into its
+    theme; the robot handed the remote to the speaker and dropped the newspaper (coordination._parallel_phrase)."""
+    tasks = parser.parse("give the remote to alice and the newspaper to me").tasks
+    assert [(t.argument("Theme").text, t.argument("Recipient").text) for t in tasks] == [
+        ("the remote", "to alice"), ("the newspaper", "to me")]
