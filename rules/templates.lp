@@ -169,6 +169,9 @@ goal_not(K, "Motion", at_robot(P)) :- value(K, "Motion", source, P), place(P), n
                                       not value(K, "Motion", direction, _).
 goal_not(K, "Motion", at_robot(H)) :- value(K, "Motion", source, O), not place(O), init(hasobject(H, O)),
                                       not value(K, "Motion", goal, _), not value(K, "Motion", direction, _).
+% ... and out of a room: by none of its places either ("go out of the bathroom", the robot at the sink)
+goal_not(K, "Motion", at_robot(P)) :- value(K, "Motion", source, R), isa(R, room), in_room(P, R), place(P),
+                                      not value(K, "Motion", goal, _), not value(K, "Motion", direction, _).
 
 % caused motion: Motion's Theme is whoever moves, in HuRIC always the robot ("you"); a Theme naming a
 % thing the robot can carry is moved by the robot, which is FrameNet's Bringing (an Agent moves a Theme

@@ -636,13 +636,21 @@ def test_which_room_something_is_in_is_where_it_is(parser, house):
     assert solve(parser.parse("which room is the book in"), house).answer.endswith("in the living room.")
 
 
-def test_out_of_a_place_is_where_from_and_a_length_names_no_place(parser, house):
+def test_out_of_a_place_is_where_from_and_a_length_names_no_place(parser, house, tmp_path):
     """"go out of the bathroom" went into the bathroom (templates.lp lead_role/3 "out of": the Source; the robot is
     in the hallway already), and "go forward two meters" said "There are no meters in this world." (language.lp
     measure_word/1)."""
     out = solve(parser.parse("go out of the bathroom"), house)
     assert (out.status, acts(out)) == ("planned", []), out.explanation
     assert out.tasks[0].argument("Source") is not None
+    # ... and from a place in that room, out of the room, not only away from the room's own place (templates.lp
+    # goal_not/3 of a Source room: by none of its places)
+    text = (config.kb_dir() / "worlds" / "house.ttl").read_text()
+    at_sink = text.replace("tcar:inRoom w:hallway ; tcar:at w:hallway .", "tcar:inRoom w:bathroom ; tcar:at w:sink .", 1)
+    assert at_sink != text
+    world = tmp_path / "at-sink.ttl"
+    world.write_text(at_sink)
+    assert acts(solve(parser.parse("go out of the bathroom"), load_world(world))) == [("move", "hallway")]
     assert acts(solve(parser.parse("go forward two meters"), house)) == [("go", "forward")]
 
 
