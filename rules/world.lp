@@ -218,8 +218,9 @@ implied(K, F2, W - 1) :- escorted(K, F, F2), reading(K, F, W).
 kind_asked(K, F, F2) :- kind_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), article_led(K, Role).
 implied(K, F2, W - 1) :- kind_asked(K, F, F2), reading(K, F, W).
 % ... and one whose words ask which place (templates.lp which_reading/3: "which room is the sofa in")
-which_asked(K, F, F2) :- which_reading(F, Role, F2), reading(K, F, _), arg_at(K, Role, P), said(P, 2, M),
-                         which_phrase(M), use(K, Role, instruction).
+which_said(K, Role) :- arg_at(K, Role, P), said(P, 2, M), which_phrase(M).
+which_asked(K, F, F2) :- which_reading(F, Role, F2), reading(K, F, _), which_said(K, Role),
+                         use(K, Role, instruction).
 implied(K, F2, W - 1) :- which_asked(K, F, F2), reading(K, F, W).
 error(K, F, which_asked) :- which_asked(K, F, _).
 % ... and the first task after a where-word and an auxiliary that open the instruction (templates.lp
@@ -331,8 +332,8 @@ vague(K, F, S) :- where_slot(F, S), fills(K, F, S, Role), arg_at(K, Role, P), no
 % "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing
 queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informational), not literal(F, S, _),
                     not fixed_slot(K, F, S).
-queried(K, F, S) :- fills(K, F, S, Role), arg_at(K, Role, P), said(P, 2, M), which_phrase(M),
-                    frame_kind(F, informational), not literal(F, S, _), not fixed_slot(K, F, S).
+queried(K, F, S) :- fills(K, F, S, Role), which_said(K, Role), frame_kind(F, informational), not literal(F, S, _),
+                    not fixed_slot(K, F, S).
 lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
                     not speaker_slot(K, F, S), not robot_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S),
                     not queried(K, F, S).
@@ -807,13 +808,10 @@ declined(K) :- kind(K, action), negated(K), not ceasing(K).
 goal(K, G) :- chosen(K, F), goal(K, F, G), act(K).
 goal_not(K, G) :- chosen(K, F), goal_not(K, F, G), act(K).
 % what an earlier task left in a room, or the state it set, stays so during task K, unless a task up to K has a
-% goal for the same thing (its key: one place per object, one state per thing)
+% goal for the same thing (its key, below: one place per object, one state per thing)
 stays(K, G) :- chosen(K, F), stays(K, F, G), act(K).
-stay_key(object_in(O, R), obj(O)) :- stays(_, object_in(O, R)).
-stay_key(G, Ky) :- stays(_, G), key(G, Ky).
 stay_put(K, G) :- stays(K2, G), task(K), K2 < K, not moved_again(K2, K, G).
-moved_again(K2, K, G) :- stays(K2, G), stay_key(G, Ky), goal(K3, G3), key(G3, Ky), K2 < K3, K3 <= K, task(K).
-moved_again(K2, K, G) :- stays(K2, G), stay_key(G, Ky), goal_not(K3, G3), key(G3, Ky), K2 < K3, K3 <= K, task(K).
+moved_again(K2, K, G) :- stays(K2, G), key(G, Ky), goal_key(K3, Ky), K2 < K3, K3 <= K, task(K).
 assumed(K, A) :- chosen(K, F), assume(K, F, A), act(K).
 
 % ---- Algorithm 1: assumed atoms enter the initial state unless the world contradicts them ----
@@ -822,6 +820,10 @@ key(hasobject(H, O), obj(O))      :- atom(hasobject(H, O)).
 key(holds(O), obj(O))             :- atom(holds(O)).
 key(at_robot(P), robot)           :- atom(at_robot(P)).
 key(current_state(D, S), state(D)) :- atom(current_state(D, S)).
+key(object_in(O, R), obj(O))      :- stays(_, object_in(O, R)).
+% the keys of a task's goal
+goal_key(K, Ky) :- goal(K, G), key(G, Ky).
+goal_key(K, Ky) :- goal_not(K, G), key(G, Ky).
 atom(A) :- init(A).
 atom(A) :- assumed(_, A).
 atom(A) :- goal(_, A).
@@ -830,8 +832,7 @@ atom(A) :- goal(_, _, A).
 atom(A) :- goal_not(_, _, A).
 
 % a later task's assumption about something an earlier task changes is the planner's business
-touched(K, Ky) :- goal(K2, G), key(G, Ky), task(K), K2 < K.
-touched(K, Ky) :- goal_not(K2, G), key(G, Ky), task(K), K2 < K.
+touched(K, Ky) :- goal_key(K2, Ky), task(K), K2 < K.
 % ... and so is the state of what an earlier task takes a thing out of or puts one into, which it may open ("bring
 % me the coke and close the fridge": the fridge closed now is opened first, so closing it is still to do)
 touched(K, state(C)) :- goal(K2, G), key(G, obj(O)), init(hasobject(C, O)), isa(C, openable), task(K), K2 < K.
