@@ -206,14 +206,21 @@ note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(
                                     D = #min { D2 : done_for(K, F, S, D2) }.
 note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0, not task(1).
 % ... of one task among several, said with what it concerns ("close all the doors", one of them closed)
-% (what tells it from the other tasks of the same words, a list's member, if any: "put all the mugs on the
-% table" is nothing to do for the red mug, not for the table)
+% (what tells it from the other tasks of its frame, a list's member, if any: "put all the mugs on the table" is
+% nothing to do for the red mug, not for the table; "bring the book to the kitchen and bring the mug to the
+% kitchen", the mug there, for the mug; else the thing it is done with, not where)
+% (not of one whose state a later task's plan undoes and restores: "close the fridge and bring me the coke", the
+% fridge opened for the coke and closed again)
 already_of(K, S, E) :- act(K), status(planned), chosen(K, F), pointless(K, F), task(1), required(F, S),
-                       val(K, F, S, E).
-told_apart(K, S) :- already_of(K, S, E), lu_at(K, P, Q), lu_at(K2, P, Q), K2 != K, chosen_value(K2, S, E2), E2 != E.
+                       val(K, F, S, E), not restored(K).
+restored(K) :- stays(K, G), key(G, Ky), stay_put(K2, G), changes(K2, Ky), K2 > K.
+told_apart(K, S) :- already_of(K, S, E), chosen(K, F), chosen(K2, F), K2 != K, chosen_value(K2, S, E2), E2 != E.
 some_told_apart(K) :- told_apart(K, _).
+thing_of(K, E) :- already_of(K, S, E), chosen(K, F), slot_kind(F, S, thing), not some_told_apart(K).
+some_thing_of(K) :- thing_of(K, _).
 already_of(K, E) :- already_of(K, S, E), told_apart(K, S).
-already_of(K, E) :- already_of(K, _, E), not some_told_apart(K).
+already_of(K, E) :- thing_of(K, E).
+already_of(K, E) :- already_of(K, _, E), not some_told_apart(K), not some_thing_of(K).
 note(K, already_one, (e(E),)) :- already_of(K, _), E = #min { E2 : already_of(K, E2) }.
 
 % ---- answers to informational frames ----

@@ -79,9 +79,14 @@ holder_for(G) :- isa(G, furniture).
 holder_for(G) :- isa(G, person).
 % brought to a room or next to a device: the robot is there with it
 goal(K, "Bringing", holds(O))     :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
-                                     not holder_for(G), place(G).
+                                     not holder_for(G), place(G), not in_room_already(K, O, G, _).
 goal(K, "Bringing", at_robot(G))  :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),
-                                     not holder_for(G), place(G).
+                                     not holder_for(G), place(G), not in_room_already(K, O, G, _).
+% ... unless it is in that room already and no earlier task moves it: it stays where it is, nothing to do ("take
+% all the mugs to the kitchen" leaves the mug on the kitchen table)
+in_room_already(K, O, R, H) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, R), isa(R, room),
+                               init(hasobject(H, O)), room_of(H, R), not touched(K, obj(O)).
+goal(K, "Bringing", hasobject(H, O)) :- in_room_already(K, O, _, H).
 % ... and it stays in that room: a later task that needs the hand sets it down there first ("bring the mug to
 % the kitchen and the book to the bedroom" leaves the mug in the kitchen, not wherever the book is fetched from)
 stays(K, "Bringing", object_in(O, R)) :- value(K, "Bringing", theme, O), value(K, "Bringing", recipient, G),

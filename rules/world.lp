@@ -832,11 +832,12 @@ atom(A) :- goal(_, _, A).
 atom(A) :- goal_not(_, _, A).
 
 % a later task's assumption about something an earlier task changes is the planner's business
-touched(K, Ky) :- goal_key(K2, Ky), task(K), K2 < K.
+touched(K, Ky) :- changes(K2, Ky), task(K), K2 < K.
+changes(K, Ky) :- goal_key(K, Ky).
 % ... and so is the state of what an earlier task takes a thing out of or puts one into, which it may open ("bring
 % me the coke and close the fridge": the fridge closed now is opened first, so closing it is still to do)
-touched(K, state(C)) :- goal(K2, G), key(G, obj(O)), init(hasobject(C, O)), isa(C, openable), task(K), K2 < K.
-touched(K, state(C)) :- goal(K2, hasobject(C, _)), isa(C, openable), task(K), K2 < K.
+changes(K, state(C)) :- goal(K, G), key(G, obj(O)), init(hasobject(C, O)), isa(C, openable).
+changes(K, state(C)) :- goal(K, hasobject(C, _)), isa(C, openable).
 applies(K, A) :- assumed(K, A), key(A, Ky), not touched(K, Ky).
 contradicted(K, A, B) :- applies(K, A), key(A, Ky), init(B), key(B, Ky), B != A.
 contradicted(K, A) :- contradicted(K, A, _).

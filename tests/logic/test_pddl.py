@@ -32,8 +32,8 @@ SAMPLES = [
       ("Change_direction", "turn", {"Direction": ("around", "around")})),
     I("Find the book and drop it.", ("Locating", "Find", {"Sought_entity": ("the book", "book")}),
       ("Taking", "take", {"Theme": ("it", "it")}), ("Releasing", "drop", {"Theme": ("it", "it")})),
-    I("Bring the mug to the kitchen and the book to the bedroom.",  # the mug stays in the kitchen
-      ("Bringing", "Bring", {"Theme": ("the mug", "mug"), "Goal": ("to the kitchen", "kitchen")}),
+    I("Bring the remote to the kitchen and the book to the bedroom.",  # the remote stays in the kitchen
+      ("Bringing", "Bring", {"Theme": ("the remote", "remote"), "Goal": ("to the kitchen", "kitchen")}),
       ("Bringing", "Bring", {"Theme": ("the book", "book"), "Goal": ("to the bedroom", "bedroom")})),
     I("Close the fridge and bring me the coke.",  # the fridge closed again after the coke is out
       ("Closure", "Close", {"Container_portal": ("the fridge", "fridge")}),

@@ -60,23 +60,26 @@ def test_take_the_mug_and_bring_it_to_me(world):
     assert not any(name == "holds" for name, _ in out.final_state)
 
 
-TWO_TO_ROOMS = I("Bring the mug to the kitchen and the book to the bedroom.",
-                 ("Bringing", "Bring", {"Theme": ("the mug", "mug"), "Goal": ("to the kitchen", "kitchen")}),
+TWO_TO_ROOMS = I("Bring the remote to the kitchen and the book to the bedroom.",
+                 ("Bringing", "Bring", {"Theme": ("the remote", "remote"), "Goal": ("to the kitchen", "kitchen")}),
                  ("Bringing", "Bring", {"Theme": ("the book", "book"), "Goal": ("to the bedroom", "bedroom")}))
 
 
 def test_what_a_task_made_so_stays_so_while_later_tasks_are_done(world):
     out = solve_checked(TWO_TO_ROOMS, world)
     assert out.status == "planned"
-    assert fl("hasobject", "kitchen", "mug") in out.final_state  # set down in the kitchen, not on the way
+    # set down in the kitchen, not in the living room where the book is fetched from
+    assert any(name == "hasobject" and args[1] == W + "remote" and args[0] in (W + "kitchen", W + "kitchen_table",
+                                                                               W + "counter")
+               for name, args in out.final_state)
     assert fl("holds", "book") in out.final_state and fl("at_robot", "bedroom") in out.final_state
     # a later task that moves the thing itself is not held back by it
-    again = I("Bring the mug to the kitchen and put it on the nightstand.",
-              ("Bringing", "Bring", {"Theme": ("the mug", "mug"), "Goal": ("to the kitchen", "kitchen")}),
+    again = I("Bring the remote to the kitchen and put it on the nightstand.",
+              ("Bringing", "Bring", {"Theme": ("the remote", "remote"), "Goal": ("to the kitchen", "kitchen")}),
               ("Placing", "put", {"Theme": ("it", "it"), "Goal": ("on the nightstand", "nightstand")}))
     out = solve_checked(again, world)
     assert out.status == "planned"
-    assert fl("hasobject", "nightstand", "mug") in out.final_state
+    assert fl("hasobject", "nightstand", "remote") in out.final_state
     # ... and so does a state asked for: the fridge, closed already, is closed again once the coke is out
     out = solve_checked(I("Close the fridge and bring me the coke.",
                           ("Closure", "Close", {"Container_portal": ("the fridge", "fridge")}),
@@ -84,6 +87,29 @@ def test_what_a_task_made_so_stays_so_while_later_tasks_are_done(world):
     assert out.status == "planned"
     assert fl("current_state", "fridge", "closed") in out.final_state and fl("hasobject", "user", "coke") in out.final_state
     assert ("close", "fridge") in acts(out)
+    assert not any(n.startswith("Nothing to do") for n in out.notes)  # it is not: the plan closes it again
+
+
+def test_a_thing_brought_to_the_room_it_is_in_stays_where_it_is(world):
+    # the mug is on the kitchen table: nothing to do, not picked up and carried about the kitchen
+    to_kitchen = ("Bringing", "Bring", {"Theme": ("the mug", "mug"), "Goal": ("to the kitchen", "kitchen")})
+    out = solve_checked(I("Bring the mug to the kitchen.", to_kitchen), world)
+    assert out.status == "planned" and out.plan == []
+    assert out.notes == ["That is already the case."]
+    # ... of one task among several: the others are done
+    out = solve_checked(I("Bring the book to the kitchen and the mug to the kitchen.",
+                          ("Bringing", "Bring", {"Theme": ("the book", "book"), "Goal": ("to the kitchen", "kitchen")}),
+                          to_kitchen), world)
+    assert out.status == "planned"
+    assert ("pick", "book", "coffee_table") in acts(out) and not any(s[1:2] == ("mug",) for s in acts(out))
+    assert "Nothing to do for the mug: that is already the case." in out.notes
+    # ... but once an earlier task has taken it out of the room, it is brought back
+    out = solve_checked(I("Take the mug to the bedroom and then bring it to the kitchen.",
+                          ("Bringing", "Take", {"Theme": ("the mug", "mug"), "Goal": ("to the bedroom", "bedroom")}),
+                          ("Bringing", "bring", {"Theme": ("it", "it"), "Goal": ("to the kitchen", "kitchen")})), world)
+    assert out.status == "planned"
+    assert fl("holds", "mug") in out.final_state and fl("at_robot", "kitchen") in out.final_state
+    assert ("move", "bedroom") in acts(out)
 
 
 def test_bring_me_the_coke_opens_the_fridge(world):
