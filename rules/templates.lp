@@ -36,6 +36,7 @@
 %                                            out_word/1), of a thing the world has inside something, make a Frame
 %                                            reading an Other one
 %   device_reading(Frame, Slot, Other)       Slot naming a device that cannot be opened makes a Frame reading an Other one
+%   left_reading(Frame, Role, Other, R2)     Role naming a room makes a Frame reading an Other one, the room its R2
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
@@ -189,6 +190,8 @@ accompanied_reading("Motion", "Cotheme").
 % Bringing of Theme "me"): the robot cannot carry a person, it goes there with them (world.lp escorted/3);
 % "bring me", "bring me both of the mugs" (the parser's Theme "me both of the mugs") are no such thing
 escorted_reading("Bringing", "Theme", "Cotheme", "Cotheme", "Goal").
+% "leave the kitchen": a room let go is a room gone out of (world.lp left_room/3); "leave the mug" stays a release
+left_reading("Releasing", "Theme", "Motion", "Source").
 % "take out the milk", the milk in the fridge: taking it out of there, not bringing it to an "out" (world.lp
 % taken_out/3; HuRIC's "take out the garbage", a Bringing to Goal "out", is of a thing in no container)
 particle_reading("Bringing", "Goal", "Taking").

@@ -200,6 +200,13 @@ taken_out(K, F, F2) :- particle_reading(F, Role, F2), reading(K, F, _), use(K, R
                        out_word(W), ngram(K, R2, _, N, _, 1), R2 != Role, label(E, N), init(hasobject(H, E)),
                        isa(H, openable).
 implied(K, F2, W - 1) :- taken_out(K, F, F2), reading(K, F, W).
+% (the words a room's name, by the head: "leave the kitchen", not "leave the kitchen towel"; the room's words are
+% the other reading's element)
+left_room(K, F, F2) :- left_reading(F, Role, F2, _), reading(K, F, _), use(K, Role, instruction),
+                       ngram(K, Role, instruction, W, _, 1), label(E, W), isa(E, room).
+implied(K, F2, W - 1) :- left_room(K, F, F2), reading(K, F, W).
+led(K, F2, Role, R2) :- left_room(K, F, F2), left_reading(F, Role, F2, R2).
+error(K, F, left_room) :- left_room(K, F, _).
 operated(K, F, F2) :- device_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), use(K, Role, Src),
                       head(K, Role, Src, W), label(E, W), isa(E, device), not isa(E, openable).
 implied(K, F2, W - 1) :- operated(K, F, F2), reading(K, F, W).

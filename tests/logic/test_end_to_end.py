@@ -654,6 +654,21 @@ def test_out_of_a_place_is_where_from_and_a_length_names_no_place(parser, house,
     assert acts(solve(parser.parse("go forward two meters"), house)) == [("go", "forward")]
 
 
+def test_a_room_left_is_gone_out_of_and_a_thing_left_is_let_go(parser, house):
+    """"leave the kitchen", the parser's Releasing of the Theme "the kitchen", said "A kitchen cannot be grasped"
+    (templates.lp left_reading/4, world.lp left_room/3: a Motion out of the room)."""
+    out = solve(parser.parse("go to the kitchen and then leave the kitchen"), house)
+    assert out.status == "planned", out.explanation
+    assert [t.frame for t in out.tasks] == ["Motion", "Motion"]
+    assert out.tasks[1].argument("Source") is not None and out.tasks[1].argument("Theme") is None
+    steps = acts(out)
+    assert steps[0] == ("move", "kitchen") and len(steps) == 2 and steps[1][1] not in ("kitchen", "kitchen_table",
+                                                                                         "counter", "fridge")
+    # the robot is in the hallway: out of the kitchen already
+    assert (solve(parser.parse("leave the kitchen"), house).notes) == ["That is already the case."]
+    assert [t.frame for t in solve(parser.parse("leave the mug in the kitchen"), house).tasks] == ["Releasing"]
+
+
 def test_what_is_on_a_place_the_words_fit_several_of_is_said_of_each(parser, house):
     """"what is on the table", three tables, asked "Which table do you mean: ..." (world.lp universal/3)."""
     out = solve(parser.parse("what is on the table"), house)
