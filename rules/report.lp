@@ -106,10 +106,11 @@ status(not_understood) :- unknown(_).
 status(infeasible)     :- not no_task, not unknown(_), open_problem(_, _, _).
 status(needs_input)    :- not no_task, not unknown(_), not open_problem(_, _, _), asking(_, _, _).
 status(answered)       :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), not act(_),
-                          not declined(_).
+                          not declined(_), not halting(_).
 % (a task not to be done is planned: nothing to do for it, as for one whose goal already holds)
 status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), act(_).
 status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), declined(_).
+status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), halting(_).
 
 explain(0, no_task, ()) :- no_task.
 explain(K, unknown_task, (frame(F),)) :- unknown(K), chosen(K, F).
@@ -200,6 +201,8 @@ note(K, found_at, (e(O), w(Q), e(H))) :-
 % the dining table" said "I take it the apple is for you.")
 note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, U), isa(U, speaker), infer_speaker(F, S),
                                  value(K, F, theme, O).
+% a stop said alone (world.lp halting/1): the plan is empty of it, and the robot says it stops
+note(K, halting, ()) :- halting(K).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 % one of several the words fit, the only one the task is still to be done for (world.lp one_to_do/3)
 note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(K, F, S, E),

@@ -810,8 +810,12 @@ negated(K) :- lu_at(K, P, _), said(P - 1, 1, W), negation_word(W).
 ceasing(K) :- lu(K, W), cessation_word(W), not has_role(K, _), lu_at(K, _, Q), lu_at(K + 1, Q, _).
 negated(K + 1) :- ceasing(K).
 negated(K) :- ceasing(K).
+% ... and said alone so ("stop", "stop and come here"): the robot is to stop what it is doing, nothing to plan for it
+% (report.lp says so), not a switching with nothing to switch
+halting(K) :- lu(K, W), cessation_word(W), not has_role(K, _), not ceasing(K).
+negated(K) :- halting(K).
 act(K) :- kind(K, action), not negated(K).
-declined(K) :- kind(K, action), negated(K), not ceasing(K).
+declined(K) :- kind(K, action), negated(K), not ceasing(K), not halting(K).
 goal(K, G) :- chosen(K, F), goal(K, F, G), act(K).
 goal_not(K, G) :- chosen(K, F), goal_not(K, F, G), act(K).
 % what an earlier task left in a room, or the state it set, stays so during task K, unless a task up to K has a

@@ -683,6 +683,13 @@ def test_stop_doing_something_is_not_to_do_it(parser, house):
     out = solve(parser.parse("stop following me"), house)
     assert (out.status, acts(out), out.question) == ("planned", [], None)
     assert out.notes == ['As you asked, I will not do that ("following me").']
+    # ... and "stop" alone is to stop, not a switching of something to ask for (world.lp halting/1)
+    for text in ("stop", "please stop"):
+        out = solve(parser.parse(text), house)
+        assert (out.status, acts(out), out.question, out.notes) == ("planned", [], None, ["Stopping."]), text
+    out = solve(parser.parse("stop and come here"), house)
+    assert (out.status, acts(out), out.notes) == ("planned", [("move", "user")], ["Stopping."])
+    assert solve(parser.parse("stop the tv"), house).notes == ["That is already the case."]  # a switching
 
 
 def test_where_did_someone_put_a_thing_asks_where_it_is(parser, house):
