@@ -37,6 +37,7 @@
 %                                            reading an Other one
 %   device_reading(Frame, Slot, Other)       Slot naming a device that cannot be opened makes a Frame reading an Other one
 %   left_reading(Frame, Role, Other, R2)     Role naming a room makes a Frame reading an Other one, the room its R2
+%   themeless_reading(Frame, Verb, Other)    Frame said with Verb, no Theme and only roles Other takes, is an Other
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
@@ -192,6 +193,9 @@ accompanied_reading("Motion", "Cotheme").
 escorted_reading("Bringing", "Theme", "Cotheme", "Cotheme", "Goal").
 % "leave the kitchen": a room let go is a room gone out of (world.lp left_room/3); "leave the mug" stays a release
 left_reading("Releasing", "Theme", "Motion", "Source").
+% ... and "get out of the kitchen", the parser's Taking with only the Source, is the robot going (world.lp
+% themeless/3), not a question what to take; "get the mug out of the fridge" stays a taking
+themeless_reading("Taking", "get", "Motion").
 % "take out the milk", the milk in the fridge: taking it out of there, not bringing it to an "out" (world.lp
 % taken_out/3; HuRIC's "take out the garbage", a Bringing to Goal "out", is of a thing in no container)
 particle_reading("Bringing", "Goal", "Taking").

@@ -207,6 +207,11 @@ left_room(K, F, F2) :- left_reading(F, Role, F2, _), reading(K, F, _), use(K, Ro
 implied(K, F2, W - 1) :- left_room(K, F, F2), reading(K, F, W).
 led(K, F2, Role, R2) :- left_room(K, F, F2), left_reading(F, Role, F2, R2).
 error(K, F, left_room) :- left_room(K, F, _).
+themeless(K, F, F2) :- themeless_reading(F, V, F2), reading(K, F, _), lu_word(K, V), not has_role(K, "Theme"),
+                       has_role(K, _), not untaken(K, F2).
+untaken(K, F2) :- themeless_reading(_, _, F2), has_role(K, R), not takes_role(F2, R).
+implied(K, F2, W - 1) :- themeless(K, F, F2), reading(K, F, W).
+error(K, F, themeless) :- themeless(K, F, _).
 operated(K, F, F2) :- device_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), use(K, Role, Src),
                       head(K, Role, Src, W), label(E, W), isa(E, device), not isa(E, openable).
 implied(K, F2, W - 1) :- operated(K, F, F2), reading(K, F, W).
@@ -326,6 +331,9 @@ robot_slot(K, F, S) :- slot_head(K, F, S, W), robot_part_word(W), slot_ngram(K, 
 names_nothing(W) :- indefinite_word(W).
 names_nothing(W) :- measure_word(W).
 vague(K, F, S) :- main_head(K, F, S, W), names_nothing(W), not literal(F, S, _), not fixed_slot(K, F, S).
+returned(K, F, S) :- slot_words(K, F, S, W), return_word(W), destination(F, S), not literal(F, S, _),
+                     not fixed_slot(K, F, S), not speaker_slot(K, F, S).
+vague(K, F, S) :- returned(K, F, S).
 % where a thing is, asked about, said with no word that says where and no word the world knows ("there are
 % two couches [facing one another]", the parser's Location): it says nothing of where, as if unsaid
 where_slot(F, S) :- frame_kind(F, informational), located_pair(F, _, S).
@@ -654,6 +662,10 @@ inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), not pron(K, F, S, 
 % (a list's member goes where the last one does: above)
 inferred(K, F, S, V) :- goes_with(K, K2), destination(F, S), absent(K, F, S), chosen(K2, F), value(K2, F, S, V).
 inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).
+% a thing put back: where it was when the instruction was given ("take the mug and put it back": on the kitchen
+% table), if it was anywhere but in the robot's hand (language.lp return_word/1: else where is asked)
+inferred(K, F, S, H) :- returned(K, F, S), absent(K, F, S), slot_kind(F, T, thing), value(K, F, T, O),
+                        init(hasobject(H, O)), option(world_context).
 inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), option(world_context),
                         not named_elsewhere(K, F, S, P).
 % (not when the task's other words name a person or a thing the robot is not at: "is bob in the dining room",

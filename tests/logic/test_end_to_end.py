@@ -669,6 +669,29 @@ def test_a_room_left_is_gone_out_of_and_a_thing_left_is_let_go(parser, house):
     assert [t.frame for t in solve(parser.parse("leave the mug in the kitchen"), house).tasks] == ["Releasing"]
 
 
+def test_get_out_of_a_room_is_to_go_out_of_it(parser, house):
+    """"get out of the kitchen", the parser's Taking with only the Source, asked "What should I take out of the
+    kitchen?" (templates.lp themeless_reading/3, world.lp themeless/3)."""
+    out = solve(parser.parse("go to the kitchen and get out of the kitchen"), house)
+    assert out.status == "planned", out.question
+    assert [t.frame for t in out.tasks] == ["Motion", "Motion"]
+    assert acts(out)[0] == ("move", "kitchen") and len(acts(out)) == 2
+    out = solve(parser.parse("get the milk"), house)
+    assert [t.frame for t in out.tasks] == ["Taking"] and ("pick", "milk", "fridge") in acts(out)
+
+
+def test_a_thing_put_back_goes_where_it_was(parser, house):
+    """"put the milk back" said "There is no back in this world." (language.lp return_word/1, world.lp
+    returned/3): back is where the thing was when the instruction was given, else it is asked."""
+    out = solve(parser.parse("take the mug and put it back"), house)
+    assert (out.status, acts(out)) == ("planned", [("move", "kitchen_table"), ("pick", "mug", "kitchen_table"),
+                                                   ("put", "mug", "kitchen_table")]), out.question
+    assert solve(parser.parse("put the milk back"), house).notes == ["That is already the case."]
+    # ... "bring the book back" is still to the speaker, "go back" still a turn
+    assert acts(solve(parser.parse("bring the book back"), house))[-1] == ("hand", "book", "user")
+    assert acts(solve(parser.parse("go back"), house)) == [("go", "around")]
+
+
 def test_what_is_on_a_place_the_words_fit_several_of_is_said_of_each(parser, house):
     """"what is on the table", three tables, asked "Which table do you mean: ..." (world.lp universal/3)."""
     out = solve(parser.parse("what is on the table"), house)
