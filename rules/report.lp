@@ -207,7 +207,14 @@ note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 % one of several the words fit, the only one the task is still to be done for (world.lp one_to_do/3)
 note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(K, F, S, E),
                                     D = #min { D2 : done_for(K, F, S, D2) }.
-note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0, not task(1).
+note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0, not task(1),
+                        not not_held(K, _).
+% ... of a thing to let go that the robot does not hold, that and where the thing is ("drop the keys", the keys on
+% the nightstand: "I am not holding the keys; they are on the nightstand.")
+% (a letting go with nowhere to put it: "put the milk back", the milk in the fridge, is already the case)
+not_held(K, O) :- act(K), status(planned), chosen(K, F), pointless(K, F), assume(K, F, holds(O)),
+                  contradicted(K, holds(O)), not goal(K, F, _), option(world_context).
+note(K, not_held, (e(O), w(Q), e(H))) :- not_held(K, O), world_place(O, H), prep(H, Q).
 % ... of one task among several, said with what it concerns ("close all the doors", one of them closed)
 % (what tells it from the other tasks of its frame, a list's member, if any: "put all the mugs on the table" is
 % nothing to do for the red mug, not for the table; "bring the book to the kitchen and bring the mug to the
@@ -215,7 +222,7 @@ note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), 
 % (not of one whose state a later task's plan undoes and restores: "close the fridge and bring me the coke", the
 % fridge opened for the coke and closed again)
 already_of(K, S, E) :- act(K), status(planned), chosen(K, F), pointless(K, F), task(1), required(F, S),
-                       val(K, F, S, E), not restored(K).
+                       val(K, F, S, E), not restored(K), not not_held(K, _).
 restored(K) :- stays(K, G), key(G, Ky), stay_put(K2, G), changes(K2, Ky), K2 > K.
 told_apart(K, S) :- already_of(K, S, E), chosen(K, F), chosen(K2, F), K2 != K, chosen_value(K2, S, E2), E2 != E.
 some_told_apart(K) :- told_apart(K, _).

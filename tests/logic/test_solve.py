@@ -451,6 +451,10 @@ def test_turn_and_release(world):
                           ("Releasing", "drop", {"Theme": ("it", "it")})), world)
     assert out.status == "planned" and acts(out)[-1] == ("put", "mug", "kitchen_table")
     assert fl("hasobject", "kitchen_table", "mug") in out.final_state
+    # a thing to let go that the robot does not hold: it says so and where the thing is, not "That is already the
+    # case." (report.lp not_held/2)
+    out = solve_checked(I("Drop the keys.", ("Releasing", "Drop", {"Theme": ("the keys", "keys")})), world)
+    assert (out.status, out.plan, out.notes) == ("planned", [], ["I am not holding the keys; they are on the nightstand."])
 
 
 def test_a_motion_with_no_goal_leads_into_the_next_task(world):
