@@ -180,8 +180,11 @@ inside_arg(K, P) :- arg_span(K, A, B), said(P, 1, _), A <= P, P < B.
 person_word(W) :- pronoun(W, person).
 person_word(W) :- speaker_word(W).
 person_word(W) :- label(E, W), isa(E, person).
-% ... of the task whose argument was said last before it ("come to the studio with me and open the door")
+% ... of the task whose argument, or whose own words, were said last before it ("come to the studio with me and
+% open the door"; "walk with me to the bedroom", no argument before "with"; "go to the kitchen and come with me"
+% is the coming's)
 arg_start(K, At) :- arg_at(K, Role, At), Role != "Cotheme".
+arg_start(K, At) :- lu_at(K, At, _).
 companion_at(P) :- said(P, 1, M), companion_word(M), said(P + 1, 1, W), person_word(W).
 % (a companion word, or a marker word below: the words a person is introduced by)
 introduced_at(P) :- companion_at(P).

@@ -450,6 +450,19 @@ def test_a_person_taken_somewhere_is_gone_along_with(parser, house, text, person
     assert sorted(a.role for a in out.tasks[0].arguments) == ["Cotheme", "Goal"]  # the person not also the Theme
 
 
+@pytest.mark.parametrize("text, person, room", [("walk with me to the bedroom", "user", "bedroom"),
+                                                ("move with me to the kitchen", "user", "kitchen")])
+def test_a_companion_said_before_any_argument_is_gone_along_with(parser, house, text, person, room):
+    """"walk with me to the bedroom" went to the bedroom alone: no argument starts before "with", so the companion
+    was nobody's (world.lp arg_start/2 also at a task's own words)."""
+    out = solve(parser.parse(text), house)
+    assert out.tasks[0].frame == "Cotheme" and out.tasks[0].entities["Cotheme"] == W + person
+    assert ("follow", person) in acts(out) and acts(out)[-1] == ("move", room)
+    # ... and said after a later task's verb, it is that task's companion, not the earlier one's
+    out = solve(parser.parse("go to the kitchen and come with me"), house)
+    assert [t.frame for t in out.tasks] == ["Motion", "Cotheme"] and acts(out)[-1] == ("follow", "user")
+
+
 @pytest.mark.parametrize("text", ["bring me", "bring me both of the mugs"])
 def test_a_person_with_nowhere_to_go_or_with_a_thing_is_not_gone_along_with(parser, house, text):
     """No place said, or a thing among the words ("both of the mugs"): no following."""
