@@ -31,8 +31,9 @@ indefinite_word("someone").   indefinite_word("anybody").  indefinite_word("anyo
 % Words that say how much, not which thing ("move a little bit to the right", "a couple"): said in a slot
 % for a thing or a place, they name none of it, and the slot is as if unsaid (world.lp vague/3).
 measure_word("bit"). measure_word("little"). measure_word("while"). measure_word("couple").
-% ... and, as all of where a thing goes, a word for where it was ("put the milk back"): the world does not keep where
-% things were, so where it goes is asked, as if unsaid ("bring the book back" is to the speaker, hither_with/2)
+% ... and, as all of where a thing goes, a word for where it was ("put the milk back"): where the thing was when the
+% instruction was given (world.lp returned/3), which the world does not keep of a thing the robot held already, whose
+% place is then asked as if unsaid ("bring the book back" is to the speaker, hither_with/2)
 return_word("back").
 % ... and units of length ("go forward two meters": the robot's moves have no length, so a move that way)
 measure_word("meter"). measure_word("meters"). measure_word("metre"). measure_word("metres").

@@ -11,7 +11,14 @@
 #program base.
 
 % ---- problems of the chosen readings ----
-problem(K, no_such, (w(W),))       :- chosen(K, F), error(K, F, no_such(S)), told_head(K, F, S, W).
+problem(K, no_such, (w(W),))       :- chosen(K, F), error(K, F, no_such(S)), told_head(K, F, S, W),
+                                      not property_asked(K, F, S, _).
+% ... but asked for after a query word, of something named, a word naming nothing is a property the world has
+% no word for ("what color is the mug": "I do not know the color of the mug.", not "There is no color ...")
+property_asked(K, F, S, W) :- chosen(K, F), frame_kind(F, informational), error(K, F, no_such(S)),
+                              fills(K, F, S, Role), arg_at(K, Role, P), said(P, 1, Q), query_word(Q),
+                              told_head(K, F, S, W), val(K, F, S2, _), S2 != S.
+problem(K, property, (w(W), e(E))) :- property_asked(K, F, S, W), E = #min { E2 : val(K, F, S2, E2), S2 != S }.
 % the head as the person said it ("there are no scissors"), not its lemma, where the words have it
 said_head(K, F, S, W) :- slot_head(K, F, S, W), not slot_lemma_gram(K, F, S, W).
 told_head(K, F, S, W) :- said_head(K, F, S, _), W = #min { W2 : said_head(K, F, S, W2) }.

@@ -705,6 +705,13 @@ def test_a_thing_put_back_goes_where_it_was(parser, house):
     assert acts(solve(parser.parse("go back"), house)) == [("go", "around")]
 
 
+def test_a_property_the_world_has_no_word_for_is_not_a_missing_thing(parser, house):
+    """"what color is the mug" said "There is no color in this world." (report.lp property_asked/4)."""
+    out = solve(parser.parse("what color is the mug"), house)
+    assert (out.status, out.explanation) == ("infeasible", "I do not know the color of the mug.")
+    assert solve(parser.parse("what is in the garage"), house).explanation == "There is no garage in this world."
+
+
 def test_what_is_on_a_place_the_words_fit_several_of_is_said_of_each(parser, house):
     """"what is on the table", three tables, asked "Which table do you mean: ..." (world.lp universal/3)."""
     out = solve(parser.parse("what is on the table"), house)
