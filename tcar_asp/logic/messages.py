@@ -166,20 +166,24 @@ class Speaker:
         text = fill(self.texts.get(section, {}).get(key), extra or {}, values)
         return text or " ".join([key.replace("_", " "), *values])
 
-    def sentences(self, section: str, messages: Sequence[tuple[int, str, Sequence[clingo.Symbol]]]) -> list[str]:
+    def sentences(self, section: str, messages: Sequence[tuple[int, str, Sequence[clingo.Symbol]]],
+                  across: bool = False) -> list[str]:
         """One sentence per message (task, key, arguments), in order; messages of one task and key that
-        differ only in the individual they start with are said once, of all of them ("The milk and the
-        juice are in the fridge.", [lists] joining the names), not once each; a sentence two tasks give
-        alike (the copies of "put all the mugs in the dishwasher": no dishwasher) is said once."""
+        differ only in the individual they start with are said once, of all of them, where the first was
+        ("The milk and the juice are in the fridge.", [lists] joining the names), not once each, and with
+        ``across`` those of several tasks too (notes: "turn everything off" says "Nothing to do for the oven
+        and the tv: ..."; an answer is each question's own); a sentence two tasks give alike (the copies of
+        "put all the mugs in the dishwasher": no dishwasher) is said once."""
         groups: dict[tuple, list[Sequence[clingo.Symbol]]] = {}
         for k, key, args in messages:
             joins = bool(args) and args[0].type == clingo.SymbolType.Function and args[0].name == "e"
-            groups.setdefault((k, key, *map(str, args[1:] if joins else args), joins), []).append(args)
+            kind = (key, joins, *map(str, args[1:] if joins else args))
+            groups.setdefault(kind if across else (*kind, k), []).append(args)
         out = []
-        for (_, key, *_), group in groups.items():
+        for (key, joins, *_), group in groups.items():
             values = [self.argument(a, section) for a in group[0]]
-            if len(group) > 1:
-                names = [self.argument(args[0], section) for args in group]
+            names = list(dict.fromkeys(self.argument(args[0], section) for args in group)) if joins else []
+            if len(names) > 1:
                 values[0] = Several(listed(names, self.texts.get("lists", {}), " and "))
             text = self._render(section, key, values)
             if text not in out:

@@ -258,12 +258,13 @@ class Report:
             out.append((k, "declined", (clingo.String(words),)))
         return out
 
-    def messages(self, name: str, section: str,
-                 more: Sequence[tuple[int, str, Sequence[clingo.Symbol]]] = ()) -> list[str]:
-        """The rules' messages ``name/3`` (and ``more`` after them) as sentences, each said once."""
+    def messages(self, name: str, section: str, more: Sequence[tuple[int, str, Sequence[clingo.Symbol]]] = (),
+                 across: bool = False) -> list[str]:
+        """The rules' messages ``name/3`` (and ``more`` after them) as sentences, each said once (with
+        ``across``, joined over the tasks: Speaker.sentences)."""
         said = [(s.arguments[0].number, s.arguments[1].name, s.arguments[2].arguments)
                 for s in _ordered(self.base.atoms(name, 3))]
-        return self.speaker.sentences(section, said + list(more))
+        return self.speaker.sentences(section, said + list(more), across)
 
     def _verb(self, task: Task) -> str:
         """The task's words as a question repeats them, in their base form ("is the door closed?" asks
@@ -331,7 +332,7 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
         run, base = _grounded(parsed, world, hints, options)
         report = Report(run, base)
     tasks = report.tasks()
-    notes = counted + report.messages("note", "notes", report.declined())
+    notes = counted + report.messages("note", "notes", report.declined(), across=True)
     out = Outcome(parsed.text, base.status(), tasks=tasks, notes=notes)
     answers = how_many + report.messages("answer", "answers")
     out.answer = " ".join(answers) or None

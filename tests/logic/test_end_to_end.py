@@ -762,8 +762,7 @@ def test_everything_is_whatever_suits_the_slot(parser, house):
 
 def test_a_task_already_done_is_not_also_told_where_its_thing_is(parser, house):
     out = solve(parser.parse("bring the notebook and the pen to the desk"), house)
-    assert (out.plan, out.notes) == ([], ["Nothing to do for the notebook: that is already the case.",
-                                          "Nothing to do for the pen: that is already the case."])
+    assert (out.plan, out.notes) == ([], ["Nothing to do for the notebook and the pen: that is already the case."])
 
 
 def test_how_many_is_answered_with_the_count(parser, house):

@@ -59,6 +59,19 @@ def test_what_one_message_says_of_several_individuals_is_said_once_of_all_of_the
                     "The coke is in the fridge."]
 
 
+def test_a_note_several_tasks_give_of_different_individuals_is_said_once_of_all_of_them():
+    """"turn everything off" said "Nothing to do for the oven: that is already the case." once per device; an answer
+    stays each question's own (above)."""
+    speaker = Speaker(load_world(config.kb_dir() / "worlds" / "house.ttl"))
+    notes = [(0, "already_one", (_e("oven"),)), (1, "found_at", (_e("milk"), clingo.Function("w", [clingo.String("in")]),
+                                                                 _e("fridge"))),
+             (2, "already_one", (_e("tv"),)), (3, "already_one", (_e("tv"),)), (4, "already", ())]
+    assert speaker.sentences("notes", notes, across=True) == [
+        "Nothing to do for the oven and the tv: that is already the case.", "The milk is in the fridge.",
+        "That is already the case."]
+    assert len(speaker.sentences("notes", notes)) == 4  # one task's messages only
+
+
 def test_names_are_listed_with_the_tables_separators():
     assert listed(["a", "b", "c"], {"separator": ", ", "last_separator": " or "}) == "a, b or c"
     assert listed(["a", "b"], {}, " and ") == "a and b"
