@@ -82,6 +82,9 @@ cessation_word("stop").
 query_word("what"). query_word("who").
 % ... and what they ask for: "who" asks for people, "what" for things (report.lp people_asked/1).
 query_kind("what", thing). query_kind("who", person).
+% ... as the indefinite words that ask so ("is there anyone in the kitchen": world.lp asked_inside/5) do
+query_kind("somebody", person). query_kind("someone", person). query_kind("anybody", person).
+query_kind("anyone", person).
 % ... and the words that ask which place something is in or on ("which room is the sofa in?"): where it is
 % (templates.lp lead_role/3 and which_reading/3 of Being_located, world.lp queried/3)
 which_phrase("which room"). which_phrase("what room").

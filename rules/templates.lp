@@ -38,6 +38,8 @@
 %   device_reading(Frame, Slot, Other)       Slot naming a device that cannot be opened makes a Frame reading an Other one
 %   left_reading(Frame, Role, Other, R2)     Role naming a room makes a Frame reading an Other one, the room its R2
 %   themeless_reading(Frame, Verb, Other)    Frame said with Verb, no Theme and only roles Other takes, is an Other
+%   indefinite_reading(Frame, Role, Other, R2)  Role's head an indefinite word makes a Frame reading an Other one,
+%                                            Role's words its R2
 %   recut(Frame, Theme, Goal)                the world decides where Theme's words end and Goal's begin
 %   cut_reading(Frame, Other)                words a cut made Goal, which Frame has no slot for, make it Other
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
@@ -385,6 +387,9 @@ slot_role("Being_located", theme, "Category", 3).
 % "which room is the sofa in" (the parser's Being_in_category, Item "which room", Category "the sofa in"): where the
 % sofa is (world.lp which_asked/3); the words asking which room are the location asked for, not a thing
 which_reading("Being_in_category", "Item", "Being_located").
+% "is there anything on the nightstand" (the parser's Being_in_category, Category "anything on the nightstand"):
+% what is on the nightstand (world.lp indefinite_said/3, asked_inside/5), not "What kind of thing do you mean?"
+indefinite_reading("Being_in_category", "Category", "Being_located", "Theme").
 % "where did i put the book", "where have you put the remote": where the book is, not a placing to be done
 where_reading(F, "Being_located") :- frame_kind(F, action).
 lead_role("Being_located", M, "Location") :- which_phrase(M).

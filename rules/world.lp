@@ -210,6 +210,14 @@ left_room(K, F, F2) :- left_reading(F, Role, F2, _), reading(K, F, _), use(K, Ro
 implied(K, F2, W - 1) :- left_room(K, F, F2), reading(K, F, W).
 led(K, F2, Role, R2) :- left_room(K, F, F2), left_reading(F, Role, F2, R2).
 error(K, F, left_room) :- left_room(K, F, _).
+% (a category said as an indefinite word: "is there anything on the nightstand" asks what is there, templates.lp
+% indefinite_reading/4, the words the other reading's element)
+indefinite_said(K, F, F2) :- indefinite_reading(F, Role, F2, _), reading(K, F, _), use(K, Role, instruction),
+                             head(K, Role, instruction, W), indefinite_word(W), ngram(K, Role, instruction, N, _, 0),
+                             label(H, N), place(H).
+implied(K, F2, W - 1) :- indefinite_said(K, F, F2), reading(K, F, W).
+led(K, F2, Role, R2) :- indefinite_said(K, F, F2), indefinite_reading(F, Role, F2, R2).
+error(K, F, indefinite_said) :- indefinite_said(K, F, _).
 themeless(K, F, F2) :- themeless_reading(F, V, F2), reading(K, F, _), lu_word(K, V), not has_role(K, "Theme"),
                        has_role(K, _), not untaken(K, F2).
 untaken(K, F2) :- themeless_reading(_, _, F2), has_role(K, R), not takes_role(F2, R).
@@ -352,6 +360,17 @@ queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informat
                     not fixed_slot(K, F, S).
 queried(K, F, S) :- fills(K, F, S, Role), which_said(K, Role), frame_kind(F, informational), not literal(F, S, _),
                     not fixed_slot(K, F, S).
+% ... and so is a thing said as an indefinite word with the place it is asked of inside its words, no place said
+% apart ("is there anything in the fridge", the parser's Theme "anything in the fridge": what is in the fridge,
+% not "What are you looking for?"); that place fills where
+% (only where the words name one place: "is there anything on the table", three tables, still asks)
+queried(K, F, S) :- asked_inside(K, F, S, _, _).
+inner_place(K, F, S, H) :- main_head(K, F, S, W), indefinite_word(W), frame_kind(F, informational),
+                           located_pair(F, S, L), not fills(K, F, L, _), slot_ngram(K, F, S, N, _, 0), label(H, N),
+                           place(H).
+asked_inside(K, F, S, L, H) :- inner_place(K, F, S, H), located_pair(F, S, L),
+                               #count { H2 : inner_place(K, F, S, H2) } = 1.
+inferred(K, F, L, H) :- asked_inside(K, F, _, L, H), absent(K, F, L).
 lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
                     not speaker_slot(K, F, S), not robot_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S),
                     not queried(K, F, S).

@@ -712,6 +712,19 @@ def test_a_property_the_world_has_no_word_for_is_not_a_missing_thing(parser, hou
     assert solve(parser.parse("what is in the garage"), house).explanation == "There is no garage in this world."
 
 
+@pytest.mark.parametrize("text, answer", [
+    ("is there anything in the fridge", "The coke, the juice, the milk and the yogurt are in the fridge."),
+    ("is there anything on the nightstand", "The glasses, the keys and the phone are on the nightstand."),
+    ("is there someone in the kitchen", "Alice is in the kitchen."),
+    ("is there anybody in the bathroom", "Nobody is in the bathroom."),
+])
+def test_whether_anything_is_at_a_place_is_what_is_there(parser, house, text, answer):
+    """The parser's Theme (or Category) "anything in the fridge" asked "What are you looking for?" (world.lp
+    asked_inside/5, templates.lp indefinite_reading/4, language.lp query_kind/2 of "someone", ...)."""
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer) == ("answered", answer), out.question
+
+
 def test_what_is_on_a_place_the_words_fit_several_of_is_said_of_each(parser, house):
     """"what is on the table", three tables, asked "Which table do you mean: ..." (world.lp universal/3)."""
     out = solve(parser.parse("what is on the table"), house)
