@@ -226,18 +226,19 @@ note(K, not_held, (e(O), w(Q), e(H))) :- not_held(K, O), world_place(O, H), prep
 % (what tells it from the other tasks of its frame, a list's member, if any: "put all the mugs on the table" is
 % nothing to do for the red mug, not for the table; "bring the book to the kitchen and bring the mug to the
 % kitchen", the mug there, for the mug; else the thing it is done with, not where)
-% (not of one whose state a later task's plan undoes and restores: "close the fridge and bring me the coke", the
-% fridge opened for the coke and closed again)
+% (not of one whose goal a later task's plan changes: "close the fridge and bring me the coke", the fridge opened
+% for the coke and closed again; "bring the mug to the kitchen and put it on the dining table")
 already_of(K, S, E) :- act(K), status(planned), chosen(K, F), pointless(K, F), task(1), required(F, S),
-                       val(K, F, S, E), not restored(K), not not_held(K, _).
-restored(K) :- stays(K, G), key(G, Ky), stay_put(K2, G), changes(K2, Ky), K2 > K.
+                       val(K, F, S, E), not changed_later(K), not not_held(K, _).
+changed_later(K) :- goal_key(K, Ky), changes(K2, Ky), K2 > K.
 told_apart(K, S) :- already_of(K, S, E), chosen(K, F), chosen(K2, F), K2 != K, chosen_value(K2, S, E2), E2 != E.
 some_told_apart(K) :- told_apart(K, _).
-thing_of(K, E) :- already_of(K, S, E), chosen(K, F), slot_kind(F, S, thing), not some_told_apart(K).
+named_of(K, S, E) :- already_of(K, S, E), told_apart(K, S).
+named_of(K, S, E) :- already_of(K, S, E), not some_told_apart(K).
+thing_of(K, E) :- named_of(K, S, E), chosen(K, F), slot_kind(F, S, thing).
 some_thing_of(K) :- thing_of(K, _).
-already_of(K, E) :- already_of(K, S, E), told_apart(K, S).
 already_of(K, E) :- thing_of(K, E).
-already_of(K, E) :- already_of(K, _, E), not some_told_apart(K), not some_thing_of(K).
+already_of(K, E) :- named_of(K, _, E), not some_thing_of(K).
 note(K, already_one, (e(E),)) :- already_of(K, _), E = #min { E2 : already_of(K, E2) }.
 
 % ---- answers to informational frames ----

@@ -725,6 +725,15 @@ def test_whether_anything_is_at_a_place_is_what_is_there(parser, house, text, an
     assert (out.status, out.answer) == ("answered", answer), out.question
 
 
+def test_a_task_already_done_among_several_is_named_by_its_thing_unless_a_later_one_changes_it(parser, house):
+    """A list's two bringings differ in thing and room: the note named the room ("Nothing to do for the kitchen"),
+    and a later task that moves the thing made the note wrong (report.lp named_of/3, changed_later/1)."""
+    out = solve(parser.parse("bring the mug to the kitchen and the book to the bedroom"), house)
+    assert out.notes[0] == "Nothing to do for the mug: that is already the case.", out.notes
+    out = solve(parser.parse("bring the mug to the kitchen and put it on the dining table"), house)
+    assert acts(out)[-1] == ("put", "mug", "dining_table") and out.notes == []
+
+
 def test_what_is_on_a_place_the_words_fit_several_of_is_said_of_each(parser, house):
     """"what is on the table", three tables, asked "Which table do you mean: ..." (world.lp universal/3)."""
     out = solve(parser.parse("what is on the table"), house)
