@@ -182,9 +182,10 @@ class Speaker:
         out = []
         for (key, joins, *_), group in groups.items():
             values = [self.argument(a, section) for a in group[0]]
-            names = list(dict.fromkeys(self.argument(args[0], section) for args in group)) if joins else []
-            if len(names) > 1:
-                values[0] = Several(listed(names, self.texts.get("lists", {}), " and "))
+            if joins and len(group) > 1:  # (the same individual of several tasks is named once)
+                names = list(dict.fromkeys(self.argument(args[0], section) for args in group))
+                if len(names) > 1:
+                    values[0] = Several(listed(names, self.texts.get("lists", {}), " and "))
             text = self._render(section, key, values)
             if text not in out:
                 out.append(text)
