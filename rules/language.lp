@@ -66,9 +66,10 @@ quantity_word("some"). quantity_word("few"). quantity_word("several"). quantity_
 % ... and the pronouns that take all of them up again ("take all the mugs and put them in the sink": each
 % mug put there, world.lp every_pron/6).
 plural_pronoun("them"). plural_pronoun("they"). plural_pronoun("these"). plural_pronoun("those").
-% ... and words after which such a slot says what is not meant ("all the doors except the bathroom door";
-% the parser keeps a list after them in the argument: the same words are `exclusions` in frames/catalogue.toml).
-exclusion_word("except"). exclusion_word("but").
+% ... and words after which such a slot, or any, says what is not meant ("all the doors except the bathroom
+% door", "bring me the book, not the remote"; the parser keeps a list after them in the argument: the same
+% words are `exclusions` in frames/catalogue.toml).
+exclusion_word("except"). exclusion_word("but"). exclusion_word("not").
 
 % Words that, right before a task's verb, say not to do it ("do not open the fridge", "don't", "never"):
 % world.lp negated/1.
@@ -100,6 +101,10 @@ question_aux("did"). question_aux("have"). question_aux("has"). question_aux("ha
 function_word("can").   function_word("could").  function_word("will").  function_word("would").
 function_word("may").   function_word("might").  function_word("must").  function_word("should").
 function_word("please").
+
+% Words that join two members of a list or two tasks ("open and close the fridge": world.lp raised/1; the same
+% words are `conjunctions` in frames/catalogue.toml).
+conjunction_word("and").
 
 % Prepositions whose object, a person, goes along with the one who moves ("come with me": HuRIC's
 % Cotheme; world.lp companion/3).

@@ -376,7 +376,8 @@ lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _
                     not queried(K, F, S).
 
 % the longest n-gram containing the head that is some individual's label wins
-match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W).
+match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W),
+                        not only_after_except(K, F, S, W).
 best_match(K, F, S, N) :- match(K, F, S, _, _), N = #max { N2 : match(K, F, S, _, N2) }.
 cand0(K, F, S, E) :- match(K, F, S, E, N), best_match(K, F, S, N), not in_room_side(K, F, S).
 % the head names only a room and other words a place in it that suits the slot ("put it on the
@@ -482,7 +483,8 @@ earlier_cand(K, F, S, E, R) :- pron(K, F, S, PK), not resolved(K, F, S, _), not 
 cand0(K, F, S, E) :- earlier_cand(K, F, S, E, R), R = #min { R2 : earlier_cand(K, F, S, _, R2) }.
 
 % ---- which candidates fit: the slot's classes, then the rest of the instruction and the world ----
-fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C), not kind_said(K, F, S).
+fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C), not kind_said(K, F, S),
+                       not excluded(K, F, S, E).
 % the words are the primary name of some fitting candidate: those only
 named_as(K, F, S, E, W) :- fitting(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
                            slot_ngram(K, F, S, W, N, 1), name(E, W).
@@ -609,18 +611,31 @@ every_cand(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), fitting(
 % meant; of the rest, every individual the head names that suits the slot (a name the excluded words hold,
 % "bathroom door", is no evidence for the others)
 slot_span(K, F, S, A, B) :- fills(K, F, S, Role), role_span(K, Role, A, B).
-except_at(K, F, S, X) :- universal(K, F, S), slot_span(K, F, S, A, B), said(X, 1, W), exclusion_word(W),
+slot_span(K, F, S, A, X) :- fills(K, F, S, Role), use(K, Role, cut(Role, X), Role), parser_span(K, Role, A, _).
+except_at(K, F, S, X) :- lexical(K, F, S), slot_span(K, F, S, A, B), said(X, 1, W), exclusion_word(W),
                          A < X, X < B.
 except_slot(K, F, S) :- except_at(K, F, S, _).
+% (in any slot, "a mug except the red one", "the book, not the remote": a name said only after the
+% exclusion word is what is not meant, so it is no match for what is; the individuals it names are no
+% candidates: fitting/4)
+except_first(K, F, S, X) :- except_slot(K, F, S), X = #min { X2 : except_at(K, F, S, X2) }.
+said_before_except(K, F, S, W) :- except_first(K, F, S, X), slot_span(K, F, S, A, _), said(P, N, W), A <= P,
+                                  P + N <= X.
+only_after_except(K, F, S, W) :- except_slot(K, F, S), slot_ngram(K, F, S, W, _, _),
+                                 not said_before_except(K, F, S, W).
 % (by the longest names there: "the bathroom door" is not also the bedroom door, called "door" too)
 excluding(K, F, S, E, P, N) :- except_at(K, F, S, X), slot_span(K, F, S, _, B), said(P, N, W), P > X,
                                P + N <= B, label(E, W).
 inner_excluding(K, F, S, P, N) :- excluding(K, F, S, _, P, N), excluding(K, F, S, _, P2, N2), P2 <= P,
                                   P + N <= P2 + N2, N2 > N.
 excluded(K, F, S, E) :- excluding(K, F, S, E, P, N), not inner_excluding(K, F, S, P, N).
-head_cand(K, F, S, E) :- except_slot(K, F, S), slot_head(K, F, S, W), label(E, W), slot_ok(F, S, C), isa(E, C).
-head_cand(K, F, S, E) :- except_slot(K, F, S), class_said(K, F, S, C0), isa(E, C0), slot_ok(F, S, C), isa(E, C),
-                         not isa(E, speaker), not isa(E, robot).
+head_cand(K, F, S, E) :- universal(K, F, S), except_slot(K, F, S), slot_head(K, F, S, W), label(E, W),
+                         slot_ok(F, S, C), isa(E, C).
+head_cand(K, F, S, E) :- universal(K, F, S), except_slot(K, F, S), class_said(K, F, S, C0), isa(E, C0),
+                         slot_ok(F, S, C), isa(E, C), not isa(E, speaker), not isa(E, robot).
+% (a head that names nothing, "two of the mugs but not the blue one": the names said before the exclusion)
+head_cand(K, F, S, E) :- universal(K, F, S), except_slot(K, F, S), main_head(K, F, S, W), not label(_, W),
+                         said_before_except(K, F, S, W2), label(E, W2), slot_ok(F, S, C), isa(E, C).
 every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
 every(K, F, S) :- n_every(K, F, S, N), N > 1.
@@ -735,6 +750,12 @@ category_state(K, S, V) :- rd(K, "Being_in_category"), S = (item; category),
 waived(K, "Being_in_category", S2) :- category_state(K, S, _), cand0(K, "Being_in_category", S, E),
                                       init(current_state(E, _)), S2 = (item; category), S2 != S.
 
+% a verb said with nothing of its own right before a conjunction and the next task's verb ("open and close the
+% fridge", "pick up and bring me the mug"): an unsaid slot of it is what the same slot of the next task's
+% reading holds (not a lead-in: "go and bring me the mug" goes where the mug is first, below)
+raised(K) :- lu_at(K, _, Q), said(Q, 1, W), conjunction_word(W), lu_at(K + 1, Q + 1, _), not has_role(K, _).
+inferred(K, F, S, E) :- raised(K), rd(K, F), absent(K, F, S), not lead_in(F, S), top_reading(K + 1, F2),
+                        val(K + 1, F2, S, E), slot_ok(F, S, C), isa(E, C).
 spared(K, F, S) :- rd(K, F), instead(F, S, S2), has_value(K, F, S2).
 % an unsaid lead-in slot: the next task's plan goes where that task needs to be
 spared(K, F, S) :- rd(K, F), lead_in(F, S), absent(K, F, S), task(K + 1).

@@ -368,14 +368,20 @@ class FactSet:
         return iter(self.symbols)
 
 
+#: Universal tags of a head that stands for no noun: "two of the mugs", "all of them".
+_NO_NOUN = frozenset({"NUM", "DET", "PRON"})
+
+
 def standing_for(parsed: ParsedInstruction, one_words: frozenset[str]) -> dict[int, str]:
     """Token position -> the noun (a lemma) a word of ``one_words`` there stands for: the head of the
-    nearest argument before it of the same role or holding it ("the red mug and the blue one": mug)."""
+    nearest argument before it of the same role or holding it ("the red mug and the blue one": mug), else the
+    last noun before it in its own argument."""
     if not one_words or not any(t.lower() in one_words for t in parsed.tokens):
         return {}
     args = [a for t in parsed.tasks for a in t.arguments if a.source == "instruction" and 0 <= a.start < a.end]
+    tags = parsed.tags if len(parsed.tags) == len(parsed.tokens) else [""] * len(parsed.tokens)
     heads = [(j, a) for a in args if (j := _head_at(a, parsed)) < len(parsed.lemmas)
-             and parsed.tokens[j].lower() not in one_words]
+             and parsed.tokens[j].lower() not in one_words and tags[j] not in _NO_NOUN]
     out = {}
     for i, token in enumerate(parsed.tokens):
         if token.lower() not in one_words:
@@ -384,6 +390,8 @@ def standing_for(parsed: ParsedInstruction, one_words: frozenset[str]) -> dict[i
         before = [(j, a) for j, a in heads if j < i and (a.role in roles or a.start <= i < a.end)]
         if before:
             out[i] = parsed.lemmas[max(before, key=lambda h: h[0])[0]].lower()
+        elif nouns := [j for a in args if a.start <= i < a.end for j in range(a.start, i) if tags[j] == "NOUN"]:
+            out[i] = parsed.lemmas[nouns[-1]].lower()  # "one of the mugs except the red one": its own noun
     return out
 
 

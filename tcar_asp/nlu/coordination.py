@@ -58,7 +58,8 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
     lus = {t.lu_start for t in parsed.tasks if t.lu_start >= 0}
     taken += [(t.lu_start, t.lu_end) for t in parsed.tasks if t.lu_start >= 0]
     led = any(_led_by_conjunction(a, doc, joins) for t in parsed.tasks for a in t.arguments)
-    cut = any(_led_by_exclusion(a, parsed.tokens, exclusions) for t in parsed.tasks for a in t.arguments)
+    cut = any(_led_by_exclusion(a, parsed.tokens, exclusions) or _ending_in_exclusion(a, parsed.tokens, exclusions)
+              for t in parsed.tasks for a in t.arguments)
     spans = types() if led or _loose_conjunction(doc, conjunctions, taken, lus) else ()
     extents = [_extent(t) for t in parsed.tasks]
     tasks: list[Task] = []
@@ -72,6 +73,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
+        task = _inner_clause(task, doc, parsed.tokens, joins)
         tasks += [m for c in _clauses(task, doc, parsed.tokens, joins)
                   for m in _per_member(c, doc, parsed.tokens, joins, exclusions, others)]
     return dataclasses.replace(parsed, tasks=tasks) if tasks != parsed.tasks else parsed
@@ -154,6 +156,30 @@ def _gapped_member(task: Task, taken: Sequence[Span], doc, words: Sequence[str],
     return task
 
 
+def _inner_clause(task: Task, doc, words: Sequence[str], joins) -> Task:
+    """The task with a prepositional argument that runs on over a conjunction into a second clause, a noun phrase
+    and a phrase with its own preposition ("give [the mug] [to bob and the book to alice]"), cut at the
+    conjunction: the noun phrase after it takes the role of the noun-phrase argument right before, with the
+    phrase, so that :func:`_clauses` makes the second clause its own task (the robot had asked which Bob: Alice
+    or Bob)."""
+    said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+    for prev, arg in zip(said, said[1:]):
+        if (prev.end != arg.start or prev.role == arg.role or doc[arg.start].pos_ != "ADP"
+                or doc[prev.start].pos_ == "ADP"):
+            continue
+        marker = doc[arg.start].lower_
+        for j in range(arg.start + 2, arg.end - 2):
+            if not (joins(j) and doc[j].dep_ == "cc"):
+                continue
+            again = next((k for k in range(j + 2, arg.end - 1) if doc[k].lower_ == marker), None)
+            if again is None or not F.names_something(doc, j + 1, again):  # (spaCy may tag "alice" a verb there)
+                continue
+            first = _respan(arg, doc, words, (arg.start, j))
+            second = dataclasses.replace(_respan(arg, doc, words, (j + 1, arg.end)), role=prev.role)
+            return dataclasses.replace(task, arguments=[a for a in task.arguments if a is not arg] + [first, second])
+    return task
+
+
 def _parallel_phrase(first: Argument, nxt: Argument, doc, words: Sequence[str]) -> list[Argument]:
     """The first argument as a noun phrase and a phrase of ``nxt``'s role, where its own phrase starts with the
     preposition ``nxt`` starts with ("give [the remote to alice] and the newspaper [to me]": the extractor ran the
@@ -208,12 +234,19 @@ def _led_by_exclusion(arg: Argument, words: Sequence[str], exclusions: frozenset
     return 0 <= arg.start < arg.end - 1 and words[arg.start].lower() in exclusions
 
 
+def _ending_in_exclusion(arg: Argument, words: Sequence[str], exclusions: frozenset[str]) -> bool:
+    """An argument whose last word is an exclusion word ("bring me [the book, not] [the remote]"): the
+    extractor cut what it excludes off after it."""
+    return 0 <= arg.start < arg.end - 1 and words[arg.end - 1].lower() in exclusions
+
+
 def _exclusion_joined(task: Task, doc, words: Sequence[str], exclusions: frozenset[str]) -> Task:
     """The task with an argument the extractor started at an exclusion word, right after another argument,
     joined to that one ("put [all the mugs] [except the red mug in the sink]": the red mug is no Goal but
     a mug not meant); a prepositional phrase ending it, hung inside it ("in the sink"), stays an argument
     of the role the extractor gave, which it must have seen there (the argument-type predictor, asked,
-    gives the whole span that role too)."""
+    gives the whole span that role too). So is one right after an argument that ends in an exclusion word
+    ("bring me [the book, not] [the remote]")."""
     args = list(task.arguments)
     for a in sorted((a for a in task.arguments if _led_by_exclusion(a, words, exclusions)), key=lambda a: a.start):
         prev = right_before(args, a)
@@ -222,6 +255,10 @@ def _exclusion_joined(task: Task, doc, words: Sequence[str], exclusions: frozens
         end = next((t.i for t in doc[a.start + 2:a.end]
                     if t.dep_ == "prep" and t.right_edge.i == a.end - 1 and a.start <= t.head.i < t.i), a.end)
         args = rejoined(args, prev, a, end, doc, words, head=prev.head)
+    for prev in sorted((a for a in args if _ending_in_exclusion(a, words, exclusions)), key=lambda a: a.start):
+        cut = next((b for b in args if b.start == prev.end), None)
+        if cut is not None:
+            args = rejoined(args, prev, cut, cut.end, doc, words, head=prev.head)
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
 
 
@@ -405,6 +442,8 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
     head = F.semantic_head(doc, arg.start, arg.end)
     chain = _conjuncts(doc[head], range(arg.start, arg.end))
     last = arg.end - 1 if excluding is None else excluding  # a list after "except" is what is not meant
+    if excluding is not None and joins(excluding - 1):
+        last = excluding - 1  # ... and so is a member "and not", ", not" leads ("the mug and not the book")
     cuts = [i for i in range(arg.start + 1, last)
             if joins(i) and doc[i].dep_ in ("cc", "punct")
             and (doc[i].head.i in chain or (i > head and not any(doc[j].pos_ == "ADP" for j in range(head + 1, i))))]

@@ -204,9 +204,14 @@ def semantic_head(doc, start: int, end: int) -> int:
     within = range(start, end)
     for root in roots(doc, start, end):
         head = _down_to_content(root, within)
-        if head.pos_ in NOMINAL:
+        if head.pos_ in NOMINAL or (head.pos_ == "ADJ" and head.dep_ in _NOMINAL_DEPS):
             return head.i
     return _down_to_content(span_root(doc, start, end), within).i
+
+
+#: Dependencies only a noun phrase takes: a word tagged an adjective in one is its noun ("take [the remote] off
+#: the sofa", "remote" an ADJ and the verb's object), not a word before the noun that heads the next phrase.
+_NOMINAL_DEPS = frozenset({"dobj", "nsubj", "nsubjpass", "pobj", "attr", "dative", "appos", "conj"})
 
 
 def phrases(doc) -> list[tuple[int, int, int, str]]:

@@ -495,6 +495,24 @@ def test_a_task_said_not_to_be_done_is_not_done(parser, house):
         'As you asked, I will not do that ("open the doors").']
 
 
+def test_a_verb_said_alone_before_and_shares_the_next_tasks_words(parser, house):
+    """"open and close the fridge": "open" has no words of its own; its slot is what the next task's holds
+    (world.lp raised/1). It had asked "What should I open?". A lead-in stays one: "go and bring me the mug" goes
+    for the mug, not to the speaker first."""
+    out = solve(parser.parse("open and close the fridge"), house)
+    assert acts(out) == [("move", "fridge"), ("open", "fridge"), ("close", "fridge")], out.question
+    out = solve(parser.parse("pick up and bring me the mug"), house)
+    assert [a for a in acts(out) if a[0] != "move"] == [("pick", "mug", "kitchen_table"), ("hand", "mug", "user")]
+    out = solve(parser.parse("go and bring me the mug"), house)
+    assert acts(out)[0] == ("move", "kitchen_table"), out.plan
+
+
+def test_a_thing_said_off_a_place_is_taken_from_it(parser, house):
+    """"take the remote off the sofa": the remote, which spaCy tags an adjective (features.semantic_head)."""
+    out = solve(parser.parse("take the remote off the sofa"), house)
+    assert acts(out) == [("move", "sofa"), ("pick", "remote", "sofa")], out.explanation
+
+
 def test_every_one_of_a_class_named_is_each_individual_of_it(parser, house):
     """A class word said with "all"/"every" (language.lp class_word/2) is every individual of that class,
     though no word names them and relevance loads none of them at first (report.lp expand/1 of a class)."""
@@ -521,6 +539,24 @@ def test_what_words_for_every_one_leave_out_is_not_meant(parser, house):
     assert W + "tv" not in devices and W + "radio" not in devices and W + "oven" in devices, devices
     out = solve(parser.parse("put all the mugs in the dishwasher"), house)  # no dishwasher: said once
     assert (out.status, out.explanation) == ("infeasible", "There is no dishwasher in this world.")
+
+
+def test_what_any_words_leave_out_is_not_meant(parser, house):
+    """An exclusion word ("except", "but", "not": language.lp exclusion_word/1) in any slot, not only after
+    words for every one: the names said after it are no match and name no candidate. "a mug except the red
+    one" had brought the red mug (the longest name in the words), "take the mug and not the book" had taken
+    the book too, as a task of its own."""
+    def themes(text):
+        out = solve(parser.parse(text), house)
+        assert out.status == "planned", (text, out.question, out.explanation)
+        return [t.entities["Theme"].split("#")[1] for t in out.tasks]
+    assert themes("bring me a mug except the red one") == ["mug"]
+    assert themes("bring me the book, not the remote") == ["book"]
+    assert themes("take the mug and not the book") == ["mug"]
+    assert themes("bring me one of the mugs except the red one") == ["blue_mug"]
+    # a counted slot whose head names nothing ("two of"), its words cut by a goal the world finds
+    assert sorted(themes("take two of the mugs but not the blue one to the kitchen")) == ["mug", "red_mug"]
+    assert themes("bring me one of the mugs except the blue one") in (["mug"], ["red_mug"])
 
 
 def test_a_plural_pronoun_takes_every_one_up_again_one_by_one(parser, house):

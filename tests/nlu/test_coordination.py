@@ -92,6 +92,28 @@ def test_an_argument_the_extractor_starts_at_an_exclusion_word_joins_the_one_bef
     assert task.argument("Theme").text == "all the mugs except the red mug" and task.argument("Source") is None
 
 
+def test_what_not_leads_stays_in_the_argument_it_contrasts_with(parser):
+    """"the mug and not the book" is one Theme, not two members; "[the book, not] [the remote]", as the
+    extractor cuts it, and "[the red mug] [not the blue one]" are one Theme each, no Source or Goal."""
+    for text, theme in (("take the mug and not the book", "the mug and not the book"),
+                        ("bring me the book, not the remote", "the book , not the remote"),
+                        ("bring me the red mug not the blue one", "the red mug not the blue one")):
+        (task,) = parser.parse(text).tasks
+        assert task.argument("Theme").text == theme, text
+        assert {a.role for a in task.arguments} <= {"Theme", "Beneficiary"}, (text, task.arguments)
+
+
+def test_a_phrase_run_on_into_a_second_clause_is_cut_at_the_conjunction(parser):
+    """"take [the mug] [to bob and the book to alice]", as the extractor tags it: two clauses, the book for
+    Alice (it had been a second task bringing the mug to "the book to alice")."""
+    first, second = parser.parse("take the mug to bob and the book to alice").tasks
+    assert (first.argument("Theme").text, first.argument("Goal").text) == ("the mug", "to bob")
+    assert second.argument("Theme").text.startswith("the book"), second.arguments
+    # a list of goals with no noun phrase before a second preposition stays a list
+    assert [t.argument("Goal").text for t in parser.parse("go to the kitchen and the bedroom").tasks] == [
+        "to the kitchen", "the bedroom"]
+
+
 def test_an_argument_the_extractor_starts_at_the_conjunction_is_the_next_member(parser):
     """"put [the mug] [and the book on the table]", as the extractor cuts it: the book is the list's second
     member and "on the table" where both go (the argument-type predictor's role for those words)."""

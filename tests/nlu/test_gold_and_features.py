@@ -112,6 +112,16 @@ def test_semantic_head_of_a_span_split_into_subtrees_is_the_first_thing():
     assert doc[F.semantic_head(doc, start, end)].text == "tv"
 
 
+def test_semantic_head_is_the_object_spacy_tags_an_adjective():
+    """"take [the remote off the sofa]": spaCy tags "remote" an adjective, the verb's object; the thing is the
+    remote, not the sofa of the phrase after it (the robot had been asked to grasp the sofa)."""
+    doc = doc_from_text("take the remote off the sofa")[0]
+    assert (doc[2].pos_, doc[2].dep_) == ("ADJ", "dobj")  # the case under test
+    assert doc[F.semantic_head(doc, 1, 6)].text == "remote"
+    doc = doc_from_text("turn on the red lamp in the living room")[0]
+    assert doc[F.semantic_head(doc, 2, 9)].text == "lamp"  # an adjective before the noun stays no head
+
+
 def test_raw_text_keeps_its_case_but_is_analysed_lower_case():
     doc, words = doc_from_text("Bring me the Book.")
     assert words == ["Bring", "me", "the", "Book", "."]
