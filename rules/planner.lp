@@ -11,6 +11,16 @@
 #external current(K) : task(K).
 plan_task(K) :- act(K).
 #show plan_task/1.
+% what a task the speaker said not to do would bring about (world.lp declined/1), all of it, no plan brings about:
+% "don't open the fridge, just bring me the milk" is no plan that opens it; "take the mug but don't bring it to
+% the kitchen" may take it, not leave it there. The driver plans once more without this (obeying false) only to
+% tell that the prohibition is what stops the plan.
+#external obeying.
+forbidden(K, G) :- declined(K), chosen(K, F), goal(K, F, G).
+forbidden_not(K, G) :- declined(K), chosen(K, F), goal_not(K, F, G).
+said_not(K) :- forbidden(K, _).
+said_not(K) :- forbidden_not(K, _).
+#show said_not/1.
 
 #program check(t).
 #external query(t).
@@ -20,3 +30,6 @@ plan_task(K) :- act(K).
 % task's plan ends
 :- query(t), current(K), stay_put(K, object_in(O, R)), not object_in(O, R, t).
 :- query(t), current(K), stay_put(K, current_state(D, S)), not holds(current_state(D, S), t).
+% (what is so already may stay so: only a step that brings it about is forbidden)
+brought_about(K, t) :- said_not(K), holds(G, t) : forbidden(K, G); not holds(G, t) : forbidden_not(K, G).
+:- obeying, brought_about(K, t), not brought_about(K, t - 1), t > 0.

@@ -95,6 +95,7 @@ class Run:
             used.load(self.ctl)
             add_facts(self.ctl, facts)
             self.ctl.ground([("base", []), ("check", block(0, 0))])
+            self.ctl.assign_external(_OBEYING, None)  # free: every solve assumes it (settled_at)
             #: the driver's switches grounded so far, each with its number (a task or a step)
             self.switch_atoms: dict[str, list[tuple[clingo.Symbol, int]]] = {name: [] for name in _SWITCHES}
             self._free_switches()
@@ -108,6 +109,8 @@ class Run:
         self.grounded = 0
         self.horizon = 0  # active(1..horizon) are true
         self.current: int | None = None  # the task being planned
+        #: whether plans keep off what a task the person said not to do brings about (planner.lp obeying)
+        self.obeying = True
         self.untouched: list[plans.Fluent] = []
 
     def _free_switches(self) -> None:
@@ -177,7 +180,7 @@ class Run:
     def settled_at(self, query: int | None) -> list[tuple[clingo.Symbol, bool]]:
         """:meth:`settled`, with the goal test of step ``query`` on."""
         on = {"current": self.current, "query": query}
-        out = list(self.fixed)
+        out = list(self.fixed) + [(_OBEYING, self.obeying)]
         out += [(sym, n <= self.horizon) for sym, n in self.switch_atoms["active"]]
         for name in ("current", "query"):
             out += [(sym, n == on[name]) for sym, n in self.switch_atoms[name]]
@@ -196,6 +199,8 @@ class Run:
 #: the externals the driver switches (rules/planner.lp, rules/domain.lp): the task being planned,
 #: the steps that may act, the step whose goal test is on
 _SWITCHES = ("current", "active", "query")
+#: ... and whether what the person said not to do is kept off (planner.lp)
+_OBEYING = clingo.Function("obeying")
 
 
 def _ordered(items: list[clingo.Symbol]) -> list[clingo.Symbol]:
@@ -446,6 +451,25 @@ def _no_plan(run: Run, out: Outcome, failed: int) -> str:
     return run.speaker.render("explanations", "no_plan_instruction", [clingo.String(str(horizon)), frame, *place])
 
 
+def _forbidding(run: Run, base: BaseModel, order: list[int], out: Outcome, failed: int) -> str | None:
+    """Why planning stopped, if what the person said not to do is why: planned again without keeping off
+    it, the tasks have a plan ("don't open the fridge, just bring me the milk", the milk in the fridge)."""
+    said_not = sorted(s.arguments[0].number for s in base.atoms("said_not", 1))
+    if not said_not:
+        return None
+    run.fixed, run.segments, run.obeying = [], [], False
+    try:
+        groups, _ = run.plan(order)
+    finally:
+        run.obeying = True
+    if groups is None:
+        return None
+    words = {k: w for k, _key, (w,) in Report(run, base).declined()}
+    frame = clingo.String(run.speaker.frame_name(out.tasks[failed].frame))
+    return run.speaker.render("explanations", "forbidden", [frame, clingo.String("; ".join(
+        words[k].string for k in said_not if k in words))])
+
+
 def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
     order = sorted(s.arguments[0].number for s in base.atoms("plan_task", 1))
     if not order:  # every task is one the person said not to do: nothing to plan
@@ -453,7 +477,7 @@ def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
     groups, last = run.plan(order)
     if groups is None:
         out.status, out.final_state, out.notes = "infeasible", [], out.notes
-        out.explanation = _no_plan(run, out, last)
+        out.explanation = _forbidding(run, base, order, out, last) or _no_plan(run, out, last)
         return
     out.plan = plans.steps(plans.occurrences(groups.get(("occurs", 2), [])), 1, last)
     out.final_state = plans.state_at(groups.get(("state", 2), []), last, run.untouched)

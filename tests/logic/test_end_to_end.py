@@ -495,6 +495,22 @@ def test_a_task_said_not_to_be_done_is_not_done(parser, house):
         'As you asked, I will not do that ("open the doors").']
 
 
+def test_no_plan_does_what_the_person_said_not_to_do(parser, house):
+    """What a task said not to be done brings about, no other task's plan brings about (planner.lp
+    forbidden/2): "don't open the fridge, just bring me the milk" had opened the fridge for the milk while
+    saying it would not; now it is infeasible, and says why. Only the whole of that task is kept off: the mug
+    may be taken where it is, and a fridge left open is not "closing" it."""
+    out = solve(parser.parse("don't open the fridge, just bring me the milk"), house)
+    assert (out.status, out.plan) == ("infeasible", []), out.notes
+    assert out.explanation == ('I cannot do the bringing without doing what you asked me not to '
+                               '("open the fridge").')
+    out = solve(parser.parse("take the mug but don't bring it to the kitchen"), house)
+    assert acts(out) == [("move", "kitchen_table"), ("pick", "mug", "kitchen_table")], out.explanation
+    out = solve(parser.parse("bring me the milk and don't close the fridge"), house)
+    assert out.status == "planned" and ("close", "fridge") not in acts(out), out.explanation
+    assert fl("current_state", "fridge", "open") in out.final_state
+
+
 def test_a_verb_said_alone_before_and_shares_the_next_tasks_words(parser, house):
     """"open and close the fridge": "open" has no words of its own; its slot is what the next task's holds
     (world.lp raised/1). It had asked "What should I open?". A lead-in stays one: "go and bring me the mug" goes
