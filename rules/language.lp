@@ -102,6 +102,9 @@ function_word("can").   function_word("could").  function_word("will").  functio
 function_word("may").   function_word("might").  function_word("must").  function_word("should").
 function_word("please").
 
+% Words for the part of a thing that opens, said after its name ("the fridge door": that thing, world.lp portal_of/4).
+portal_word("door"). portal_word("lid"). portal_word("hatch").
+
 % Words that join two members of a list or two tasks ("open and close the fridge": world.lp raised/1; the same
 % words are `conjunctions` in frames/catalogue.toml).
 conjunction_word("and").

@@ -31,7 +31,11 @@ problem(K, a_person, (e(E),)) :- chosen(K, F), error(K, F, wrong_kind(S, E)), pe
 problem(K, wrong_kind, (e(E), w(W), frame(F))) :- chosen(K, F), error(K, F, wrong_kind(S, E)),
                                       not kind_message(F, S, _), kind_word(K, F, S, W).
 % "a table cannot be grasped": the word said, or for a pronoun a name of what it refers to
-kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, _)), lexical(K, F, S), main_head(K, F, S, W).
+kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, _)), lexical(K, F, S), main_head(K, F, S, W),
+                         not portal_side(K, F, S).
+% (of a portal said after the thing's name, the thing: "An oven cannot be opened or closed.", world.lp portal_of/4)
+kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, E)), portal_of(K, F, S, E),
+                         W = #min { L : slot_ngram(K, F, S, L, _, 0), label(E, L) }.
 kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, E)), not lexical(K, F, S), name(E, _), W = #min { L : name(E, L) }.
 kind_word(K, F, S, W) :- error(K, F, wrong_kind(S, E)), not lexical(K, F, S), not name(E, _), W = #min { L : label(E, L) }.
 problem(K, unsupported, (frame(F), reason(F))) :- chosen(K, F), error(K, F, unsupported).

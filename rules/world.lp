@@ -379,7 +379,15 @@ lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _
 match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E, W),
                         not only_after_except(K, F, S, W).
 best_match(K, F, S, N) :- match(K, F, S, _, _), N = #max { N2 : match(K, F, S, _, N2) }.
-cand0(K, F, S, E) :- match(K, F, S, E, N), best_match(K, F, S, N), not in_room_side(K, F, S).
+cand0(K, F, S, E) :- match(K, F, S, E, N), best_match(K, F, S, N), not in_room_side(K, F, S),
+                     not portal_side(K, F, S).
+% a portal said as the head after the name of a thing, no individual called by both ("close the fridge door";
+% "the bathroom door" is one): the thing, not the doors the head alone names (language.lp portal_word/1); a
+% thing that does not open is then told so ("open the oven door"), a room's door is a door in it
+portal_of(K, F, S, E) :- lexical(K, F, S), main_head(K, F, S, W), portal_word(W), best_match(K, F, S, 1),
+                         modifier(K, F, S, E, _), not isa(E, room).
+portal_side(K, F, S) :- portal_of(K, F, S, _).
+cand0(K, F, S, E) :- portal_of(K, F, S, E).
 % the head names only a room and other words a place in it that suits the slot ("put it on the
 % bathroom sink"), in a slot where a room is the rarer reading (templates.lp room_last/2): that place
 room_head(K, F, S) :- room_last(F, S), best_match(K, F, S, N),

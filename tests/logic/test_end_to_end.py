@@ -523,6 +523,18 @@ def test_a_verb_said_alone_before_and_shares_the_next_tasks_words(parser, house)
     assert acts(out)[0] == ("move", "kitchen_table"), out.plan
 
 
+def test_a_door_said_after_a_things_name_is_that_things(parser, house):
+    """"open the fridge door": the fridge (world.lp portal_of/4), where it opened the bathroom door, the doors
+    being what "door" alone names; "the bathroom door" is still that door; a thing that does not open is told
+    so by its own name."""
+    out = solve(parser.parse("open the fridge door"), house)
+    assert acts(out) == [("move", "fridge"), ("open", "fridge")], out.notes
+    out = solve(parser.parse("close the bedroom door"), house)
+    assert acts(out) == [("move", "bedroom_door"), ("close", "bedroom_door")]
+    out = solve(parser.parse("open the oven door"), house)
+    assert (out.status, out.explanation) == ("infeasible", "An oven cannot be opened or closed.")
+
+
 def test_a_thing_said_off_a_place_is_taken_from_it(parser, house):
     """"take the remote off the sofa": the remote, which spaCy tags an adjective (features.semantic_head)."""
     out = solve(parser.parse("take the remote off the sofa"), house)
