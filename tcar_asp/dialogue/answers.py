@@ -18,7 +18,7 @@ from .templates import replies
 _WORD = re.compile(r"[\w]+(?:['’][\w]+)*")
 
 #: Reply kinds, most specific first; the first that matches wins.
-KINDS = ("teach", "not_understood", "dont_know", "no", "yes")
+KINDS = ("cancel", "teach", "not_understood", "dont_know", "no", "yes")
 
 
 @dataclass(frozen=True)
@@ -82,8 +82,12 @@ def _may_prefix(kind: str, entry: tuple[str, ...]) -> bool:
     """Whether an entry may open a longer reply, or must be the whole reply.
 
     Single words such as "what" or "sorry" also open ordinary sentences, so
-    for the non-yes/no kinds only entries of several words count as a prefix.
+    for the non-yes/no kinds only entries of several words count as a prefix;
+    a withdrawal counts only as the whole reply ("cancel that" is one, "forget
+    it on the shelf" is no answer to take back).
     """
+    if kind == "cancel":
+        return False
     if kind in ("yes", "no"):
         return entry not in _alone()
     return len(entry) > 1

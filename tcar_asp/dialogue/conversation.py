@@ -284,6 +284,10 @@ class Conversation:
             raise InputError("no question is pending; start a new instruction")
         self._dialogue.append({"robot": question.text, "human": text})
         reply = classify(text)
+        if reply.kind == "cancel":  # "never mind": the request is withdrawn, nothing is done
+            request = self._request.rstrip(".!?")
+            return self._finish(Outcome(self._request, "not_understood", tasks=self._tasks(),
+                                        explanation=say("task_questions", "cancelled", request=request)))
         if question.kind != "teach" and self._is_new_instruction(text, reply):
             dialogue = self._dialogue
             self._reset(text.strip())  # the remarks, hints and parse of the dropped instruction go with it

@@ -20,6 +20,9 @@ from tcar_asp.dialogue.answers import answer_word, classify, is_quit, means_ever
     ("what?", "not_understood", ""),
     ("I don't know", "dont_know", ""),
     ("let me teach you", "teach", ""),
+    ("never mind", "cancel", ""),
+    ("Forget it.", "cancel", ""),
+    ("forget it on the shelf", "phrase", "forget it on the shelf"),  # a withdrawal only as the whole reply
     ("", "empty", ""),
 ])
 def test_classify(text, kind, phrase):

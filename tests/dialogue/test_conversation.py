@@ -75,6 +75,17 @@ def test_several_referents_are_told_apart_by_where_they_are(parser, tmp_path):
     assert not conv.world.query("ASK { <%sblue_mug> tcar:at <%sdinner_table> }" % (W, W)).askAnswer
 
 
+def test_never_mind_withdraws_the_request(parser, tmp_path):
+    """"never mind" to a question ends the request with nothing done (it had been "Sorry, I did not get that."
+    and the question again): not_understood, exit status 5, the world untouched."""
+    conv = Conversation(load_world(world_copy(tmp_path)), parser)
+    assert conv.start("bring me the mug").status == "needs_input"
+    out = conv.reply("never mind")
+    assert (out.status, out.exit_code, out.plan) == ("not_understood", 5, [])
+    assert out.explanation == 'All right, I will not do "bring me the mug".'
+    assert conv.world.query("ASK { <%sblue_mug> tcar:at <%sdinner_table> }" % (W, W)).askAnswer
+
+
 def test_a_reply_that_is_an_instruction_starts_over(parser, tmp_path):
     conv = Conversation(load_world(world_copy(tmp_path)), parser)
     out = conv.start("put it on the shelf")
