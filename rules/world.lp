@@ -601,6 +601,12 @@ universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not how_many(K, F,
 % ... and where what is asked for is what is there ("what is on the table", three tables): each place the words
 % fit, answered in turn, not a question which
 universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), located_pair(F, T, S), queried(K, F, T).
+% ... and whether each one the words fit is in a state said as their last word ("is the door open?", two doors:
+% report.lp state_asked/3 for each, not "Which door do you mean")
+universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), slot_span(K, F, S, _, B), said(B - 1, 1, W),
+                      literal_word(state, W, _), F != "Being_located".
+universal(K, F, theme) :- lexical(K, F, theme), F = "Being_located", slot_span(K, F, theme, _, B),
+                          said(B - 1, 1, W), literal_word(state, W, _), not fills(K, F, location, _).
 % ... also of a class named ("switch off all the devices", "go to every room"; language.lp class_word/2),
 % when no individual's label holds the head: every individual of it that suits the slot, people but the
 % speaker ("find all the people")

@@ -404,11 +404,13 @@ def test_what_cannot_take_part_is_said_in_good_english(parser, house):
 
 def test_a_state_asked_as_a_category_needs_no_category(parser, house):
     """"is the bedroom door open?" read as Being_in_category, the state in its Item, of a thing that has one: answered, and
-    "What kind of thing do you mean?" not asked as well; of two doors, which one is asked."""
+    "What kind of thing do you mean?" not asked as well; of two doors, each is answered (world.lp universal/3 of
+    a state said last), where it asked which door."""
     out = solve(parser.parse("is the bedroom door open"), house)
     assert (out.status, out.answer, out.question) == ("answered", "Yes, the bedroom door is open.", None)
     out = solve(parser.parse("is the door open"), house)
-    assert out.status == "needs_input" and out.question.text.startswith("Which door")
+    assert (out.status, out.answer) == (
+        "answered", "No, the bathroom door is not open. Yes, the bedroom door is open."), out.question
 
 
 @pytest.mark.parametrize("text, answer", [
