@@ -74,6 +74,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
         task = _inner_clause(task, doc, parsed.tokens, joins)
+        task = _clauses_in_one(task, doc, parsed.tokens, joins, types)
         tasks += [m for c in _clauses(task, doc, parsed.tokens, joins)
                   for m in _per_member(c, doc, parsed.tokens, joins, exclusions, others)]
     return dataclasses.replace(parsed, tasks=tasks) if tasks != parsed.tasks else parsed
@@ -177,6 +178,33 @@ def _inner_clause(task: Task, doc, words: Sequence[str], joins) -> Task:
             first = _respan(arg, doc, words, (arg.start, j))
             second = dataclasses.replace(_respan(arg, doc, words, (j + 1, arg.end)), role=prev.role)
             return dataclasses.replace(task, arguments=[a for a in task.arguments if a is not arg] + [first, second])
+    return task
+
+
+def _clauses_in_one(task: Task, doc, words: Sequence[str], joins, types: Callable[[], Sequence[TypeSpan]]) -> Task:
+    """The task with one argument that holds two clauses, each a noun phrase and a phrase with the same
+    preposition ("give [the mug to bob and the book to alice]"), as four arguments: the noun phrases keep its
+    role, the phrases take the one the argument-type predictor gives the first (asked only for such an
+    argument), so that :func:`_clauses` makes the second clause its own task. Without another role for the
+    phrase the argument stays ("the book on the table and the pen on the desk" may be two things)."""
+    for arg in task.arguments:
+        if arg.start < 0 or doc[arg.start].pos_ == "ADP":
+            continue
+        for j in range(arg.start + 3, arg.end - 3):
+            if not (joins(j) and doc[j].dep_ == "cc"):
+                continue
+            first = next((i for i in range(arg.start + 1, j - 1) if doc[i].pos_ == "ADP"), None)
+            if first is None or not F.names_something(doc, arg.start, first):
+                continue
+            again = next((k for k in range(j + 2, arg.end - 1) if doc[k].lower_ == doc[first].lower_), None)
+            if again is None or not F.names_something(doc, j + 1, again):
+                continue
+            role = next((r for s, e, r in types() if s == first and r != arg.role), None)
+            if role is None:
+                return task
+            parts = [(arg.start, first, arg.role), (first, j, role), (j + 1, again, arg.role), (again, arg.end, role)]
+            pieces = [dataclasses.replace(_respan(arg, doc, words, (s, e)), role=r) for s, e, r in parts]
+            return dataclasses.replace(task, arguments=[a for a in task.arguments if a is not arg] + pieces)
     return task
 
 

@@ -114,6 +114,16 @@ def test_a_phrase_run_on_into_a_second_clause_is_cut_at_the_conjunction(parser):
         "to the kitchen", "the bedroom"]
 
 
+def test_two_clauses_in_one_argument_are_two_tasks(parser):
+    """"give [the mug to bob and the book to alice]", one Theme to the extractor: two tasks, each a thing and a
+    phrase of the role the argument-type predictor reads in "to bob" (the robot had asked which Bob, Alice or
+    Bob)."""
+    first, second = parser.parse("give the mug to bob and the book to alice").tasks
+    assert (first.argument("Theme").text, second.argument("Theme").text) == ("the mug", "the book")
+    (role,) = {a.role for a in first.arguments} - {"Theme"}
+    assert (first.argument(role).text, second.argument(role).text) == ("to bob", "to alice")
+
+
 def test_an_argument_the_extractor_starts_at_the_conjunction_is_the_next_member(parser):
     """"put [the mug] [and the book on the table]", as the extractor cuts it: the book is the list's second
     member and "on the table" where both go (the argument-type predictor's role for those words)."""
