@@ -535,6 +535,12 @@ pool(wide, K, F, S, E) :- fitting(K, F, S, E).
 fit(P, K, F, T, O, 100) :- located_pair(F, T, S), pool(P, K, F, T, O), pool(P, K, F, S, H), located(O, H).
 fit(P, K, F, S, H, 100) :- located_pair(F, T, S), pool(P, K, F, S, H), pool(P, K, F, T, O), located(O, H).
 modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label(H, W).
+% (a place phrase said after a slot of every one, of a role no slot of the reading takes, narrows it as if said
+% in it: "turn everything off [in the kitchen]", the parser's Agent, as "switch off everything in the kitchen")
+stray_place(K, F, S, Role) :- universal(K, F, S), slot_span(K, F, S, _, B), arg_at(K, Role, P), P >= B,
+                              said(P, 1, M), place_marker(M), rd(K, F), not fills(K, F, _, Role),
+                              use(K, Role, instruction).
+modifier(K, F, S, H, N) :- stray_place(K, F, S, Role), ngram(K, Role, instruction, W, N, _), label(H, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), modifier(K, F, S, H, N), located(E, H).
 % ... and a word of its own name said with another of its names ("the red cup": the red mug, also called "cup")
 fit(P, K, F, S, E, 1) :- pool(P, K, F, S, E), lexical(K, F, S), slot_ngram(K, F, S, W, 1, 0), label_word(E, W).

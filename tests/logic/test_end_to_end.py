@@ -557,6 +557,15 @@ def test_every_one_of_a_class_named_is_each_individual_of_it(parser, house):
     assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "bottle", W + "mug"]
 
 
+def test_a_place_said_after_every_one_narrows_it(parser, house):
+    """"turn everything off in the kitchen": the parser's Agent "in the kitchen" narrows "everything" as the same
+    words inside the slot do (world.lp stray_place/4); it had switched off the bedroom lamp and named every device
+    of the house."""
+    out = solve(parser.parse("turn everything off in the kitchen"), house)
+    assert (out.status, acts(out)) == ("planned", []), out.notes
+    assert out.notes == ["Nothing to do for the coffee machine and the oven: that is already the case."]
+
+
 def test_what_words_for_every_one_leave_out_is_not_meant(parser, house):
     """"except"/"but" (language.lp exclusion_word/1) after words for every one of a kind: the individuals
     named after it are left out, by their longest names ("the bathroom door" is not also the bedroom door,
