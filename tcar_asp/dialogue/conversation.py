@@ -25,6 +25,7 @@ import math
 import os
 from typing import Callable, Protocol, Sequence
 
+from .. import catalogue
 from ..errors import InputError, TcarError
 from ..kb.world import World, load_world
 from ..logic.solver import SolveOptions, one_task_each, solve_run
@@ -224,6 +225,11 @@ def _head(doc, start: int, end: int, parsed: ParsedInstruction) -> str:
 
 # --- the conversation ------------------------------------------------------------------------------
 
+def _tag(tags: Sequence[str], i: int) -> str:
+    """The part of speech at position i, "" where the parse has none."""
+    return tags[i] if 0 <= i < len(tags) else ""
+
+
 class Conversation:
     """One instruction at a time; ``start`` then ``reply`` while ``outcome.status`` is ``needs_input``.
 
@@ -265,8 +271,49 @@ class Conversation:
         if self._teaches_the_refused(text):
             self._dialogue.append({"robot": self.outcome.explanation or "", "human": text})
             return self._after(self._teaching().teach(0))
-        self._reset(text)
-        return self._begin(text)
+        elided = self._elided(text)
+        self._reset(elided)
+        if elided != text:
+            self._notes.append(say("task_questions", "elided", request=elided))
+        return self._begin(elided)
+
+    def _elided(self, text: str) -> str:
+        """"and the book" after "take the mug": the last task carried out again, the words said now in place of
+        its argument of the role they take after its verb ("take the book"; "bring me the book" after "bring me
+        the mug"; "where is the remote" after "where is the book"); the text itself when it starts with no
+        conjunction (frames/catalogue.toml) or has a task of its own."""
+        words, last = text.split(), self._last_task()
+        if len(words) < 2 or words[0].lower().strip(",") not in catalogue.conjunctions() or last is None:
+            return text
+        rest = " ".join(words[1:])
+        if self.parser.parse(rest).tasks:
+            return text
+        task, tokens, tags = last
+        said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+        first = min([task.lu_start] + [a.start for a in said])
+        end = max([task.lu_end] + [a.end for a in said])
+        prefix = tokens[first:task.lu_end]
+        trial = self.parser.parse(" ".join(prefix + [rest]))
+        at = len(prefix)
+        role = next((a.role for t in trial.tasks for a in t.arguments if a.start <= at < a.end), None)
+        replaced = next((a for a in said if a.role == role and a.start >= task.lu_end), None)
+        if role is None:
+            return text
+        if replaced is None:
+            return " ".join(tokens[first:end] + [rest])
+        start = replaced.start
+        if _tag(tags, start) == "ADP" and _tag(trial.tags, at) != "ADP":
+            start += 1  # "and the bedroom" after "go to the kitchen": "go to the bedroom"
+        return " ".join(tokens[first:start] + [rest] + tokens[replaced.end:end])
+
+    def _last_task(self) -> tuple[Task, list[str], list[str]] | None:
+        """The last task of the last instruction, if it was carried out or answered, and that instruction's words
+        and their parts of speech."""
+        out, parsed = self.outcome, self._parsed
+        if out is None or out.status not in ("planned", "answered") or parsed is None or not parsed.tasks:
+            return None
+        task = parsed.tasks[-1]
+        return (task, list(parsed.tokens), list(parsed.tags)) if 0 <= task.lu_start < task.lu_end else None
 
     def _teaches_the_refused(self, text: str) -> bool:
         """"Let me teach you" right after a refusal: the robot did not know the request as meant, so the

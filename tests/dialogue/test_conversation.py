@@ -86,6 +86,21 @@ def test_never_mind_withdraws_the_request(parser, tmp_path):
     assert conv.world.query("ASK { <%sblue_mug> tcar:at <%sdinner_table> }" % (W, W)).askAnswer
 
 
+def test_a_conjunction_and_words_repeat_the_last_task_with_them(parser, tmp_path):
+    """"and the book" after "take the mug" is "take the book" (Conversation._elided), where it asked "Is this task
+    similar to bringing?"; the other words of the last task stay, a preposition with them ("and the bedroom"
+    after "go to the kitchen"); a conjunction before a task of its own changes nothing."""
+    conv = Conversation(_house(tmp_path), parser)
+    assert conv.start("take the mug").status == "planned"
+    out = conv.start("and the book")
+    assert (out.instruction, out.status) == ("take the book", "planned"), out.question
+    assert out.notes[0] == 'I take that as "take the book".'
+    assert out.tasks[0].entities["Theme"] == "https://w3id.org/tcar-asp/world/house#book"
+    conv.start("go to the kitchen")
+    assert conv.start("and the bedroom").instruction == "go to the bedroom"
+    assert conv.start("and open the fridge").instruction == "and open the fridge"
+
+
 def test_a_reply_that_is_an_instruction_starts_over(parser, tmp_path):
     conv = Conversation(load_world(world_copy(tmp_path)), parser)
     out = conv.start("put it on the shelf")
