@@ -534,7 +534,8 @@ pool(wide, K, F, S, E) :- fitting(K, F, S, E).
 % "the mug" with Source "the kitchen table"; "the mug on the kitchen table" (words without the head)
 fit(P, K, F, T, O, 100) :- located_pair(F, T, S), pool(P, K, F, T, O), pool(P, K, F, S, H), located(O, H).
 fit(P, K, F, S, H, 100) :- located_pair(F, T, S), pool(P, K, F, S, H), pool(P, K, F, T, O), located(O, H).
-modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label(H, W).
+modifier(K, F, S, H, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 0), label(H, W),
+                           not only_after_except(K, F, S, W).
 % (a place phrase said after a slot of every one, of a role no slot of the reading takes, narrows it as if said
 % in it: "turn everything off [in the kitchen]", the parser's Agent, as "switch off everything in the kitchen")
 stray_place(K, F, S, Role) :- universal(K, F, S), slot_span(K, F, S, _, B), arg_at(K, Role, P), P >= B,
@@ -543,7 +544,8 @@ stray_place(K, F, S, Role) :- universal(K, F, S), slot_span(K, F, S, _, B), arg_
 modifier(K, F, S, H, N) :- stray_place(K, F, S, Role), ngram(K, Role, instruction, W, N, _), label(H, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), modifier(K, F, S, H, N), located(E, H).
 % ... and a word of its own name said with another of its names ("the red cup": the red mug, also called "cup")
-fit(P, K, F, S, E, 1) :- pool(P, K, F, S, E), lexical(K, F, S), slot_ngram(K, F, S, W, 1, 0), label_word(E, W).
+fit(P, K, F, S, E, 1) :- pool(P, K, F, S, E), lexical(K, F, S), slot_ngram(K, F, S, W, 1, 0), label_word(E, W),
+                         not only_after_except(K, F, S, W).
 % ... and the place a relative clause right after the words says ("put [the mug] [which is on the coffee
 % table] ...": the parser's Being_located, its theme a relative word, language.lp relative_word/1)
 clause_modifier(K, F, S, H, N) :- lexical(K, F, S), fills(K, F, S, Role), relative_after(K2, RT, K, Role),
@@ -656,7 +658,10 @@ head_cand(K, F, S, E) :- universal(K, F, S), except_slot(K, F, S), class_said(K,
 % (a head that names nothing, "two of the mugs but not the blue one": the names said before the exclusion)
 head_cand(K, F, S, E) :- universal(K, F, S), except_slot(K, F, S), main_head(K, F, S, W), not label(_, W),
                          said_before_except(K, F, S, W2), label(E, W2), slot_ok(F, S, C), isa(E, C).
-every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E).
+% (narrowed as the other words narrow every one: "bring me everything except the mug from the kitchen table")
+every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E), not best_fit(wide, K, F, S, _).
+every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E), best_fit(wide, K, F, S, M),
+                          fit(wide, K, F, S, E, M).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
 every(K, F, S) :- n_every(K, F, S, N), N > 1.
 every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one left still overrides the words)

@@ -596,6 +596,10 @@ def test_what_any_words_leave_out_is_not_meant(parser, house):
     # a counted slot whose head names nothing ("two of"), its words cut by a goal the world finds
     assert sorted(themes("take two of the mugs but not the blue one to the kitchen")) == ["mug", "red_mug"]
     assert themes("bring me one of the mugs except the blue one") in (["mug"], ["red_mug"])
+    # the other words narrow what is left, as they narrow every one: not everything of the house
+    assert themes("bring me everything except the mug from the kitchen table") == ["bottle"]
+    # nor is a word said after it evidence for a name it starts ("red" of the red mug)
+    assert themes("bring me the mug that is not red") == ["mug"]
 
 
 def test_a_plural_pronoun_takes_every_one_up_again_one_by_one(parser, house):
