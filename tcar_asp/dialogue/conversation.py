@@ -296,9 +296,9 @@ class Conversation:
         trial = self.parser.parse(" ".join(prefix + [rest]))
         at = len(prefix)
         role = next((a.role for t in trial.tasks for a in t.arguments if a.start <= at < a.end), None)
-        replaced = next((a for a in said if a.role == role and a.start >= task.lu_end), None)
         if role is None:
             return text
+        replaced = next((a for a in said if a.role == role and a.start >= task.lu_end), None)
         if replaced is None:
             return " ".join(tokens[first:end] + [rest])
         start = replaced.start

@@ -161,8 +161,8 @@ def _inner_clause(task: Task, doc, words: Sequence[str], joins) -> Task:
     """The task with a prepositional argument that runs on over a conjunction into a second clause, a noun phrase
     and a phrase with its own preposition ("give [the mug] [to bob and the book to alice]"), cut at the
     conjunction: the noun phrase after it takes the role of the noun-phrase argument right before, with the
-    phrase, so that :func:`_clauses` makes the second clause its own task (the robot had asked which Bob: Alice
-    or Bob)."""
+    phrase, so that :func:`_clauses` makes the second clause its own task ("take [the mug] [to bob and the book
+    to alice]" had brought the mug to Bob and then the mug again, to "the book to alice")."""
     said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
     for prev, arg in zip(said, said[1:]):
         if (prev.end != arg.start or prev.role == arg.role or doc[arg.start].pos_ != "ADP"
@@ -172,13 +172,21 @@ def _inner_clause(task: Task, doc, words: Sequence[str], joins) -> Task:
         for j in range(arg.start + 2, arg.end - 2):
             if not (joins(j) and doc[j].dep_ == "cc"):
                 continue
-            again = next((k for k in range(j + 2, arg.end - 1) if doc[k].lower_ == marker), None)
-            if again is None or not F.names_something(doc, j + 1, again):  # (spaCy may tag "alice" a verb there)
+            again = _second_clause(doc, j, arg.end, marker)
+            if again is None:
                 continue
             first = _respan(arg, doc, words, (arg.start, j))
             second = dataclasses.replace(_respan(arg, doc, words, (j + 1, arg.end)), role=prev.role)
             return dataclasses.replace(task, arguments=[a for a in task.arguments if a is not arg] + [first, second])
     return task
+
+
+def _second_clause(doc, j: int, end: int, marker: str) -> int | None:
+    """Where, after the conjunction at ``j`` and before ``end``, a clause's phrase with the preposition ``marker``
+    starts, a noun phrase before it ("and [the book] to alice"); None if none does. Only the noun phrase must
+    name something: spaCy may tag "alice" a verb after "to"."""
+    again = next((k for k in range(j + 2, end - 1) if doc[k].lower_ == marker), None)
+    return again if again is not None and F.names_something(doc, j + 1, again) else None
 
 
 def _clauses_in_one(task: Task, doc, words: Sequence[str], joins, types: Callable[[], Sequence[TypeSpan]]) -> Task:
@@ -196,8 +204,8 @@ def _clauses_in_one(task: Task, doc, words: Sequence[str], joins, types: Callabl
             first = next((i for i in range(arg.start + 1, j - 1) if doc[i].pos_ == "ADP"), None)
             if first is None or not F.names_something(doc, arg.start, first):
                 continue
-            again = next((k for k in range(j + 2, arg.end - 1) if doc[k].lower_ == doc[first].lower_), None)
-            if again is None or not F.names_something(doc, j + 1, again):
+            again = _second_clause(doc, j, arg.end, doc[first].lower_)
+            if again is None:
                 continue
             role = next((r for s, e, r in types() if s == first and r != arg.role), None)
             if role is None:
