@@ -610,11 +610,12 @@ universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not how_many(K, F,
 % fit, answered in turn, not a question which
 universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), located_pair(F, T, S), queried(K, F, T).
 % ... and whether each one the words fit is in a state said as their last word ("is the door open?", two doors:
-% report.lp state_asked/3 for each, not "Which door do you mean")
+% report.lp state_asked/3 for each, not "Which door do you mean"), not where a place is or may be said ("is the
+% lamp on the nightstand", "is the radio on" with "on" as where)
 universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), slot_span(K, F, S, _, B), said(B - 1, 1, W),
-                      literal_word(state, W, _), F != "Being_located".
-universal(K, F, theme) :- lexical(K, F, theme), F = "Being_located", slot_span(K, F, theme, _, B),
-                          said(B - 1, 1, W), literal_word(state, W, _), not fills(K, F, location, _).
+                      literal_word(state, W, _), not state_placed(K, F, S).
+state_placed(K, F, S) :- located_pair(F, _, S), rd(K, F).
+state_placed(K, F, T) :- located_pair(F, T, L), fills(K, F, L, _).
 % ... also of a class named ("switch off all the devices", "go to every room"; language.lp class_word/2),
 % when no individual's label holds the head: every individual of it that suits the slot, people but the
 % speaker ("find all the people")
@@ -625,10 +626,11 @@ class_said(K, F, S, C) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngr
 class_said(K, F, S, C) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, 1, 1),
                           any_word(W), slot_ok(F, S, C).
 cand0(K, F, S, E) :- class_said(K, F, S, C), isa(E, C), not isa(E, speaker), not isa(E, robot).
-every_cand(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), best_fit(wide, K, F, S, M),
-                          fit(wide, K, F, S, E, M).
-every_cand(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), fitting(K, F, S, E),
-                          not best_fit(wide, K, F, S, _).
+% of every one the slot may mean (every_pool/4: those that fit, or with an exclusion those below), the ones the
+% other words and the world fit best
+every_pool(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), fitting(K, F, S, E).
+every_cand(K, F, S, E) :- every_pool(K, F, S, E), best_fit(wide, K, F, S, M), fit(wide, K, F, S, E, M).
+every_cand(K, F, S, E) :- every_pool(K, F, S, E), not best_fit(wide, K, F, S, _).
 % "all the doors except the bathroom door": what the words after an exclusion word (language.lp) name is not
 % meant; of the rest, every individual the head names that suits the slot (a name the excluded words hold,
 % "bathroom door", is no evidence for the others)
@@ -651,17 +653,16 @@ excluding(K, F, S, E, P, N) :- except_at(K, F, S, X), slot_span(K, F, S, _, B), 
 inner_excluding(K, F, S, P, N) :- excluding(K, F, S, _, P, N), excluding(K, F, S, _, P2, N2), P2 <= P,
                                   P + N <= P2 + N2, N2 > N.
 excluded(K, F, S, E) :- excluding(K, F, S, E, P, N), not inner_excluding(K, F, S, P, N).
-head_cand(K, F, S, E) :- universal(K, F, S), except_slot(K, F, S), slot_head(K, F, S, W), label(E, W),
-                         slot_ok(F, S, C), isa(E, C).
-head_cand(K, F, S, E) :- universal(K, F, S), except_slot(K, F, S), class_said(K, F, S, C0), isa(E, C0),
-                         slot_ok(F, S, C), isa(E, C), not isa(E, speaker), not isa(E, robot).
+every_except(K, F, S) :- universal(K, F, S), except_slot(K, F, S).
+head_cand(K, F, S, E) :- every_except(K, F, S), slot_head(K, F, S, W), label(E, W), slot_ok(F, S, C), isa(E, C).
+head_cand(K, F, S, E) :- every_except(K, F, S), class_said(K, F, S, C0), isa(E, C0), slot_ok(F, S, C), isa(E, C),
+                         not isa(E, speaker), not isa(E, robot).
 % (a head that names nothing, "two of the mugs but not the blue one": the names said before the exclusion)
-head_cand(K, F, S, E) :- universal(K, F, S), except_slot(K, F, S), main_head(K, F, S, W), not label(_, W),
+head_cand(K, F, S, E) :- every_except(K, F, S), main_head(K, F, S, W), not label(_, W),
                          said_before_except(K, F, S, W2), label(E, W2), slot_ok(F, S, C), isa(E, C).
-% (narrowed as the other words narrow every one: "bring me everything except the mug from the kitchen table")
-every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E), not best_fit(wide, K, F, S, _).
-every_cand(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E), best_fit(wide, K, F, S, M),
-                          fit(wide, K, F, S, E, M).
+% (narrowed, every_cand/4 above, as the other words narrow every one: "bring me everything except the mug from the
+% kitchen table")
+every_pool(K, F, S, E) :- head_cand(K, F, S, E), not excluded(K, F, S, E).
 n_every(K, F, S, N) :- universal(K, F, S), N = #count { E : every_cand(K, F, S, E) }.
 every(K, F, S) :- n_every(K, F, S, N), N > 1.
 every(K, F, S) :- n_every(K, F, S, N), N > 0, except_slot(K, F, S).   % (one left still overrides the words)

@@ -350,7 +350,7 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     run.untouched = untouched(run.world_facts, base)
     out.final_state = plans.state_at(base.atoms("state", 2), 0, run.untouched)
     if out.status == "planned":
-        _plan(run, base, out)
+        _plan(run, report, out)
     return out, run
 
 
@@ -451,10 +451,10 @@ def _no_plan(run: Run, out: Outcome, failed: int) -> str:
     return run.speaker.render("explanations", "no_plan_instruction", [clingo.String(str(horizon)), frame, *place])
 
 
-def _forbidding(run: Run, base: BaseModel, order: list[int], out: Outcome, failed: int) -> str | None:
+def _forbidding(run: Run, report: Report, order: list[int], out: Outcome, failed: int) -> str | None:
     """Why planning stopped, if what the person said not to do is why: planned again without keeping off
     it, the tasks have a plan ("don't open the fridge, just bring me the milk", the milk in the fridge)."""
-    said_not = sorted(s.arguments[0].number for s in base.atoms("said_not", 1))
+    said_not = sorted(s.arguments[0].number for s in report.base.atoms("said_not", 1))
     if not said_not:
         return None
     run.fixed, run.segments, run.obeying = [], [], False
@@ -464,20 +464,20 @@ def _forbidding(run: Run, base: BaseModel, order: list[int], out: Outcome, faile
         run.obeying = True
     if groups is None:
         return None
-    words = {k: w for k, _key, (w,) in Report(run, base).declined()}
+    words = {k: w for k, _key, (w,) in report.declined()}
     frame = clingo.String(run.speaker.frame_name(out.tasks[failed].frame))
     return run.speaker.render("explanations", "forbidden", [frame, clingo.String("; ".join(
         words[k].string for k in said_not if k in words))])
 
 
-def _plan(run: Run, base: BaseModel, out: Outcome) -> None:
-    order = sorted(s.arguments[0].number for s in base.atoms("plan_task", 1))
+def _plan(run: Run, report: Report, out: Outcome) -> None:
+    order = sorted(s.arguments[0].number for s in report.base.atoms("plan_task", 1))
     if not order:  # every task is one the person said not to do: nothing to plan
         return
     groups, last = run.plan(order)
     if groups is None:
         out.status, out.final_state, out.notes = "infeasible", [], out.notes
-        out.explanation = _forbidding(run, base, order, out, last) or _no_plan(run, out, last)
+        out.explanation = _forbidding(run, report, order, out, last) or _no_plan(run, out, last)
         return
     out.plan = plans.steps(plans.occurrences(groups.get(("occurs", 2), [])), 1, last)
     out.final_state = plans.state_at(groups.get(("state", 2), []), last, run.untouched)

@@ -170,7 +170,7 @@ def _inner_clause(task: Task, doc, words: Sequence[str], joins) -> Task:
             continue
         marker = doc[arg.start].lower_
         for j in range(arg.start + 2, arg.end - 2):
-            if not (joins(j) and doc[j].dep_ == "cc"):
+            if not _conjunction_at(doc, joins, j):
                 continue
             again = _second_clause(doc, j, arg.end, marker)
             if again is None:
@@ -199,7 +199,7 @@ def _clauses_in_one(task: Task, doc, words: Sequence[str], joins, types: Callabl
         if arg.start < 0 or doc[arg.start].pos_ == "ADP":
             continue
         for j in range(arg.start + 3, arg.end - 3):
-            if not (joins(j) and doc[j].dep_ == "cc"):
+            if not _conjunction_at(doc, joins, j):
                 continue
             first = next((i for i in range(arg.start + 1, j - 1) if doc[i].pos_ == "ADP"), None)
             if first is None or not F.names_something(doc, arg.start, first):
