@@ -24,6 +24,11 @@ isa(E, furniture) :- isa(E, container).
 isa(E, openable)  :- isa(E, container).
 isa(E, person)    :- isa(E, speaker).
 
+% The states each kind of thing can be in (the vocabulary's tcar:state): what "what is open?" asks of
+% (report.lp every_state/2).
+state_class("open", openable). state_class("closed", openable).
+state_class("on", device).     state_class("off", device).
+
 % Places the robot can be next to.
 place(P) :- isa(P, room).
 place(P) :- isa(P, furniture).

@@ -73,7 +73,8 @@ asking(K, which, Role) :- loose_which(K, _, _, Role), not negated(K).
 candidate(K, Role, E) :- loose_which(K, F, S, Role), loose_fit(K, F, S, E).
 % a slot whose words mean every individual they fit (world.lp every/3): the task once for each of them, as
 % the driver copies it (solver.py) and solves again, each copy's slot settled as a which-answer would be
-each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), meant(K, F, S, E).
+each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), meant(K, F, S, E),
+                       not asks_which(K, F, S, _).
 % ... and a plural pronoun taking them up (world.lp every_pron/6): each of them that suits its slot, done
 % with the earlier task's copy of the same individual (each_with: K with K2, the task before it)
 each_of(K, Role, E) :- chosen(K, F), every_pron(K, F, S, K2, F2, S2), fills(K, F, S, Role),
@@ -272,8 +273,30 @@ state_asked(K, E, V) :- chosen(K, "Being_in_category"), category_state(K, S, V),
 % ... and one a check is to see ("check if the oven is off"), said with the plan that goes to look
 state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground, E), chosen_value(K, state, V),
                         init(current_state(E, _)).
-answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)).
-answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)).
+% "what is open?", "what is switched on?": everything that can be in the state said (domain.lp state_class/2),
+% whose facts enter the Control only once asked for (expand/1 of the class)
+every_state(K, V) :- chosen(K, "Being_in_category"), queried(K, "Being_in_category", item),
+                     category_state(K, category, V).
+every_state(K, V) :- chosen(K, "Being_located"), queried(K, "Being_located", theme), chosen_value(K, location, V),
+                     literal_word(state, _, V).
+expand(C) :- every_state(_, V), state_class(V, C).
+state_asked(K, E, V) :- every_state(K, V), state_class(V, C), isa(E, C), init(current_state(E, _)).
+% ... and "which door is open?" (world.lp asks_which/4): which of them are, not whether each is (one task for
+% all of them, not a copy each: each_of/3)
+which_slot(K, F, S, V) :- chosen(K, F), asks_which(K, F, S, V).
+state_which(K) :- every_state(K, _).
+state_which(K) :- which_slot(K, _, _, _).
+state_asked(K, E, V) :- which_slot(K, F, S, V), meant(K, F, S, E), init(current_state(E, _)).
+state_asked(K, E, V) :- which_slot(K, _, S, V), chosen_value(K, S, E), init(current_state(E, _)).
+answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)), not state_which(K).
+answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)), not state_which(K).
+answer(K, in_state_which, (e(E), w(V))) :- state_which(K), state_asked(K, E, V), init(current_state(E, V)).
+some_in_state(K) :- answer(K, in_state_which, _).
+% ... or that none is: "No door is open." (the head's lemma: "which doors are closed?" too), "Nothing is on."
+which_noun(K, W) :- which_slot(K, F, S, _), slot_head(K, F, S, W), slot_lemma_gram(K, F, S, W).
+which_noun(K, W) :- which_slot(K, F, S, _), told_head(K, F, S, W), not plural_head(K, F, S).
+answer(K, none_in_state, (w(W), w(V))) :- which_slot(K, _, _, V), not some_in_state(K), which_noun(K, W).
+answer(K, nothing_in_state, (w(V),)) :- every_state(K, V), not some_in_state(K).
 answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _).
 where_answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, furniture),
                                                 prep(H, Q), in_room(H, R).

@@ -569,7 +569,7 @@ cand(K, F, S, E) :- placed_by(K, F, S, P), best_fit(P, K, F, S, M), fit(P, K, F,
 cand(K, F, S, E) :- ok_cand(K, F, S, E), not placed_by(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
 val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
-ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1, not one_to_do(K, F, S).
+ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1, not one_to_do(K, F, S), not asks_which(K, F, S, _).
 % ... unless the task is already done for all of them but one ("close the door", the bathroom door closed, the
 % bedroom door open): that one (report.lp says so).  The task is tried with each in the slot and the other slots
 % as the words fix them (pick/3, no task: the values the world infers from this slot's are left out, so that
@@ -616,6 +616,14 @@ universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), slot_span(
                       literal_word(state, W, _), not state_placed(K, F, S).
 state_placed(K, F, S) :- located_pair(F, _, S), rd(K, F).
 state_placed(K, F, T) :- located_pair(F, T, L), fills(K, F, L, _).
+% ... and which of them are in a state said after them, asked by a word starting theirs ("which door is open?",
+% "which doors are closed?": report.lp state_which/1 says those that are), not "Which door do you mean"
+% (ambiguous/3)
+asks_which(K, F, S, V) :- lexical(K, F, S), frame_kind(F, informational), slot_span(K, F, S, A, B), said(A, 1, Q),
+                          which_word(Q), said(P, 1, W), P >= B, literal_word(state, W, V).
+universal(K, F, S) :- asks_which(K, F, S, _).
+% (all of them at once, as what is asked: no question which, and no value needed)
+waived(K, F, S) :- asks_which(K, F, S, _).
 % ... also of a class named ("switch off all the devices", "go to every room"; language.lp class_word/2),
 % when no individual's label holds the head: every individual of it that suits the slot, people but the
 % speaker ("find all the people")

@@ -33,6 +33,7 @@ from ..corpus.model import Command
 from ..errors import InputError
 from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
+from .asked_state import asks_state
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
@@ -239,11 +240,12 @@ class Parser:
             return []
         base = F.token_features(doc)
         tags, marginals = self.task_tagger.read(base)
-        spans = _unlabelled_spans(tags)
+        spans = [sp for sp in _unlabelled_spans(tags) if not asks_state(doc, *sp)]
         labels = _frame_labels(self.task_tagger.labels)
         lemmas = [b["lemma"] for b in base]
         if not spans:
-            spans = _lexicon_span(base, marginals, self.units, _question_copulas(doc))
+            spans = _lexicon_span(base, marginals, self.units, _question_copulas(doc),
+                                  frozenset(t.i for t in doc if asks_state(doc, t.i, t.i + 1)))
         spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units))
         out = []
         for start, end in spans:
@@ -610,10 +612,11 @@ def _trimmed(doc, spans):
 
 
 def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str, ...]],
-                  asking: frozenset[int] = frozenset()) -> list[tuple[int, int]]:
+                  asking: frozenset[int] = frozenset(), stating: frozenset[int] = frozenset()) -> list[tuple[int, int]]:
     """For a sentence the task tagger found no task in, the verb most likely to evoke one among the
     catalogue's lexical units that the tagger learned from ([] if it has none); an auxiliary
-    counts only where it asks (``asking``, :func:`_question_copulas`).
+    counts only where it asks (``asking``, :func:`_question_copulas`), and a participle naming
+    the state it asks about (``stating``) not at all.
 
     A command ("turn left", "veer to the left") whose construction is rare in the corpus can
     be tagged all outside, and the robot would answer that it did not understand; the
@@ -625,7 +628,7 @@ def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str,
     lemmas = [b["lemma"] for b in base]
     found = []
     for i in range(len(base)):
-        if base[i]["pos"] != "VERB" and i not in asking:
+        if (base[i]["pos"] != "VERB" and i not in asking) or i in stating:
             continue
         end = _learned_unit_end(lemmas, i, learned)
         if end is not None:

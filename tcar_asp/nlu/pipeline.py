@@ -5,7 +5,8 @@ HuRIC commands keep HuRIC's own tokens (so gold spans stay aligned) and raw
 text is tokenized by spaCy; in both cases the words are lower-cased before
 tagging because HuRIC is lower-case and the tagger behaves differently on
 capitalised text.  The named-entity recognizer is not used by any feature and
-is left out for speed.
+is left out for speed; one component of the project's own runs after the
+parser (:mod:`.asked_state`).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from typing import Iterable, Sequence
 from .. import config
 from ..atomic import write_atomic
 from ..errors import ConfigError
+from . import asked_state
 
 _UNUSED_COMPONENTS = ("ner",)
 
@@ -47,6 +49,7 @@ def _load(spacy, name: str):
     result is remembered in the cache, so a custom tokenizer is always read.
     """
     nlp = spacy.load(name, exclude=[*_UNUSED_COMPONENTS, "tokenizer"])
+    nlp.add_pipe(asked_state.NAME)
     saved = Path(nlp.path) / "tokenizer" if nlp.path else None
     if saved is None or not saved.is_file():
         return nlp

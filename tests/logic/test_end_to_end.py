@@ -414,6 +414,42 @@ def test_a_state_asked_as_a_category_needs_no_category(parser, house):
 
 
 @pytest.mark.parametrize("text, answer", [
+    ("is the door closed", "Yes, the bathroom door is closed. No, the bedroom door is not closed."),
+    ("is the bedroom door closed", "No, the bedroom door is not closed."),
+    ("is the tv turned on", "No, the tv is not on."),
+    ("is the kitchen light switched on", "Yes, the lamp is on."),
+])
+def test_a_state_asked_with_a_participle_is_answered(parser, house, text, answer):
+    """spaCy makes the participle of some of these the root ("is the door closed"), and the taggers read that as a
+    command: "Is this task similar to opening or closing?", "What should I switch on?" (nlu/asked_state.py)."""
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer, out.plan) == ("answered", answer, [])
+
+
+@pytest.mark.parametrize("text, answer", [
+    ("which door is open", "The bedroom door is open."),
+    ("which doors are closed", "The bathroom door is closed."),
+    ("what is open", "The bedroom door is open."),
+    ("what is switched on", "The lamp is on."),
+])
+def test_which_things_are_in_a_state_is_answered_with_those_that_are(parser, house, text, answer):
+    """Not "Which door do you mean?" nor a yes or no for each door (world.lp asks_which/4), and for "what" every
+    thing that can be in that state (report.lp every_state/2), where "what is open" had answered nothing at all."""
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer, out.question) == ("answered", answer, None)
+
+
+def test_that_none_is_in_the_state_asked_is_said(parser, house):
+    from rdflib import Literal, Namespace, URIRef
+
+    world = house.copy()
+    world.graph.set((URIRef(W + "bedroom_door"), Namespace("https://w3id.org/tcar-asp/vocab#").state, Literal("closed")))
+    assert solve(parser.parse("which door is open"), world).answer == "No door is open."
+    assert solve(parser.parse("which doors are open"), world).answer == "No door is open."
+    assert solve(parser.parse("what is open"), world).answer == "Nothing is open."
+
+
+@pytest.mark.parametrize("text, answer", [
     ("is the kitchen a room", "Yes, the kitchen is a room."),
     ("is the mug a cup", "Yes, the mug is a cup."),
     ("is the red mug a mug", "Yes, the red mug is a mug."),
