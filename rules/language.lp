@@ -92,6 +92,9 @@ which_phrase("which room"). which_phrase("what room").
 % ... and the words that, starting a thing's words with a state said after them, ask which of those things are
 % in that state ("which door is open?": world.lp asks_which/4, report.lp state_which/1)
 which_word("which"). which_word("what").
+% ... and the word that, said after a place, asks whether anything is there ("is the fridge empty?": world.lp
+% ends_empty/3, report.lp empty_asked/2)
+emptiness_word("empty").
 % ... and the word that, after a motion's verb and before a task asking where something is, says the motion
 % goes there ("go where alice is", "come to where the mug is": world.lp where_lead/4).
 where_word("where").

@@ -296,8 +296,16 @@ some_in_state(K) :- answer(K, in_state_which, _).
 which_noun(K, W) :- which_slot(K, F, S, _), slot_head(K, F, S, W), slot_lemma_gram(K, F, S, W).
 which_noun(K, W) :- which_slot(K, F, S, _), told_head(K, F, S, W), not plural_head(K, F, S).
 answer(K, none_in_state, (w(W), w(V))) :- which_slot(K, _, _, V), not some_in_state(K), which_noun(K, W).
+% ... and how many of them are, when that is asked ("how many doors are open?": "Two doors are open." before
+% them; of one, only which)
+count_in_state(K, N) :- which_slot(K, F, S, V), slot_ngram(K, F, S, W, _, _), count_question(W),
+                        N = #count { E : answer(K, in_state_which, (e(E), w(V))) }.
+counted_number(N) :- count_in_state(_, N).
+answer(K, how_many_in_state, (w(C), w(H), w(V))) :- count_in_state(K, N), N > 1, count_said(N, C),
+                                                    which_slot(K, F, S, V), told_head(K, F, S, H).
 answer(K, nothing_in_state, (w(V),)) :- every_state(K, V), not some_in_state(K).
-answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _).
+answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _),
+                      not empty_asked(K, E).
 where_answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, furniture),
                                                 prep(H, Q), in_room(H, R).
 where_answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q),
@@ -337,7 +345,7 @@ confirmed(K) :- place_said(K, _, _), answered(K).
 % "how many mugs are there?": how many individuals the words fit, said before where each is (the driver keeps
 % the counting pass's count_answer/3, as its count notes: the copies' pass counts nothing)
 count_asked(K, F, S) :- chosen(K, F), frame_kind(F, informational), slot_ngram(K, F, S, W, _, _), count_question(W),
-                        n_every(K, F, S, N), N > 0.
+                        n_every(K, F, S, N), N > 0, not asks_which(K, F, S, _).
 count_answer(K, how_many, (w(C), w(H))) :- count_asked(K, F, S), n_every(K, F, S, N), N > 1, count_said(N, C),
                                            told_head(K, F, S, H).
 count_answer(K, how_many_one, (w(H),)) :- count_asked(K, F, S), n_every(K, F, S, 1), one_word(K, F, S, H).
@@ -352,6 +360,10 @@ answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), plac
 % again with the facts of the individuals around it (solver.py), which the first pass does not have.
 contents_asked(K, H) :- chosen(K, "Being_located"), queried(K, "Being_located", theme),
                         chosen_value(K, location, H).
+% ... and whether a place is empty ("is the fridge empty?", the parser's theme "the fridge empty": language.lp
+% emptiness_word/1), answered by what is there ("There is nothing in the fridge.", not where the fridge is)
+empty_asked(K, H) :- chosen(K, F), ends_empty(K, F, T), located_pair(F, T, _), chosen_value(K, T, H), place(H).
+contents_asked(K, H) :- empty_asked(K, H).
 expand(H) :- contents_asked(_, H).
 % ... and every individual of a class said with words for every one of it ("switch off all the devices":
 % world.lp every_cand/4), whose facts enter only once asked for: expand(Class), a class constant

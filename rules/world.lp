@@ -246,6 +246,13 @@ which_asked(K, F, F2) :- which_reading(F, Role, F2), reading(K, F, _), which_sai
                          use(K, Role, instruction).
 implied(K, F2, W - 1) :- which_asked(K, F, F2), reading(K, F, W).
 error(K, F, which_asked) :- which_asked(K, F, _).
+% ... and one whose words end in a word asking whether a place is empty ("is the kitchen table empty?", the
+% parser's Being_in_category, Item "the kitchen table empty"): a reading with the thing and where it is, asked
+% what is there (report.lp empty_asked/2), not a category to ask for (of a thing the world has)
+ends_empty(K, F, S) :- rd(K, F), frame_kind(F, informational), slot_span(K, F, S, _, B), said(B - 1, 1, W),
+                       emptiness_word(W).
+error(K, F, empty_asked) :- ends_empty(K, F, S), not located_pair(F, S, _), ends_empty(K, F2, S2),
+                            located_pair(F2, S2, _), has_value(K, F2, S2).
 % ... and the first task after a where-word and an auxiliary that open the instruction (templates.lp
 % where_reading/2: "where did i put the book" asks where it is; it asked "Where should I put the book?")
 where_asked(0, F, F2) :- where_reading(F, F2), reading(0, F, _), lu_at(0, P, _), P >= 2, said(0, 1, Q),
@@ -619,8 +626,11 @@ state_placed(K, F, T) :- located_pair(F, T, L), fills(K, F, L, _).
 % ... and which of them are in a state said after them, asked by a word starting theirs ("which door is open?",
 % "which doors are closed?": report.lp state_which/1 says those that are), not "Which door do you mean"
 % (ambiguous/3)
-asks_which(K, F, S, V) :- lexical(K, F, S), frame_kind(F, informational), slot_span(K, F, S, A, B), said(A, 1, Q),
-                          which_word(Q), said(P, 1, W), P >= B, literal_word(state, W, V).
+asks_which(K, F, S, V) :- lexical(K, F, S), frame_kind(F, informational), which_start(K, F, S), slot_span(K, F, S, _, B),
+                          said(P, 1, W), P >= B, literal_word(state, W, V).
+which_start(K, F, S) :- slot_span(K, F, S, A, _), said(A, 1, Q), which_word(Q).
+% ... also how many of them ("how many doors are open?": report.lp count_in_state/2)
+which_start(K, F, S) :- slot_span(K, F, S, A, _), said(A, 2, Q), count_question(Q).
 universal(K, F, S) :- asks_which(K, F, S, _).
 % (all of them at once, as what is asked: no question which, and no value needed)
 waived(K, F, S) :- asks_which(K, F, S, _).

@@ -439,6 +439,31 @@ def test_which_things_are_in_a_state_is_answered_with_those_that_are(parser, hou
     assert (out.status, out.answer, out.question) == ("answered", answer, None)
 
 
+@pytest.mark.parametrize("text, answer", [
+    ("how many devices are off", "Six devices are off. The coffee machine, the computer, the oven, the radio, the tv and "
+                                 "the washing machine are off."),
+    ("how many doors are open", "The bedroom door is open."),
+])
+def test_how_many_are_in_a_state_is_counted_among_those_the_words_fit(parser, house, text, answer):
+    """It had said "There are two doors. No, the bathroom door is not an open. ..." (report.lp count_in_state/2)."""
+    assert solve(parser.parse(text), house).answer == answer
+
+
+def test_whether_a_place_is_empty_is_answered_by_what_is_there(parser, house):
+    """"is the fridge empty" had said where the fridge is, "is the kitchen table empty" asked "What kind of thing do
+    you mean?" (report.lp empty_asked/2, world.lp ends_empty/3)."""
+    from rdflib import URIRef
+
+    assert solve(parser.parse("is the fridge empty"), house).answer == (
+        "The coke, the juice, the milk and the yogurt are in the fridge.")
+    assert solve(parser.parse("is the kitchen table empty"), house).answer == "The bottle and the mug are on the kitchen table."
+    world = house.copy()
+    for thing in ("coke", "juice", "milk", "yogurt"):
+        world.graph.remove((URIRef(W + thing), None, None))
+        world.graph.remove((None, None, URIRef(W + thing)))
+    assert solve(parser.parse("is the fridge empty"), world).answer == "There is nothing in the fridge."
+
+
 def test_that_none_is_in_the_state_asked_is_said(parser, house):
     from rdflib import Literal, Namespace, URIRef
 
