@@ -44,6 +44,21 @@ def test_isa_is_closed_under_the_vocabulary_without_it_in_the_world(example, eng
     assert (None, rdflib.RDFS.subClassOf, None) not in example.graph  # the vocabulary stayed out of the world
 
 
+def test_a_worlds_own_named_classes_are_classes_with_their_words(engine):
+    """A world's subclass of the vocabulary's (house:Drink of tcar:Object) with a name: isa/2 of it and class_word/2
+    of its names, which the rules read as words for every one of it ("bring me a drink"); the vocabulary's
+    classes keep their words in rules/language.lp, and an unnamed class of a world's own stays out."""
+    world = load_world(config.kb_dir() / "worlds" / "house.ttl")
+    world.graph.add((rdflib.URIRef(H + "Unnamed"), rdflib.RDF.type, rdflib.RDFS.Class))
+    world.graph.add((rdflib.URIRef(H + "Unnamed"), rdflib.RDFS.subClassOf, TCAR.Object))
+    world.graph.add((rdflib.URIRef(H + "milk"), rdflib.RDF.type, rdflib.URIRef(H + "Unnamed")))
+    facts = facts_of(world)
+    assert {f'isa("{H}milk",drink)', f'isa("{H}milk",object)', 'class_word("drink",drink)',
+            'class_word("beverage",drink)', 'class_word("food",food)'} <= facts
+    assert f'isa("{H}milk",unnamed)' not in facts
+    assert not any(f.startswith("class_word(") and f.endswith(",object)") for f in facts)
+
+
 def test_example_world_fluents(example, engine):
     facts = facts_of(example)
     expected = {

@@ -464,6 +464,16 @@ def test_whether_a_place_is_empty_is_answered_by_what_is_there(parser, house):
     assert solve(parser.parse("is the fridge empty"), world).answer == "There is nothing in the fridge."
 
 
+def test_a_class_of_the_worlds_own_names_every_one_of_it(parser, house):
+    """kb/worlds/house.ttl's house:Drink (kb/fluents/class_word.rq): "bring me a drink" had said "There is no drink in
+    this world."."""
+    out = solve(parser.parse("bring me a drink"), house)
+    assert out.status == "needs_input"
+    assert out.question.text == "Which drink do you mean: the coke, the juice or the milk?"
+    out = solve(parser.parse("bring me all the drinks"), house)
+    assert [a for a in acts(out) if a[0] == "hand"] == [("hand", t, "user") for t in ("coke", "juice", "milk")]
+
+
 def test_that_none_is_in_the_state_asked_is_said(parser, house):
     from rdflib import Literal, Namespace, URIRef
 
