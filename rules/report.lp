@@ -418,6 +418,9 @@ found_arg(K, Role, A, B) :- chosen(K, F), found_span(K, Role, A, B), fills(K, F,
 % where the world moved the end of a theme's words, and which role took the rest (world.lp cut_at/3, moved/3)
 #show cut_at/3.
 #show moved/3.
+% ... and where an argument's words start instead, those before it another's (world.lp companion_led/3)
+starts_at(K, Role, X) :- companion_led(K, Role, X).
+#show starts_at/3.
 % the element a phrase's first words made an argument, in the reading chosen (world.lp led/4)
 reroled(K, Role, R2) :- chosen(K, F), led(K, F, Role, R2).
 % ... and the person taken somewhere, in the reading that goes there with them ("take [me] to the kitchen": the

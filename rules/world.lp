@@ -191,7 +191,13 @@ introduced_at(P) :- companion_at(P).
 introduced_at(P) :- marker_at(P, _).
 last_start(P, A) :- introduced_at(P), A = #max { At : arg_start(_, At), At < P }, arg_start(_, A), A < P.
 companion(K, P + 1, W) :- companion_at(P), last_start(P, A), arg_start(K, A), said(P + 1, 1, W), person_word(W),
-                          not inside_arg(K, P).
+                          not within_arg(K, P).
+% (a companion word may start an argument: "go [with bob to the bedroom]", the parser's one Goal; the words after
+% the phrase of the person are then the argument's, world.lp companion_led/3)
+within_arg(K, P) :- arg_span(K, A, B), said(P, 1, _), A < P, P < B.
+companion_led(K, R1, X) :- companion(K, P, _), arg_at(K, R1, P - 1), cut(K, R1, X, "", _), X = P + 1.
+recut_role(K, R1) :- companion_led(K, R1, _).
+use(K, R1, cut(R1, X), after) :- companion_led(K, R1, X), has_src(K, after, cut(R1, X)).
 accompanied(K, F, F2) :- accompanied_reading(F, F2), reading(K, F, _), companion(K, _, _).
 implied(K, F2, W - 1) :- carried(K, F, F2), reading(K, F, W).
 % (the words' head: "put [the tv] [on]", "put [the blinds] [all the way down]", not "[on the table]")

@@ -233,10 +233,14 @@ def cut_facts(k: int, task: Task, parsed: ParsedInstruction) -> Iterator[Spec]:
 
 
 def recut_arguments(task: Task, parsed: ParsedInstruction, cuts: dict[str, int],
-                    moved: dict[str, int]) -> list[Argument]:
-    """The task's arguments with the boundaries the rules moved (cut_at/3; moved/3: the role of the words after)."""
+                    moved: dict[str, int], starts: dict[str, int] | None = None) -> list[Argument]:
+    """The task's arguments with the boundaries the rules moved (cut_at/3; moved/3: the role of the words after;
+    starts_at/3: an argument whose words start at a later phrase, those before it another argument's)."""
     args = list(task.arguments)
     for region in regions(task, parsed):
+        start = (starts or {}).get(region.first.role)
+        if start is not None:
+            args = [_rest(region, start, parsed) if a is region.first else a for a in args]
         x = cuts.get(region.first.role)
         if x is None:
             continue
@@ -250,6 +254,13 @@ def recut_arguments(task: Task, parsed: ParsedInstruction, cuts: dict[str, int],
 
 def _piece(first: Argument, x: int, parsed: ParsedInstruction) -> Argument:
     return dataclasses.replace(first, text=" ".join(parsed.tokens[first.start:x]), end=x)
+
+
+def _rest(region: Region, x: int, parsed: ParsedInstruction) -> Argument:
+    """The region's first argument from the phrase at ``x`` on."""
+    first = region.first
+    head = next(p[2] for p in region.phrases if p[0] == x)
+    return dataclasses.replace(first, text=" ".join(parsed.tokens[x:first.end]), start=x, head=parsed.tokens[head].lower())
 
 
 def _after(region: Region, x: int, parsed: ParsedInstruction) -> Argument:

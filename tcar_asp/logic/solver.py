@@ -226,7 +226,9 @@ class Report:
                     if s.arguments[0].number == k}
             moved = {s.arguments[1].string: s.arguments[2].number for s in self.base.atoms("moved", 3)
                      if s.arguments[0].number == k}
-            args = recut_arguments(task, self.run.parsed, cuts, moved) if cuts else list(task.arguments)
+            starts = {s.arguments[1].string: s.arguments[2].number for s in self.base.atoms("starts_at", 3)
+                      if s.arguments[0].number == k}
+            args = recut_arguments(task, self.run.parsed, cuts, moved, starts) if cuts or starts else list(task.arguments)
             renamed = {s.arguments[1].string: s.arguments[2].string for s in self.base.atoms("reroled", 3)
                        if s.arguments[0].number == k}
             if renamed:  # the role a phrase's first words made it (world.lp led/4)

@@ -536,6 +536,17 @@ def test_a_companion_said_before_any_argument_is_gone_along_with(parser, house, 
     assert [t.frame for t in out.tasks] == ["Motion", "Cotheme"] and acts(out)[-1] == ("follow", "user")
 
 
+@pytest.mark.parametrize("text, person, room", [("go with bob to the bedroom", "bob", "bedroom"),
+                                                ("go with alice to the kitchen", "alice", "kitchen")])
+def test_a_companion_starting_the_parsers_argument_is_gone_along_with(parser, house, text, person, room):
+    """The parser's one Goal "with bob to the bedroom": the robot went to Bob and stopped there. The words after the
+    person's phrase are the Goal (world.lp companion_led/3), and the arguments say so (report.lp starts_at/3)."""
+    out = solve(parser.parse(text), house)
+    assert out.tasks[0].frame == "Cotheme" and out.tasks[0].entities == {"Cotheme": W + person, "Goal": W + room}
+    assert {a.role: a.text for a in out.tasks[0].arguments} == {"Cotheme": f"with {person}", "Goal": f"to the {room}"}
+    assert ("follow", person) in acts(out) and acts(out)[-1] == ("move", room)
+
+
 @pytest.mark.parametrize("text", ["bring me", "bring me both of the mugs"])
 def test_a_person_with_nowhere_to_go_or_with_a_thing_is_not_gone_along_with(parser, house, text):
     """No place said, or a thing among the words ("both of the mugs"): no following."""
