@@ -292,6 +292,9 @@ answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_stat
 answer(K, not_in_state, (e(E), w(V))) :- state_asked(K, E, V), not init(current_state(E, V)), not state_which(K).
 answer(K, in_state_which, (e(E), w(V))) :- state_which(K), state_asked(K, E, V), init(current_state(E, V)).
 some_in_state(K) :- answer(K, in_state_which, _).
+% ... the one that is, what the words asked for (the output's entity; "close it" next closes it)
+entity(K, Role, E) :- which_slot(K, F, S, V), fills(K, F, S, Role), answer(K, in_state_which, (e(E), w(V))),
+                      #count { E2 : answer(K, in_state_which, (e(E2), _)) } = 1.
 % ... or that none is: "No door is open." (the head's lemma: "which doors are closed?" too), "Nothing is on."
 which_noun(K, W) :- which_slot(K, F, S, _), slot_head(K, F, S, W), slot_lemma_gram(K, F, S, W).
 which_noun(K, W) :- which_slot(K, F, S, _), told_head(K, F, S, W), not plural_head(K, F, S).

@@ -101,6 +101,16 @@ def test_a_conjunction_and_words_repeat_the_last_task_with_them(parser, tmp_path
     assert conv.start("and open the fridge").instruction == "and open the fridge"
 
 
+def test_the_one_thing_a_which_question_finds_is_what_it_was_about(parser, tmp_path):
+    """"which doors are open?" then "close it": the bedroom door, the one open (report.lp entity/3 of a which slot),
+    where it asked "What should I close?"."""
+    conv = Conversation(_house(tmp_path), parser)
+    assert conv.start("which doors are open").answer == "The bedroom door is open."
+    out = conv.start("close it")
+    assert out.status == "planned" and out.plan[-1].action == "close"
+    assert out.plan[-1].args == ["https://w3id.org/tcar-asp/world/house#bedroom_door"]
+
+
 def test_a_reply_that_is_an_instruction_starts_over(parser, tmp_path):
     conv = Conversation(load_world(world_copy(tmp_path)), parser)
     out = conv.start("put it on the shelf")
