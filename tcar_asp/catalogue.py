@@ -71,6 +71,12 @@ def speaker_subjects(path: Path | None = None) -> frozenset[str]:
     return _words(path, "speaker", "subjects")
 
 
+@lru_cache(maxsize=4)
+def addressees(path: Path | None = None) -> frozenset[str]:
+    """The names people call the robot by when they speak to it (the catalogue's ``[addressee]``)."""
+    return _words(path, "addressee", "names")
+
+
 def _words(path: Path | None, section: str, key: str) -> frozenset[str]:
     """A list of words in a section of the catalogue, lower-cased."""
     data = read_toml(path or config.frames_dir() / "catalogue.toml").get(section, {})

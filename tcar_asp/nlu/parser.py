@@ -33,6 +33,7 @@ from ..corpus.model import Command
 from ..errors import InputError
 from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
+from .addressed import drop_addressee
 from .asked_state import asks_state
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
@@ -402,6 +403,7 @@ class Parser:
         parsed = claim_unclaimed(parsed, doc, self.roles, types,
                                  lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
         parsed = join_partitives(parsed, doc)
+        parsed = drop_addressee(parsed, doc, catalogue.addressees())
         parsed = split_lists(parsed, doc, catalogue.conjunctions(),
                              lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
         return mark_unattended(parsed, doc)

@@ -547,6 +547,15 @@ def test_a_companion_starting_the_parsers_argument_is_gone_along_with(parser, ho
     assert ("follow", person) in acts(out) and acts(out)[-1] == ("move", room)
 
 
+def test_the_robot_spoken_to_by_name_is_not_what_the_task_is_about(parser, house):
+    """"bring me the mug, robot" had been "A robot cannot be grasped; I can only pick up objects.", and "is the door
+    closed, robot" "I am in the hallway." (nlu/addressed.py, the catalogue's [addressee])."""
+    out = solve(parser.parse("bring me the mug, robot"), house)
+    assert out.status == "planned" and acts(out)[-1] == ("hand", "mug", "user")
+    assert solve(parser.parse("is the door closed, robot"), house).answer == (
+        "Yes, the bathroom door is closed. No, the bedroom door is not closed.")
+
+
 @pytest.mark.parametrize("text", ["bring me", "bring me both of the mugs"])
 def test_a_person_with_nowhere_to_go_or_with_a_thing_is_not_gone_along_with(parser, house, text):
     """No place said, or a thing among the words ("both of the mugs"): no following."""
