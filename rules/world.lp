@@ -797,8 +797,13 @@ waived(K, F, S) :- queried(K, F, S).
 % not for a category
 category_state(K, S, V) :- rd(K, "Being_in_category"), S = (item; category),
                            slot_ngram(K, "Being_in_category", S, W, 1, _), literal_word(state, W, V).
-waived(K, "Being_in_category", S2) :- category_state(K, S, _), cand0(K, "Being_in_category", S, E),
-                                      init(current_state(E, _)), S2 = (item; category), S2 != S.
+waived(K, "Being_in_category", S2) :- category_state(K, S, _), stated_thing(K, S, E), init(current_state(E, _)),
+                                      S2 = (item; category), S2 != S.
+stated_thing(K, S, E) :- category_state(K, S, _), cand0(K, "Being_in_category", S, E).
+% ... also a pronoun's ("is it open?" after "go to the fridge": "No, the fridge is not open.", not also "What kind
+% of thing do you mean?")
+stated_thing(K, S, E) :- category_state(K, S, _), pron(K, "Being_in_category", S, _),
+                         value(K, "Being_in_category", S, E).
 
 % a verb said with nothing of its own right before a conjunction and the next task's verb ("open and close the
 % fridge", "pick up and bring me the mug"): an unsaid slot of it is what the same slot of the next task's

@@ -111,6 +111,15 @@ def test_the_one_thing_a_which_question_finds_is_what_it_was_about(parser, tmp_p
     assert out.plan[-1].args == ["https://w3id.org/tcar-asp/world/house#bedroom_door"]
 
 
+def test_a_state_asked_of_it_is_answered_of_what_it_stands_for(parser, tmp_path):
+    """"go to the fridge", then "is it open?": answered, where it also asked "What kind of thing do you mean?" and
+    waited (world.lp stated_thing/3 of a pronoun)."""
+    conv = Conversation(_house(tmp_path), parser)
+    conv.start("go to the fridge")
+    out = conv.start("is it open")
+    assert (out.status, out.answer, out.question) == ("answered", "No, the fridge is not open.", None)
+
+
 def test_a_reply_that_is_an_instruction_starts_over(parser, tmp_path):
     conv = Conversation(load_world(world_copy(tmp_path)), parser)
     out = conv.start("put it on the shelf")
