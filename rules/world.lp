@@ -247,7 +247,8 @@ implied(K, F2, W - 1) :- escorted(K, F, F2), reading(K, F, W).
 kind_asked(K, F, F2) :- kind_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), article_led(K, Role).
 implied(K, F2, W - 1) :- kind_asked(K, F, F2), reading(K, F, W).
 % ... and one whose words ask which place (templates.lp which_reading/3: "which room is the sofa in")
-which_said(K, Role) :- arg_at(K, Role, P), said(P, 2, M), which_phrase(M).
+which_said(K, Role) :- arg_at(K, Role, P), said(P, 2, M), which_phrase(M), not lemma_gram(K, Role, instruction, M).
+% (as said, not by its lemmas: "which rooms are there" asks for the rooms, not where something is)
 which_asked(K, F, F2) :- which_reading(F, Role, F2), reading(K, F, _), which_said(K, Role),
                          use(K, Role, instruction).
 implied(K, F2, W - 1) :- which_asked(K, F, F2), reading(K, F, W).

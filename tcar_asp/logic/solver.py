@@ -343,6 +343,8 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     out = Outcome(parsed.text, base.status(), tasks=tasks, notes=notes)
     answers = how_many + report.messages("answer", "answers")
     out.answer = " ".join(answers) or None
+    if out.status == "answered" and out.answer is None:  # a question the rules found no answer to ("who is there")
+        out.answer = run.speaker.render("answers", "no_answer", [])
     if out.status in ("infeasible", "not_understood"):
         out.explanation = " ".join(report.messages("explain", "explanations")) or None
         return out, run

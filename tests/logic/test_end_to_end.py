@@ -474,6 +474,16 @@ def test_a_class_of_the_worlds_own_names_every_one_of_it(parser, house):
     assert [a for a in acts(out) if a[0] == "hand"] == [("hand", t, "user") for t in ("coke", "juice", "milk")]
 
 
+def test_which_of_a_kind_there_are_is_each_of_them(parser, house):
+    """"which rooms are there?" read "which room" by its lemmas as asking where something is, and answered nothing
+    (world.lp which_said/2 as said); what the rules find no answer to is said so, not left empty."""
+    out = solve(parser.parse("which rooms are there"), house)
+    assert out.status == "answered" and "The kitchen is a room." in out.answer and out.answer.count(" is a room.") == 6
+    assert solve(parser.parse("which room is the sofa in"), house).answer == "The sofa is in the living room."
+    out = solve(parser.parse("who is there"), house)
+    assert (out.status, out.answer) == ("answered", "I cannot tell.")
+
+
 def test_that_none_is_in_the_state_asked_is_said(parser, house):
     from rdflib import Literal, Namespace, URIRef
 
