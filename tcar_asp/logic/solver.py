@@ -341,7 +341,8 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     tasks = report.tasks()
     notes = counted + report.messages("note", "notes", report.declined(), across=True)
     out = Outcome(parsed.text, base.status(), tasks=tasks, notes=notes)
-    answers = how_many + report.messages("answer", "answers")
+    # (the copies of one question, "which rooms are there", answer as one: "The bathroom, ... are rooms.")
+    answers = how_many + report.messages("answer", "answers", across=bool(each))
     out.answer = " ".join(answers) or None
     if out.status == "answered" and out.answer is None:  # a question the rules found no answer to ("who is there")
         out.answer = run.speaker.render("answers", "no_answer", [])

@@ -6,7 +6,8 @@ spaCy parses "is the fridge closed" with "is" heading the sentence and
 the participle heading it and "is" its auxiliary, or "is" heading it and
 the participle a clause of its own ("is the fridge door closed"), which they
 read as a command to close the door or switch the tv on; so also "which doors
-are closed" against "which door is open".  Which of the two analyses
+are closed" against "which door is open", and an adjective made the root ("are
+the doors open": "What should I open?").  Which of the two analyses
 spaCy picks depends on the noun, not on what is asked.  This component gives
 the second shape the first one's tree: the auxiliary that opens the clause,
 its subject after it, becomes the head, and the participle (with its own
@@ -29,6 +30,8 @@ Token.set_extension(ASKED, default=False, force=True)
 _AUXILIARIES = ("aux", "auxpass")
 _SUBJECTS = ("nsubj", "nsubjpass")
 _PARTICIPLES = ("VBN", "VBD")
+#: ... and an adjective, which spaCy makes the root the same way ("are the doors open": "open" the root)
+_STATES = (*_PARTICIPLES, "JJ")
 
 
 @Language.component(NAME)
@@ -52,7 +55,7 @@ def _asked(token: Token) -> tuple[Token, Token, Token] | None:
     """
     if token.dep_ != "ROOT":
         return None
-    if token.tag_ in _PARTICIPLES:
+    if token.tag_ in _STATES:
         participle = token
         copula = next((c for c in token.children if c.dep_ in _AUXILIARIES and c.lemma_ == "be"), None)
     elif token.lemma_ == "be":
@@ -73,7 +76,9 @@ def _asked(token: Token) -> tuple[Token, Token, Token] | None:
 def _as_complement(copula: Token, subject: Token, participle: Token) -> None:
     copula.head, copula.dep_ = copula, "ROOT"
     subject.head, subject.dep_ = copula, "nsubj"
-    participle.head, participle.dep_, participle.tag_ = copula, "acomp", "VBN"
+    participle.head, participle.dep_ = copula, "acomp"
+    if participle.tag_ in _PARTICIPLES:
+        participle.tag_ = "VBN"
     participle._.set(ASKED, True)
 
 

@@ -418,6 +418,7 @@ def test_a_state_asked_as_a_category_needs_no_category(parser, house):
     ("is the bedroom door closed", "No, the bedroom door is not closed."),
     ("is the tv turned on", "No, the tv is not on."),
     ("is the kitchen light switched on", "Yes, the lamp is on."),
+    ("are the doors open", "No, the bathroom door is not open. Yes, the bedroom door is open."),
 ])
 def test_a_state_asked_with_a_participle_is_answered(parser, house, text, answer):
     """spaCy makes the participle of some of these the root ("is the door closed"), and the taggers read that as a
@@ -476,9 +477,11 @@ def test_a_class_of_the_worlds_own_names_every_one_of_it(parser, house):
 
 def test_which_of_a_kind_there_are_is_each_of_them(parser, house):
     """"which rooms are there?" read "which room" by its lemmas as asking where something is, and answered nothing
-    (world.lp which_said/2 as said); what the rules find no answer to is said so, not left empty."""
+    (world.lp which_said/2 as said); the copies of the one question answer together (solver: across the each_of
+    copies); what the rules find no answer to is said so, not left empty."""
     out = solve(parser.parse("which rooms are there"), house)
-    assert out.status == "answered" and "The kitchen is a room." in out.answer and out.answer.count(" is a room.") == 6
+    assert (out.status, out.answer) == ("answered", "The bathroom, the bedroom, the dining room, the hallway, the "
+                                                    "kitchen and the living room are rooms.")
     assert solve(parser.parse("which room is the sofa in"), house).answer == "The sofa is in the living room."
     out = solve(parser.parse("who is there"), house)
     assert (out.status, out.answer) == ("answered", "I cannot tell.")

@@ -20,6 +20,7 @@ def _tree(text: str) -> list[tuple[str, str, str]]:
     ("robot, are the lights switched off", "switched"),
     ("which doors are closed", "closed"),          # spaCy: "closed" the root, "doors" the subject of "are"
     ("what is switched on", "switched"),
+    ("are the doors open", "open"),                # spaCy: the adjective the root
 ])
 def test_the_copula_heads_the_question_and_the_participle_is_its_complement(text, participle):
     tree = _tree(text)
