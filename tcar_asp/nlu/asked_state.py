@@ -44,7 +44,7 @@ def asked_state(doc: Doc) -> Doc:
 
 
 def _asked(token: Token) -> tuple[Token, Token, Token] | None:
-    """(copula, subject, participle) of a clause with "be" that asks for the participle's state.
+    """(copula, subject, participle) of a clause with "be" that asks for the participle's (or adjective's) state.
 
     Either the participle heads the clause and "be" is its auxiliary ("is the door closed"), or
     "be" heads it and the participle, its subject with it, is its clausal complement ("is the
@@ -68,7 +68,7 @@ def _asked(token: Token) -> tuple[Token, Token, Token] | None:
     subject = next((c for t in (participle, copula) for c in t.children if c.dep_ in _SUBJECTS), None)
     if subject is None:
         return None
-    asked_after = subject.i > copula.i and not any(t.tag_.startswith("W") for t in copula.doc[:copula.i])
+    asked_after = copula.i < subject.i < participle.i and not any(t.tag_.startswith("W") for t in copula.doc[:copula.i])
     asked_before = subject.i < copula.i and subject.left_edge.tag_.startswith("W")
     return (copula, subject, participle) if asked_after or asked_before else None
 
