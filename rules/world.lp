@@ -256,8 +256,7 @@ error(K, F, which_asked) :- which_asked(K, F, _).
 % ... and one whose words end in a word asking whether a place is empty ("is the kitchen table empty?", the
 % parser's Being_in_category, Item "the kitchen table empty"): a reading with the thing and where it is, asked
 % what is there (report.lp empty_asked/2), not a category to ask for (of a thing the world has)
-ends_empty(K, F, S) :- rd(K, F), frame_kind(F, informational), slot_span(K, F, S, _, B), said(B - 1, 1, W),
-                       emptiness_word(W).
+ends_empty(K, F, S) :- rd(K, F), frame_kind(F, informational), slot_last(K, F, S, W), emptiness_word(W).
 error(K, F, empty_asked) :- ends_empty(K, F, S), not located_pair(F, S, _), ends_empty(K, F2, S2),
                             located_pair(F2, S2, _), has_value(K, F2, S2).
 % ... and the first task after a where-word and an auxiliary that open the instruction (templates.lp
@@ -626,7 +625,7 @@ universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), located_pa
 % ... and whether each one the words fit is in a state said as their last word ("is the door open?", two doors:
 % report.lp state_asked/3 for each, not "Which door do you mean"), not where a place is or may be said ("is the
 % lamp on the nightstand", "is the radio on" with "on" as where)
-universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), slot_span(K, F, S, _, B), said(B - 1, 1, W),
+universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), slot_last(K, F, S, W),
                       literal_word(state, W, _), not state_placed(K, F, S).
 state_placed(K, F, S) :- located_pair(F, _, S), rd(K, F).
 state_placed(K, F, T) :- located_pair(F, T, L), fills(K, F, L, _).
@@ -661,6 +660,8 @@ every_cand(K, F, S, E) :- every_pool(K, F, S, E), not best_fit(wide, K, F, S, _)
 % "bathroom door", is no evidence for the others)
 slot_span(K, F, S, A, B) :- fills(K, F, S, Role), role_span(K, Role, A, B).
 slot_span(K, F, S, A, X) :- fills(K, F, S, Role), use(K, Role, cut(Role, X), Role), parser_span(K, Role, A, _).
+% (the last word of a slot, as said or as its lemma: "the fridge [empty]", "the door [open]")
+slot_last(K, F, S, W) :- slot_span(K, F, S, _, B), said(B - 1, 1, W).
 except_at(K, F, S, X) :- lexical(K, F, S), slot_span(K, F, S, A, B), said(X, 1, W), exclusion_word(W),
                          A < X, X < B.
 except_slot(K, F, S) :- except_at(K, F, S, _).

@@ -259,14 +259,18 @@ def _piece(first: Argument, x: int, parsed: ParsedInstruction) -> Argument:
 def _rest(region: Region, x: int, parsed: ParsedInstruction) -> Argument:
     """The region's first argument from the phrase at ``x`` on."""
     first = region.first
-    head = next(p[2] for p in region.phrases if p[0] == x)
-    return dataclasses.replace(first, text=" ".join(parsed.tokens[x:first.end]), start=x, head=parsed.tokens[head].lower())
+    return dataclasses.replace(first, text=" ".join(parsed.tokens[x:first.end]), start=x,
+                               head=_phrase_head(region, x, parsed))
 
 
 def _after(region: Region, x: int, parsed: ParsedInstruction) -> Argument:
-    head = next(p[2] for p in region.phrases if p[0] == x)
-    return Argument("", " ".join(parsed.tokens[x:region.end]), x, region.end, parsed.tokens[head].lower(),
+    return Argument("", " ".join(parsed.tokens[x:region.end]), x, region.end, _phrase_head(region, x, parsed),
                     region.first.confidence)
+
+
+def _phrase_head(region: Region, x: int, parsed: ParsedInstruction) -> str:
+    """The head word of the region's phrase that starts at ``x``."""
+    return parsed.tokens[next(p[2] for p in region.phrases if p[0] == x)].lower()
 
 
 def _head_at(arg: Argument, parsed: ParsedInstruction) -> int:

@@ -220,17 +220,12 @@ class Report:
         chosen = {s.arguments[0].number: s.arguments[1].string for s in self.base.atoms("chosen", 2)}
         out = []
         for k, task in enumerate(self.run.parsed.tasks):
-            ents = {s.arguments[1].string: text_of(s.arguments[2])
-                    for s in self.base.atoms("entity", 3) if s.arguments[0].number == k}
-            cuts = {s.arguments[1].string: s.arguments[2].number for s in self.base.atoms("cut_at", 3)
-                    if s.arguments[0].number == k}
-            moved = {s.arguments[1].string: s.arguments[2].number for s in self.base.atoms("moved", 3)
-                     if s.arguments[0].number == k}
-            starts = {s.arguments[1].string: s.arguments[2].number for s in self.base.atoms("starts_at", 3)
-                      if s.arguments[0].number == k}
+            ents = {role: text_of(v) for role, v in self._by_role("entity", k).items()}
+            cuts = {role: v.number for role, v in self._by_role("cut_at", k).items()}
+            moved = {role: v.number for role, v in self._by_role("moved", k).items()}
+            starts = {role: v.number for role, v in self._by_role("starts_at", k).items()}
             args = recut_arguments(task, self.run.parsed, cuts, moved, starts) if cuts or starts else list(task.arguments)
-            renamed = {s.arguments[1].string: s.arguments[2].string for s in self.base.atoms("reroled", 3)
-                       if s.arguments[0].number == k}
+            renamed = {role: v.string for role, v in self._by_role("reroled", k).items()}
             if renamed:  # the role a phrase's first words made it (world.lp led/4)
                 args = [dataclasses.replace(a, role=renamed[a.role]) if a.role in renamed else a for a in args]
                 ents = {renamed.get(role, role): e for role, e in ents.items()}
@@ -240,6 +235,10 @@ class Report:
                     args = [a for a in args if a.role != role] + [Argument(role, words, source="dialogue")]
             out.append(dataclasses.replace(task, frame=chosen.get(k, task.frame), arguments=args, entities=ents))
         return out
+
+    def _by_role(self, name: str, k: int) -> dict[str, clingo.Symbol]:
+        """Role -> value of the rules' ``name(K, Role, Value)`` atoms of task ``k`` (entity/3, cut_at/3, ...)."""
+        return {s.arguments[1].string: s.arguments[2] for s in self.base.atoms(name, 3) if s.arguments[0].number == k}
 
     def _found(self, k: int, given: set[str]) -> list[Argument]:
         """The arguments the rules found in words the parser left out ("bring the milk [to alice]"), so that
