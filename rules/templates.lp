@@ -45,6 +45,8 @@
 %   destination(Frame, Slot)                 Slot says where Frame takes its theme ("bring it [to me]")
 %   lead_role(Frame, "words", Role)          a phrase starting with the words is Role, whatever the parser said
 %   verb_lead_role(Frame, "verb", "words", Role)  ... and so, said after a lexical unit with the verb
+%   lead_swap(Frame, Role)                   ... and, where the parser gave Role to other words, those take the
+%                                            phrase's own role ("in which room is the tv")
 %   where_reading(Frame, Other)              a Frame task after a where-word and an auxiliary opening the
 %                                            instruction ("where did i put ...") makes it an Other one
 %   which_reading(Frame, Role, Other)        Role's words asking which place (language.lp which_phrase/1) make a
@@ -393,6 +395,11 @@ indefinite_reading("Being_in_category", "Category", "Being_located", "Theme").
 % "where did i put the book", "where have you put the remote": where the book is, not a placing to be done
 where_reading(F, "Being_located") :- frame_kind(F, action).
 lead_role("Being_located", M, "Location") :- which_phrase(M).
+% ... and then the thing asked about is the other phrase, whatever role the parser gave it ("what room is the tv
+% in", the parser's Theme "what room" and Place "the tv"; HuRIC's one Place of the frame is no theme's)
+slot_role("Being_located", theme, "Place", 4).
+% ... and, with "the tv" the parser's Location ("in which room is the tv"), the two trade places
+lead_swap("Being_located", "Location").
 
 frame_kind("Being_in_category", informational).
 slot_role("Being_in_category", item, "Item", 1).

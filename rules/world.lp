@@ -144,6 +144,16 @@ led(K, F, Role, R2) :- lead_role(F, M, R2), rd(K, F), arg_at(K, Role, P), said(P
                        Role != R2, not has_role(K, R2).
 led(K, F, Role, R2) :- verb_lead_role(F, V, M, R2), lu_word(K, V), rd(K, F), arg_at(K, Role, P), said(P, _, M),
                        use(K, Role, instruction), Role != R2, not has_role(K, R2).
+% ... or, where the parser gave that element to a phrase of another slot (templates.lp lead_swap/2: "in which room
+% is the tv", the parser's Theme "which room" and Location "the tv"), the two phrases trade places
+swapped(K, F, Role, R2) :- lead_role(F, M, R2), lead_swap(F, R2), rd(K, F), arg_at(K, Role, P), said(P, _, M),
+                           use(K, Role, instruction), use(K, R2, instruction), Role != R2, not lead_said(K, F, R2),
+                           slot_role(F, S, Role, _), slot_role(F, S2, R2, _), S != S2, names_role(K, R2).
+lead_said(K, F, R2) :- lead_role(F, M, R2), arg_at(K, R2, P), said(P, _, M).
+% (a phrase that names something the world has: "which rooms are there" asks for rooms, "there" no thing)
+names_role(K, R2) :- lead_swap(_, R2), ngram(K, R2, instruction, W, _, _), label(_, W).
+led(K, F, Role, R2) :- swapped(K, F, Role, R2).
+led(K, F, R2, Role) :- swapped(K, F, Role, R2).
 led_slot(K, F, S) :- led(K, F, _, R2), slot_role(F, S, R2, _).
 % (of the roles left: a phrase led to another slot leaves its own to the next role)
 fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role), not led(K, F, Role, _),
@@ -248,6 +258,8 @@ kind_asked(K, F, F2) :- kind_reading(F, S, F2), reading(K, F, _), slot_role(F, S
 implied(K, F2, W - 1) :- kind_asked(K, F, F2), reading(K, F, W).
 % ... and one whose words ask which place (templates.lp which_reading/3: "which room is the sofa in")
 which_said(K, Role) :- arg_at(K, Role, P), said(P, 2, M), which_phrase(M), not lemma_gram(K, Role, instruction, M).
+which_said(K, Role) :- arg_at(K, Role, P), said(P, 1, Q), place_marker(Q), said(P + 1, 2, M), which_phrase(M),
+                       not lemma_gram(K, Role, instruction, M).   % "[in what room] is the milk"
 % (as said, not by its lemmas: "which rooms are there" asks for the rooms, not where something is)
 which_asked(K, F, F2) :- which_reading(F, Role, F2), reading(K, F, _), which_said(K, Role),
                          use(K, Role, instruction).

@@ -390,7 +390,28 @@ class Conversation:
         self._parsed = self.parser.parse(text)
         self._understanding = understanding_for(self.parser, self._parsed, self.ranker, self.threshold,
                                                 self.suggester, self.verify_new_verbs, world=self.world)
-        return self._after(self._understanding.start())
+        move = self._understanding.start()
+        if move.event == ASK and self._parsed.tasks:
+            answered = self._answered_as_parsed()
+            if answered is not None:
+                return answered
+        return self._after(move)
+
+    def _answered_as_parsed(self) -> Outcome | None:
+        """The instruction's answer, where the world reads it as a question it can answer whatever the parser's
+        doubtful frames ("where did i leave my keys": releasing at 0.38, but a where-question for the rules
+        whatever its verb, rules/world.lp where_asked/3); None otherwise.
+
+        An answer acts on nothing, so a verification of the parser's guess first, as the paper does for any
+        low-confidence prediction, would only ask about a reading the world did not take (the reason
+        TaskUnderstanding does not verify a guess among telling frames only).  Where the rules find no
+        answer of their own, the guess is verified as before.
+        """
+        out, run = solve_run(self._parsed, self.world, self._hints, self.options)
+        if out.status != "answered" or out.answer == say("answers", "no_answer"):
+            return None
+        self._parsed, self._hints, self._understanding = run.parsed, run.hints, None
+        return self._finish(out)
 
     def _run_composite(self, composite: Composite) -> Outcome:
         """A taught task: its steps as one instruction, their task types as confirmed when taught."""

@@ -39,6 +39,7 @@ from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
 from .pipeline import doc_from_text, docs_from_words
+from .stranded import drop_stranded
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
                       tune_crf_folds, untuned_folds)
 from .unasked import drop_unasked
@@ -403,6 +404,7 @@ class Parser:
         parsed = claim_unclaimed(parsed, doc, self.roles, types,
                                  lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
         parsed = join_partitives(parsed, doc)
+        parsed = drop_stranded(parsed, doc, lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
         parsed = drop_addressee(parsed, doc, catalogue.addressees())
         parsed = split_lists(parsed, doc, catalogue.conjunctions(),
                              lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())

@@ -242,3 +242,21 @@ def test_what_is_in_the_robots_hand_is_what_it_holds(parser, tmp_path):
     conv.start("take the book")
     assert conv.start("what is in your hand").answer == "I have the book."
     assert conv.start("is the book in your gripper").answer == "Yes, I have the book."
+
+
+@pytest.mark.parametrize("text, answer", [
+    # "where did i leave my keys": the parser's releasing at 0.38 had been verified ("Is this task similar to
+    # releasing?"), though the rules read a where-question whatever the verb (world.lp where_asked/3)
+    ("where did i leave my keys", "The keys are on the nightstand in the bedroom."),
+    ("where did i put my keys", "The keys are on the nightstand in the bedroom."),
+])
+def test_a_doubtful_task_the_world_answers_as_a_question_is_answered_unverified(parser, monkeypatch, text, answer):
+    monkeypatch.setenv("TCAR_ASP_CONFIDENCE_THRESHOLD", "1.01")  # every prediction doubtful
+    out = Conversation(load_world(None), parser).start(text)
+    assert (out.status, out.answer, out.dialogue) == ("answered", answer, [])
+
+
+def test_a_doubtful_task_the_world_would_act_on_is_still_verified(parser, monkeypatch):
+    monkeypatch.setenv("TCAR_ASP_CONFIDENCE_THRESHOLD", "1.01")
+    out = Conversation(load_world(None), parser).start("take the book")
+    assert (out.status, out.question.kind) == ("needs_input", "confirm")

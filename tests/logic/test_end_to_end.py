@@ -832,6 +832,30 @@ def test_which_room_something_is_in_is_where_it_is(parser, house):
     assert solve(parser.parse("which room is the book in"), house).answer.endswith("in the living room.")
 
 
+@pytest.mark.parametrize("text, answer", [
+    # the parser's Being_located with Theme "what room", Place "the tv" and Location "in": "What kind of thing do
+    # you mean?" (stranded.py cuts "in"; templates.lp Place a theme's role)
+    ("what room is the tv in", "The tv is in the living room."),
+    # ... Theme "which room", Place "i", Location "in": "There is no in in this world."
+    ("which room am i in", "You are at the sofa in the living room."),
+    # ... Theme "which room", Location "the tv": "There is nothing at the tv." (templates.lp lead_swap/2)
+    ("in which room is the tv", "The tv is in the living room."),
+    # ... Location "in what room": "Yes, the milk is in the fridge in the kitchen." (world.lp which_said/2)
+    ("in what room is the milk", "The milk is in the fridge in the kitchen."),
+    # ... Theme "the mug on": where the mug is
+    ("what is the mug on", "The mug is on the kitchen table in the kitchen."),
+])
+def test_a_question_of_which_room_with_its_preposition_left_at_the_end_is_where(parser, house, text, answer):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+
+
+def test_which_of_a_kind_there_are_is_no_place_to_trade_with(parser, house):
+    """"which rooms are there" (the parser's Theme "which rooms", Location "there") asks for the rooms, not where
+    "there" is: lead_swap/2 takes only a phrase that names something."""
+    assert solve(parser.parse("which rooms are there"), house).answer.endswith("are rooms.")
+
+
 def test_out_of_a_place_is_where_from_and_a_length_names_no_place(parser, house, tmp_path):
     """"go out of the bathroom" went into the bathroom (templates.lp lead_role/3 "out of": the Source; the robot is
     in the hallway already), and "go forward two meters" said "There are no meters in this world." (language.lp
