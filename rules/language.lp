@@ -151,6 +151,9 @@ addressee_possessive("your").
 % Adverbs that, said alone where someone or something goes, mean to the speaker, as "here" does ("bring
 % over the gray folder", "come over": HuRIC's Area), though they name no person (world.lp speaker_slot/3).
 hither_word("over").
+% ... and an adverb that, said alone where someone goes from, means from the speaker ("go away", the parser's Source
+% "away": away from the speaker, where it said "There is no away in this world.")
+thence_word("away").
 % ... and, said with one of these verbs, "back" ("come back", templates.lp verb_lead_role/4; "bring the book back"),
 % not with others ("go back": around, whether a direction or a goal)
 hither_with("come", "back").  hither_with("bring", "back").

@@ -19,6 +19,10 @@ property_asked(K, F, S, W) :- chosen(K, F), frame_kind(F, informational), error(
                               fills(K, F, S, Role), arg_at(K, Role, P), said(P, 1, Q), query_word(Q),
                               told_head(K, F, S, W), val(K, F, S2, _), S2 != S.
 problem(K, property, (w(W), e(E))) :- property_asked(K, F, S, W), E = #min { E2 : val(K, F, S2, E2), S2 != S }.
+% ... and a quality said of a thing that the world keeps no word for (world.lp untold_state/5: "is the milk cold":
+% "I do not know whether the milk is cold."), the thing as said, whichever of those its words fit is meant
+untold_asked(K, T, W) :- chosen(K, F), untold_state(K, F, _, W, T).
+problem(K, untold_state, (w(T), w(W))) :- untold_asked(K, T, W).
 % the head as the person said it ("there are no scissors"), not its lemma, where the words have it
 said_head(K, F, S, W) :- slot_head(K, F, S, W), not slot_lemma_gram(K, F, S, W).
 told_head(K, F, S, W) :- said_head(K, F, S, _), W = #min { W2 : said_head(K, F, S, W2) }.
@@ -440,7 +444,7 @@ reroled(K, Role, R2) :- chosen(K, F2), escorted_person(K, F, F2, R2, _, _, _), e
 #show declined/1.
 #show explain/3.
 #show note/3.
-#show answer(K, Key, Args) : answer(K, Key, Args), not relative_clause(K).
+#show answer(K, Key, Args) : answer(K, Key, Args), not relative_clause(K), not untold_asked(K, _, _).
 #show expand/1.
 #show name_class/2.
 #show act/1.

@@ -14,6 +14,8 @@
 %   lu_at(K, P, Q)               the lexical unit's tokens P..Q-1
 %   said(P, N, "w..")            the instruction's N-word n-grams (words and lemmas) from token P
 %   attribute(K, Role, Src, "w") an adjective or noun said before the argument's head ("green" of "the green mug")
+%   predicated(K, Role, Src, "w", "w..")  an adjective or participle said last, right after a noun, and the words
+%                                before it ("cold" and "the milk" of "the milk cold")
 %   one_gram(K, Role, Src, "w..", N)  an argument's n-grams over a one-word read as the noun it stands for
 %                                ("the blue one" after "the red mug": "blue mug"; said/3 has them too)
 %   numeral("12", 12)            a word of digits said, and its value
@@ -357,6 +359,8 @@ speaker_slot(K, F, S) :- slot_words(K, F, S, W), hither_word(W), slot_kind(F, S,
                          not fixed_slot(K, F, S).
 speaker_slot(K, F, S) :- slot_words(K, F, S, W), lu_word(K, V), hither_with(V, W), slot_kind(F, S, person),
                          not literal(F, S, _), not fixed_slot(K, F, S).
+speaker_slot(K, F, S) :- slot_words(K, F, S, W), thence_word(W), slot_role(F, S, "Source", _),
+                         slot_kind(F, S, person), not literal(F, S, _), not fixed_slot(K, F, S).
 robot_slot(K, F, S) :- slot_head(K, F, S, W), addressee_word(W), slot_ok(F, S, robot), not literal(F, S, _),
                        not fixed_slot(K, F, S), not pron(K, F, S, _).
 robot_slot(K, F, S) :- slot_head(K, F, S, W), robot_part_word(W), slot_ngram(K, F, S, Y, 1, 0),
@@ -581,6 +585,8 @@ fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), clause_modifier(K, F, S, H, N), lo
 % its words name (the latest such task), so of the individuals that fit, those in that room fit a little
 % better (weight 0: any word of the slot's own that places them still decides)
 goal_room_said(K, R) :- slot_ngram(K, _, goal, W, _, 1), label(R, W), isa(R, room).
+% ... or takes a thing there ("bring the book to the kitchen and put it in the cabinet": templates.lp destination/2)
+goal_room_said(K, R) :- destination(F, S), slot_ngram(K, F, S, W, _, 1), label(R, W), isa(R, room).
 later_goal_room(K2, K) :- goal_room_said(K2, _), goal_room_said(K3, _), K2 < K3, K3 < K, task(K).
 room_before(K, R) :- task(K), goal_room_said(K2, R), K2 < K, not later_goal_room(K2, K).
 fit(P, K, F, S, E, 0) :- pool(P, K, F, S, E), room_before(K, R), located(E, R), not isa(E, room).
@@ -806,6 +812,13 @@ has_value(K, F, S) :- value(K, F, S, _).
 % where the theme is need not be asked when the world knows (or will tell) where it is
 waived(K, F, S) :- rd(K, F), infer_holder(F, S, _), option(world_context).
 waived(K, F, S) :- queried(K, F, S).
+% a quality said of a thing in a question, that the world keeps no word for ("is the milk cold?", "is the door
+% locked?", the parser's Item "the milk cold"): no state the robot knows (language.lp literal_word/3), no name, no
+% class, nothing it can find; what it says is that it does not know (report.lp untold_asked/3), where it said where
+% the milk is or "No, the hallway is not a bathroom door."
+untold_state(K, F, S, W, T) :- rd(K, F), frame_kind(F, informational), fills(K, F, S, Role), use(K, Role, Src, A),
+                               predicated(K, A, Src, W, T), not literal_word(_, W, _), not emptiness_word(W),
+                               not label(_, W), not label_word(_, W), not class_word(W, _), names_some(K, F, S).
 % "is the bedroom door open?" read as whether something is in a category, a state among the words of one
 % slot ("the bedroom door open", category_state/3, which report.lp state_asked/3 answers): it asks for the state,
 % not for a category

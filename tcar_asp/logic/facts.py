@@ -28,7 +28,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
                               "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram",
-                              "unattended", "attribute"})
+                              "unattended", "attribute", "predicated"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -36,6 +36,14 @@ SAID_MAX = 4
 #: The parts of speech of the words before a head that describe the thing (spaCy tags lower-cased
 #: "green mug" PROPN PROPN as often as ADJ NOUN).
 DESCRIBING = frozenset({"ADJ", "NOUN", "PROPN"})
+#: ... and of a word said last, after a noun of the argument, that says something of the thing ("the milk
+#: cold" of "is the milk cold", "the door locked"): an adjective or a participle.
+PREDICATING = frozenset({"ADJ", "VERB"})
+#: The parts of speech of the word such a word follows ("the oven hot": spaCy's "oven" an adjective) ...
+NOUNS = frozenset({"NOUN", "PROPN", "ADJ"})
+#: ... and of every word before it: a plain noun phrase ("a bedroom with one bed and two night stands" says
+#: nothing of a bedroom, spaCy's "stands" a verb).
+NOUN_PHRASE = frozenset({"DET", "NUM", "PRON"}) | DESCRIBING
 
 #: Where an argument's words came from (the ``Src`` column of ``words/4``).
 INSTRUCTION = clingo.Function("instruction")
@@ -293,6 +301,11 @@ def _span_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, arg: Argu
         for p in range(arg.start, head):  # "the green mug": what the world must know of the thing to tell it
             if parsed.tags[p] in DESCRIBING:
                 yield ("attribute", k, role, src, parsed.tokens[p].lower())
+        last = arg.end - 1
+        if last > arg.start and parsed.tags[last] in PREDICATING and parsed.tags[last - 1] in NOUNS and \
+                all(tag in NOUN_PHRASE for tag in parsed.tags[arg.start:last]):
+            said = " ".join(parsed.tokens[arg.start:last])
+            yield ("predicated", k, role, src, parsed.tokens[last].lower(), said)
 
 
 def _said_grams(parsed: ParsedInstruction, read_as: dict[int, str] | None = None) -> list[tuple[int, int, str]]:

@@ -171,6 +171,19 @@ def test_a_room_an_earlier_task_goes_to_tells_which_of_several_is_meant(parser, 
         assert out.status == "planned", out.question
         assert out.tasks[1].entities["Containing_object"] == W + f"{room}_cabinet"
     assert solve(parser.parse("open the cabinet"), house).status == "needs_input"
+    # ... also one that takes a thing there (templates.lp destination/2), which had asked "Which cabinet do you mean"
+    out = solve(parser.parse("bring the book to the kitchen and put it in the cabinet"), house)
+    assert out.status == "planned", out.question
+    assert acts(out)[-1] == ("put", "book", "kitchen_cabinet")
+
+
+def test_away_said_alone_where_one_goes_from_is_away_from_the_speaker(parser, house):
+    """"go away", the parser's Source "away", said "There is no away in this world." (language.lp thence_word/1)."""
+    world = house.copy()
+    world.apply_state(solve(parser.parse("come here"), world).final_state)
+    out = solve(parser.parse("go away"), world)
+    assert out.status == "planned", out.explanation
+    assert acts(out) and acts(out)[-1][0] == "move" and acts(out)[-1][1] != "user"
 
 
 def test_where_the_words_place_a_thing_wins_over_its_plainest_name(parser, house):
@@ -848,6 +861,23 @@ def test_which_room_something_is_in_is_where_it_is(parser, house):
 def test_a_question_of_which_room_with_its_preposition_left_at_the_end_is_where(parser, house, text, answer):
     out = solve(parser.parse(text), house)
     assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+
+
+@pytest.mark.parametrize("text, explanation", [
+    # the parser's Item "the milk cold": where the milk is had been the answer
+    ("is the milk cold", "I do not know whether the milk is cold."),
+    # ... its Category "the door locked": "No, the hallway is not a bathroom door. No, ..."
+    ("is the door locked", "I do not know whether the door is locked."),
+    ("are the mugs clean", "I do not know whether the mugs are clean."),
+])
+def test_a_quality_the_world_keeps_no_word_for_is_one_the_robot_does_not_know(parser, house, text, explanation):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.explanation, out.answer) == ("infeasible", explanation, None)
+
+
+@pytest.mark.parametrize("text", ["is the door open", "is the fridge empty", "is the milk in the fridge"])
+def test_a_state_the_world_keeps_is_answered_as_before(parser, house, text):
+    assert solve(parser.parse(text), house).status == "answered"
 
 
 def test_which_of_a_kind_there_are_is_no_place_to_trade_with(parser, house):
