@@ -13,7 +13,9 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Sequence
 
-from .templates import replies
+from .. import catalogue
+from ..errors import ConfigError
+from .templates import replies, section
 
 _WORD = re.compile(r"[\w]+(?:['’][\w]+)*")
 
@@ -115,6 +117,19 @@ def classify(text: str) -> Reply:
             rest = _strip_fillers(rest) if rest else rest
             return Reply(kind, " ".join(rest), text)
     return Reply("phrase", " ".join(words), text)
+
+
+def courtesy(text: str) -> str | None:
+    """The reply to a courtesy said as the whole text ("thanks", "thank you, robot": ``[courtesies]``), if it is one."""
+    names = catalogue.addressees()
+    words = [w for w in _strip_fillers(words_of(text)) if w.lower() not in names]
+    said = normalise(" ".join(words))
+    for name, entry in section("courtesies").items():
+        if not isinstance(entry, dict) or not isinstance(entry.get("reply"), str):
+            raise ConfigError(f"frames/questions.toml: [courtesies.{name}] needs said = [...] and reply = \"...\"")
+        if said and said in {normalise(s) for s in entry.get("said", [])}:
+            return entry["reply"]
+    return None
 
 
 def answer_word(kind: str) -> str:

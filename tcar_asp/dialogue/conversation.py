@@ -32,7 +32,7 @@ from ..logic.solver import SolveOptions, one_task_each, solve_run
 from ..outcome import Hints, Outcome, Question
 from ..tasks import Argument, ParsedInstruction, Task
 from . import evidence, referents
-from .answers import Reply, classify, means_every
+from .answers import Reply, classify, courtesy, means_every
 from .strategy import TaskRanker, default_ranker
 from .taught import Composite, TaughtTasks
 from .templates import say, section
@@ -268,6 +268,12 @@ class Conversation:
         text = (instruction or "").strip()
         if not text:
             raise InputError("empty instruction")
+        polite = courtesy(text)
+        if polite is not None:  # "thanks": answered, and what came before stays what later words refer to
+            if self.question is not None:
+                self._reset(text)
+            self.outcome = Outcome(text, "answered", answer=polite)
+            return self.outcome
         if self._teaches_the_refused(text):
             self._dialogue.append({"robot": self.outcome.explanation or "", "human": text})
             return self._after(self._teaching().teach(0))
@@ -280,13 +286,12 @@ class Conversation:
     def _elided(self, text: str) -> str:
         """"and the book" after "take the mug": the last task carried out again, the words said now in place of
         its argument of the role they take after its verb ("take the book"; "bring me the book" after "bring me
-        the mug"; "where is the remote" after "where is the book"); the text itself when it starts with no
-        conjunction (frames/catalogue.toml) or has a task of its own."""
-        words, last = text.split(), self._last_task()
-        if len(words) < 2 or words[0].lower().strip(",") not in catalogue.conjunctions() or last is None:
-            return text
-        rest = " ".join(words[1:])
-        if self.parser.parse(rest).tasks:
+        the mug"; "where is the remote" after "where is the book"); so too a correction, words said after "no"
+        or a word standing for a noun ("the red one" after "bring me the mug": "bring me the red mug"); the text
+        itself when it is neither (frames/catalogue.toml, frames/questions.toml [replies]) or has a task of its
+        own."""
+        rest, last = _continuation(text), self._last_task()
+        if rest is None or last is None or self.parser.parse(rest).tasks:
             return text
         task, tokens, tags = last
         said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
@@ -301,6 +306,7 @@ class Conversation:
         replaced = next((a for a in said if a.role == role and a.start >= task.lu_end), None)
         if replaced is None:
             return " ".join(tokens[first:end] + [rest])
+        rest = _standing_for(rest, replaced.head)
         start = replaced.start
         if _tag(tags, start) == "ADP" and _tag(trial.tags, at) != "ADP":
             start += 1  # "and the bedroom" after "go to the kitchen": "go to the bedroom"
@@ -599,6 +605,30 @@ class Conversation:
         if out.status in ("planned", "answered"):
             self._earlier = _about(out.tasks)
         return out
+
+
+def _continuation(text: str) -> str | None:
+    """The words that go on from the last task, if the text is such: after a conjunction ("and the book"), after
+    "no" ("no, the blue one"), or said with a word standing for a noun ("the red one"); None otherwise ("thanks")."""
+    words = text.split()
+    if len(words) >= 2 and words[0].lower().strip(",") in catalogue.conjunctions():
+        return " ".join(words[1:])
+    reply = classify(text)
+    if not reply.phrase or reply.kind not in ("no", "phrase"):
+        return None
+    ones = catalogue.one_words()
+    if reply.kind == "no" or any(w.lower() in ones for w in reply.phrase.split()):
+        return reply.phrase
+    return None
+
+
+def _standing_for(words: str, head: str) -> str:
+    """The words with a word standing for a noun ("one") as the noun of the argument they replace ("the red one"
+    in place of "the mug": "the red mug"), which the rules can no longer find in the words before them."""
+    ones = catalogue.one_words()
+    if not head or head.lower() in ones:
+        return words
+    return " ".join(head if w.lower() in ones else w for w in words.split())
 
 
 def _about(tasks: list[Task]) -> tuple[str, ...]:

@@ -101,6 +101,33 @@ def test_a_conjunction_and_words_repeat_the_last_task_with_them(parser, tmp_path
     assert conv.start("and open the fridge").instruction == "and open the fridge"
 
 
+def test_a_correction_repeats_the_last_task_with_its_words(parser, tmp_path):
+    """"the red one" after "bring me the mug", "no, the bedroom" after "go to the kitchen": the last task again
+    with those words (Conversation._elided, _continuation), where each asked "Is this task similar to moving?";
+    the word standing for a noun is the replaced argument's ("the red mug"); a courtesy is no correction."""
+    conv = Conversation(_house(tmp_path), parser)
+    conv.start("bring me the mug")
+    out = conv.start("the red one")
+    assert (out.instruction, out.status) == ("bring me the red mug", "planned"), out.question
+    assert out.tasks[0].entities["Theme"] == W + "red_mug"
+    conv.start("go to the kitchen")
+    out = conv.start("no, the bedroom")
+    assert (out.instruction, out.plan[-1].args) == ("go to the bedroom", [W + "bedroom"])
+    conv.start("go to the kitchen")
+    assert conv.start("the kitchen table").instruction == "the kitchen table"  # said alone: not a correction
+
+
+def test_a_courtesy_is_answered_and_what_came_before_still_referred_to(parser, tmp_path):
+    """"thanks" had asked "Is this task similar to bringing?" (frames/questions.toml [courtesies])."""
+    conv = Conversation(_house(tmp_path), parser)
+    conv.start("take the mug")
+    out = conv.start("thank you, robot")
+    assert (out.status, out.answer, out.tasks, out.plan) == ("answered", "You are welcome.", [], [])
+    out = conv.start("put it on the dining table")
+    assert out.status == "planned" and out.plan[-1].args[:2] == [W + "mug", W + "dining_table"]
+    assert conv.start("thanks for nothing").status != "answered"  # not the whole instruction
+
+
 def test_the_one_thing_a_which_question_finds_is_what_it_was_about(parser, tmp_path):
     """"which doors are open?" then "close it": the bedroom door, the one open (report.lp entity/3 of a which slot),
     where it asked "What should I close?"."""
