@@ -225,6 +225,11 @@ note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(
                                     D = #min { D2 : done_for(K, F, S, D2) }.
 note(K, already, ()) :- act(K), status(planned), chosen(K, F), pointless(K, F), K = 0, not task(1),
                         not not_held(K, _).
+% ... and of several whose goals all hold, none said so of its own for a task before or after it changes the same
+% ("bring the plate to the kitchen and put it in the cabinet", the plate in the kitchen cabinet: nothing was said)
+all_held :- status(planned), act(_), not some_unmet.
+some_unmet :- act(K), chosen(K, F), unmet(K, F).
+note(0, already, ()) :- all_held, task(1), not already_of(_, _, _), not not_held(_, _).
 % ... of a thing to let go that the robot does not hold, that and where the thing is ("drop the keys", the keys on
 % the nightstand: "I am not holding the keys; they are on the nightstand.")
 % (a letting go with nowhere to put it: "put the milk back", the milk in the fridge, is already the case)

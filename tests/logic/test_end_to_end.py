@@ -748,6 +748,15 @@ def test_a_head_said_in_the_plural_means_every_one_the_words_fit(parser, house):
     assert [t.entities["Theme"] for t in out.tasks] == [W + "glasses"]
 
 
+def test_several_tasks_whose_goals_all_hold_say_so(parser, house):
+    """"bring the plate to the kitchen and put it in the cabinet", the plate in the kitchen cabinet: an empty plan
+    and no word at all, each task's goal changed by the other (report.lp all_held/0)."""
+    out = solve(parser.parse("bring the plate to the kitchen and put it in the cabinet"), house)
+    assert (out.status, out.plan, out.notes) == ("planned", [], ["That is already the case."])
+    out = solve(parser.parse("close the fridge and close the bathroom door"), house)
+    assert out.notes == ["Nothing to do for the fridge and the bathroom door: that is already the case."]
+
+
 def test_a_noun_compound_the_parser_cut_in_two_is_one_name(parser, house):
     """"close the bathroom door": spaCy hangs "door" apart, the extractor makes "the bathroom" the
     Containing_object and "door" the Container_portal; together they name the bathroom door, which is
