@@ -128,6 +128,10 @@ place_marker("on"). place_marker("in"). place_marker("at"). place_marker("near")
 place_marker("close to"). place_marker("beside"). place_marker("by"). place_marker("under").
 place_marker("underneath"). place_marker("below"). place_marker("beneath"). place_marker("above").
 place_marker("over"). place_marker("inside"). place_marker("behind"). place_marker("between").
+% ... of them, those that say only near what ("put the book next to the tv": world.lp near_said/3, templates.lp
+% near_ok/3), not on or in it
+nearness_marker("near"). nearness_marker("next to"). nearness_marker("close to"). nearness_marker("beside").
+nearness_marker("by"). nearness_marker("behind"). nearness_marker("in front of").
 % Of those, the ones that put a thing in, on or at a place, as the world's own facts do (tcar:at, tcar:inRoom): a
 % place said with one of them that the world contradicts is corrected (report.lp wrong_said/5).
 within_marker("on"). within_marker("in"). within_marker("at"). within_marker("inside").

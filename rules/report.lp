@@ -219,6 +219,9 @@ note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, U), isa(U, spea
                                  value(K, F, theme, O).
 % a stop said alone (world.lp halting/1): the plan is empty of it, and the robot says it stops
 note(K, halting, ()) :- halting(K).
+% a thing put by a device that stands on nothing (templates.lp near_ok/3): set down in its room, which the robot says
+note(K, put_by, (e(O), e(R), e(G))) :- chosen(K, F), near_ok(F, S, _), value(K, F, S, G), value(K, F, theme, O),
+                                       goal(K, F, hasobject(R, O)), isa(R, room), not surface(G).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 % one of several the words fit, the only one the task is still to be done for (world.lp one_to_do/3)
 note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(K, F, S, E),

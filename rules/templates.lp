@@ -51,6 +51,8 @@
 %                                            instruction ("where did i put ...") makes it an Other one
 %   which_reading(Frame, Role, Other)        Role's words asking which place (language.lp which_phrase/1) make a
 %                                            Frame reading an Other one
+%   near_ok(Frame, Slot, Class)              Slot's words said after a nearness_marker/1 ("next to") also fit a Class
+%                                            individual, which slot_ok/3 does not let Slot hold
 %   kind_reading(Frame, Slot, Other)         Slot said with an indefinite article ("is the book [a mug]") makes a
 %                                            Frame reading an Other one: whether something is of that kind
 % value(K, Frame, Slot, V) is the slot's value (world.lp).
@@ -146,6 +148,11 @@ goal_not(K, "Placing", holds(O)) :- value(K, "Placing", theme, O), value(K, "Pla
 % put by another object: where that object is
 goal(K, "Placing", hasobject(H, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G),
                                        not surface(G), init(hasobject(H, G)), O != G.
+% ... or by a device standing in a room on nothing ("put the book next to the tv", where it said "I cannot put things
+% on the tv."): in that room, which is where the robot can set it down by it (report.lp put_by/3 says so)
+near_ok("Placing", goal, device).
+goal(K, "Placing", hasobject(R, O)) :- value(K, "Placing", theme, O), value(K, "Placing", goal, G),
+                                       not surface(G), not init(hasobject(_, G)), in_room(G, R), isa(G, device).
 
 % ---- Motion(Goal, Direction, Path, Theme): {} -> at_robot(goal)
 frame_kind("Motion", action).

@@ -522,6 +522,10 @@ cand0(K, F, S, E) :- earlier_cand(K, F, S, E, R), R = #min { R2 : earlier_cand(K
 % ---- which candidates fit: the slot's classes, then the rest of the instruction and the world ----
 fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C), not kind_said(K, F, S),
                        not excluded(K, F, S, E).
+% ... and, said near it, what the slot may be by (templates.lp near_ok/3: "put the book [next to the tv]")
+fitting(K, F, S, E) :- cand0(K, F, S, E), near_ok(F, S, C), isa(E, C), near_said(K, F, S), not kind_said(K, F, S),
+                       not excluded(K, F, S, E).
+near_said(K, F, S) :- near_ok(F, S, _), fills(K, F, S, Role), arg_at(K, Role, P), said(P, _, M), nearness_marker(M).
 % the words are the primary name of some fitting candidate: those only
 named_as(K, F, S, E, W) :- fitting(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
                            slot_ngram(K, F, S, W, N, 1), name(E, W).

@@ -748,6 +748,16 @@ def test_a_head_said_in_the_plural_means_every_one_the_words_fit(parser, house):
     assert [t.entities["Theme"] for t in out.tasks] == [W + "glasses"]
 
 
+def test_a_thing_put_by_a_device_standing_on_nothing_goes_in_its_room(parser, house):
+    """"put the book next to the tv" said "I cannot put things on the tv." (templates.lp near_ok/3, language.lp
+    nearness_marker/1); "on the tv" still does."""
+    out = solve(parser.parse("put the book next to the tv"), house)
+    assert out.status == "planned", out.explanation
+    assert acts(out)[-1] == ("put", "book", "living_room")
+    assert out.notes == ["I will put the book down in the living room, where the tv is."]
+    assert solve(parser.parse("put the book on the tv"), house).explanation == "I cannot put things on the tv."
+
+
 def test_several_tasks_whose_goals_all_hold_say_so(parser, house):
     """"bring the plate to the kitchen and put it in the cabinet", the plate in the kitchen cabinet: an empty plan
     and no word at all, each task's goal changed by the other (report.lp all_held/0)."""
@@ -1116,8 +1126,8 @@ def test_a_which_question_names_the_words_that_named_the_candidates(parser, hous
     out = solve(parser.parse("go to the left of the table"), house)
     assert out.question.text.startswith("Which table do you mean:"), out.question.text
     # ... and where none of those words names one that suits the slot, the one they name is ruled out by its kind
-    # (world.lp side_unfit/4), not the head said to name nothing
-    out = solve(parser.parse("put the remote next to the tv"), house)
+    # (world.lp side_unfit/4), not the head said to name nothing ("next to the tv" is by it: near_ok/3)
+    out = solve(parser.parse("put the remote on top of the tv"), house)
     assert (out.status, out.explanation) == ("infeasible", "I cannot put things on the tv.")
 
 
