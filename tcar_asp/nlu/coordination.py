@@ -473,7 +473,9 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
     modifies the head: "the person with the blonde hair and the black pants" is one
     person (the conjunction joins what the person wears).  A cut is taken when spaCy
     attaches it to the head or to a conjunct of it, or when no preposition lies between
-    the head and it (spaCy's small model often hangs a list's conjunction elsewhere).
+    the head and it (spaCy's small model often hangs a list's conjunction elsewhere), or
+    when it hangs on a word before it and the head comes after it: two things each said
+    with its state ("is [the door closed] and [the tv on]", the head "tv").
     """
     head = F.semantic_head(doc, arg.start, arg.end)
     chain = _conjuncts(doc[head], range(arg.start, arg.end))
@@ -482,7 +484,8 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
         last = excluding - 1  # ... and so is a member "and not", ", not" leads ("the mug and not the book")
     cuts = [i for i in range(arg.start + 1, last)
             if joins(i) and doc[i].dep_ in ("cc", "punct")
-            and (doc[i].head.i in chain or (i > head and not any(doc[j].pos_ == "ADP" for j in range(head + 1, i))))]
+            and (doc[i].head.i in chain or (i > head and not any(doc[j].pos_ == "ADP" for j in range(head + 1, i)))
+                 or arg.start <= doc[i].head.i < i < head)]
     if not any(doc[i].dep_ == "cc" for i in cuts):
         return []
     spans, start = [], arg.start

@@ -894,6 +894,13 @@ def test_a_quality_the_world_keeps_no_word_for_is_one_the_robot_does_not_know(pa
     assert (out.status, out.explanation, out.answer) == ("infeasible", explanation, None)
 
 
+def test_two_things_each_asked_with_its_state_are_two_questions(parser, house):
+    """"is the fridge open and the tv off": the parser's one Category "the fridge open and the tv off", asked of the
+    tv alone ("No, the tv is not open. Yes, the tv is off."); coordination.py splits it."""
+    out = solve(parser.parse("is the fridge open and the tv off"), house)
+    assert out.answer == "No, the fridge is not open. Yes, the tv is off."
+
+
 @pytest.mark.parametrize("text", ["is the door open", "is the fridge empty", "is the milk in the fridge"])
 def test_a_state_the_world_keeps_is_answered_as_before(parser, house, text):
     assert solve(parser.parse(text), house).status == "answered"

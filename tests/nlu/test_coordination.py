@@ -59,6 +59,8 @@ def test_clauses_joined_by_and_are_left_to_the_parser(parser):
     # the conjunction joins what the person wears, inside a phrase that modifies the head
     ("follow the person with the blonde hair and the black pants", (1, 11),
      ["the person with the blonde hair and the black pants"]),
+    # two things each said with its state, spaCy's head the second's noun: one question was asked of the tv only
+    ("is the door closed and the tv on", (1, 8), ["the door closed", "the tv on"]),
 ])
 def test_members_within_one_span(text, span, expected):
     doc, words = doc_from_text(text)
