@@ -100,11 +100,15 @@ cut_ok(K, R1, X) :- cut(K, R1, X, R2, _), cuttable(K, R1, R2).
 % ... or one no slot of the reading takes, its words then the goal's too ("give [the book to the person] [in the
 % kitchen]", the parser's Reason: the recipient is the person in the kitchen)
 cut_ok(K, R1, X) :- cut(K, R1, X, R2, _), R2 != "", cuttable(K, R1, _), top_reading(K, F), not takes_role(F, R2).
-cut_at(K, R1, X) :- first_false(K, R1, X), cut_ok(K, R1, X).
+cut_at(K, R1, X) :- first_false(K, R1, X), cut_ok(K, R1, X), not goal_led(K, R1, X).
+% (not past words of the next role that start with a word saying where things go: "bring the newspaper [to alice in
+% the kitchen]", spaCy's "to alice" no phrase of its own, had given the theme "the newspaper to alice")
+goal_led(K, R1, X) :- cut(K, R1, X, R2, B), R2 != "", X > B, said(B, 1, M), goal_marker(M).
 % the parser's goal taken into the theme: only when its first phrase is true, and when the task has a
 % reading that takes the theme but has no slot for that goal ("take": Taking)
 cut_at(K, R1, X) :- cut_ok(K, R1, X), not first_false(K, R1, _), not has_src(K, after, cut(R1, X)),
-                    cut(K, R1, X, R2, B), R2 != "", phrase_true(K, R1, B), merge_reading(K, R1, R2).
+                    not goal_led(K, R1, X), cut(K, R1, X, R2, B), R2 != "", phrase_true(K, R1, B),
+                    merge_reading(K, R1, R2).
 merge_reading(K, R1, R2) :- cuttable(K, R1, R2), reading(K, F, _), recut(F, R1, R2), not takes_role(F, R2).
 % ... or whose slot for that goal another element the person said fills first ("bring me the mug on the
 % coffee table": "me" is where it goes, so "on the coffee table" says which mug)

@@ -894,6 +894,23 @@ def test_a_quality_the_world_keeps_no_word_for_is_one_the_robot_does_not_know(pa
     assert (out.status, out.explanation, out.answer) == ("infeasible", explanation, None)
 
 
+def test_words_of_the_goal_led_by_to_stay_the_goals(parser, house):
+    """"bring the newspaper to alice in the kitchen": spaCy makes no phrase of "to alice", and the world's cut gave
+    the theme "the newspaper to alice" and the goal "in the kitchen": the robot carried it to the kitchen and kept
+    it (world.lp goal_led/3)."""
+    out = solve(parser.parse("bring the newspaper to alice in the kitchen"), house)
+    assert out.status == "planned", out.question
+    assert acts(out)[-1] == ("hand", "newspaper", "alice")
+
+
+def test_a_state_to_check_said_after_the_ground_is_reported(parser, house):
+    """"check whether the fridge is closed", the parser's Ground "the fridge" alone: inspected and nothing said
+    (report.lp state_asked/3 of Inspecting)."""
+    out = solve(parser.parse("check whether the fridge is closed"), house)
+    assert (acts(out)[-1], out.answer) == (("inspect", "fridge"), "Yes, the fridge is closed.")
+    assert solve(parser.parse("check the fridge"), house).answer is None
+
+
 def test_two_things_each_asked_with_its_state_are_two_questions(parser, house):
     """"is the fridge open and the tv off": the parser's one Category "the fridge open and the tv off", asked of the
     tv alone ("No, the tv is not open. Yes, the tv is off."); coordination.py splits it."""
