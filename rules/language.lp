@@ -31,6 +31,9 @@ indefinite_word("someone").   indefinite_word("anybody").  indefinite_word("anyo
 % Words that say how much, not which thing ("move a little bit to the right", "a couple"): said in a slot
 % for a thing or a place, they name none of it, and the slot is as if unsaid (world.lp vague/3).
 measure_word("bit"). measure_word("little"). measure_word("while"). measure_word("couple").
+% ... and words for the whole home, said where something is or goes ("how many people are in the house"): where the
+% world names no individual so, they say no more than that it is somewhere here, as if unsaid (world.lp vague/3)
+everywhere_word("house"). everywhere_word("home"). everywhere_word("apartment"). everywhere_word("flat").
 % ... and, as all of where a thing goes, a word for where it was ("put the milk back"): where the thing was when the
 % instruction was given (world.lp returned/3), which the world does not keep of a thing the robot held already, whose
 % place is then asked as if unsaid ("bring the book back" is to the speaker, hither_with/2)
@@ -42,6 +45,9 @@ measure_word("step").  measure_word("steps").  measure_word("foot").  measure_wo
 % Words that say every one of a kind ("close all the doors", "switch off every lamp"): said in a slot whose
 % words fit several individuals, they mean each of them, one task each (world.lp every/3).
 universal_word("all"). universal_word("every"). universal_word("each"). universal_word("everything").
+% ... and those that say every person ("where is everybody": each one's place), a class word too (class_word/2)
+universal_word("everybody"). universal_word("everyone").
+class_word("everybody", person). class_word("everyone", person).
 % Words that say how many ("bring me two mugs", "close both doors"): that many of those the words fit, one
 % task each; the robot chooses which if the world has more, and says so (world.lp counted/4, report.lp
 % count_note/3). "one" is not among them: "the red one" is no count. The robot says a count in its

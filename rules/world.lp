@@ -388,6 +388,10 @@ names_some(K, F, S) :- slot_ngram(K, F, S, W, _, _), literal_word(_, W, _).
 vague(K, F, S) :- where_slot(F, S), fills(K, F, S, Role), arg_at(K, Role, P), not where_word_at(P),
                   not names_some(K, F, S), not pron(K, F, S, _), not speaker_slot(K, F, S), not robot_slot(K, F, S),
                   not fixed_slot(K, F, S).
+% ... and so does a word for the whole home the world names nothing by (language.lp everywhere_word/1)
+vague(K, F, S) :- place_slot(F, S), main_head(K, F, S, W), everywhere_word(W), not label(_, W).
+place_slot(F, S) :- slot_kind(F, S, place).
+place_slot(F, S) :- located_pair(F, _, S).
 % "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing
 queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informational), not literal(F, S, _),
                     not fixed_slot(K, F, S).

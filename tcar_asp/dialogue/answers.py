@@ -15,6 +15,7 @@ from typing import Sequence
 
 from .. import catalogue
 from ..errors import ConfigError
+from ..logic.messages import listed
 from .templates import replies, section
 
 _WORD = re.compile(r"[\w]+(?:['’][\w]+)*")
@@ -128,8 +129,16 @@ def courtesy(text: str) -> str | None:
         if not isinstance(entry, dict) or not isinstance(entry.get("reply"), str):
             raise ConfigError(f"frames/questions.toml: [courtesies.{name}] needs said = [...] and reply = \"...\"")
         if said and said in {normalise(s) for s in entry.get("said", [])}:
-            return entry["reply"]
+            return _filled(entry["reply"])
     return None
+
+
+def _filled(reply: str) -> str:
+    """A courtesy's reply with ``{tasks}`` the names of the task types the robot acts on, as a list reads."""
+    if "{tasks}" not in reply:
+        return reply
+    names = [f.label for f in catalogue.frames().values() if f.kind == "action"]
+    return reply.replace("{tasks}", listed(names, section("lists")))
 
 
 def answer_word(kind: str) -> str:

@@ -127,6 +127,9 @@ def test_a_courtesy_is_answered_and_what_came_before_still_referred_to(parser, t
     assert out.status == "planned" and out.plan[-1].args[:2] == [W + "mug", W + "dining_table"]
     assert conv.start("thanks for nothing").status != "answered"  # not the whole instruction
     assert conv.start("okay").answer == "All right."  # an acknowledgement, not "Is this task similar to bringing?"
+    # ... and what the robot can do, named from the catalogue's task types (one added there is named too)
+    answer = conv.start("what can you do").answer
+    assert answer.startswith("I can help with bringing, taking, placing, moving,") and "grasping, and" in answer
 
 
 def test_the_one_thing_a_which_question_finds_is_what_it_was_about(parser, tmp_path):

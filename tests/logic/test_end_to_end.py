@@ -911,6 +911,18 @@ def test_a_state_to_check_said_after_the_ground_is_reported(parser, house):
     assert solve(parser.parse("check the fridge"), house).answer is None
 
 
+@pytest.mark.parametrize("text, answer", [
+    # "There is no everybody in this world." (language.lp universal_word/1 and class_word/2 of everybody)
+    ("where is everybody", "Alice is in the kitchen. Bob is at the dining table in the dining room."),
+    # "There are two people. ..." and "There is no house in this world." (language.lp everywhere_word/1)
+    ("how many people are in the house",
+     "There are two people. Alice is in the kitchen. Bob is at the dining table in the dining room."),
+])
+def test_everybody_is_every_person_and_the_house_is_anywhere(parser, house, text, answer):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer, out.explanation) == ("answered", answer, None)
+
+
 def test_two_things_each_asked_with_its_state_are_two_questions(parser, house):
     """"is the fridge open and the tv off": the parser's one Category "the fridge open and the tv off", asked of the
     tv alone ("No, the tv is not open. Yes, the tv is off."); coordination.py splits it."""
