@@ -289,8 +289,7 @@ state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground,
 % the fridge is closed", the parser's Ground "the fridge" alone: inspected, and nothing said)
 state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground, E), not chosen_value(K, state, _),
                         slot_span(K, "Inspecting", ground, _, B), said(P, 1, W), B <= P, P <= B + 1,
-                        literal_word(state, W, V), not has_role_at(P), init(current_state(E, _)).
-has_role_at(P) :- role_span(_, _, A, B), said(P, 1, _), A <= P, P < B.
+                        literal_word(state, W, V), not inside_arg(_, P), init(current_state(E, _)).
 % "what is open?", "what is switched on?": everything that can be in the state said (domain.lp state_class/2),
 % whose facts enter the Control only once asked for (expand/1 of the class)
 every_state(K, V) :- chosen(K, "Being_in_category"), queried(K, "Being_in_category", item),

@@ -401,10 +401,13 @@ class Parser:
                                    phrases=F.phrases(doc))
         parsed = drop_unasked(parsed, doc, catalogue.speaker_subjects())
         types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
-        parsed = claim_unclaimed(parsed, doc, self.roles, types,
-                                 lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
+
+        def make(s: int, e: int, role: str, p: float) -> Argument:
+            return self._argument(doc, words, s, e, role, p)
+
+        parsed = claim_unclaimed(parsed, doc, self.roles, types, make)
         parsed = join_partitives(parsed, doc)
-        parsed = drop_stranded(parsed, doc, lambda s, e, role, p: self._argument(doc, words, s, e, role, p))
+        parsed = drop_stranded(parsed, doc, make)
         parsed = drop_addressee(parsed, doc, catalogue.addressees())
         parsed = split_lists(parsed, doc, catalogue.conjunctions(),
                              lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
