@@ -154,10 +154,10 @@ led(K, F, Role, R2) :- verb_lead_role(F, V, M, R2), lu_word(K, V), rd(K, F), arg
 % is the tv", the parser's Theme "which room" and Location "the tv"), the two phrases trade places
 swapped(K, F, Role, R2) :- lead_role(F, M, R2), lead_swap(F, R2), rd(K, F), arg_at(K, Role, P), said(P, _, M),
                            use(K, Role, instruction), use(K, R2, instruction), Role != R2, not lead_said(K, F, R2),
-                           slot_role(F, S, Role, _), slot_role(F, S2, R2, _), S != S2, names_role(K, R2).
+                           slot_role(F, S, Role, _), slot_role(F, S2, R2, _), S != S2,
+                           named_in(K, R2, instruction).
+% (the other a phrase that names something the world has: "which rooms are there" asks for rooms, "there" no thing)
 lead_said(K, F, R2) :- lead_role(F, M, R2), arg_at(K, R2, P), said(P, _, M).
-% (a phrase that names something the world has: "which rooms are there" asks for rooms, "there" no thing)
-names_role(K, R2) :- lead_swap(_, R2), ngram(K, R2, instruction, W, _, _), label(_, W).
 led(K, F, Role, R2) :- swapped(K, F, Role, R2).
 led(K, F, R2, Role) :- swapped(K, F, Role, R2).
 led_slot(K, F, S) :- led(K, F, _, R2), slot_role(F, S, R2, _).
@@ -182,7 +182,8 @@ carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role
 carried(K, F, F2) :- carried_reading(F, Role, F2), reading(K, F, _), use(K, Role, Src), head(K, Role, Src, W),
                      not label(_, W), not addressee_word(W), not pronoun(W, _), ngram(K, Role, Src, _, 2, _),
                      not named_in(K, Role, Src).
-named_in(K, Role, Src) :- carried_reading(_, Role, _), ngram(K, Role, Src, W, _, _), label(_, W).
+% (an argument's words that name something the world has, of a carried reading's role or a swapped phrase's)
+named_in(K, Role, Src) :- ngram(K, Role, Src, W, _, _), label(_, W).
 % a companion: a person word right after a companion word outside the task's other arguments ("come to
 % the studio with me")
 % (where the parser's words of an argument end, and the words of those the world did not cut)

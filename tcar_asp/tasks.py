@@ -8,8 +8,9 @@ CONTRACT.md section 3 (``frame``, ``lexical_unit``, ``confidence``,
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable, Sequence
 
 
 @dataclass
@@ -41,6 +42,18 @@ class Task:
 
     def argument(self, role: str) -> Argument | None:
         return next((a for a in self.arguments if a.role == role), None)
+
+    def with_ends(self, ends: Sequence[int | None], make: Callable[[int, int, str, float], Argument]) -> "Task":
+        """The task with each argument ending where ``ends`` says (None: where it does), made again by ``make``
+        (start, end, role, confidence); one left with no words is dropped.  The parser's steps after the
+        taggers cut words off an argument's end so (a stranded preposition, the robot's name)."""
+        args = []
+        for arg, end in zip(self.arguments, ends):
+            if end is None or end == arg.end:
+                args.append(arg)
+            elif end > arg.start:
+                args.append(make(arg.start, end, arg.role, arg.confidence))
+        return dataclasses.replace(self, arguments=args) if args != self.arguments else self
 
     def to_json(self) -> dict[str, Any]:
         return {

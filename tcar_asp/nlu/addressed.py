@@ -13,31 +13,27 @@ a robot called otherwise is one word more there.
 from __future__ import annotations
 
 import dataclasses
-from typing import Collection
+from typing import Callable, Collection
 
 from ..tasks import Argument, ParsedInstruction, Task
 
 
-def drop_addressee(parsed: ParsedInstruction, doc, names: Collection[str]) -> ParsedInstruction:
+def drop_addressee(parsed: ParsedInstruction, doc, names: Collection[str],
+                   make: Callable[[int, int, str, float], Argument]) -> ParsedInstruction:
     """The instruction without the robot's name set off by commas in its tasks' arguments (unchanged if none)."""
     if not names or len(doc) != len(parsed.tokens) or not any(t.lower_ in names for t in doc):
         return parsed
-    tasks = [_without(task, doc, names) for task in parsed.tasks]
+    tasks = [_without(task, doc, names, make) for task in parsed.tasks]
     return dataclasses.replace(parsed, tasks=tasks) if tasks != parsed.tasks else parsed
 
 
-def _without(task: Task, doc, names: Collection[str]) -> Task:
+def _without(task: Task, doc, names: Collection[str], make) -> Task:
     ends = [_before_name(arg, doc, names) for arg in task.arguments]
     gone = {arg.start for arg, end in zip(task.arguments, ends) if end == arg.start}
-    args = []
-    for arg, end in zip(task.arguments, ends):
-        if end is None and arg.end in gone:  # the words right before a name dropped lose its comma too
-            end = _unpunctuated(doc, arg.start, arg.end)
-        if end is None or end == arg.end:
-            args.append(arg)
-        elif end > arg.start:
-            args.append(dataclasses.replace(arg, end=end, text=doc[arg.start:end].text))
-    return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+    # the words right before a name dropped lose its comma too
+    ends = [_unpunctuated(doc, arg.start, arg.end) if end is None and arg.end in gone else end
+            for arg, end in zip(task.arguments, ends)]
+    return task.with_ends(ends, make)
 
 
 def _before_name(arg: Argument, doc, names: Collection[str]) -> int | None:

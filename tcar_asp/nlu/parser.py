@@ -408,7 +408,7 @@ class Parser:
         parsed = claim_unclaimed(parsed, doc, self.roles, types, make)
         parsed = join_partitives(parsed, doc)
         parsed = drop_stranded(parsed, doc, make)
-        parsed = drop_addressee(parsed, doc, catalogue.addressees())
+        parsed = drop_addressee(parsed, doc, catalogue.addressees(), make)
         parsed = split_lists(parsed, doc, catalogue.conjunctions(),
                              lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
         return mark_unattended(parsed, doc)

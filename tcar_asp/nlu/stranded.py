@@ -58,14 +58,14 @@ def _stranded(doc) -> frozenset[int]:
 
 
 def _without(task: Task, stranded: frozenset[int], make) -> Task:
-    args = []
-    for arg in task.arguments:
-        end = arg.end
-        if arg.source == "instruction" and 0 <= arg.start < arg.end:
-            while end > arg.start and end - 1 in stranded:
-                end -= 1
-        if end == arg.end:
-            args.append(arg)
-        elif end > arg.start:
-            args.append(make(arg.start, end, arg.role, arg.confidence))
-    return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+    return task.with_ends([_before_stranded(arg, stranded) for arg in task.arguments], make)
+
+
+def _before_stranded(arg: Argument, stranded: frozenset[int]) -> int | None:
+    """Where the argument's words end before the stranded prepositions they end in (None: they end in none)."""
+    if arg.source != "instruction" or not 0 <= arg.start < arg.end:
+        return None
+    end = arg.end
+    while end > arg.start and end - 1 in stranded:
+        end -= 1
+    return end
