@@ -120,6 +120,8 @@ portal_word("door"). portal_word("lid"). portal_word("hatch").
 % Words that join two members of a list or two tasks ("open and close the fridge": world.lp raised/1; the same
 % words are `conjunctions` in frames/catalogue.toml).
 conjunction_word("and").
+% ... and the word that offers a choice ("is the fridge open or closed": report.lp state_which/1 of a choice of states)
+choice_word("or").
 
 % Prepositions whose object, a person, goes along with the one who moves ("come with me": HuRIC's
 % Cotheme; world.lp companion/3).
@@ -141,6 +143,9 @@ nearness_marker("by"). nearness_marker("behind"). nearness_marker("in front of")
 % Of those, the ones that put a thing in, on or at a place, as the world's own facts do (tcar:at, tcar:inRoom): a
 % place said with one of them that the world contradicts is corrected (report.lp wrong_said/5).
 within_marker("on"). within_marker("in"). within_marker("at"). within_marker("inside").
+% ... and those that put a thing inside another ("put the book in the oven": report.lp inside_goal/3 says "I cannot
+% put things in the oven.", not "on")
+inside_marker("in"). inside_marker("inside"). inside_marker("into").
 
 % Verbs that stand for the task said before them, not for one of their own ("follow that person and do it
 % slowly"): said as a command alongside the tasks, they are no task left out (report.lp unattended_after/2).

@@ -22,13 +22,23 @@ problem(K, property, (w(W), e(E))) :- property_asked(K, F, S, W), E = #min { E2 
 % ... and a quality said of a thing that the world keeps no word for (world.lp untold_state/5: "is the milk cold":
 % "I do not know whether the milk is cold."), the thing as said, whichever of those its words fit is meant
 untold_asked(K, T, W) :- chosen(K, F), untold_state(K, F, _, W, T).
-problem(K, untold_state, (w(T), w(W))) :- untold_asked(K, T, W).
+problem(K, untold_state, (w(T), w(W))) :- untold_asked(K, T, W), not untold_of(K, _, W).
+% ... of a pronoun, what it stands for ("is it cold", after "bring me the coke": "I do not know whether the coke is
+% cold.", where it said where the coke is)
+untold_of(K, E, W) :- chosen(K, F), untold_state(K, F, S, W, _), pron(K, F, S, _), chosen_value(K, S, E).
+problem(K, untold_state, (e(E), w(W))) :- untold_of(K, E, W).
 % the head as the person said it ("there are no scissors"), not its lemma, where the words have it
 said_head(K, F, S, W) :- slot_head(K, F, S, W), not slot_lemma_gram(K, F, S, W).
 told_head(K, F, S, W) :- said_head(K, F, S, _), W = #min { W2 : said_head(K, F, S, W2) }.
 told_head(K, F, S, W) :- main_head(K, F, S, W), not said_head(K, F, S, _).
-problem(K, Key, (e(E), w(W)))      :- chosen(K, F), error(K, F, wrong_kind(S, E)), kind_message(F, S, Key),
+problem(K, Key, (e(E), w(W)))      :- chosen(K, F), error(K, F, wrong_kind(S, E)), kind_key(K, F, S, Key),
                                       kind_word(K, F, S, W), not person_kind(K, F, S).
+kind_key(K, F, S, Key) :- error(K, F, wrong_kind(S, _)), kind_message(F, S, Key), not inside_goal(K, F, S).
+% ... a goal said as inside what cannot hold things is said so ("put the book in the oven": "I cannot put things in
+% the oven.", language.lp inside_marker/1)
+inside_goal(K, F, S) :- error(K, F, wrong_kind(S, _)), kind_message(F, S, not_support), fills(K, F, S, Role),
+                        arg_at(K, Role, P), said(P, 1, M), inside_marker(M).
+kind_key(K, F, S, not_inside) :- inside_goal(K, F, S).
 % ... but a person is no kind of thing: "Alice is a person; I can only pick up objects.", not "An alice ..."
 person_kind(K, F, S) :- error(K, F, wrong_kind(S, E)), kind_message(F, S, not_graspable), isa(E, person).
 problem(K, a_person, (e(E),)) :- chosen(K, F), error(K, F, wrong_kind(S, E)), person_kind(K, F, S).
@@ -288,8 +298,13 @@ state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground,
 % ... also said right after the ground, or a word later, where the parser left it out of the task ("check whether
 % the fridge is closed", the parser's Ground "the fridge" alone: inspected, and nothing said)
 state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground, E), not chosen_value(K, state, _),
-                        slot_span(K, "Inspecting", ground, _, B), said(P, 1, W), B <= P, P <= B + 1,
-                        literal_word(state, W, V), not inside_arg(_, P), init(current_state(E, _)).
+                        state_after(K, "Inspecting", ground, V), init(current_state(E, _)).
+state_after(K, F, S, V) :- chosen(K, F), slot_span(K, F, S, _, B), said(P, 1, W), B <= P, P <= B + 1,
+                           literal_word(state, W, V), not inside_arg(_, P).
+% ... and so asked of a thing where the parser left the state out ("are all the doors closed", the parser's Theme
+% "the doors" and Location "all": "The bathroom door is in the bathroom." had answered where each door is)
+state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not location_said(K),
+                        state_after(K, "Being_located", theme, V), init(current_state(E, _)).
 % "what is open?", "what is switched on?": everything that can be in the state said (domain.lp state_class/2),
 % whose facts enter the Control only once asked for (expand/1 of the class)
 every_state(K, V) :- chosen(K, "Being_in_category"), queried(K, "Being_in_category", item),
@@ -303,6 +318,10 @@ state_asked(K, E, V) :- every_state(K, V), state_class(V, C), isa(E, C), init(cu
 which_slot(K, F, S, V) :- chosen(K, F), asks_which(K, F, S, V).
 state_which(K) :- every_state(K, _).
 state_which(K) :- which_slot(K, _, _, _).
+% ... and a choice of states asked of one thing ("is the fridge open or closed?": "The fridge is closed.", where it
+% said "Yes, the fridge is closed. No, the fridge is not open.")
+state_which(K) :- state_asked(K, E, V1), state_asked(K, E, V2), V1 < V2, chosen(K, F), slot_ngram(K, F, _, W, 1, _),
+                  choice_word(W).
 state_asked(K, E, V) :- which_slot(K, F, S, V), meant(K, F, S, E), init(current_state(E, _)).
 state_asked(K, E, V) :- which_slot(K, _, S, V), chosen_value(K, S, E), init(current_state(E, _)).
 answer(K, in_state, (e(E), w(V)))     :- state_asked(K, E, V), init(current_state(E, V)), not state_which(K).
@@ -364,7 +383,7 @@ note(K, Key, (e(O), w(Q), e(H), w(R), e(P))) :- clause_wrong(K, O, P), init(haso
 confirmed(K) :- place_said(K, _, _), answered(K).
 % "how many mugs are there?": how many individuals the words fit, said before where each is (the driver keeps
 % the counting pass's count_answer/3, as its count notes: the copies' pass counts nothing)
-count_asked(K, F, S) :- chosen(K, F), frame_kind(F, informational), slot_ngram(K, F, S, W, _, _), count_question(W),
+count_asked(K, F, S) :- chosen(K, F), frame_kind(F, informational), count_said_in(K, F, S),
                         n_every(K, F, S, N), N > 0, not asks_which(K, F, S, _).
 count_answer(K, how_many, (w(C), w(H))) :- count_asked(K, F, S), n_every(K, F, S, N), N > 1, count_said(N, C),
                                            told_head(K, F, S, H).

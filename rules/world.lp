@@ -163,8 +163,9 @@ led(K, F, R2, Role) :- swapped(K, F, Role, R2).
 led_slot(K, F, S) :- led(K, F, _, R2), slot_role(F, S, R2, _).
 % (of the roles left: a phrase led to another slot leaves its own to the next role)
 fills(K, F, S, Role) :- rd(K, F), slot_role(F, S, Role, P), has_role(K, Role), not led(K, F, Role, _),
-                        not led_slot(K, F, S),
-                        P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2), not led(K, F, R2, _) }.
+                        not led_slot(K, F, S), not which_rest(K, Role),
+                        P = #min { P2 : slot_role(F, S, R2, P2), has_role(K, R2), not led(K, F, R2, _),
+                                        not which_rest(K, R2) }.
 fills(K, F, S, Role) :- led(K, F, Role, R2), slot_role(F, S, R2, _).
 slot_head(K, F, S, W)          :- fills(K, F, S, Role), use(K, Role, Src, A), head(K, A, Src, W).
 slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src, A), ngram(K, A, Src, W, N, H).
@@ -267,6 +268,13 @@ implied(K, F2, W - 1) :- kind_asked(K, F, F2), reading(K, F, W).
 which_said(K, Role) :- arg_at(K, Role, P), said(P, 2, M), which_phrase(M), not lemma_gram(K, Role, instruction, M).
 which_said(K, Role) :- arg_at(K, Role, P), said(P, 1, Q), place_marker(Q), said(P + 1, 2, M), which_phrase(M),
                        not lemma_gram(K, Role, instruction, M).   % "[in what room] is the milk"
+% (the rest of such words, that the parser gave a role of its own, is none: "[in which] [room] are [the mugs]", the
+% parser's Location, Theme and Place, asks where the mugs are, not which room is meant)
+which_end(K, Role, P + 2) :- which_said(K, Role), arg_at(K, Role, P), said(P, 2, M), which_phrase(M).
+which_end(K, Role, P + 3) :- which_said(K, Role), arg_at(K, Role, P), said(P, 1, Q), place_marker(Q),
+                             said(P + 1, 2, M), which_phrase(M).
+which_rest(K, R2) :- which_end(K, Role, E), parser_span(K, Role, _, B), B < E, parser_span(K, R2, B, C), C <= E,
+                     R2 != Role.
 % (as said, not by its lemmas: "which rooms are there" asks for the rooms, not where something is)
 which_asked(K, F, F2) :- which_reading(F, Role, F2), reading(K, F, _), which_said(K, Role),
                          use(K, Role, instruction).
@@ -343,7 +351,10 @@ lu_full(K, F) :- rd(K, F), lu(K, W), lu_state(F, W, _).
 % ---- referring words: pronouns, the speaker, labels ----
 fixed_slot(K, F, S) :- fills(K, F, S, Role), hint_ref(K, Role, _), not literal(F, S, _).
 pron(K, F, S, Kind) :- pron_head(K, F, S, W), pronoun(W, Kind), not literal(F, S, _), not fixed_slot(K, F, S),
-                       not self_named(K, F, S).
+                       not self_named(K, F, S), not which_slot_said(K, F, S).
+% (words asking which place refer to nothing: "[in which] room are the mugs", the question copied for each mug,
+% had taken the mug before as where the next one is)
+which_slot_said(K, F, S) :- fills(K, F, S, Role), which_said(K, Role).
 % the pronoun a slot refers by: its head, or the one after a head saying every one ("all of them", "both of them")
 pron_head(K, F, S, W) :- slot_head(K, F, S, W), pronoun(W, _).
 pron_head(K, F, S, W) :- slot_head(K, F, S, U), universal_word(U), slot_ngram(K, F, S, W, 1, _), pronoun(W, _).
@@ -396,7 +407,7 @@ place_slot(F, S) :- located_pair(F, _, S).
 % "what is on the kitchen table?": the slot of an informational frame is what is asked for, not a thing
 queried(K, F, S) :- main_head(K, F, S, W), query_word(W), frame_kind(F, informational), not literal(F, S, _),
                     not fixed_slot(K, F, S).
-queried(K, F, S) :- fills(K, F, S, Role), which_said(K, Role), frame_kind(F, informational), not literal(F, S, _),
+queried(K, F, S) :- which_slot_said(K, F, S), frame_kind(F, informational), not literal(F, S, _),
                     not fixed_slot(K, F, S).
 % ... and so is a thing said as an indefinite word with the place it is asked of inside its words, no place said
 % apart ("is there anything in the fridge", the parser's Theme "anything in the fridge": what is in the fridge,
@@ -684,8 +695,17 @@ cand0(K, F, S, E) :- class_said(K, F, S, C), isa(E, C), not isa(E, speaker), not
 % of every one the slot may mean (every_pool/4: those that fit, or with an exclusion those below), the ones the
 % other words and the world fit best
 every_pool(K, F, S, E) :- universal(K, F, S), not except_slot(K, F, S), fitting(K, F, S, E).
-every_cand(K, F, S, E) :- every_pool(K, F, S, E), best_fit(wide, K, F, S, M), fit(wide, K, F, S, E, M).
+every_cand(K, F, S, E) :- every_pool(K, F, S, E), best_fit(wide, K, F, S, M), fit(wide, K, F, S, E, M),
+                          not asked_of_every(K, F, S).
 every_cand(K, F, S, E) :- every_pool(K, F, S, E), not best_fit(wide, K, F, S, _).
+% ... but where every one of them is, is what a question asks, so the place said does not narrow them ("are all
+% the mugs in the kitchen", "is everybody in the kitchen": each mug, each person, not only those there); how many
+% there are counts those there ("how many mugs are in the kitchen"), and whether there are any is asked of
+% those there ("are there any mugs in the kitchen", no word saying every one)
+asked_of_every(K, F, S) :- universal(K, F, S), rd(K, F), frame_kind(F, informational), located_pair(F, S, _),
+                           slot_ngram(K, F, S, W, 1, _), universal_word(W), not count_said_in(K, F, S).
+count_said_in(K, F, S) :- slot_ngram(K, F, S, W, _, _), count_question(W).
+every_cand(K, F, S, E) :- every_pool(K, F, S, E), asked_of_every(K, F, S).
 % "all the doors except the bathroom door": what the words after an exclusion word (language.lp) name is not
 % meant; of the rest, every individual the head names that suits the slot (a name the excluded words hold,
 % "bathroom door", is no evidence for the others)
@@ -831,7 +851,10 @@ waived(K, F, S) :- queried(K, F, S).
 % the milk is or "No, the hallway is not a bathroom door."
 untold_state(K, F, S, W, T) :- rd(K, F), frame_kind(F, informational), fills(K, F, S, Role), use(K, Role, Src, A),
                                predicated(K, A, Src, W, T), not literal_word(_, W, _), not emptiness_word(W),
-                               not label(_, W), not label_word(_, W), not class_word(W, _), names_some(K, F, S).
+                               not label(_, W), not label_word(_, W), not class_word(W, _), told_thing(K, F, S).
+% (words that name something, or a pronoun: "is it cold", after "bring me the coke")
+told_thing(K, F, S) :- names_some(K, F, S).
+told_thing(K, F, S) :- pron(K, F, S, _).
 % "is the bedroom door open?" read as whether something is in a category, a state among the words of one
 % slot ("the bedroom door open", category_state/3, which report.lp state_asked/3 answers): it asks for the state,
 % not for a category

@@ -39,8 +39,8 @@ DESCRIBING = frozenset({"ADJ", "NOUN", "PROPN"})
 #: ... and of a word said last, after a noun of the argument, that says something of the thing ("the milk
 #: cold" of "is the milk cold", "the door locked"): an adjective or a participle.
 PREDICATING = frozenset({"ADJ", "VERB"})
-#: The parts of speech of the word such a word follows ("the oven hot": spaCy's "oven" an adjective) ...
-NOUNS = frozenset({"NOUN", "PROPN", "ADJ"})
+#: The parts of speech of the word such a word follows ("the oven hot": spaCy's "oven" an adjective; "it cold") ...
+NOUNS = frozenset({"NOUN", "PROPN", "ADJ", "PRON"})
 #: ... and of every word before it: a plain noun phrase ("a bedroom with one bed and two night stands" says
 #: nothing of a bedroom, spaCy's "stands" a verb).
 NOUN_PHRASE = frozenset({"DET", "NUM", "PRON"}) | DESCRIBING
@@ -295,17 +295,22 @@ def _span_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, arg: Argu
                 parsed: ParsedInstruction) -> Iterator[Spec]:
     """argument_facts of an argument's own words (a task's, or a piece of one cut by the rules) as ``role``."""
     words, lemmas = _span_words(arg, parsed)
-    yield from argument_facts(k, role, src, arg.text, words, lemmas, arg.head, arg.confidence)
-    if len(parsed.tags) == len(parsed.tokens) and 0 <= arg.start < arg.end <= len(parsed.tokens):
-        head = _head_at(arg, parsed)
-        for p in range(arg.start, head):  # "the green mug": what the world must know of the thing to tell it
-            if parsed.tags[p] in DESCRIBING:
-                yield ("attribute", k, role, src, parsed.tokens[p].lower())
-        last = arg.end - 1
-        if last > arg.start and parsed.tags[last] in PREDICATING and parsed.tags[last - 1] in NOUNS and \
-                all(tag in NOUN_PHRASE for tag in parsed.tags[arg.start:last]):
-            said = " ".join(parsed.tokens[arg.start:last])
-            yield ("predicated", k, role, src, parsed.tokens[last].lower(), said)
+    if not (len(parsed.tags) == len(parsed.tokens) and 0 <= arg.start < arg.end <= len(parsed.tokens)):
+        yield from argument_facts(k, role, src, arg.text, words, lemmas, arg.head, arg.confidence)
+        return
+    head = _head_at(arg, parsed)
+    last = arg.end - 1
+    predicated = last > arg.start and parsed.tags[last] in PREDICATING and parsed.tags[last - 1] in NOUNS and \
+        all(tag in NOUN_PHRASE for tag in parsed.tags[arg.start:last])
+    thing = arg.head
+    if predicated and head == last:  # "is the dishwasher hot", spaCy's head "hot": the thing is the dishwasher
+        head, thing = last - 1, parsed.lemmas[last - 1].lower()
+    yield from argument_facts(k, role, src, arg.text, words, lemmas, thing, arg.confidence)
+    for p in range(arg.start, head):  # "the green mug": what the world must know of the thing to tell it
+        if parsed.tags[p] in DESCRIBING:
+            yield ("attribute", k, role, src, parsed.tokens[p].lower())
+    if predicated:
+        yield ("predicated", k, role, src, parsed.tokens[last].lower(), " ".join(parsed.tokens[arg.start:last]))
 
 
 def _said_grams(parsed: ParsedInstruction, read_as: dict[int, str] | None = None) -> list[tuple[int, int, str]]:

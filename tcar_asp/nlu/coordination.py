@@ -70,6 +70,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _trailing_joined(task, doc, parsed.tokens, joins)
         task = _clause_member(task, others, taken, doc, parsed.tokens, joins)
         task = _gapped_member(task, taken, doc, parsed.tokens, joins)
+        task = _copular_pair(task, taken, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
@@ -155,6 +156,27 @@ def _gapped_member(task: Task, taken: Sequence[Span], doc, words: Sequence[str],
         if parts:
             return dataclasses.replace(task, arguments=[a for a in task.arguments if a is not prev] + parts + [member])
     return task
+
+
+def _copular_pair(task: Task, taken: Sequence[Span], doc, words: Sequence[str], joins) -> Task:
+    """The task of a copula ("is", "are") whose last argument is followed by words naming nothing, a conjunction,
+    and a noun phrase with words after it, none of them taken, with those words in two members of the argument's
+    role: "is [the radio] on and the tv off", the extractor's Theme "the radio" alone, is "the radio on" and "the tv
+    off", as "is the tv on and the lamp off" is when the extractor takes it all; each is asked with its state (the
+    radio's had been said of it alone, the tv's not at all)."""
+    said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+    if not said or task.lu_start < 0 or doc[task.lu_start].pos_ != "AUX":
+        return task
+    last = said[-1]
+    j = next((i for i in range(last.end, len(doc)) if _conjunction_at(doc, joins, i)), None)
+    if j is None or j == last.end or F.names_something(doc, last.end, j):
+        return task
+    stop = next((i for i in range(j + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
+    if (any(s < j + 1 and last.end < e for s, e in taken) or stop < j + 3 or not F.names_something(doc, j + 1, stop)
+            or any(t.pos_ in ("VERB", "AUX") for t in doc[last.end:stop])):
+        return task
+    first, second = _respan(last, doc, words, (last.start, j)), _respan(last, doc, words, (j + 1, stop))
+    return dataclasses.replace(task, arguments=[a for a in task.arguments if a is not last] + [first, second])
 
 
 def _inner_clause(task: Task, doc, words: Sequence[str], joins) -> Task:
@@ -475,7 +497,10 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
     attaches it to the head or to a conjunct of it, or when no preposition lies between
     the head and it (spaCy's small model often hangs a list's conjunction elsewhere), or
     when it hangs on a word before it and the head comes after it: two things each said
-    with its state ("is [the door closed] and [the tv on]", the head "tv").
+    with its state ("is [the door closed] and [the tv on]", the head "tv"), or on a word outside
+    the span, as the word before it does: both members' words hang on what they share ("is [the tv
+    on] and [the lamp off]", "and" and "on" on "is"; not "this is [a bedroom with one bed and two night
+    stands]", "bed" in the first).
     """
     head = F.semantic_head(doc, arg.start, arg.end)
     chain = _conjuncts(doc[head], range(arg.start, arg.end))
@@ -485,7 +510,7 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
     cuts = [i for i in range(arg.start + 1, last)
             if joins(i) and doc[i].dep_ in ("cc", "punct")
             and (doc[i].head.i in chain or (i > head and not any(doc[j].pos_ == "ADP" for j in range(head + 1, i)))
-                 or arg.start <= doc[i].head.i < i < head)]
+                 or arg.start <= doc[i].head.i < i < head or _each_on_its_own(doc, arg, i))]
     if not any(doc[i].dep_ == "cc" for i in cuts):
         return []
     spans, start = [], arg.start
@@ -496,6 +521,11 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
     if len(spans) < 2 or not all(F.names_something(doc, *s) for s in spans):
         return []
     return [_respan(arg, doc, words, s) for s in spans]
+
+
+def _each_on_its_own(doc, arg: Argument, i: int) -> bool:
+    """Whether the conjunction at i and the word before it both hang on a word outside the argument."""
+    return not any(arg.start <= doc[j].head.i < arg.end for j in (i - 1, i))
 
 
 def _conjuncts(head, within: range) -> set[int]:

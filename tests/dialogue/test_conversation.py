@@ -149,6 +149,11 @@ def test_a_state_asked_of_it_is_answered_of_what_it_stands_for(parser, tmp_path)
     conv.start("go to the fridge")
     out = conv.start("is it open")
     assert (out.status, out.answer, out.question) == ("answered", "No, the fridge is not open.", None)
+    # ... and a quality the world keeps no word for, of what it stands for ("The coke is with you." had answered
+    # where the coke is: report.lp untold_of/3)
+    conv.start("bring me the coke")
+    out = conv.start("is it cold")
+    assert (out.status, out.explanation, out.answer) == ("infeasible", "I do not know whether the coke is cold.", None)
 
 
 def test_a_reply_that_is_an_instruction_starts_over(parser, tmp_path):

@@ -876,6 +876,10 @@ def test_which_room_something_is_in_is_where_it_is(parser, house):
     ("in what room is the milk", "The milk is in the fridge in the kitchen."),
     # ... Theme "the mug on": where the mug is
     ("what is the mug on", "The mug is on the kitchen table in the kitchen."),
+    # ... Location "in which", Theme "room", Place "the mugs": "Which room do you mean: ..." (world.lp which_rest/2),
+    # and each mug's copy had taken the mug before as where it is ("No, the mug is ...": which_slot_said/3)
+    ("in which room are the mugs", "The blue mug is on the coffee table in the living room. The mug is on the kitchen "
+                                   "table in the kitchen. The red mug is on the dining table in the dining room."),
 ])
 def test_a_question_of_which_room_with_its_preposition_left_at_the_end_is_where(parser, house, text, answer):
     out = solve(parser.parse(text), house)
@@ -928,6 +932,54 @@ def test_two_things_each_asked_with_its_state_are_two_questions(parser, house):
     tv alone ("No, the tv is not open. Yes, the tv is off."); coordination.py splits it."""
     out = solve(parser.parse("is the fridge open and the tv off"), house)
     assert out.answer == "No, the fridge is not open. Yes, the tv is off."
+    # ... the extractor's Theme "the radio" alone: where the radio is, the tv not asked about
+    # (coordination._copular_pair)
+    out = solve(parser.parse("is the radio on and the tv off"), house)
+    assert out.answer == "No, the radio is not on. Yes, the tv is off."
+    # ... the conjunction on the copula ("No, the tv is not on. Yes, the tv is off.")
+    out = solve(parser.parse("is the tv on and the lamp off"), house)
+    assert out.answer == "No, the tv is not on. No, the lamp is not off."
+
+
+@pytest.mark.parametrize("text, explanation", [
+    # spaCy's head "hot": "There is no hot in this world." (facts.py: the noun before a quality said last)
+    ("is the dishwasher hot", "There is no dishwasher in this world."),
+    # "I cannot put things on the oven." (report.lp inside_goal/3, language.lp inside_marker/1)
+    ("put the book in the oven", "I cannot put things in the oven."),
+    ("put the book on the oven", "I cannot put things on the oven."),
+])
+def test_what_is_wrong_is_said_of_the_thing_as_said(parser, house, text, explanation):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.explanation) == ("infeasible", explanation)
+
+
+@pytest.mark.parametrize("text, answer", [
+    # "Yes, Alice is in the kitchen.": the place asked about had narrowed everybody to those there (world.lp
+    # asked_of_every/3)
+    ("is everybody in the kitchen", "Yes, Alice is in the kitchen. No, Bob is at the dining table in the dining room."),
+    ("are all the mugs on the coffee table",
+     "Yes, the blue mug is on the coffee table in the living room. No, the mug is on the kitchen table in the kitchen. "
+     "No, the red mug is on the dining table in the dining room."),
+    # ... but how many there are is still counted there, and whether there are any asked of those there
+    ("how many mugs are in the kitchen", "There is one mug. Yes, the mug is on the kitchen table in the kitchen."),
+    ("are there any mugs in the kitchen", "Yes, the mug is on the kitchen table in the kitchen."),
+    # the parser's Theme "the doors" and Location "all", "closed" in no argument: "The bathroom door is in the
+    # bathroom. ..." (report.lp state_after/4)
+    ("are all the doors open", "No, the bathroom door is not open. Yes, the bedroom door is open."),
+])
+def test_whether_every_one_is_somewhere_or_in_a_state_is_asked_of_each(parser, house, text, answer):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+
+
+@pytest.mark.parametrize("text, answer", [
+    # "Yes, the fridge is closed. No, the fridge is not open." (report.lp state_which/1 of a choice_word/1)
+    ("is the fridge open or closed", "The fridge is closed."),
+    ("is the tv on or off", "The tv is off."),
+    ("is the door open or closed", "The bathroom door is closed. The bedroom door is open."),
+])
+def test_a_choice_of_states_is_answered_with_the_one_that_holds(parser, house, text, answer):
+    assert solve(parser.parse(text), house).answer == answer
 
 
 @pytest.mark.parametrize("text", ["is the door open", "is the fridge empty", "is the milk in the fridge"])

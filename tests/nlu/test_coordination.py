@@ -61,6 +61,8 @@ def test_clauses_joined_by_and_are_left_to_the_parser(parser):
      ["the person with the blonde hair and the black pants"]),
     # two things each said with its state, spaCy's head the second's noun: one question was asked of the tv only
     ("is the door closed and the tv on", (1, 8), ["the door closed", "the tv on"]),
+    # ... the conjunction on the copula, outside the span, which both members share: one question, of the tv twice
+    ("is the tv on and the lamp off", (1, 8), ["the tv on", "the lamp off"]),
 ])
 def test_members_within_one_span(text, span, expected):
     doc, words = doc_from_text(text)
@@ -243,3 +245,28 @@ def test_a_first_argument_ending_in_a_phrase_parallel_to_the_second_clause_s_is_
     tasks = parser.parse("give the remote to alice and the newspaper to me").tasks
     assert [(t.argument("Theme").text, t.argument("Recipient").text) for t in tasks] == [
         ("the remote", "to alice"), ("the newspaper", "to me")]
+
+
+@pytest.mark.parametrize("text, span, expected", [
+    # the extractor's Theme "the radio" alone: "on and the tv off" in no argument, the tv not asked about
+    ("is the radio on and the tv off", (1, 3), ["the radio on", "the tv off"]),
+    ("is the radio on", (1, 3), ["the radio"]),  # no conjunction
+    ("is the radio on and the tv", (1, 3), ["the radio on", "the tv"]),
+])
+def test_a_copula_s_last_argument_and_words_after_a_conjunction_no_argument_took_are_two_members(text, span,
+                                                                                                  expected):
+    doc, words = doc_from_text(text)
+    arg = Argument("Theme", " ".join(words[span[0]:span[1]]), span[0], span[1], head=words[span[1] - 1])
+    task = Task("Being_located", words[0], 0.5, [arg], lu_start=0, lu_end=1)
+    parsed = split_lists(ParsedInstruction(text, list(words), [task]), doc, frozenset({"and"}))
+    assert [t.argument("Theme").text for t in parsed.tasks] == expected
+
+
+def test_an_action_s_argument_and_words_after_a_conjunction_are_not_made_members():
+    """Only a copula's: "turn [the tv] on and the radio off" is the parser's two tasks, and what an action's words
+    after its argument are is the extractor's to say."""
+    doc, words = doc_from_text("take the mug out and the book")
+    task = Task("Taking", "take", 0.9, [Argument("Theme", "the mug", 1, 3, "mug", 1.0)], lu_start=0, lu_end=1)
+    parsed = split_lists(ParsedInstruction("take the mug out and the book", list(words), [task]), doc,
+                         frozenset({"and"}))
+    assert [t.argument("Theme").text for t in parsed.tasks] == ["the mug"]
