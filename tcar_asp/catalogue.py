@@ -60,6 +60,12 @@ def exclusions(path: Path | None = None) -> frozenset[str]:
 
 
 @lru_cache(maxsize=4)
+def ordering(path: Path | None = None) -> tuple[frozenset[str], frozenset[str]]:
+    """The words leading a clause done before and after the task it hangs on (the catalogue's ``[ordering]``)."""
+    return _words(path, "ordering", "earlier"), _words(path, "ordering", "later")
+
+
+@lru_cache(maxsize=4)
 def one_words(path: Path | None = None) -> frozenset[str]:
     """The words that stand for the noun of a thing said before them (the catalogue's ``[anaphora]``)."""
     return _words(path, "anaphora", "one_words")

@@ -38,6 +38,7 @@ from .asked_state import asks_state
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
+from .ordered import order_tasks
 from .pipeline import doc_from_text, docs_from_words
 from .stranded import drop_stranded
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
@@ -411,6 +412,7 @@ class Parser:
         parsed = drop_addressee(parsed, doc, catalogue.addressees(), make)
         parsed = split_lists(parsed, doc, catalogue.conjunctions(),
                              lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
+        parsed = order_tasks(parsed, doc, *catalogue.ordering())
         return mark_unattended(parsed, doc)
 
 

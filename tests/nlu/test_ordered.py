@@ -1,0 +1,48 @@
+"""Tasks said in another order than they are to be done are put in that order (tcar_asp/nlu/ordered.py)."""
+
+from __future__ import annotations
+
+import pytest
+
+from tcar_asp.kb.world import load_world
+from tcar_asp.logic.solver import solve
+from tcar_asp.nlu.ordered import order_tasks
+from tcar_asp.nlu.pipeline import doc_from_text
+from tcar_asp.tasks import Argument, ParsedInstruction, Task
+
+
+@pytest.mark.parametrize("text, frames", [
+    # a clause led by "after" is done first: "it" then takes up the mug ("What should I bring to you?" before)
+    ("bring it to me after you take the mug", ["Taking", "Bringing"]),
+    # ... one led by "before" after the task it hangs on
+    ("before you close the fridge take the juice", ["Taking", "Closure"]),
+    # ... and one said in the order it is done stays
+    ("go to the kitchen before you bring me the mug", ["Motion", "Bringing"]),
+    ("take the mug and bring it to me", ["Taking", "Bringing"]),
+])
+def test_tasks_are_in_the_order_they_are_done(parser, text, frames):
+    assert [t.frame for t in parser.parse(text).tasks] == frames
+
+
+def test_the_members_of_a_list_move_together(parser):
+    tasks = parser.parse("bring me the mug and the book after you close the fridge").tasks
+    assert [(t.frame, t.argument("Theme").text if t.argument("Theme") else None) for t in tasks] == [
+        ("Closure", None), ("Bringing", "the mug"), ("Bringing", "the book")]
+
+
+def test_a_clause_after_a_preposition_is_ordered_too():
+    """"after taking the juice": the verb is the preposition's pcomp (spaCy), not marked."""
+    doc, words = doc_from_text("close the fridge after taking the juice")
+    close = Task("Closure", "close", 0.9, [Argument("Container_portal", "the fridge", 1, 3, "fridge", 1.0)],
+                 lu_start=0, lu_end=1)
+    take = Task("Taking", "taking", 0.9, [Argument("Theme", "the juice", 5, 7, "juice", 1.0)], lu_start=4, lu_end=5)
+    parsed = ParsedInstruction(" ".join(words), list(words), [close, take])
+    out = order_tasks(parsed, doc, frozenset({"after"}), frozenset({"before"}))
+    assert [t.frame for t in out.tasks] == ["Taking", "Closure"]
+    assert order_tasks(parsed, doc, frozenset(), frozenset()) is parsed  # no marker: unchanged
+
+
+def test_the_plan_follows_the_order(parser):
+    out = solve(parser.parse("bring it to me after you take the mug"), load_world(None))
+    assert out.status == "planned" and out.plan[-1].action == "hand"
+    assert out.plan[-1].args[0].endswith("#mug")
