@@ -128,9 +128,21 @@ def courtesy(text: str) -> str | None:
     for name, entry in section("courtesies").items():
         if not isinstance(entry, dict) or not isinstance(entry.get("reply"), str):
             raise ConfigError(f"frames/questions.toml: [courtesies.{name}] needs said = [...] and reply = \"...\"")
-        if said and said in {normalise(s) for s in entry.get("said", [])}:
+        if said and said in {normalise(s) for s in _courtesy_words(name, entry)}:
             return _filled(entry["reply"])
     return None
+
+
+def _courtesy_words(name: str, entry: dict) -> list[str]:
+    """What a courtesy is said as: its own ``said`` words and those of the ``[replies]`` list its ``replies`` names
+    (a withdrawal with nothing to withdraw is said as the replies that withdraw a request)."""
+    words = list(entry.get("said", []))
+    if "replies" in entry:
+        if entry["replies"] not in replies():
+            raise ConfigError(f"frames/questions.toml: [courtesies.{name}] names no [replies] list "
+                              f"{entry['replies']!r}")
+        words += replies()[entry["replies"]]
+    return words
 
 
 def _filled(reply: str) -> str:

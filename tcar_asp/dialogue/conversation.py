@@ -414,7 +414,7 @@ class Conversation:
         answer of their own, the guess is verified as before.
         """
         out, run = solve_run(self._parsed, self.world, self._hints, self.options)
-        if out.status != "answered" or out.answer == say("answers", "no_answer"):
+        if out.status != "answered" or not run.answered:
             return None
         self._parsed, self._hints, self._understanding = run.parsed, run.hints, None
         return self._finish(out)

@@ -112,6 +112,8 @@ class Run:
         #: whether plans keep off what a task the person said not to do brings about (planner.lp obeying)
         self.obeying = True
         self.untouched: list[plans.Fluent] = []
+        #: whether the rules answered a question with an answer of their own, not the fallback ``no_answer``
+        self.answered = False
 
     def _free_switches(self) -> None:
         """Make the driver's switches just grounded free atoms: every solve assumes each of them (:meth:`settled`)."""
@@ -343,6 +345,7 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     # (the copies of one question, "which rooms are there", answer as one: "The bathroom, ... are rooms.")
     answers = how_many + report.messages("answer", "answers", across=bool(each))
     out.answer = " ".join(answers) or None
+    run.answered = out.answer is not None
     if out.status == "answered" and out.answer is None:  # a question the rules found no answer to ("who is there")
         out.answer = run.speaker.render("answers", "no_answer", [])
     if out.status in ("infeasible", "not_understood"):

@@ -2,7 +2,8 @@
 
 import pytest
 
-from tcar_asp.dialogue.answers import answer_word, classify, is_quit, means_every, ordinal
+from tcar_asp.dialogue.answers import _courtesy_words, answer_word, classify, courtesy, is_quit, means_every, ordinal
+from tcar_asp.errors import ConfigError
 
 
 @pytest.mark.parametrize("text, kind, phrase", [
@@ -54,3 +55,10 @@ def test_plain_words_are_the_first_entries():
 def test_replies_that_mean_every_candidate():
     assert means_every("both") and means_every("All of them, please.") and means_every("each of them")
     assert not means_every("the red one") and not means_every("all the way") and not means_every("")
+
+
+def test_a_courtesy_said_as_a_reply_list_needs_that_list():
+    """[courtesies.withdrawal] is said as the [replies] cancel words; a list that does not exist is a config error."""
+    assert courtesy("forget it") == courtesy("never mind") == "All right, I will not do anything."
+    with pytest.raises(ConfigError, match="names no \\[replies\\] list 'nope'"):
+        _courtesy_words("odd", {"replies": "nope", "reply": "?"})

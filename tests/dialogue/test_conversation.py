@@ -130,6 +130,12 @@ def test_a_courtesy_is_answered_and_what_came_before_still_referred_to(parser, t
     # ... and what the robot can do, named from the catalogue's task types (one added there is named too)
     answer = conv.start("what can you do").answer
     assert answer.startswith("I can help with bringing, taking, placing, moving,") and "grasping, and" in answer
+    # ... and a withdrawal with nothing asked is one, said as [replies] cancel says it ("never mind" had asked "Is this
+    # task similar to searching?"); with a question pending it still withdraws the request
+    assert conv.start("never mind").answer == "All right, I will not do anything."
+    assert conv.start("bring me a drink").status == "needs_input"
+    out = conv.reply("never mind")
+    assert (out.status, out.explanation) == ("not_understood", 'All right, I will not do "bring me a drink".')
 
 
 def test_the_one_thing_a_which_question_finds_is_what_it_was_about(parser, tmp_path):
