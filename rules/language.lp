@@ -72,6 +72,9 @@ quantity_word("some"). quantity_word("few"). quantity_word("several"). quantity_
 % ... and the pronouns that take all of them up again ("take all the mugs and put them in the sink": each
 % mug put there, world.lp every_pron/6).
 plural_pronoun("them"). plural_pronoun("they"). plural_pronoun("these"). plural_pronoun("those").
+% Words that point at what is where the speaker is, said with a noun ("what is in this room": the speaker's room,
+% world.lp deictic/3, not every room)
+demonstrative_word("this"). demonstrative_word("these").
 % ... and words after which such a slot, or any, says what is not meant ("all the doors except the bathroom
 % door", "bring me the book, not the remote"; the parser keeps a list after them in the argument: the same
 % words are `exclusions` in frames/catalogue.toml).

@@ -299,8 +299,7 @@ state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground,
 % the fridge is closed", the parser's Ground "the fridge" alone: inspected, and nothing said)
 state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground, E), not chosen_value(K, state, _),
                         state_after(K, "Inspecting", ground, V), init(current_state(E, _)).
-state_after(K, F, S, V) :- chosen(K, F), slot_span(K, F, S, _, B), said(P, 1, W), B <= P, P <= B + 1,
-                           literal_word(state, W, V), not inside_arg(_, P).
+state_after(K, F, S, V) :- chosen(K, F), state_said_after(K, F, S, V).
 % ... and so asked of a thing where the parser left the state out ("are all the doors closed", the parser's Theme
 % "the doors" and Location "all": "The bathroom door is in the bathroom." had answered where each door is)
 state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not location_said(K),
@@ -388,12 +387,31 @@ count_asked(K, F, S) :- chosen(K, F), frame_kind(F, informational), count_said_i
 count_answer(K, how_many, (w(C), w(H))) :- count_asked(K, F, S), n_every(K, F, S, N), N > 1, count_said(N, C),
                                            told_head(K, F, S, H).
 count_answer(K, how_many_one, (w(H),)) :- count_asked(K, F, S), n_every(K, F, S, 1), one_word(K, F, S, H).
-one_word(K, F, S, H) :- count_asked(K, F, S), main_head(K, F, S, W), singular_of(W, H).
-one_word(K, F, S, H) :- count_asked(K, F, S), main_head(K, F, S, H), not singular_of(H, _).
+one_word(K, F, S, H) :- count_asked(K, F, S), singular_head(K, F, S, H).
+singular_head(K, F, S, H) :- main_head(K, F, S, W), singular_of(W, H).
+singular_head(K, F, S, H) :- main_head(K, F, S, H), not singular_of(H, _).
 #show count_answer/3.
 answer(K, Key, Args) :- where_answer(K, Key, Args), not confirmed(K).
-answer(K, yes, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), located(E, P).
-answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), not located(E, P).
+answer(K, yes, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), located(E, P),
+                                   not which_theme(K).
+answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), place_said(K, E, P), not located(E, P),
+                                  not which_theme(K).
+% "which mugs are in the kitchen?", "what drinks are in the fridge?": a which-word before the theme asks which of
+% them are there, not whether each is: those there are said where they are, the others not ("Yes, the coke is in
+% the fridge ..." had been said of each), and that none is, once for all the copies of the question ("No mug is in
+% the bathroom.", not "No, the mug is ..." of each)
+which_theme(K) :- chosen(K, "Being_located"), which_start(K, "Being_located", theme),
+                  not count_said_in(K, "Being_located", theme), not queried(K, "Being_located", theme).
+answer(K, Key, Args) :- where_answer(K, Key, Args), confirmed(K), which_theme(K), place_said(K, E, P), located(E, P).
+which_found(Q) :- which_theme(K), lu_at(K, Q, _), place_said(K, E, P), located(E, P).
+which_none(K) :- which_theme(K), confirmed(K), lu_at(K, Q, _), not which_found(Q),
+                 K = #min { K2 : which_theme(K2), lu_at(K2, Q, _) }.
+answer(K, none_at, (w(W), w(Q), e(H))) :- which_none(K), place_said(K, _, H), prep(H, Q),
+                                          singular_head(K, "Being_located", theme, W), not which_but_speaker(K, H).
+% ... of people, the speaker there ("what people are in the living room?": "Nobody but you is in the living room.")
+which_but_speaker(K, H) :- which_none(K), place_said(K, _, H), singular_head(K, "Being_located", theme, W),
+                           class_word(W, person), isa(U, speaker), located(U, H).
+answer(K, only_speaker_at, (w(Q), e(H))) :- which_but_speaker(K, H), prep(H, Q).
 % "what is on the kitchen table?", "what is in the kitchen?" (world.lp queried/3): what the world has
 % there.  What a place holds enters the Control only once asked for: expand/1 has the driver solve
 % again with the facts of the individuals around it (solver.py), which the first pass does not have.
@@ -415,7 +433,8 @@ content(H, O) :- things_asked(_, H), init(hasobject(H, O)).
 content(H, O) :- things_asked(_, H), isa(H, robot), init(holds(O)).
 answer(K, with_robot, (e(O),)) :- things_asked(K, H), isa(H, robot), content(H, O).
 answer(K, holding_nothing, ()) :- things_asked(K, H), isa(H, robot), not content(H, _).
-content(H, E) :- things_asked(_, H), isa(H, room), in_room(E, H), not init(hasobject(_, E)), not isa(E, person).
+content(H, E) :- things_asked(_, H), isa(H, room), in_room(E, H), not init(hasobject(_, E)), not isa(E, person),
+                 not isa(E, robot).
 answer(K, located_at, (e(O), w(Q), e(H))) :- things_asked(K, H), content(H, O), prep(H, Q), not isa(H, room),
                                               not isa(H, robot).
 answer(K, in_room, (e(E), e(H))) :- things_asked(K, H), content(H, E), isa(H, room).

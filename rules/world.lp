@@ -596,6 +596,13 @@ stray_place(K, F, S, Role) :- universal(K, F, S), slot_span(K, F, S, _, B), arg_
                               use(K, Role, instruction).
 modifier(K, F, S, H, N) :- stray_place(K, F, S, Role), ngram(K, Role, instruction, W, N, _), label(H, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), modifier(K, F, S, H, N), located(E, H).
+% ... and, said with a demonstrative word, where the speaker is ("this room": the room the speaker is in; "this
+% table": the one in that room)
+deictic(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, D, 1, _), demonstrative_word(D), slot_head(K, F, S, W),
+                    W != D.
+fit(P, K, F, S, E, 100) :- pool(P, K, F, S, E), deictic(K, F, S), isa(U, speaker), located(U, E).
+fit(P, K, F, S, E, 100) :- pool(P, K, F, S, E), deictic(K, F, S), isa(U, speaker), located(U, R), isa(R, room),
+                           located(E, R), not isa(E, room).
 % ... and a word of its own name said with another of its names ("the red cup": the red mug, also called "cup")
 fit(P, K, F, S, E, 1) :- pool(P, K, F, S, E), lexical(K, F, S), slot_ngram(K, F, S, W, 1, 0), label_word(E, W),
                          not only_after_except(K, F, S, W).
@@ -664,6 +671,25 @@ universal(K, F, S) :- lexical(K, F, S), plural_head(K, F, S), not how_many(K, F,
 % ... and where what is asked for is what is there ("what is on the table", three tables): each place the words
 % fit, answered in turn, not a question which
 universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), located_pair(F, T, S), queried(K, F, T).
+% ... and whether each one the words fit is in a state said right after them (or a word later), in no argument
+% ("are all the doors open", the parser's Theme "the doors": report.lp state_after/4), or after the last member of a
+% list the words are a member of ("are the fridge and the door closed": each of them)
+own_state_after(K, F, S, V) :- rd(K, F), slot_span(K, F, S, A, B), said(P, 1, W), B <= P, P <= B + 1,
+                               literal_word(state, W, V), not inside_arg(_, P), not asked_by_wh(A).
+% (not a preposition a question leaves at its end, its wh-word before the words in no argument: "what is the mug
+% on", the parser's Theme "the mug")
+asked_by_wh(A) :- said(A, 1, _), said(Q, 1, W), Q < A, query_word(W), not inside_arg(_, Q).
+state_said_after(K, F, S, V) :- own_state_after(K, F, S, V).
+state_said_after(K, F, S, V) :- list_state(K, V), rd(K, F), located_pair(F, S, _), fills(K, F, S, _),
+                                not end_state(K, _).
+% (a member's state: said after its words, or as their last word in a question, "is the tv and [the radio off]";
+% the next member's, or the one after, where it has none)
+end_state(K, V) :- own_state_after(K, _, _, V).
+end_state(K, V) :- rd(K, F), frame_kind(F, informational), slot_last(K, F, _, W), literal_word(state, W, V).
+list_state(K, V) :- list_next(K, K2), end_state(K2, V).
+list_state(K, V) :- list_next(K, K2), list_state(K2, V), not end_state(K2, _).
+universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), state_said_after(K, F, S, _),
+                      not state_placed(K, F, S).
 % ... and whether each one the words fit is in a state said as their last word ("is the door open?", two doors:
 % report.lp state_asked/3 for each, not "Which door do you mean"), not where a place is or may be said ("is the
 % lamp on the nightstand", "is the radio on" with "on" as where)
@@ -675,8 +701,19 @@ state_placed(K, F, T) :- located_pair(F, T, L), fills(K, F, L, _).
 % "which doors are closed?": report.lp state_which/1 says those that are), not "Which door do you mean"
 % (ambiguous/3)
 asks_which(K, F, S, V) :- lexical(K, F, S), frame_kind(F, informational), which_start(K, F, S), slot_span(K, F, S, _, B),
-                          said(P, 1, W), P >= B, literal_word(state, W, V).
+                          said(P, 1, W), P >= B, literal_word(state, W, V), not place_led(K, P).
+% (not the preposition of a phrase that names a place: "what food is [on the counter]" asks what is there, where it
+% said "No food is on.")
+place_led(K, P) :- arg_at(K, Role, P), named_in(K, Role, instruction).
 which_start(K, F, S) :- slot_span(K, F, S, A, _), said(A, 1, Q), which_word(Q).
+% (also said right before the slot's words, in no argument or as one of its own: "which mug is on the coffee table",
+% the parser's Theme "mug"; "which food is in the bathroom", its Place "which" and Theme "food")
+which_start(K, F, S) :- slot_span(K, F, S, A, _), said(A - 1, 1, Q), which_word(Q), not inside_longer_arg(A - 1).
+inside_longer_arg(P) :- arg_span(_, A, B), said(P, 1, _), A <= P, P < B, B - A > 1.
+% ... and which of them are at a place said ("what food is on the counter": each of them there, report.lp
+% which_theme/1, not "Which food do you mean")
+universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), located_pair(F, S, L), fills(K, F, L, _),
+                      which_start(K, F, S), not count_said_in(K, F, S).
 % ... also how many of them ("how many doors are open?": report.lp count_in_state/2)
 which_start(K, F, S) :- slot_span(K, F, S, A, _), said(A, 2, Q), count_question(Q).
 universal(K, F, S) :- asks_which(K, F, S, _).

@@ -305,12 +305,25 @@ def _span_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, arg: Argu
     thing = arg.head
     if predicated and head == last:  # "is the dishwasher hot", spaCy's head "hot": the thing is the dishwasher
         head, thing = last - 1, parsed.lemmas[last - 1].lower()
+    noun = _noun_after(parsed, head, arg.end)
+    if noun is not None:  # "which people are in the kitchen", spaCy's head "which": the thing is people
+        head, thing = noun, parsed.lemmas[noun].lower()
     yield from argument_facts(k, role, src, arg.text, words, lemmas, thing, arg.confidence)
     for p in range(arg.start, head):  # "the green mug": what the world must know of the thing to tell it
         if parsed.tags[p] in DESCRIBING:
             yield ("attribute", k, role, src, parsed.tokens[p].lower())
     if predicated:
         yield ("predicated", k, role, src, parsed.tokens[last].lower(), " ".join(parsed.tokens[arg.start:last]))
+
+
+def _noun_after(parsed: ParsedInstruction, head: int, end: int) -> int | None:
+    """The last of the nouns right after a pronoun head that determines them ("which people", "what food"), if any."""
+    if parsed.tags[head] != "PRON" or head + 1 >= end or parsed.tags[head + 1] not in ("NOUN", "PROPN"):
+        return None
+    noun = head + 1
+    while noun + 1 < end and parsed.tags[noun + 1] in ("NOUN", "PROPN"):
+        noun += 1
+    return noun
 
 
 def _said_grams(parsed: ParsedInstruction, read_as: dict[int, str] | None = None) -> list[tuple[int, int, str]]:

@@ -40,6 +40,10 @@ def asked_state(doc: Doc) -> Doc:
         found = _asked(token)
         if found is not None:
             _as_complement(*found)
+            continue
+        listed = _asked_of_a_list(token)
+        if listed is not None:
+            _as_list_complement(*listed)
     return doc
 
 
@@ -71,6 +75,29 @@ def _asked(token: Token) -> tuple[Token, Token, Token] | None:
     asked_after = copula.i < subject.i < participle.i and not any(t.tag_.startswith("W") for t in copula.doc[:copula.i])
     asked_before = subject.i < copula.i and subject.left_edge.tag_.startswith("W")
     return (copula, subject, participle) if asked_after or asked_before else None
+
+
+def _asked_of_a_list(token: Token) -> tuple[Token, Token, Token, Token, Token] | None:
+    """(copula, first subject, conjunction, second subject, participle) of "are the fridge and the door closed",
+    which spaCy parses as two clauses, the second subject that of the participle conjoined to "be": the state
+    is asked of both things ("Is this task similar to closing?" had been asked of the participle, and the door
+    left out)."""
+    if token.dep_ != "ROOT" or token.lemma_ != "be" or any(t.tag_.startswith("W") for t in token.doc[:token.i]):
+        return None
+    first = next((c for c in token.children if c.dep_ in _SUBJECTS and c.i > token.i), None)
+    cc = next((c for c in token.children if c.dep_ == "cc" and first is not None and c.i > first.i), None)
+    state = next((c for c in token.children if c.dep_ == "conj" and c.tag_ in _STATES and cc is not None
+                  and c.i > cc.i), None)
+    if state is None or any(c.dep_ in ("dobj", "dative") for c in state.children):
+        return None
+    second = next((c for c in state.children if c.dep_ in _SUBJECTS and cc.i < c.i < state.i), None)
+    return None if second is None else (token, first, cc, second, state)
+
+
+def _as_list_complement(copula: Token, first: Token, cc: Token, second: Token, state: Token) -> None:
+    cc.head = first
+    second.head, second.dep_ = first, "conj"
+    _as_complement(copula, first, state)
 
 
 def _as_complement(copula: Token, subject: Token, participle: Token) -> None:

@@ -939,6 +939,12 @@ def test_two_things_each_asked_with_its_state_are_two_questions(parser, house):
     # ... the conjunction on the copula ("No, the tv is not on. Yes, the tv is off.")
     out = solve(parser.parse("is the tv on and the lamp off"), house)
     assert out.answer == "No, the tv is not on. No, the lamp is not off."
+    # ... one state said after both ("Is this task similar to opening or closing?": asked_state.py, world.lp
+    # list_state/2), or as the last word of the second
+    out = solve(parser.parse("are the fridge and the door closed"), house)
+    assert out.answer == "Yes, the fridge and the bathroom door are closed. No, the bedroom door is not closed."
+    out = solve(parser.parse("is the tv and the radio off"), house)
+    assert out.answer == "Yes, the tv is off. Yes, the radio is off."
 
 
 @pytest.mark.parametrize("text, explanation", [
@@ -968,6 +974,39 @@ def test_what_is_wrong_is_said_of_the_thing_as_said(parser, house, text, explana
     ("are all the doors open", "No, the bathroom door is not open. Yes, the bedroom door is open."),
 ])
 def test_whether_every_one_is_somewhere_or_in_a_state_is_asked_of_each(parser, house, text, answer):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+
+
+@pytest.mark.parametrize("text, answer", [
+    # every room's contents, the robot among them as "Me" (world.lp deictic/3: the speaker's room)
+    ("what is in this room", "The bookshelf, the coffee table, the radio, the sofa and the tv are in the living room."),
+    ("what is on this table", "The blue mug and the book are on the coffee table."),
+    # ... and the robot is no content of its room ("Me and the shoe rack are in the hallway.")
+    ("what is in the hallway", "The shoe rack is in the hallway."),
+])
+def test_this_is_where_the_speaker_is(parser, house, text, answer):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+
+
+@pytest.mark.parametrize("text, answer", [
+    # "Yes, the coke is in the fridge in the kitchen. Yes, the juice ..." (report.lp which_theme/1)
+    ("what drinks are in the fridge", "The coke, the juice and the milk are in the fridge in the kitchen."),
+    # ... the parser's Theme "mug", "which" before it: "Yes, the blue mug is ..."
+    ("which mug is on the coffee table", "The blue mug is on the coffee table in the living room."),
+    # ... "No food is on." had read "on" as a state (world.lp place_led/2)
+    ("what food is on the counter", "The apple and the bread are on the counter in the kitchen."),
+    # ... none of them there, once: "No, the blue mug is ... No, the mug is ..."; the parser's Place "which"
+    ("which mugs are in the bathroom", "No mug is in the bathroom."),
+    ("which food is in the bathroom", "No food is in the bathroom."),
+    ("which doors are open", "The bedroom door is open."),
+    # ... spaCy's head "which" of "which people" ("What are you looking for?": facts.py _noun_after)
+    ("which people are in the kitchen", "Alice is in the kitchen."),
+    # ... and the speaker there, who is not asked about
+    ("what people are in the living room", "Nobody but you is in the living room."),
+])
+def test_which_of_them_are_at_a_place_is_those_there(parser, house, text, answer):
     out = solve(parser.parse(text), house)
     assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
 

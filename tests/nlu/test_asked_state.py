@@ -21,6 +21,8 @@ def _tree(text: str) -> list[tuple[str, str, str]]:
     ("which doors are closed", "closed"),          # spaCy: "closed" the root, "doors" the subject of "are"
     ("what is switched on", "switched"),
     ("are the doors open", "open"),                # spaCy: the adjective the root
+    # spaCy: "closed" a conjunct of "are", "door" its subject (the two things as two clauses)
+    ("are the fridge and the door closed", "closed"),
 ])
 def test_the_copula_heads_the_question_and_the_participle_is_its_complement(text, participle):
     tree = _tree(text)
@@ -38,6 +40,7 @@ def test_the_copula_heads_the_question_and_the_participle_is_its_complement(text
     "where is the book kept",                      # a wh-word before the copula, its subject after: a place
     "take the mug that is placed on the table",    # a relative clause
     "is the fridge open",                          # already the copula's tree
+    "is the fridge open and bring me the milk",    # a command conjoined, not a state
 ])
 def test_other_sentences_keep_spacys_tree(text):
     import spacy
@@ -57,3 +60,10 @@ def test_the_participle_evokes_no_task(parser, text):
     assert len(tasks) == 1
     assert tasks[0].lu_start == 0 and tasks[0].lexical_unit == text.split()[0]
     assert [a.text for a in tasks[0].arguments] == [" ".join(text.split()[1:])]
+
+
+def test_two_things_asked_in_one_state_are_a_list_of_the_copula_s_subject():
+    """(list_complement) "door", the participle's subject, is a conjunct of "fridge", the copula's: the list
+    splitter then makes two questions of it, each asked the state (rules/world.lp list_state/2)."""
+    tree = _tree("are the fridge and the door closed")
+    assert ("door", "conj", "fridge") in tree and ("and", "cc", "fridge") in tree
