@@ -11,8 +11,10 @@ the doors open": "What should I open?").  Which of the two analyses
 spaCy picks depends on the noun, not on what is asked.  This component gives
 the second shape the first one's tree: the auxiliary that opens the clause,
 its subject after it, becomes the head, and the participle (with its own
-dependents, "turned [on]") its complement.  HuRIC has no command of this
-shape, so the taggers' training data is analysed as before.  The participle
+dependents, "turned [on]") its complement; two things asked in one state,
+parsed as two clauses ("are the fridge and the door closed"), get the tree
+of a list of the copula's subject.  HuRIC has no command of these shapes, so
+the taggers' training data is analysed as before.  The participle
 is marked (:func:`asks_state`): the task tagger may still read "switched" in
 "is the kitchen light switched on" as a command, and the parser drops it.
 """
@@ -80,15 +82,18 @@ def _asked(token: Token) -> tuple[Token, Token, Token] | None:
 def _asked_of_a_list(token: Token) -> tuple[Token, Token, Token, Token, Token] | None:
     """(copula, first subject, conjunction, second subject, participle) of "are the fridge and the door closed",
     which spaCy parses as two clauses, the second subject that of the participle conjoined to "be": the state
-    is asked of both things ("Is this task similar to closing?" had been asked of the participle, and the door
-    left out)."""
+    is asked of both things (the taggers had read a closing in the participle, "Is this task similar to opening
+    or closing?", and left the door out)."""
     if token.dep_ != "ROOT" or token.lemma_ != "be" or any(t.tag_.startswith("W") for t in token.doc[:token.i]):
         return None
     first = next((c for c in token.children if c.dep_ in _SUBJECTS and c.i > token.i), None)
-    cc = next((c for c in token.children if c.dep_ == "cc" and first is not None and c.i > first.i), None)
-    state = next((c for c in token.children if c.dep_ == "conj" and c.tag_ in _STATES and cc is not None
-                  and c.i > cc.i), None)
-    if state is None or any(c.dep_ in ("dobj", "dative") for c in state.children):
+    if first is None:
+        return None
+    cc = next((c for c in token.children if c.dep_ == "cc" and c.i > first.i), None)
+    if cc is None:
+        return None
+    state = next((c for c in token.children if c.dep_ == "conj" and c.tag_ in _STATES and c.i > cc.i), None)
+    if state is None or any(c.dep_ in ("dobj", "dative") for c in state.children):  # a command: "and bring me ..."
         return None
     second = next((c for c in state.children if c.dep_ in _SUBJECTS and cc.i < c.i < state.i), None)
     return None if second is None else (token, first, cc, second, state)

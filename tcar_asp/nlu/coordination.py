@@ -22,7 +22,10 @@ A second clause said without its verb is a task of its own: "put the mug in the
 sink and the plate on the table" (the plate takes the mug's role in it), "take the
 mug from the table and the book from the desk" (the extractor's second Theme and
 its own phrase, the Source).  Between two members may stand another task said wholly
-there, a relative clause: "bring me the book which is on the table and the mug".
+there, a relative clause: "bring me the book which is on the table and the mug".  Two
+things a copula asks each with its state are two members, each with its state: "is the
+tv on and the lamp off", and "is [the radio] on and the tv off" where the extractor took
+the first thing alone.
 """
 
 from __future__ import annotations

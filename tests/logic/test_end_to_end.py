@@ -33,6 +33,13 @@ def house():
     return load_world(config.kb_dir() / "worlds" / "house.ttl")
 
 
+def _answered(parser, house, text: str) -> str | None:
+    """The answer to a question, which must be answered (the question or explanation otherwise)."""
+    out = solve(parser.parse(text), house)
+    assert out.status == "answered", (out.question, out.explanation)
+    return out.answer
+
+
 def acts(out) -> list[tuple[str, ...]]:
     return [(s.action, *(a.split("#")[-1] for a in s.args)) for s in out.plan]
 
@@ -526,8 +533,7 @@ def test_whether_a_thing_is_of_a_kind_is_answered(parser, house, text, answer):
     """"is the kitchen a room": the extractor's one argument over the item and the category is two (parser.py
     _verb_phrases), and "a cup" is a kind though the mug is called "cup" too (world.lp kind_said/3), not a
     question which cup is meant."""
-    out = solve(parser.parse(text), house)
-    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+    assert _answered(parser, house, text) == answer
 
 
 def test_this_said_to_be_of_a_kind_names_the_individual(parser, house):
@@ -882,8 +888,7 @@ def test_which_room_something_is_in_is_where_it_is(parser, house):
                                    "table in the kitchen. The red mug is on the dining table in the dining room."),
 ])
 def test_a_question_of_which_room_with_its_preposition_left_at_the_end_is_where(parser, house, text, answer):
-    out = solve(parser.parse(text), house)
-    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+    assert _answered(parser, house, text) == answer
 
 
 @pytest.mark.parametrize("text, explanation", [
@@ -974,8 +979,7 @@ def test_what_is_wrong_is_said_of_the_thing_as_said(parser, house, text, explana
     ("are all the doors open", "No, the bathroom door is not open. Yes, the bedroom door is open."),
 ])
 def test_whether_every_one_is_somewhere_or_in_a_state_is_asked_of_each(parser, house, text, answer):
-    out = solve(parser.parse(text), house)
-    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+    assert _answered(parser, house, text) == answer
 
 
 @pytest.mark.parametrize("text, answer", [
@@ -986,8 +990,7 @@ def test_whether_every_one_is_somewhere_or_in_a_state_is_asked_of_each(parser, h
     ("what is in the hallway", "The shoe rack is in the hallway."),
 ])
 def test_this_is_where_the_speaker_is(parser, house, text, answer):
-    out = solve(parser.parse(text), house)
-    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+    assert _answered(parser, house, text) == answer
 
 
 @pytest.mark.parametrize("text, answer", [
@@ -1007,8 +1010,7 @@ def test_this_is_where_the_speaker_is(parser, house, text, answer):
     ("what people are in the living room", "Nobody but you is in the living room."),
 ])
 def test_which_of_them_are_at_a_place_is_those_there(parser, house, text, answer):
-    out = solve(parser.parse(text), house)
-    assert (out.status, out.answer) == ("answered", answer), (out.question, out.explanation)
+    assert _answered(parser, house, text) == answer
 
 
 @pytest.mark.parametrize("text, answer", [
