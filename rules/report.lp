@@ -438,7 +438,14 @@ content(H, E) :- things_asked(_, H), isa(H, room), in_room(E, H), not init(hasob
 answer(K, located_at, (e(O), w(Q), e(H))) :- things_asked(K, H), content(H, O), prep(H, Q), not isa(H, room),
                                               not isa(H, robot).
 answer(K, in_room, (e(E), e(H))) :- things_asked(K, H), content(H, E), isa(H, room).
-answer(K, nothing_at, (w(Q), e(H))) :- things_asked(K, H), not content(H, _), prep(H, Q).
+answer(K, nothing_at, (w(Q), e(H))) :- things_asked(K, H), not content(H, _), prep(H, Q), not near_asked(K, H).
+% ... but next to a place that holds nothing, what else is in its room, where a thing put by it goes ("what is next
+% to the tv?": "The bookshelf, ... are in the living room, where the tv is.", not "There is nothing at the tv.")
+near_asked(K, H) :- things_asked(K, H), not content(H, _), not isa(H, room), fills(K, "Being_located", location, Role),
+                    arg_at(K, Role, P), said(P, _, M), nearness_marker(M).
+expand(R) :- near_asked(_, H), in_room(H, R).
+answer(K, near_room, (e(E), e(R), e(H))) :- near_asked(K, H), in_room(H, R), in_room(E, R), E != H,
+                                            not isa(E, person), not isa(E, robot), not init(hasobject(_, E)).
 present(K, H, P) :- people_asked(K), contents_asked(K, H), isa(P, person), not isa(P, speaker), located(P, H).
 answer(K, in_room, (e(P), e(H))) :- present(K, H, P), isa(H, room).
 answer(K, located_at, (e(P), w("at"), e(H))) :- present(K, H, P), not isa(H, room).

@@ -994,6 +994,16 @@ def test_this_is_where_the_speaker_is(parser, house, text, answer):
 
 
 @pytest.mark.parametrize("text, answer", [
+    # "There is nothing at the tv." (report.lp near_asked/2: near is its room, as for a thing put by it)
+    ("what is next to the tv", "The bookshelf, the coffee table, the radio and the sofa are in the living room, "
+                               "where the tv is."),
+    ("what is near the sofa", "The remote is on the sofa."),  # ... but what it holds where it holds something
+])
+def test_what_is_next_to_a_place_that_holds_nothing_is_what_else_is_in_its_room(parser, house, text, answer):
+    assert _answered(parser, house, text) == answer
+
+
+@pytest.mark.parametrize("text, answer", [
     # "Yes, the coke is in the fridge in the kitchen. Yes, the juice ..." (report.lp which_theme/1)
     ("what drinks are in the fridge", "The coke, the juice and the milk are in the fridge in the kitchen."),
     # ... the parser's Theme "mug", "which" before it: "Yes, the blue mug is ..."
