@@ -688,6 +688,8 @@ end_state(K, V) :- own_state_after(K, _, _, V).
 end_state(K, V) :- rd(K, F), frame_kind(F, informational), slot_last(K, F, _, W), literal_word(state, W, V).
 list_state(K, V) :- list_next(K, K2), end_state(K2, V).
 list_state(K, V) :- list_next(K, K2), list_state(K2, V), not end_state(K2, _).
+% ... or, the last said without one, the member's before it ("is the radio on and the tv": whether the tv is on)
+list_state(K2, V) :- list_next(K, K2), end_state(K, V), not end_state(K2, _), not list_next(K2, _).
 universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), state_said_after(K, F, S, _),
                       not state_placed(K, F, S).
 % ... and whether each one the words fit is in a state said as their last word ("is the door open?", two doors:

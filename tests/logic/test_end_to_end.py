@@ -950,6 +950,9 @@ def test_two_things_each_asked_with_its_state_are_two_questions(parser, house):
     assert out.answer == "Yes, the fridge and the bathroom door are closed. No, the bedroom door is not closed."
     out = solve(parser.parse("is the tv and the radio off"), house)
     assert out.answer == "Yes, the tv is off. Yes, the radio is off."
+    # ... and the last said without one takes the one before's ("The tv is in the living room.")
+    out = solve(parser.parse("is the radio on and the tv"), house)
+    assert out.answer == "No, the radio is not on. No, the tv is not on."
 
 
 @pytest.mark.parametrize("text, explanation", [
