@@ -36,8 +36,8 @@ problem(K, Key, (e(E), w(W)))      :- chosen(K, F), error(K, F, wrong_kind(S, E)
 kind_key(K, F, S, Key) :- error(K, F, wrong_kind(S, _)), kind_message(F, S, Key), not inside_goal(K, F, S).
 % ... a goal said as inside what cannot hold things is said so ("put the book in the oven": "I cannot put things in
 % the oven.", language.lp inside_marker/1)
-inside_goal(K, F, S) :- error(K, F, wrong_kind(S, _)), kind_message(F, S, not_support), fills(K, F, S, Role),
-                        arg_at(K, Role, P), said(P, 1, M), inside_marker(M).
+inside_goal(K, F, S) :- error(K, F, wrong_kind(S, _)), kind_message(F, S, not_support), slot_led_by(K, F, S, M),
+                        inside_marker(M).
 kind_key(K, F, S, not_inside) :- inside_goal(K, F, S).
 % ... but a person is no kind of thing: "Alice is a person; I can only pick up objects.", not "An alice ..."
 person_kind(K, F, S) :- error(K, F, wrong_kind(S, E)), kind_message(F, S, not_graspable), isa(E, person).
@@ -441,8 +441,7 @@ answer(K, in_room, (e(E), e(H))) :- things_asked(K, H), content(H, E), isa(H, ro
 answer(K, nothing_at, (w(Q), e(H))) :- things_asked(K, H), not content(H, _), prep(H, Q), not near_asked(K, H).
 % ... but next to a place that holds nothing, what else is in its room, where a thing put by it goes ("what is next
 % to the tv?": "The bookshelf, ... are in the living room, where the tv is.", not "There is nothing at the tv.")
-near_asked(K, H) :- things_asked(K, H), not content(H, _), not isa(H, room), fills(K, "Being_located", location, Role),
-                    arg_at(K, Role, P), said(P, _, M), nearness_marker(M).
+near_asked(K, H) :- things_asked(K, H), not content(H, _), not isa(H, room), near_said(K, "Being_located", location).
 expand(R) :- near_asked(_, H), in_room(H, R).
 answer(K, near_room, (e(E), e(R), e(H))) :- near_asked(K, H), in_room(H, R), in_room(E, R), E != H,
                                             not isa(E, person), not isa(E, robot), not init(hasobject(_, E)).

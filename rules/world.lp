@@ -171,6 +171,8 @@ slot_head(K, F, S, W)          :- fills(K, F, S, Role), use(K, Role, Src, A), he
 slot_ngram(K, F, S, W, N, H)   :- fills(K, F, S, Role), use(K, Role, Src, A), ngram(K, A, Src, W, N, H).
 slot_words(K, F, S, W)         :- fills(K, F, S, Role), use(K, Role, Src, A), words(K, A, Src, W).
 main_head(K, F, S, W) :- fills(K, F, S, _), W = #min { W2 : slot_head(K, F, S, W2) }, slot_head(K, F, S, _).
+% (the words a slot's argument starts with: "next to" of "next to the tv", "in" of "in the oven")
+slot_led_by(K, F, S, M) :- fills(K, F, S, Role), arg_at(K, Role, P), said(P, _, M).
 
 % ---- readings a frame implies (templates.lp carried_reading/3, accompanied_reading/2, state_reading/3,
 % particle_reading/3, device_reading/3), each with a permille less than the parser's reading it comes from, the
@@ -265,14 +267,14 @@ implied(K, F2, W - 1) :- escorted(K, F, F2), reading(K, F, W).
 kind_asked(K, F, F2) :- kind_reading(F, S, F2), reading(K, F, _), slot_role(F, S, Role, _), article_led(K, Role).
 implied(K, F2, W - 1) :- kind_asked(K, F, F2), reading(K, F, W).
 % ... and one whose words ask which place (templates.lp which_reading/3: "which room is the sofa in")
-which_said(K, Role) :- arg_at(K, Role, P), said(P, 2, M), which_phrase(M), not lemma_gram(K, Role, instruction, M).
-which_said(K, Role) :- arg_at(K, Role, P), said(P, 1, Q), place_marker(Q), said(P + 1, 2, M), which_phrase(M),
-                       not lemma_gram(K, Role, instruction, M).   % "[in what room] is the milk"
+% (which_end/3: where those words end)
+which_end(K, Role, P + 2) :- arg_at(K, Role, P), said(P, 2, M), which_phrase(M),
+                             not lemma_gram(K, Role, instruction, M).
+which_end(K, Role, P + 3) :- arg_at(K, Role, P), said(P, 1, Q), place_marker(Q), said(P + 1, 2, M), which_phrase(M),
+                             not lemma_gram(K, Role, instruction, M).   % "[in what room] is the milk"
+which_said(K, Role) :- which_end(K, Role, _).
 % (the rest of such words, that the parser gave a role of its own, is none: "[in which] [room] are [the mugs]", the
 % parser's Location, Theme and Place, asks where the mugs are, not which room is meant)
-which_end(K, Role, P + 2) :- which_said(K, Role), arg_at(K, Role, P), said(P, 2, M), which_phrase(M).
-which_end(K, Role, P + 3) :- which_said(K, Role), arg_at(K, Role, P), said(P, 1, Q), place_marker(Q),
-                             said(P + 1, 2, M), which_phrase(M).
 which_rest(K, R2) :- which_end(K, Role, E), parser_span(K, Role, _, B), B < E, parser_span(K, R2, B, C), C <= E,
                      R2 != Role.
 % (as said, not by its lemmas: "which rooms are there" asks for the rooms, not where something is)
@@ -545,7 +547,7 @@ fitting(K, F, S, E) :- cand0(K, F, S, E), slot_ok(F, S, C), isa(E, C), not kind_
 % ... and, said near it, what the slot may be by (templates.lp near_ok/3: "put the book [next to the tv]")
 fitting(K, F, S, E) :- cand0(K, F, S, E), near_ok(F, S, C), isa(E, C), near_said(K, F, S), not kind_said(K, F, S),
                        not excluded(K, F, S, E).
-near_said(K, F, S) :- near_ok(F, S, _), fills(K, F, S, Role), arg_at(K, Role, P), said(P, _, M), nearness_marker(M).
+near_said(K, F, S) :- slot_led_by(K, F, S, M), nearness_marker(M).   % (report.lp near_asked/2 too)
 % the words are the primary name of some fitting candidate: those only
 named_as(K, F, S, E, W) :- fitting(K, F, S, E), best_match(K, F, S, N), match(K, F, S, E, N),
                            slot_ngram(K, F, S, W, N, 1), name(E, W).

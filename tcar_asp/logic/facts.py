@@ -44,6 +44,8 @@ NOUNS = frozenset({"NOUN", "PROPN", "ADJ", "PRON"})
 #: ... and of every word before it: a plain noun phrase ("a bedroom with one bed and two night stands" says
 #: nothing of a bedroom, spaCy's "stands" a verb).
 NOUN_PHRASE = frozenset({"DET", "NUM", "PRON"}) | DESCRIBING
+#: ... and of the nouns a pronoun head determines ("which people", "what food").
+DETERMINED = frozenset({"NOUN", "PROPN"})
 
 #: Where an argument's words came from (the ``Src`` column of ``words/4``).
 INSTRUCTION = clingo.Function("instruction")
@@ -318,10 +320,10 @@ def _span_facts(k: int, role: str | clingo.Symbol, src: clingo.Symbol, arg: Argu
 
 def _noun_after(parsed: ParsedInstruction, head: int, end: int) -> int | None:
     """The last of the nouns right after a pronoun head that determines them ("which people", "what food"), if any."""
-    if parsed.tags[head] != "PRON" or head + 1 >= end or parsed.tags[head + 1] not in ("NOUN", "PROPN"):
+    if parsed.tags[head] != "PRON" or head + 1 >= end or parsed.tags[head + 1] not in DETERMINED:
         return None
     noun = head + 1
-    while noun + 1 < end and parsed.tags[noun + 1] in ("NOUN", "PROPN"):
+    while noun + 1 < end and parsed.tags[noun + 1] in DETERMINED:
         noun += 1
     return noun
 
