@@ -66,6 +66,14 @@ def ordering(path: Path | None = None) -> tuple[frozenset[str], frozenset[str]]:
 
 
 @lru_cache(maxsize=4)
+def clause_leads(path: Path | None = None) -> frozenset[str]:
+    """The words a task's clause may start with, hanging on another task's verb (``[ordering]``: "after taking the
+    juice", "then come back")."""
+    earlier, later = ordering(path)
+    return earlier | later | _words(path, "ordering", "next")
+
+
+@lru_cache(maxsize=4)
 def one_words(path: Path | None = None) -> frozenset[str]:
     """The words that stand for the noun of a thing said before them (the catalogue's ``[anaphora]``)."""
     return _words(path, "anaphora", "one_words")

@@ -249,7 +249,7 @@ class Parser:
         if not spans:
             spans = _lexicon_span(base, marginals, self.units, _question_copulas(doc),
                                   frozenset(t.i for t in doc if asks_state(doc, t.i, t.i + 1)))
-        spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units))
+        spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units, catalogue.clause_leads()))
         out = []
         for start, end in spans:
             detected = _detected(marginals, start, end)
@@ -318,6 +318,7 @@ class Parser:
             return []
         target = F.span_root(doc, *frame)
         spans = [part for sp in spans for part in _verb_phrases(doc, sp, target)]
+        spans = _before_clauses(doc, spans, predicates, catalogue.clause_leads())
         dists = [self.role_classifier.distribution(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
                  for s, e, _ in spans]
         roles = _distinct_roles(doc, [(s, e) for s, e, _ in spans], dists, catalogue.conjunctions())
@@ -607,6 +608,22 @@ def _verb_phrases(doc, span: tuple[int, int, str], target) -> list[tuple[int, in
     return [(a, b, label) for a, b in zip(starts, starts[1:] + [e])]
 
 
+def _before_clauses(doc, spans, predicates: Sequence[tuple[int, int]], leads: frozenset[str]):
+    """Spans cut before another task's clause they run into, one led by one of ``leads`` ("close [the fridge] after
+    taking the juice", the extractor's Container_portal "the fridge after taking the juice"); a relative clause
+    ("take the coke that is in the kitchen", HuRIC's Theme) is no such clause."""
+    out = []
+    for s, e, label in spans:
+        starts = [p for p, _ in predicates if s < p < e and doc[p - 1].lower_ in leads]
+        if starts:
+            e = min(starts) - 1
+            while e > s and doc[e - 1].lower_ in leads:
+                e -= 1
+        if s < e:
+            out.append((s, e, label))
+    return out
+
+
 def _trimmed(doc, spans):
     """Spans without leading or trailing punctuation (HuRIC has none, so the taggers never learnt to stop at it)."""
     out = []
@@ -666,17 +683,20 @@ def _question_copulas(doc) -> frozenset[int]:
 
 
 def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]],
-                     learned: frozenset[tuple[str, ...]]) -> list[tuple[int, int]]:
-    """Verbs the task tagger left outside although they are conjoined to a task's verb and are
-    catalogue units it learned from: "go in front of the main door and open it".
+                     learned: frozenset[tuple[str, ...]], leads: frozenset[str]) -> list[tuple[int, int]]:
+    """Verbs the task tagger left outside although they are conjoined to a task's verb, or start a clause of it after
+    one of ``leads``, and are catalogue units it learned from: "go in front of the main door and open it", "go to
+    the kitchen then come back", "close the fridge after taking the juice".
 
-    In HuRIC every such verb (79 of 79) evokes a task; the tagger, which reads words and their
-    neighbours, now and then misses one after a long first clause.  The span's frame and
-    confidence are then the taggers' as for any span (the marginals give it a low one).
+    In HuRIC every conjoined such verb (79 of 79) evokes a task; the tagger, which reads words and their
+    neighbours, now and then misses one after a long first clause (HuRIC has no verb after "then", "after" or
+    "before").  The span's frame and confidence are then the taggers' as for any span (the marginals give it a
+    low one).
     """
     out = []
     for t in doc:
-        if t.pos_ != "VERB" or t.dep_ != "conj" or not any(s <= t.head.i < e for s, e in spans):
+        host = _clause_host(doc, t, leads)
+        if t.pos_ != "VERB" or host is None or not any(s <= host < e for s, e in spans):
             continue
         if any(s <= t.i < e for s, e in spans):
             continue
@@ -684,6 +704,18 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
         if end is not None:
             out.append((t.i, end))
     return out
+
+
+def _clause_host(doc, t, leads: frozenset[str]) -> int | None:
+    """The position of the verb ``t`` is conjoined to, or whose clause it starts after one of ``leads`` (spaCy's
+    ``dep`` or ``ccomp`` after "then", the ``pcomp`` of "after"); None otherwise."""
+    if t.dep_ == "conj":
+        return t.head.i
+    if t.dep_ == "pcomp" and t.head.lower_ in leads and t.head.head.i != t.head.i:
+        return t.head.head.i
+    if t.dep_ in ("dep", "ccomp", "advcl") and t.i > 0 and doc[t.i - 1].lower_ in leads:
+        return t.head.i
+    return None
 
 
 def _learned_unit_end(lemmas: Sequence[str], i: int, learned: frozenset[tuple[str, ...]]) -> int | None:

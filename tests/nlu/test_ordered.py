@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from tcar_asp.dialogue.conversation import Conversation
 from tcar_asp.kb.world import load_world
 from tcar_asp.logic.solver import solve
 from tcar_asp.nlu.ordered import order_tasks
@@ -46,3 +47,24 @@ def test_the_plan_follows_the_order(parser):
     out = solve(parser.parse("bring it to me after you take the mug"), load_world(None))
     assert out.status == "planned" and out.plan[-1].action == "hand"
     assert out.plan[-1].args[0].endswith("#mug")
+
+
+@pytest.mark.parametrize("text, tasks", [
+    # the tagger finds no task in "taking", and the closing's Container_portal ran over the clause
+    ("close the fridge after taking the juice", [("Taking", "Theme", "the juice"),
+                                                 ("Closure", "Container_portal", "the fridge")]),
+    # ... nor in "come" after "then" (spaCy's dep of "go"): the robot went to the kitchen and said nothing more
+    ("go to the kitchen then come back", [("Motion", "Goal", "to the kitchen"), ("Motion", "Direction", "back")]),
+])
+def test_a_verb_leading_a_clause_of_a_task_is_a_task(parser, text, tasks):
+    """parser._conjoined_units: a catalogue verb after a word of the catalogue's [ordering], as one conjoined."""
+    found = [(t.frame, t.arguments[0].role, t.arguments[0].text) for t in parser.parse(text).tasks]
+    assert found == tasks
+
+
+def test_a_task_found_so_is_confirmed_and_done_in_order(parser):
+    """Its confidence is the taggers' (low), so the robot asks before it plans, as of any such task."""
+    conversation = Conversation(load_world(None), parser)
+    assert conversation.start("close the fridge after taking the juice").status == "needs_input"
+    out = conversation.reply("yes")
+    assert [s.action for s in out.plan] == ["move", "open", "pick", "close"]

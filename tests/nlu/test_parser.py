@@ -218,11 +218,26 @@ def test_a_learned_catalogue_verb_conjoined_to_a_task_verb_is_a_task_span():
     words = "go in front of the main door and open it".split()
     doc = docs_from_words([words])[0]
     lemmas = [t.lemma_.lower() for t in doc]
+    none = frozenset()
     assert doc[8].dep_ == "conj" and doc[8].head.i == 0  # the analysis the rule reads
-    assert _conjoined_units(doc, lemmas, [(0, 1)], frozenset({("open",), ("go",)})) == [(8, 9)]
-    assert _conjoined_units(doc, lemmas, [(0, 1), (8, 9)], frozenset({("open",)})) == []  # already a task
-    assert _conjoined_units(doc, lemmas, [(0, 1)], frozenset({("go",)})) == []  # never learned as a unit
-    assert _conjoined_units(doc, lemmas, [], frozenset({("open",)})) == []  # conjoined to no task
+    assert _conjoined_units(doc, lemmas, [(0, 1)], frozenset({("open",), ("go",)}), none) == [(8, 9)]
+    assert _conjoined_units(doc, lemmas, [(0, 1), (8, 9)], frozenset({("open",)}), none) == []  # already a task
+    assert _conjoined_units(doc, lemmas, [(0, 1)], frozenset({("go",)}), none) == []  # never learned as a unit
+    assert _conjoined_units(doc, lemmas, [], frozenset({("open",)}), none) == []  # conjoined to no task
+
+
+def test_a_learned_catalogue_verb_after_a_word_leading_a_clause_is_a_task_span():
+    """"go to the kitchen then come back": spaCy's "come" a dep of "go", said after a word of the catalogue's
+    [ordering]; without the word it is no task's."""
+    from tcar_asp.nlu.parser import _conjoined_units
+    from tcar_asp.nlu.pipeline import docs_from_words
+
+    doc = docs_from_words(["go to the kitchen then come back".split()])[0]
+    lemmas = [t.lemma_.lower() for t in doc]
+    assert doc[5].dep_ != "conj" and doc[5].head.i == 0  # the analysis the rule reads
+    learned = frozenset({("come",), ("go",)})
+    assert _conjoined_units(doc, lemmas, [(0, 1)], learned, frozenset({"then"})) == [(5, 6)]
+    assert _conjoined_units(doc, lemmas, [(0, 1)], learned, frozenset()) == []
 
 
 def test_two_noun_phrases_of_the_verb_are_two_arguments(parser):
