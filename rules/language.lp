@@ -104,6 +104,13 @@ which_word("which"). which_word("what").
 % ... and the word that, said after a place, asks whether anything is there ("is the fridge empty?": world.lp
 % ends_empty/3, report.lp empty_asked/2)
 emptiness_word("empty").
+% ... and the words for a quality a name may say ("the red mug": the world keeps qualities in names only), each with
+% its dimension: a thing named with one word of a dimension has none of the others ("is the blue mug red?": "No, the
+% blue mug is blue."), one named with none is not known to have any ("is the book red?": world.lp quality_said/4,
+% report.lp quality_asked/3); and the words that ask for a dimension ("what colour is the mug?")
+quality_word(W, colour) :- W = ("red"; "blue"; "green"; "yellow"; "black"; "white"; "brown"; "grey"; "gray";
+                                "orange"; "pink"; "purple").
+dimension_word("colour", colour). dimension_word("color", colour).
 % ... and the word that, after a motion's verb and before a task asking where something is, says the motion
 % goes there ("go where alice is", "come to where the mug is": world.lp where_lead/4).
 where_word("where").

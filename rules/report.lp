@@ -18,7 +18,14 @@ problem(K, no_such, (w(W),))       :- chosen(K, F), error(K, F, no_such(S)), tol
 property_asked(K, F, S, W) :- chosen(K, F), frame_kind(F, informational), error(K, F, no_such(S)),
                               fills(K, F, S, Role), arg_at(K, Role, P), said(P, 1, Q), query_word(Q),
                               told_head(K, F, S, W), val(K, F, S2, _), S2 != S.
-problem(K, property, (w(W), e(E))) :- property_asked(K, F, S, W), E = #min { E2 : val(K, F, S2, E2), S2 != S }.
+problem(K, property, (w(W), e(E))) :- property_asked(K, F, S, W), E = #min { E2 : val(K, F, S2, E2), S2 != S },
+                                      not dimension_told(K).
+% ... unless it is a dimension of the qualities names say (language.lp dimension_word/2) and the thing's name says
+% one ("what colour is the red mug?": "The red mug is red.")
+dimension_told(K) :- property_asked(K, F, S, W), dimension_word(W, D), val(K, F, S2, E), S2 != S, label_word(E, Q),
+                     quality_word(Q, D).
+answer(K, in_state_which, (e(E), w(Q))) :- property_asked(K, F, S, W), dimension_word(W, D), val(K, F, S2, E), S2 != S,
+                                           label_word(E, Q), quality_word(Q, D).
 % ... and a quality said of a thing that the world keeps no word for (world.lp untold_state/5: "is the milk cold":
 % "I do not know whether the milk is cold."), the thing as said, whichever of those its words fit is meant
 untold_asked(K, T, W) :- chosen(K, F), untold_state(K, F, _, W, T).
@@ -88,7 +95,17 @@ candidate(K, Role, E) :- loose_which(K, F, S, Role), loose_fit(K, F, S, E).
 % a slot whose words mean every individual they fit (world.lp every/3): the task once for each of them, as
 % the driver copies it (solver.py) and solves again, each copy's slot settled as a which-answer would be
 each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), meant(K, F, S, E),
-                       not asks_which(K, F, S, _).
+                       not asked_which(K, F, S), not one_to_hold(K, F, S).
+% ... but of things the task ends holding (templates.lp held_goal/2), more than the robot's one hand holds ("take the
+% mugs", "take everything from the counter"), which one is asked, where it took each in turn and put it down
+% somewhere to take the next; not where a later task takes them up ("take all the mugs and put them in the sink")
+one_to_hold(K, F, S) :- chosen(K, F), every(K, F, S), held_goal(F, S), #count { E : meant(K, F, S, E) } > 1,
+                        not every_pron(_, _, _, K, F, S).
+asking(K, which, Role) :- one_to_hold(K, F, S), fills(K, F, S, Role), not negated(K).
+candidate(K, Role, E) :- one_to_hold(K, F, S), fills(K, F, S, Role), every_cand(K, F, S, E).
+note(K, one_hand, ()) :- one_to_hold(K, _, _), not negated(K).
+% (asked of one: "Which one do you mean", not "Which mugs" or "Which everything")
+which_word(K, Role, "one") :- question(K, which, Role), one_to_hold(K, F, S), fills(K, F, S, Role).
 % ... and a plural pronoun taking them up (world.lp every_pron/6): each of them that suits its slot, done
 % with the earlier task's copy of the same individual (each_with: K with K2, the task before it)
 each_of(K, Role, E) :- chosen(K, F), every_pron(K, F, S, K2, F2, S2), fills(K, F, S, Role),
@@ -97,7 +114,7 @@ each_with(K, K2) :- chosen(K, F), every_pron(K, F, _, K2, _, _), K2 = K - 1.
 % a number said that is not how many the words fit ("bring me two mugs", three in the world): which the robot
 % chose, or that there are fewer. Said by the pass that counted: the copies' pass has each slot settled and
 % counts nothing (solver.py keeps these notes)
-n_fit(K, F, S, M) :- chosen(K, F), counted(K, F, S, _), n_every(K, F, S, M), M > 0.
+n_fit(K, F, S, M) :- chosen(K, F), counted(K, F, S, _), n_every(K, F, S, M), M > 0, not one_to_hold(K, F, S).
 count_case(K, F, S, chose)    :- n_fit(K, F, S, M), counted(K, F, S, N), M > N.
 count_case(K, F, S, fewer)    :- n_fit(K, F, S, M), counted(K, F, S, N), 1 < M, M < N.
 count_case(K, F, S, only_one) :- n_fit(K, F, S, 1), counted(K, F, S, _).
@@ -150,11 +167,12 @@ question(K, Kind, Role) :- first_ask(K), asking(K, Kind, Role),
 question_candidate(K, Role, E) :- question(K, which, Role), candidate(K, Role, E).
 % the word a which-question asks about: a pronoun's antecedent as said ("the cup is dirty, put it in the
 % sink": "Which cup do you mean", not "Which it"); else the argument's own head (the driver's default)
-which_word(K, Role, W) :- question(K, which, Role), chosen(K, F), fills(K, F, S, Role), said_near(K, F, S, End),
+which_asked(K, F, S, Role) :- question(K, which, Role), chosen(K, F), fills(K, F, S, Role), not one_to_hold(K, F, S).
+which_word(K, Role, W) :- which_asked(K, F, S, Role), said_near(K, F, S, End),
                           said_cand(K, F, S, _, P, N), P + N = End, W = #min { W2 : said(P, N, W2) }.
 % ... or, where no name holds the head, the words that named the candidates ("go to the left of the table":
 % "Which table do you mean", not "Which left")
-which_word(K, Role, W) :- question(K, which, Role), chosen(K, F), fills(K, F, S, Role), best_side(K, F, S, N),
+which_word(K, Role, W) :- which_asked(K, F, S, Role), best_side(K, F, S, N),
                           W = #min { W2 : side_match(K, F, S, E, N), slot_ngram(K, F, S, W2, N, 0), label(E, W2) }.
 % ... or the words no argument took that named them
 which_word(K, Role, W) :- question(K, which, Role), loose_which(K, F, S, Role),
@@ -222,7 +240,8 @@ note(K, assumed_at, (e(O), w(R), e(P))) :-
 % that is already the case." and then "The notebook is on the desk.")
 note(K, found_at, (e(O), w(Q), e(H))) :-
     chosen(K, F), inferred(K, F, S, H), infer_holder(F, S, T), value(K, F, T, O), prep(H, Q),
-    not touched(K, obj(O)), not clause_wrong(_, O, _), not wrong_said(K, _, _, O, _), not pointless(K, F).
+    not touched(K, obj(O)), not clause_wrong(_, O, _), not wrong_said(K, _, _, O, _), not pointless(K, F),
+    not one_to_hold(K, F, _).
 % (the speaker inferred, not a place a list's last member goes to: "take the apple, the bread and the knife to
 % the dining table" said "I take it the apple is for you.")
 note(K, for_speaker, (e(O),)) :- chosen(K, F), inferred(K, F, S, U), isa(U, speaker), infer_speaker(F, S),
@@ -343,7 +362,7 @@ answer(K, how_many_in_state, (w(C), w(H), w(V))) :- count_in_state(K, N), N > 1,
                                                     which_slot(K, F, S, V), told_head(K, F, S, H).
 answer(K, nothing_in_state, (w(V),)) :- every_state(K, V), not some_in_state(K).
 answer_theme(K, E) :- chosen(K, "Being_located"), chosen_value(K, theme, E), not state_asked(K, E, _),
-                      not empty_asked(K, E).
+                      not empty_asked(K, E), not quality_asked(K, E, _).
 where_answer(K, located, (e(E), w(Q), e(H), e(R))) :- answer_theme(K, E), init(hasobject(H, E)), isa(H, furniture),
                                                 prep(H, Q), in_room(H, R).
 where_answer(K, located_at, (e(E), w(Q), e(H))) :- answer_theme(K, E), init(hasobject(H, E)), prep(H, Q),
@@ -455,7 +474,7 @@ speaker_at(H) :- no_one_present(_, H), isa(U, speaker), located(U, H).
 answer(K, only_speaker_at, (w(Q), e(H))) :- no_one_present(K, H), prep(H, Q), speaker_at(H).
 
 category_item(K, E, C) :- chosen(K, "Being_in_category"), chosen_value(K, item, E), chosen_value(K, category, C),
-                          not state_asked(K, _, _).
+                          not state_asked(K, _, _), not quality_asked(K, _, _).
 in_category(K) :- category_item(K, E, C), label(E, C).
 in_category(K) :- category_item(K, E, C), isa(E, Cl), class_word(C, Cl).
 in_category(K) :- category_item(K, E, E).
@@ -464,6 +483,33 @@ category_word(K, C) :- category_item(K, _, C), not label(C, _).
 category_word(K, W) :- category_item(K, _, C), label(C, _), W = #min { L : label(C, L) }.
 answer(K, is_a, (e(E), w(W))) :- category_item(K, E, _), in_category(K), category_word(K, W).
 answer(K, is_not_a, (e(E), w(W))) :- category_item(K, E, _), not in_category(K), category_word(K, W).
+
+% ---- a quality a name says, asked of a thing (world.lp quality_said/4): "Yes, the red mug is red.", another of the
+% same dimension its name says ("is the blue mug red?": "No, the blue mug is blue."), or that none is known ("is the
+% book red?": "I do not know whether the book is red.") ----
+quality_asked(K, E, W) :- chosen(K, F), quality_said(K, F, T, W), chosen_value(K, T, E).
+has_quality(E, D) :- label_word(E, W), quality_word(W, D).
+answer(K, in_state, (e(E), w(W))) :- quality_asked(K, E, W), label_word(E, W), not quality_which(K).
+answer(K, other_quality, (e(E), w(W2))) :- quality_asked(K, E, W), quality_word(W, D), not label_word(E, W),
+                                           label_word(E, W2), quality_word(W2, D), not quality_which(K).
+untold_quality(K, E, W) :- quality_asked(K, E, W), quality_word(W, D), not has_quality(E, D), not quality_which(K).
+% ... which of them have it ("which mug is red?": "The red mug is red.", or "No mug is red."), and what has ("what is
+% red?", the parser's Item "what": every individual whose name says it, or "Nothing is red.")
+quality_which(K) :- chosen(K, F), quality_which(K, F, _, _).
+quality_asked(K, E, W) :- chosen(K, F), quality_which(K, F, T, W), meant(K, F, T, E).
+answer(K, in_state_which, (e(E), w(W))) :- quality_which(K), quality_asked(K, E, W), label_word(E, W).
+some_in_state(K) :- quality_which(K), quality_asked(K, E, W), label_word(E, W).
+answer(K, none_in_state, (w(H), w(W))) :- quality_which(K), not some_in_state(K), chosen(K, F),
+                                          quality_which(K, F, T, W), singular_head(K, F, T, H).
+every_quality(K, W) :- chosen(K, "Being_in_category"), queried(K, "Being_in_category", item),
+                       quality_slot(K, "Being_in_category", category), slot_words(K, "Being_in_category", category, W).
+answer(K, in_state_which, (e(E), w(W))) :- every_quality(K, W), label_word(E, W).
+answer(K, nothing_in_state, (w(W),)) :- every_quality(K, W), not label_word(_, W).
+% (said as an answer where another copy of the question has one: "is the mug red?", three mugs, "... I do not know
+% whether the mug is red.", not the whole question infeasible)
+told_quality_at(Q) :- quality_asked(K, E, _), not untold_quality(K, E, _), lu_at(K, Q, _).
+problem(K, untold_state, (e(E), w(W))) :- untold_quality(K, E, W), lu_at(K, Q, _), not told_quality_at(Q).
+answer(K, untold_state, (e(E), w(W))) :- untold_quality(K, E, W), lu_at(K, Q, _), told_quality_at(Q).
 
 % ---- how to name individuals the messages mention ----
 name_class(E, speaker) :- isa(E, speaker).

@@ -24,6 +24,8 @@
 %   located_pair(Frame, Theme, Where)        Theme is said to be at Where (Algorithm 1 checks it)
 %   assume(K, Frame, Atom)                   assumed initial atom of task K read as Frame
 %   goal(K, Frame, Atom) / goal_not(K, Frame, Atom)   goal state of task K read as Frame
+%   held_goal(Frame, Slot)                   the goal is the robot holding Slot's thing (holds/1: one hand, so of
+%                                            several things meant, which one is asked)
 %   stays(K, Frame, Atom)                    what task K makes so (object_in(O, R): O left in room R; a state)
 %                                            stays so while later tasks are done, unless one of them has a goal
 %                                            for it (planner.lp)
@@ -121,6 +123,7 @@ infer_holder("Taking", source, theme).
 located_pair("Taking", theme, source).
 assume(K, "Taking", hasobject(S, O)) :- value(K, "Taking", theme, O), value(K, "Taking", source, S), not isa(S, room).
 goal(K, "Taking", holds(O)) :- value(K, "Taking", theme, O).
+held_goal("Taking", theme).
 
 % ---- Placing(Theme, Goal): holds(theme) -> hasobject(goal, theme)
 frame_kind("Placing", action).

@@ -633,7 +633,7 @@ cand(K, F, S, E) :- placed_by(K, F, S, P), best_fit(P, K, F, S, M), fit(P, K, F,
 cand(K, F, S, E) :- ok_cand(K, F, S, E), not placed_by(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
 val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
-ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1, not one_to_do(K, F, S), not asks_which(K, F, S, _).
+ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1, not one_to_do(K, F, S), not asked_which(K, F, S).
 % ... unless the task is already done for all of them but one ("close the door", the bathroom door closed, the
 % bedroom door open): that one (report.lp says so).  The task is tried with each in the slot and the other slots
 % as the words fix them (pick/3, no task: the values the world infers from this slot's are left out, so that
@@ -810,7 +810,8 @@ every_ante(K, F, S, K2, F2, S2) :- pron(K, F, S, PK), pron_head(K, F, S, W), plu
                                    pronoun_fits(PK, SK).
 every_pron(K, F, S, K2, F2, S2) :- every_ante(K, F, S, K2, F2, S2),
                                    K2 = #max { K3 : every_ante(K, F, S, K3, _, _) }.
-nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S), not lit_fallback(K, F, S).
+nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S), not lit_fallback(K, F, S),
+                    not quality_slot(K, F, S).
 % words naming no individual but a literal of the kind the slot may also hold ("the bathtub is on the left side")
 lit_fallback(K, F, S) :- literal_fallback(F, S, Kind), lexical(K, F, S), not cand0(K, F, S, _),
                          slot_ngram(K, F, S, W, _, _), literal_word(Kind, W, _).
@@ -892,7 +893,8 @@ waived(K, F, S) :- queried(K, F, S).
 % the milk is or "No, the hallway is not a bathroom door."
 untold_state(K, F, S, W, T) :- rd(K, F), frame_kind(F, informational), fills(K, F, S, Role), use(K, Role, Src, A),
                                predicated(K, A, Src, W, T), not literal_word(_, W, _), not emptiness_word(W),
-                               not label(_, W), not label_word(_, W), not class_word(W, _), told_thing(K, F, S).
+                               not label(_, W), not label_word(_, W), not class_word(W, _), not quality_word(W, _),
+                               told_thing(K, F, S).
 % (words that name something, or a pronoun: "is it cold", after "bring me the coke")
 told_thing(K, F, S) :- names_some(K, F, S).
 told_thing(K, F, S) :- pron(K, F, S, _).
@@ -908,6 +910,40 @@ stated_thing(K, S, E) :- category_state(K, S, _), cand0(K, "Being_in_category", 
 % of thing do you mean?")
 stated_thing(K, S, E) :- category_state(K, S, _), pron(K, "Being_in_category", S, _),
                          value(K, "Being_in_category", S, E).
+% a quality a name may say, asked of a thing (language.lp quality_word/2): said last, right after the thing's words
+% ("is the mug red?", the parser's Item "the mug red"), or as all the words of the slot paired with the thing's ("is
+% the book red?", its Category "red"; "are the mugs red?", its Location "red"), which then name no place and no kind.
+% It is asked of each one the thing's words fit (report.lp quality_asked/3: "Yes, the red mug is red. No, the blue
+% mug is blue. ..."), where it said "What kind of thing do you mean?" or "No, the book is not a red."
+quality_pair(F, T, S) :- located_pair(F, T, S), frame_kind(F, informational).
+quality_pair("Being_in_category", item, category).
+quality_said(K, F, T, W) :- rd(K, F), frame_kind(F, informational), fills(K, F, T, Role), use(K, Role, Src, A),
+                            predicated(K, A, Src, W, _), quality_word(W, _).
+% (also where spaCy tags the quality a noun, "is the mug red": the last of the slot's words, its head or right after
+% it)
+quality_said(K, F, T, W) :- rd(K, F), quality_pair(F, T, _), slot_span(K, F, T, A, B), B - A > 1,
+                            said(B - 1, 1, W), quality_word(W, _), quality_headed(K, F, T, B).
+quality_headed(K, F, T, B) :- slot_span(K, F, T, _, B), said(B - 1, 1, W), slot_head(K, F, T, W).
+quality_headed(K, F, T, B) :- slot_span(K, F, T, _, B), said(B - 2, 1, W), slot_head(K, F, T, W).
+quality_slot(K, F, S) :- rd(K, F), quality_pair(F, _, S), slot_words(K, F, S, W), quality_word(W, _).
+quality_said(K, F, T, W) :- quality_slot(K, F, S), quality_pair(F, T, S), slot_words(K, F, S, W), fills(K, F, T, _).
+universal(K, F, T) :- quality_said(K, F, T, _), lexical(K, F, T).
+waived(K, F, S) :- quality_said(K, F, T, _), quality_pair(F, T, S).
+% ... or which of them have it, asked by a word before the thing's words ("which mug is red?": report.lp
+% quality_asked/3 says those that have, one task for all of them), also where those words are in no argument (the
+% parser's Category "red" alone: the thing's slot's first role, found here)
+quality_which(K, F, T, W) :- quality_said(K, F, T, W), lexical(K, F, T), which_start(K, F, T).
+quality_which(K, F, T, W) :- quality_said(K, F, T, W), lexical(K, F, T), which_found(K, Role, _, _),
+                             fills(K, F, T, Role).
+which_found(K, Role, P + 1, N) :- said(P, 1, Q), which_word(Q), not arg_starts(P), said(P + 1, 1, N),
+                                  not arg_starts(P + 1), lu_at(K, P + 2, L), arg_at(K, R2, L), words(K, R2, _, W),
+                                  quality_word(W, _), reading(K, F, _), slot_role(F, S, R2, _), quality_pair(F, T, S),
+                                  slot_role(F, T, Role, 1), not given_role(K, Role).
+found_role(K, Role, P, N) :- which_found(K, Role, P, N).
+found_span(K, Role, P, P + 1) :- which_found(K, Role, P, _).
+waived(K, F, T) :- quality_which(K, F, T, _).
+asked_which(K, F, S) :- quality_which(K, F, S, _).
+asked_which(K, F, S) :- asks_which(K, F, S, _).
 
 % a verb said with nothing of its own right before a conjunction and the next task's verb ("open and close the
 % fridge", "pick up and bring me the mug"): an unsaid slot of it is what the same slot of the next task's

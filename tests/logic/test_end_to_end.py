@@ -330,7 +330,7 @@ def test_a_number_says_how_many_of_those_the_words_fit(parser, house, tmp_path):
     # a numeral is a count whatever its size; so is a number as the head, of the words after it
     out = solve(parser.parse("bring me 12 mugs"), house)
     assert len(out.tasks) == 3 and out.notes[0].startswith("There are only three mugs: ")
-    out = solve(parser.parse("take two of the mugs"), house)
+    out = solve(parser.parse("bring me two of the mugs"), house)
     assert len(out.tasks) == 2 and out.notes[0].startswith("There are three mugs; I chose the ")
     # ... also where the extractor ended the theme at the number (tcar_asp/nlu/partitives.py), and of one
     out = solve(parser.parse("put two of the mugs in the sink"), house)
@@ -676,8 +676,28 @@ def test_every_one_of_a_class_named_is_each_individual_of_it(parser, house):
     assert [t.entities["Sought_entity"] for t in out.tasks] == [W + "alice", W + "bob"]  # not the speaker
     assert len(solve(parser.parse("go to every room"), house).tasks) == 6
     # "everything" is every object, of those the other words place
-    out = solve(parser.parse("take everything from the kitchen table"), house)
+    out = solve(parser.parse("bring me everything from the kitchen table"), house)
     assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "bottle", W + "mug"]
+
+
+@pytest.mark.parametrize("text, candidates", [
+    # each taken in turn, the one before put down somewhere (the blue mug in the hallway) to take the next
+    ("take the mugs", ["blue_mug", "mug", "red_mug"]),
+    ("take everything from the kitchen table", ["bottle", "mug"]),
+    # ... and "There are three mugs; I chose ..." of two
+    ("take two of the mugs", ["blue_mug", "mug", "red_mug"]),
+])
+def test_more_things_to_hold_than_the_robot_can_ask_which_one(parser, house, text, candidates):
+    """The robot has one hand (domain.lp holds/1): of several things a task ends holding (templates.lp held_goal/2),
+    it asks which one (report.lp one_to_hold/3)."""
+    out = solve(parser.parse(text), house)
+    assert out.status == "needs_input" and out.question.text.startswith("Which one do you mean: ")
+    assert [c.split("#")[-1] for c in out.question.candidates] == candidates
+    assert out.notes == ["I can hold one thing at a time."]
+    # ... not where a later task takes each up, nor of a count of one
+    out = solve(parser.parse("take all the mugs and put them in the sink"), house)
+    assert out.status == "planned" and [a[0] for a in acts(out)].count("pick") == 3
+    assert solve(parser.parse("take one of the mugs"), house).status == "planned"
 
 
 def test_a_place_said_after_every_one_narrows_it(parser, house):
@@ -901,6 +921,42 @@ def test_a_question_of_which_room_with_its_preposition_left_at_the_end_is_where(
 def test_a_quality_the_world_keeps_no_word_for_is_one_the_robot_does_not_know(parser, house, text, explanation):
     out = solve(parser.parse(text), house)
     assert (out.status, out.explanation, out.answer) == ("infeasible", explanation, None)
+
+
+@pytest.mark.parametrize("text, answer", [
+    # spaCy's "red" a noun, the parser's Item "the mug red": "What kind of thing do you mean?"
+    ("is the mug red", "No, the blue mug is blue. I do not know whether the mug is red. Yes, the red mug is red."),
+    # the parser's Theme "the mugs" and Location "red": where each mug is
+    ("are the mugs red", "No, the blue mug is blue. I do not know whether the mug is red. Yes, the red mug is red."),
+    ("is the red mug red", "Yes, the red mug is red."),
+    # the parser's Category "red" alone: "No, the hallway is not a red." (world.lp which_found/4)
+    ("which mug is red", "The red mug is red."),
+    # ... "Which cup do you mean: ...?" with the answer
+    ("which cup is red", "The red mug is red."),
+    ("which mug is green", "No mug is green."),
+    # the parser's Item "what": "I cannot tell."
+    ("what is blue", "The blue mug is blue."),
+    ("what is green", "Nothing is green."),
+    # "I do not know the colour of the red mug."
+    ("what colour is the red mug", "The red mug is red."),
+])
+def test_a_quality_a_name_says_is_answered_from_the_names(parser, house, text, answer):
+    """The world keeps colours in names only ("red mug"): language.lp quality_word/2, world.lp quality_said/4, report.lp
+    quality_asked/3."""
+    assert _answered(parser, house, text) == answer
+
+
+def test_a_quality_no_name_says_is_not_known(parser, house, tmp_path):
+    """"is the book red" said "No, the book is not a red." (its Category "red" a kind); a thing named with a colour
+    has none of the others, whatever the world calls it."""
+    out = solve(parser.parse("is the book red"), house)
+    assert (out.status, out.explanation) == ("infeasible", "I do not know whether the book is red.")
+    text = (config.kb_dir() / "worlds" / "house.ttl").read_text(encoding="utf-8")
+    recoloured = tmp_path / "house.ttl"
+    recoloured.write_text(text.replace('rdfs:label "book"', 'rdfs:label "green book" ; skos:altLabel "book"', 1),
+                          encoding="utf-8")
+    out = solve(parser.parse("is the book red"), load_world(recoloured))
+    assert (out.status, out.answer) == ("answered", "No, the green book is green.")
 
 
 def test_words_of_the_goal_led_by_to_stay_the_goals(parser, house):
