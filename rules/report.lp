@@ -455,12 +455,16 @@ answer(K, holding_nothing, ()) :- things_asked(K, H), isa(H, robot), not content
 content(H, E) :- things_asked(_, H), isa(H, room), in_room(E, H), not init(hasobject(_, E)), not isa(E, person),
                  not isa(E, robot).
 answer(K, located_at, (e(O), w(Q), e(H))) :- things_asked(K, H), content(H, O), prep(H, Q), not isa(H, room),
-                                              not isa(H, robot).
+                                              not isa(H, robot), not near_asked(K, H).
 answer(K, in_room, (e(E), e(H))) :- things_asked(K, H), content(H, E), isa(H, room).
 answer(K, nothing_at, (w(Q), e(H))) :- things_asked(K, H), not content(H, _), prep(H, Q), not near_asked(K, H).
 % ... but next to a place that holds nothing, what else is in its room, where a thing put by it goes ("what is next
-% to the tv?": "The bookshelf, ... are in the living room, where the tv is.", not "There is nothing at the tv.")
-near_asked(K, H) :- things_asked(K, H), not content(H, _), not isa(H, room), near_said(K, "Being_located", location).
+% to the tv?": "The bookshelf, ... are in the living room, where the tv is.", not "There is nothing at the tv."), and
+% next to a container, whose things are in it, not next to it ("what is next to the fridge?", not "The coke, the
+% juice, the milk and the yogurt are in the fridge.")
+near_asked(K, H) :- things_asked(K, H), not isa(H, room), near_said(K, "Being_located", location), beside_room(H).
+beside_room(H) :- things_asked(_, H), not content(H, _).
+beside_room(H) :- things_asked(_, H), isa(H, container).
 expand(R) :- near_asked(_, H), in_room(H, R).
 answer(K, near_room, (e(E), e(R), e(H))) :- near_asked(K, H), in_room(H, R), in_room(E, R), E != H,
                                             not isa(E, person), not isa(E, robot), not init(hasobject(_, E)).

@@ -1057,6 +1057,11 @@ def test_this_is_where_the_speaker_is(parser, house, text, answer):
     ("what is next to the tv", "The bookshelf, the coffee table, the radio and the sofa are in the living room, "
                                "where the tv is."),
     ("what is near the sofa", "The remote is on the sofa."),  # ... but what it holds where it holds something
+    # ... not what a container holds, which is in it ("The coke, the juice, the milk and the yogurt are in the
+    # fridge.")
+    ("what is next to the fridge", "The coffee machine, the counter, the kitchen cabinet, the kitchen table, the "
+                                   "kitchen window and the oven are in the kitchen, where the fridge is."),
+    ("what is in the fridge", "The coke, the juice, the milk and the yogurt are in the fridge."),
 ])
 def test_what_is_next_to_a_place_that_holds_nothing_is_what_else_is_in_its_room(parser, house, text, answer):
     assert _answered(parser, house, text) == answer
