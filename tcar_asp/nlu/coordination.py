@@ -25,7 +25,9 @@ its own phrase, the Source).  Between two members may stand another task said wh
 there, a relative clause: "bring me the book which is on the table and the mug".  Two
 things a copula asks each with its state are two members, each with its state: "is the
 tv on and the lamp off", and "is [the radio] on and the tv off" where the extractor took
-the first thing alone.
+the first thing alone; so are two things a statement says each in its state or place, the
+copula said once: "[the tv] is [on] and the radio off", "[the mug] is [in the kitchen] and
+the book on the table".
 """
 
 from __future__ import annotations
@@ -74,6 +76,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _clause_member(task, others, taken, doc, parsed.tokens, joins)
         task = _gapped_member(task, taken, doc, parsed.tokens, joins)
         task = _copular_pair(task, taken, doc, parsed.tokens, joins)
+        task = _copular_statement(task, taken, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
@@ -180,6 +183,28 @@ def _copular_pair(task: Task, taken: Sequence[Span], doc, words: Sequence[str], 
         return task
     first, second = _respan(last, doc, words, (last.start, j)), _respan(last, doc, words, (j + 1, stop))
     return dataclasses.replace(task, arguments=[a for a in task.arguments if a is not last] + [first, second])
+
+
+def _copular_statement(task: Task, taken: Sequence[Span], doc, words: Sequence[str], joins) -> Task:
+    """The task of a copula said between two arguments and followed by a conjunction and a noun phrase with words
+    after it, none of them taken, with those in one more argument of each role: "[the tv] is [on] and the radio off"
+    is also the radio and "off", which :func:`_clauses` makes a task of its own (the radio had been dropped)."""
+    said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+    if len(said) != 2 or task.lu_start < 0 or doc[task.lu_start].pos_ != "AUX":
+        return task
+    subject, state = said
+    j = state.end
+    if subject.end != task.lu_start or state.start != task.lu_end or not _conjunction_at(doc, joins, j):
+        return task
+    stop = next((i for i in range(j + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
+    nouns = [i for i in range(j + 1, stop) if doc[i].pos_ in ("NOUN", "PROPN", "PRON")]
+    if not nouns or any(t.pos_ in ("VERB", "AUX") for t in doc[j + 1:stop]):
+        return task
+    k = nouns[-1] + 1
+    if k >= stop or not F.names_something(doc, j + 1, k):
+        return task
+    return dataclasses.replace(task, arguments=[*task.arguments, _respan(subject, doc, words, (j + 1, k)),
+                                                _respan(state, doc, words, (k, stop))])
 
 
 def _inner_clause(task: Task, doc, words: Sequence[str], joins) -> Task:
@@ -406,7 +431,7 @@ def _per_member(task: Task, doc, words: Sequence[str], joins, exclusions: frozen
                    for m in (_members_within(a, doc, words, joins, _excluding(a, words, exclusions)) or [a])]
         if len(members) > 1:
             rest = [a for a in task.arguments if a.role != role]
-            return [dataclasses.replace(task, arguments=_gapped(rest, members, m, doc, words)) for m in members]
+            return [dataclasses.replace(task, arguments=_gapped(task, rest, members, m, doc, words)) for m in members]
     return [task]
 
 
@@ -423,8 +448,8 @@ def _clauses(task: Task, doc, words: Sequence[str], joins) -> list[Task]:
         if a1 is None or not _conjunction_at(doc, joins, j):
             continue
         mids = [a for a in said if a1.end <= a.start and a.end <= j]
-        if (not mids or any(a.role == a2.role for a in mids) or mids[0].start != a1.end or mids[-1].end != j
-                or any(x.end != y.start for x, y in zip(mids, mids[1:]))):
+        if (not mids or any(a.role == a2.role for a in mids) or not _next_to(a1, mids[0], task, doc)
+                or mids[-1].end != j or any(x.end != y.start for x, y in zip(mids, mids[1:]))):
             continue
         shared = [a for a in task.arguments if a.start < a1.start]
         after = [a for a in said if a.start > a2.start]
@@ -434,6 +459,13 @@ def _clauses(task: Task, doc, words: Sequence[str], joins) -> list[Task]:
         return [dataclasses.replace(task, arguments=shared + [a1] + mids),
                 dataclasses.replace(task, arguments=shared + own + after)]
     return [task]
+
+
+def _next_to(a: Argument, b: Argument, task: Task, doc) -> bool:
+    """Whether ``b`` is said right after ``a``, or right after the task's copula said right after ``a`` ("[the tv]
+    is [on]")."""
+    return b.start == a.end or (a.end == task.lu_start and b.start == task.lu_end
+                                and doc[task.lu_start].pos_ == "AUX")
 
 
 def _noun_then_phrase(arg: Argument, noun_role: str, phrase_role: str, doc, words: Sequence[str]) -> list[Argument]:
@@ -446,13 +478,16 @@ def _noun_then_phrase(arg: Argument, noun_role: str, phrase_role: str, doc, word
             _respan(dataclasses.replace(arg, role=phrase_role), doc, words, (cut, arg.end))]
 
 
-def _gapped(rest: list[Argument], members: list[Argument], member: Argument, doc, words: Sequence[str]) -> list[Argument]:
+def _gapped(task: Task, rest: list[Argument], members: list[Argument], member: Argument, doc,
+            words: Sequence[str]) -> list[Argument]:
     """A member's task's arguments: the others and the member, or, where the list's first member is a
-    prepositional phrase right after another argument and this one a noun phrase and then a prepositional
-    phrase, that noun phrase in the other's place ("put [the mug] [in the sink] and [the plate on the table]":
-    the plate goes on the table, the verb left out of the second clause)."""
+    prepositional phrase right after another argument (or after a copula right after it) and this one a noun
+    phrase and then a prepositional phrase, that noun phrase in the other's place ("put [the mug] [in the sink]
+    and [the plate on the table]": the plate goes on the table, the verb left out of the second clause; "[the
+    mug] is [in the kitchen] and [the book on the table]")."""
     first = members[0]
-    before = next((a for a in rest if a.start >= 0 and a.end == first.start and doc[a.start].pos_ != "ADP"), None)
+    before = next((a for a in rest if a.start >= 0 and _next_to(a, first, task, doc) and doc[a.start].pos_ != "ADP"),
+                  None)
     if member is first or before is None or doc[first.start].pos_ != "ADP":
         return rest + [member]
     parts = _noun_then_phrase(member, before.role, member.role, doc, words)

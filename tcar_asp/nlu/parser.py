@@ -684,9 +684,10 @@ def _question_copulas(doc) -> frozenset[int]:
 
 def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]],
                      learned: frozenset[tuple[str, ...]], leads: frozenset[str]) -> list[tuple[int, int]]:
-    """Verbs the task tagger left outside although they are conjoined to a task's verb, or start a clause of it after
-    one of ``leads``, and are catalogue units it learned from: "go in front of the main door and open it", "go to
-    the kitchen then come back", "close the fridge after taking the juice".
+    """Verbs (a copula too) the task tagger left outside although they are conjoined to a task's verb, or start a
+    clause of it after one of ``leads``, and are catalogue units it learned from: "go in front of the main door and
+    open it", "the tv is on and the radio is off", "go to the kitchen then come back", "close the fridge after
+    taking the juice".
 
     In HuRIC every conjoined such verb (79 of 79) evokes a task; the tagger, which reads words and their
     neighbours, now and then misses one after a long first clause (HuRIC has no verb after "then", "after" or
@@ -696,7 +697,7 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
     out = []
     for t in doc:
         host = _clause_host(doc, t, leads)
-        if t.pos_ != "VERB" or host is None or not any(s <= host < e for s, e in spans):
+        if not _clause_verb(t) or host is None or not any(s <= host < e for s, e in spans):
             continue
         if any(s <= t.i < e for s, e in spans):
             continue
@@ -704,6 +705,11 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
         if end is not None:
             out.append((t.i, end))
     return out
+
+
+def _clause_verb(t) -> bool:
+    """A verb, or a copula with a subject of its own ("the radio is off"; not "be careful", said to the robot)."""
+    return t.pos_ == "VERB" or (t.pos_ == "AUX" and any(c.dep_ in ("nsubj", "expl", "attr") for c in t.children))
 
 
 def _clause_host(doc, t, leads: frozenset[str]) -> int | None:

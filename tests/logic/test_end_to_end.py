@@ -1011,6 +1011,20 @@ def test_two_things_each_asked_with_its_state_are_two_questions(parser, house):
     assert out.answer == "No, the radio is not on. No, the tv is not on."
 
 
+@pytest.mark.parametrize("text, answer", [
+    # said as a statement, each part checked against the world: "No, the tv is not on." alone (coordination.py
+    # _copular_statement)
+    ("the tv is on and the radio off", "No, the tv is not on. Yes, the radio is off."),
+    # ... the second copula, conjoined (spaCy's AUX), no task's (parser.py _conjoined_units)
+    ("the tv is on and the radio is off", "No, the tv is not on. Yes, the radio is off."),
+    # ... "Yes, the mug is ... No, the mug is ...": the book took the mug's place (coordination.py _gapped)
+    ("the mug is in the kitchen and the book on the table",
+     "Yes, the mug is on the kitchen table in the kitchen. Yes, the book is on the coffee table in the living room."),
+])
+def test_two_things_said_each_in_its_state_or_place_are_each_checked(parser, house, text, answer):
+    assert _answered(parser, house, text) == answer
+
+
 @pytest.mark.parametrize("text, explanation", [
     # spaCy's head "hot": "There is no hot in this world." (facts.py: the noun before a quality said last)
     ("is the dishwasher hot", "There is no dishwasher in this world."),

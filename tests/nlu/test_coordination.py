@@ -270,3 +270,25 @@ def test_an_action_s_argument_and_words_after_a_conjunction_are_not_made_members
     parsed = split_lists(ParsedInstruction("take the mug out and the book", list(words), [task]), doc,
                          frozenset({"and"}))
     assert [t.argument("Theme").text for t in parsed.tasks] == ["the mug"]
+
+
+@pytest.mark.parametrize("text, pairs", [
+    # the words after the conjunction in no argument: the radio dropped (coordination.py _copular_statement)
+    ("the tv is on and the radio off", [("the tv", "on"), ("the radio", "off")]),
+    # the Location's list "in the kitchen" and "the book on the table": the mug was on the table too (_gapped)
+    ("the mug is in the kitchen and the book on the table", [("the mug", "in the kitchen"),
+                                                            ("the book", "on the table")]),
+])
+def test_a_statement_said_again_without_its_copula_is_two_tasks(parser, text, pairs):
+    tasks = parser.parse(text).tasks
+    assert [(t.argument("Theme").text, t.argument("Location").text) for t in tasks] == pairs
+
+
+def test_a_copula_s_statement_with_nothing_after_the_conjunction_s_noun_is_left_alone():
+    """"[the mug] is [on the table] and the plate": no words after the plate for its own Location."""
+    doc, words = doc_from_text("the mug is on the table and the plate")
+    task = Task("Being_located", "is", 0.9, [Argument("Theme", "the mug", 0, 2, "mug", 1.0),
+                                             Argument("Location", "on the table", 3, 6, "table", 1.0)],
+                lu_start=2, lu_end=3)
+    parsed = split_lists(ParsedInstruction(" ".join(words), list(words), [task]), doc, frozenset({"and"}))
+    assert [t.argument("Theme").text for t in parsed.tasks] == ["the mug"]

@@ -240,6 +240,20 @@ def test_a_learned_catalogue_verb_after_a_word_leading_a_clause_is_a_task_span()
     assert _conjoined_units(doc, lemmas, [(0, 1)], learned, frozenset()) == []
 
 
+def test_a_conjoined_copula_is_a_task_span_only_with_a_subject_of_its_own():
+    """"the tv is on and the radio is off": the second "is" (spaCy's conj of the first); "be careful", said to the
+    robot, is no task's (nlu/unattended.py says it is left out)."""
+    from tcar_asp.nlu.parser import _conjoined_units
+    from tcar_asp.nlu.pipeline import docs_from_words
+
+    learned, none = frozenset({("be",)}), frozenset()
+    doc = docs_from_words(["the tv is on and the radio is off".split()])[0]
+    assert _conjoined_units(doc, [t.lemma_.lower() for t in doc], [(2, 3)], learned, none) == [(7, 8)]
+    doc = docs_from_words(["bring me the mug but be careful".split()])[0]
+    assert doc[5].dep_ == "conj" and doc[5].pos_ == "AUX"  # the analysis the rule reads
+    assert _conjoined_units(doc, [t.lemma_.lower() for t in doc], [(0, 1)], learned, none) == []
+
+
 def test_two_noun_phrases_of_the_verb_are_two_arguments(parser):
     """"is the kitchen a room": spaCy's subject and attribute of the copula, which the extractor runs together."""
     task, = parser.parse("is the kitchen a room").tasks
