@@ -294,6 +294,7 @@ note(K, already_one, (e(E),)) :- already_of(K, _), E = #min { E2 : already_of(K,
 relative_of(K, K2) :- chosen(K, F), frame_kind(F, informational), fills(K, F, _, Role),
                        relative_after(K, Role, K2, _).
 relative_clause(K) :- relative_of(K, _).
+relative_clause(K) :- where_clause(K, _, _, _).
 % "is the radio on?": the location said is a state (templates.lp literal_fallback/3), answered yes or no
 state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), chosen_value(K, location, V),
                         literal_word(state, _, V).
@@ -381,7 +382,13 @@ where_answer(K, person_at, (e(E), w("at"), e(P), e(R))) :- answer_theme(K, E), p
 where_answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), in_room(E, R), not person_at(E, _),
                                    not isa(E, robot).
 where_answer(K, in_room, (e(E), e(R))) :- answer_theme(K, E), person_at(E, R), isa(R, room).
-where_answer(K, is_room, (e(E),)) :- answer_theme(K, E), isa(E, room).
+where_answer(K, is_room, (e(E),)) :- answer_theme(K, E), isa(E, room), not next_rooms(K).
+% ... asked of one room alone ("where is the kitchen?", not each room "how many rooms are there" asks of), the rooms
+% next to it, where the world says which rooms connect (CONTRACT.md tcar:connectedTo): "The kitchen is next to the
+% dining room and the hallway.", where it said "The kitchen is a room."
+next_rooms(K) :- answer_theme(K, E), isa(E, room), connected(E, _), lu_at(K, Q, _),
+                 #count { K2 : lu_at(K2, Q, _) } = 1.
+where_answer(K, next_room, (e(N), e(E))) :- next_rooms(K), answer_theme(K, E), connected(E, N).
 answered(K) :- where_answer(K, Key, _), Key != unknown_place.
 where_answer(K, unknown_place, (e(E),)) :- answer_theme(K, E), not answered(K).
 % "is the book in the kitchen?", "there is a mug in the living room": a place said of the theme is
@@ -404,8 +411,14 @@ confirmed(K) :- place_said(K, _, _), answered(K).
 count_asked(K, F, S) :- chosen(K, F), frame_kind(F, informational), count_said_in(K, F, S),
                         n_every(K, F, S, N), N > 0, not asks_which(K, F, S, _).
 count_answer(K, how_many, (w(C), w(H))) :- count_asked(K, F, S), n_every(K, F, S, N), N > 1, count_said(N, C),
-                                           told_head(K, F, S, H).
-count_answer(K, how_many_one, (w(H),)) :- count_asked(K, F, S), n_every(K, F, S, 1), one_word(K, F, S, H).
+                                           told_head(K, F, S, H), not none_at_place(K, F, S).
+count_answer(K, how_many_one, (w(H),)) :- count_asked(K, F, S), n_every(K, F, S, 1), one_word(K, F, S, H),
+                                         not none_at_place(K, F, S).
+% (none of them at the place said: no count of all of them, the copies' "No mug is in the bathroom." says it)
+some_at_place(K, F, S) :- count_asked(K, F, S), located_pair(F, S, L), chosen_value(K, L, P), every_cand(K, F, S, E),
+                          located(E, P).
+none_at_place(K, F, S) :- count_asked(K, F, S), located_pair(F, S, L), chosen_value(K, L, _),
+                          not some_at_place(K, F, S).
 one_word(K, F, S, H) :- count_asked(K, F, S), singular_head(K, F, S, H).
 singular_head(K, F, S, H) :- main_head(K, F, S, W), singular_of(W, H).
 singular_head(K, F, S, H) :- main_head(K, F, S, H), not singular_of(H, _).
@@ -418,9 +431,11 @@ answer(K, no, (m(Key, Args),)) :- where_answer(K, Key, Args), confirmed(K), plac
 % "which mugs are in the kitchen?", "what drinks are in the fridge?": a which-word before the theme asks which of
 % them are there, not whether each is: those there are said where they are, the others not ("Yes, the coke is in
 % the fridge ..." had been said of each), and that none is, once for all the copies of the question ("No mug is in
-% the bathroom.", not "No, the mug is ..." of each)
+% the bathroom.", not "No, the mug is ..." of each); so does "how many", after the count ("how many things are on
+% the counter?": "There are three things. The apple, the bread and the knife are on the counter in the kitchen.",
+% where each had been "Yes, the apple is on the counter ..."; with none there, no count of those elsewhere)
 which_theme(K) :- chosen(K, "Being_located"), which_start(K, "Being_located", theme),
-                  not count_said_in(K, "Being_located", theme), not queried(K, "Being_located", theme).
+                  not queried(K, "Being_located", theme).
 answer(K, Key, Args) :- where_answer(K, Key, Args), confirmed(K), which_theme(K), place_said(K, E, P), located(E, P).
 which_found(Q) :- which_theme(K), lu_at(K, Q, _), place_said(K, E, P), located(E, P).
 which_none(K) :- which_theme(K), confirmed(K), lu_at(K, Q, _), not which_found(Q),

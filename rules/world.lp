@@ -614,6 +614,16 @@ clause_modifier(K, F, S, H, N) :- lexical(K, F, S), fills(K, F, S, Role), relati
                                   reading(K2, F2, _), located_pair(F2, T2, L2), slot_role(F2, T2, RT, _),
                                   slot_role(F2, L2, RL, _), ngram(K2, RL, instruction, W, N, _), label(H, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), clause_modifier(K, F, S, H, N), located(E, H).
+% ... and the place a clause led by a where-word right after the words (or at their end) says ("go to [the room]
+% where alice is", "bring the mug [to the room where bob is]": the room Alice is in; the clause's task, its theme
+% said right after the word, says which one is meant and gets no answer, report.lp relative_clause/1), where it
+% asked "Which room do you mean: ...?"
+where_clause(K2, R2, K, Role) :- arg_at(K2, R2, P + 1), said(P, 1, W), where_word(W), parser_span(K, Role, A, B),
+                                 A < P, P <= B, K2 != K, reading(K2, F2, _), frame_kind(F2, informational),
+                                 located_pair(F2, T2, _), slot_role(F2, T2, R2, _).
+where_modifier(K, F, S, T, N) :- lexical(K, F, S), fills(K, F, S, Role), where_clause(K2, R2, K, Role),
+                                 ngram(K2, R2, instruction, W, N, _), label(T, W).
+fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), where_modifier(K, F, S, T, N), located(T, E).
 % "go to the bathroom and open the cabinet": an earlier task of the instruction takes the robot to a room
 % its words name (the latest such task), so of the individuals that fit, those in that room fit a little
 % better (weight 0: any word of the slot's own that places them still decides)

@@ -1045,7 +1045,7 @@ def test_what_is_wrong_is_said_of_the_thing_as_said(parser, house, text, explana
      "Yes, the blue mug is on the coffee table in the living room. No, the mug is on the kitchen table in the kitchen. "
      "No, the red mug is on the dining table in the dining room."),
     # ... but how many there are is still counted there, and whether there are any asked of those there
-    ("how many mugs are in the kitchen", "There is one mug. Yes, the mug is on the kitchen table in the kitchen."),
+    ("how many mugs are in the kitchen", "There is one mug. The mug is on the kitchen table in the kitchen."),
     ("are there any mugs in the kitchen", "Yes, the mug is on the kitchen table in the kitchen."),
     # the parser's Theme "the doors" and Location "all", "closed" in no argument: "The bathroom door is in the
     # bathroom. ..." (report.lp state_after/4)
@@ -1253,6 +1253,52 @@ def test_everything_is_whatever_suits_the_slot(parser, house):
     assert sorted(a for a in acts(out) if a[0] == "switch_on") == [("switch_on", "radio"), ("switch_on", "tv")]
     out = solve(parser.parse("bring me everything on the coffee table"), house)
     assert sorted(a for a in acts(out) if a[0] == "hand") == [("hand", "blue_mug", "user"), ("hand", "book", "user")]
+
+
+@pytest.mark.parametrize("text, answer", [
+    # "The kitchen is a room." (report.lp next_rooms/1: the rooms tcar:connectedTo it)
+    ("where is the kitchen", "The kitchen is next to the dining room and the hallway."),
+    ("where is the bathroom", "The bathroom is next to the hallway."),
+    # ... not of each room a count asks of
+    ("how many rooms are there", "There are six rooms. The bathroom, the bedroom, the dining room, the hallway, the "
+                                 "kitchen and the living room are rooms."),
+])
+def test_where_a_room_is_is_the_rooms_next_to_it(parser, house, text, answer):
+    assert _answered(parser, house, text) == answer
+
+
+def test_where_a_room_is_without_connections_is_that_it_is_a_room(parser, tmp_path):
+    path = tmp_path / "open-plan.ttl"
+    path.write_text("@prefix tcar: <https://w3id.org/tcar-asp/vocab#> .\n"
+                    "@prefix w: <https://w3id.org/tcar-asp/world/x#> .\n"
+                    "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
+                    'w:kitchen a tcar:Room ; rdfs:label "kitchen" .\n'
+                    'w:hall a tcar:Room ; rdfs:label "hall" .\n'
+                    'w:robot a tcar:Robot ; rdfs:label "robot" ; tcar:inRoom w:hall ; tcar:at w:hall .\n')
+    assert solve(parser.parse("where is the kitchen"), load_world(path)).answer == "The kitchen is a room."
+
+
+@pytest.mark.parametrize("text, answer", [
+    # "There are three things. Yes, the apple is on the counter in the kitchen. Yes, the bread ..." (report.lp
+    # which_theme/1)
+    ("how many things are on the counter",
+     "There are three things. The apple, the bread and the knife are on the counter in the kitchen."),
+    # "There are three mugs. No, the blue mug is on the coffee table ... No, ..." (report.lp none_at_place/3)
+    ("how many mugs are in the bathroom", "No mug is in the bathroom."),
+])
+def test_how_many_are_at_a_place_is_said_with_those_there(parser, house, text, answer):
+    assert _answered(parser, house, text) == answer
+
+
+@pytest.mark.parametrize("text, last", [
+    # "Which room do you mean: the bathroom, ...?" with "Alice is in the kitchen." (world.lp where_clause/4)
+    ("go to the room where alice is", ("move", "kitchen")),
+    # ... the clause in the Goal's words: the robot went to the dining room, where Bob is, and kept the mug
+    ("take the book to the room where alice is", ("move", "kitchen")),
+])
+def test_a_room_said_with_where_someone_is_is_that_room(parser, house, text, last):
+    out = solve(parser.parse(text), house)
+    assert (out.status, acts(out)[-1], out.answer) == ("planned", last, None), out.question
 
 
 def test_a_task_already_done_is_not_also_told_where_its_thing_is(parser, house):
