@@ -106,6 +106,12 @@ candidate(K, Role, E) :- one_to_hold(K, F, S), fills(K, F, S, Role), every_cand(
 note(K, one_hand, ()) :- one_to_hold(K, _, _), not negated(K).
 % (asked of one: "Which one do you mean", not "Which mugs" or "Which everything")
 which_word(K, Role, "one") :- question(K, which, Role), one_to_hold(K, F, S), fills(K, F, S, Role).
+% ... and of two tasks one right after the other that each end holding a thing ("take the apple and the bread",
+% "take the mug and grab the book"), that the robot cannot hold both, where it took the first and put it down again
+% to take the second
+held_value(K, E) :- chosen(K, F), held_goal(F, S), chosen_value(K, S, E), not negated(K).
+held_pair(K, E1, E2) :- held_value(K, E1), held_value(K + 1, E2), E1 != E2.
+problem(K + 1, one_hand, (e(E1), e(E2))) :- held_pair(K, E1, E2), K = #min { K2 : held_pair(K2, _, _) }.
 % ... and a plural pronoun taking them up (world.lp every_pron/6): each of them that suits its slot, done
 % with the earlier task's copy of the same individual (each_with: K with K2, the task before it)
 each_of(K, Role, E) :- chosen(K, F), every_pron(K, F, S, K2, F2, S2), fills(K, F, S, Role),

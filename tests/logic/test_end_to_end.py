@@ -700,6 +700,19 @@ def test_more_things_to_hold_than_the_robot_can_ask_which_one(parser, house, tex
     assert solve(parser.parse("take one of the mugs"), house).status == "planned"
 
 
+@pytest.mark.parametrize("text, explanation", [
+    # "pick(apple) put(apple, counter) pick(bread)": the first taken and put down again (report.lp held_pair/3)
+    ("take the apple and the bread", "I can hold one thing at a time, so I cannot take both the apple and the bread."),
+    ("take the mug and grab the book", "I can hold one thing at a time, so I cannot take both the mug and the book."),
+])
+def test_two_things_to_take_one_after_the_other_are_more_than_one_hand_holds(parser, house, text, explanation):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.explanation) == ("infeasible", explanation)
+    # ... not where something is done with the first in between, nor of things brought
+    assert solve(parser.parse("take the mug and put it in the sink"), house).status == "planned"
+    assert solve(parser.parse("bring me the apple and the bread"), house).status == "planned"
+
+
 def test_a_place_said_after_every_one_narrows_it(parser, house):
     """"turn everything off in the kitchen": the parser's Agent "in the kitchen" narrows "everything" as the same
     words inside the slot do (world.lp stray_place/4); it had switched off the bedroom lamp and named every device
@@ -1410,11 +1423,11 @@ def test_a_class_word_said_of_one_is_one_of_that_class(parser, house):
 def test_a_relative_word_refers_to_the_argument_it_follows(parser, house):
     """"take the mug that is on the coffee table and the book": two Takings (the parser's Source "the book"
     is the list's next member, coordination.py _trailing_joined), and "that" is the mug, not the book whose
-    task comes after it (world.lp rel_ante/4); the mug there is the blue mug."""
+    task comes after it (world.lp rel_ante/4); the mug there is the blue mug, and the robot cannot hold both."""
     out = solve(parser.parse("take the mug that is on the coffee table and the book"), house)
     assert [(t.frame, t.entities.get("Theme", "").split("#")[-1]) for t in out.tasks] == [
         ("Taking", "blue_mug"), ("Taking", "book"), ("Being_located", "blue_mug")], out.explanation
-    assert ("pick", "book", "coffee_table") in acts(out)
+    assert out.explanation == "I can hold one thing at a time, so I cannot take both the blue mug and the book."
 
 
 def test_words_of_an_argument_the_world_cut_are_no_loose_words(parser, house, tmp_path, monkeypatch):
