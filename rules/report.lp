@@ -22,10 +22,10 @@ problem(K, property, (w(W), e(E))) :- property_asked(K, F, S, W), E = #min { E2 
                                       not dimension_told(K).
 % ... unless it is a dimension of the qualities names say (language.lp dimension_word/2) and the thing's name says
 % one ("what colour is the red mug?": "The red mug is red.")
-dimension_told(K) :- property_asked(K, F, S, W), dimension_word(W, D), val(K, F, S2, E), S2 != S, label_word(E, Q),
-                     quality_word(Q, D).
-answer(K, in_state_which, (e(E), w(Q))) :- property_asked(K, F, S, W), dimension_word(W, D), val(K, F, S2, E), S2 != S,
-                                           label_word(E, Q), quality_word(Q, D).
+dimension_said(K, E, Q) :- property_asked(K, F, S, W), dimension_word(W, D), val(K, F, S2, E), S2 != S,
+                           label_word(E, Q), quality_word(Q, D).
+dimension_told(K) :- dimension_said(K, _, _).
+answer(K, in_state_which, (e(E), w(Q))) :- dimension_said(K, E, Q).
 % ... and a quality said of a thing that the world keeps no word for (world.lp untold_state/5: "is the milk cold":
 % "I do not know whether the milk is cold."), the thing as said, whichever of those its words fit is meant
 untold_asked(K, T, W) :- chosen(K, F), untold_state(K, F, _, W, T).
@@ -513,18 +513,19 @@ answer(K, is_not_a, (e(E), w(W))) :- category_item(K, E, _), not in_category(K),
 % same dimension its name says ("is the blue mug red?": "No, the blue mug is blue."), or that none is known ("is the
 % book red?": "I do not know whether the book is red.") ----
 quality_asked(K, E, W) :- chosen(K, F), quality_said(K, F, T, W), chosen_value(K, T, E).
+whether_quality(K, E, W) :- quality_asked(K, E, W), not which_quality(K).
 has_quality(E, D) :- label_word(E, W), quality_word(W, D).
-answer(K, in_state, (e(E), w(W))) :- quality_asked(K, E, W), label_word(E, W), not quality_which(K).
-answer(K, other_quality, (e(E), w(W2))) :- quality_asked(K, E, W), quality_word(W, D), not label_word(E, W),
-                                           label_word(E, W2), quality_word(W2, D), not quality_which(K).
-untold_quality(K, E, W) :- quality_asked(K, E, W), quality_word(W, D), not has_quality(E, D), not quality_which(K).
+answer(K, in_state, (e(E), w(W))) :- whether_quality(K, E, W), label_word(E, W).
+answer(K, other_quality, (e(E), w(W2))) :- whether_quality(K, E, W), quality_word(W, D), not label_word(E, W),
+                                           label_word(E, W2), quality_word(W2, D).
+untold_quality(K, E, W) :- whether_quality(K, E, W), quality_word(W, D), not has_quality(E, D).
 % ... which of them have it ("which mug is red?": "The red mug is red.", or "No mug is red."), and what has ("what is
 % red?", the parser's Item "what": every individual whose name says it, or "Nothing is red.")
-quality_which(K) :- chosen(K, F), quality_which(K, F, _, _).
+which_quality(K) :- chosen(K, F), quality_which(K, F, _, _).
 quality_asked(K, E, W) :- chosen(K, F), quality_which(K, F, T, W), meant(K, F, T, E).
-answer(K, in_state_which, (e(E), w(W))) :- quality_which(K), quality_asked(K, E, W), label_word(E, W).
-some_in_state(K) :- quality_which(K), quality_asked(K, E, W), label_word(E, W).
-answer(K, none_in_state, (w(H), w(W))) :- quality_which(K), not some_in_state(K), chosen(K, F),
+answer(K, in_state_which, (e(E), w(W))) :- which_quality(K), quality_asked(K, E, W), label_word(E, W).
+some_in_state(K) :- which_quality(K), quality_asked(K, E, W), label_word(E, W).
+answer(K, none_in_state, (w(H), w(W))) :- which_quality(K), not some_in_state(K), chosen(K, F),
                                           quality_which(K, F, T, W), singular_head(K, F, T, H).
 every_quality(K, W) :- chosen(K, "Being_in_category"), queried(K, "Being_in_category", item),
                        quality_slot(K, "Being_in_category", category), slot_words(K, "Being_in_category", category, W).

@@ -371,6 +371,13 @@ one_named(K, F, S, E, N) :- slot_head(K, F, S, W), pronoun(W, _), fills(K, F, S,
                             not literal(F, S, _), not fixed_slot(K, F, S).
 self_named(K, F, S) :- one_named(K, F, S, _, _).
 cand0(K, F, S, E) :- one_named(K, F, S, E, N), N = #max { N2 : one_named(K, F, S, _, N2) }.
+% ... and, with no noun before it for "one" to stand for ("where is the red one", said first), the individuals whose
+% names start with a word said before it (kb/fluents/label_word.rq: "red" of the red mug) that suit the slot
+one_described(K, F, S, E) :- slot_head(K, F, S, W), pronoun(W, thing), fills(K, F, S, Role), use(K, Role, Src, A),
+                             attribute(K, A, Src, D), label_word(E, D), slot_ok(F, S, C), isa(E, C),
+                             not one_gram(K, A, Src, _, _), not literal(F, S, _), not fixed_slot(K, F, S).
+self_named(K, F, S) :- one_described(K, F, S, _).
+cand0(K, F, S, E) :- one_described(K, F, S, E).
 speaker_slot(K, F, S) :- slot_head(K, F, S, W), speaker_word(W), not literal(F, S, _),
                          not fixed_slot(K, F, S), not pron(K, F, S, _).
 speaker_slot(K, F, S) :- slot_words(K, F, S, W), hither_word(W), slot_kind(F, S, person), not literal(F, S, _),

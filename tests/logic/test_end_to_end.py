@@ -408,12 +408,14 @@ def test_a_motion_to_where_something_is_goes_there(parser, house):
 
 def test_one_after_a_noun_of_the_same_role_is_that_noun(parser, house):
     """"the blue one" after "the red mug" is the blue mug, not the red mug again; "except the red one" leaves
-    the red mug out; where the words with the noun name nothing, "one" stays a pronoun."""
+    the red mug out; with no noun before it, the thing whose name the words before it start (world.lp
+    one_described/4), and where they name nothing, "one" stays a pronoun."""
     out = solve(parser.parse("bring me the red mug and the blue one"), house)
     assert [t.entities["Theme"] for t in out.tasks] == [W + "red_mug", W + "blue_mug"]
     out = solve(parser.parse("bring me all the mugs except the red one"), house)
     assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "mug"]
-    assert solve(parser.parse("take the blue one"), house).status == "needs_input"
+    assert acts(solve(parser.parse("take the blue one"), house))[-1] == ("pick", "blue_mug", "coffee_table")
+    assert solve(parser.parse("take the green one"), house).status == "needs_input"
 
 
 def test_what_cannot_take_part_is_said_in_good_english(parser, house):
@@ -1418,6 +1420,19 @@ def test_a_class_word_said_of_one_is_one_of_that_class(parser, house):
     assert acts(out) == [("move", "computer"), ("switch_on", "computer")], out.question
     out = solve(parser.parse("turn off the device in the bedroom"), house)
     assert acts(out) == [("move", "lamp"), ("switch_off", "lamp")], out.question
+
+
+@pytest.mark.parametrize("text, theme", [
+    # said first, "one" stands for no noun: "What are you looking for?" (world.lp one_described/4)
+    ("where is the red one", "red_mug"),
+    ("bring me the blue one", "blue_mug"),
+    # ... and after a noun, the noun's ("the red mug", as before)
+    ("bring me the mug and the red one", "red_mug"),
+])
+def test_one_said_with_a_word_of_a_name_is_the_thing_so_named(parser, house, text, theme):
+    out = solve(parser.parse(text), house)
+    assert out.status in ("planned", "answered"), out.question
+    assert out.tasks[-1].entities["Theme"] == W + theme
 
 
 def test_a_relative_word_refers_to_the_argument_it_follows(parser, house):
