@@ -461,6 +461,7 @@ contents_asked(K, H) :- chosen(K, "Being_located"), queried(K, "Being_located", 
 % emptiness_word/1), answered by what is there ("There is nothing in the fridge.", not where the fridge is)
 empty_asked(K, H) :- chosen(K, F), ends_empty(K, F, T), located_pair(F, T, _), chosen_value(K, T, H), place(H).
 contents_asked(K, H) :- empty_asked(K, H).
+contents_asked(K, R) :- chosen(K, "Inspecting"), seen_asked(K), chosen_value(K, ground, R).
 expand(H) :- contents_asked(_, H).
 % ... and every individual of a class said with words for every one of it ("switch off all the devices":
 % world.lp every_cand/4), whose facts enter only once asked for: expand(Class), a class constant

@@ -979,6 +979,13 @@ where_lead(K, F, S, E) :- rd(K, F), lead_in(F, S), not fills(K, F, S, _), where_
                           where_word(W), rd(K + 1, F2), frame_kind(F2, informational), located_pair(F2, T, _),
                           val(K + 1, F2, T, E).
 inferred(K, F, S, E) :- where_lead(K, F, S, E).
+% a check asked with a query word before its verb and nothing to check ("what do you see?", the parser's Inspector
+% "you" alone): what is around the robot, the room it is in (report.lp contents_asked/2), where it asked "What should
+% I check?"
+seen_asked(K) :- rd(K, "Inspecting"), absent(K, "Inspecting", ground), lu_at(K, Q, _), said(P, 1, W), P < Q,
+                 query_word(W), not inside_arg(_, P).
+inferred(K, "Inspecting", ground, R) :- seen_asked(K), init(at_robot(P)), room_of(P, R).
+inferred(K, "Inspecting", ground, R) :- seen_asked(K), init(at_robot(R)), isa(R, room).
 missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S), not spared(K, F, S),
                     not ambiguous(K, F, S), not nomatch(K, F, S), not type_error(K, F, S, _),
                     not loose_several(K, F, S).

@@ -1435,6 +1435,15 @@ def test_one_said_with_a_word_of_a_name_is_the_thing_so_named(parser, house, tex
     assert out.tasks[-1].entities["Theme"] == W + theme
 
 
+def test_what_the_robot_sees_is_what_is_in_its_room(parser, house):
+    """"what do you see": the parser's Inspecting with its Inspector "you" alone had asked "What should I check?"
+    (world.lp seen_asked/1)."""
+    out = solve(parser.parse("what do you see"), house)
+    assert (out.status, acts(out), out.answer) == ("planned", [("inspect", "hallway")], "The shoe rack is in the hallway.")
+    # ... and a check of a thing named is as before
+    assert acts(solve(parser.parse("check the oven"), house)) == [("move", "oven"), ("inspect", "oven")]
+
+
 def test_a_relative_word_refers_to_the_argument_it_follows(parser, house):
     """"take the mug that is on the coffee table and the book": two Takings (the parser's Source "the book"
     is the list's next member, coordination.py _trailing_joined), and "that" is the mug, not the book whose
