@@ -503,7 +503,9 @@ ante_task(K, F, S, KM) :- ante_ok(K, F, S, _, _), not some_rel_ante(K, F, S),
 % on the table] and the book": the mug, not the book, whose task comes later; language.lp relative_word/1)
 % (relative_after(K, Role, K2, R2): K's Role is a relative word said in or right after K2's R2)
 relative_after(K, Role, K2, R2) :- arg_at(K, Role, P), head(K, Role, instruction, W), relative_word(W),
-                                   parser_span(K2, R2, A, B), K2 != K, A < P, P <= B.
+                                   in_or_after(K2, R2, P), K2 != K.
+% (in_or_after(K, Role, P): token P is said inside K's Role's words, not first, or right after them)
+in_or_after(K, Role, P) :- parser_span(K, Role, A, B), said(P, 1, _), A < P, P <= B.
 rel_ante(K, F, S, K2) :- pron(K, F, S, _), fills(K, F, S, Role), relative_after(K, Role, K2, _),
                          ante_ok(K, F, S, K2, _).
 some_rel_ante(K, F, S) :- rel_ante(K, F, S, _).
@@ -625,8 +627,8 @@ fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), clause_modifier(K, F, S, H, N), lo
 % where alice is", "bring the mug [to the room where bob is]": the room Alice is in; the clause's task, its theme
 % said right after the word, says which one is meant and gets no answer, report.lp relative_clause/1), where it
 % asked "Which room do you mean: ...?"
-where_clause(K2, R2, K, Role) :- arg_at(K2, R2, P + 1), said(P, 1, W), where_word(W), parser_span(K, Role, A, B),
-                                 A < P, P <= B, K2 != K, reading(K2, F2, _), frame_kind(F2, informational),
+where_clause(K2, R2, K, Role) :- arg_at(K2, R2, P + 1), said(P, 1, W), where_word(W), in_or_after(K, Role, P),
+                                 K2 != K, reading(K2, F2, _), frame_kind(F2, informational),
                                  located_pair(F2, T2, _), slot_role(F2, T2, R2, _).
 where_modifier(K, F, S, T, N) :- lexical(K, F, S), fills(K, F, S, Role), where_clause(K2, R2, K, Role),
                                  ngram(K2, R2, instruction, W, N, _), label(T, W).

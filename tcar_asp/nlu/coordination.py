@@ -133,7 +133,7 @@ def _clause_member(task: Task, others: Sequence[Span], taken: Sequence[Span], do
         for start, end in others:
             if start != a.end or not _conjunction_at(doc, joins, end):
                 continue
-            stop = next((i for i in range(end + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
+            stop = _untaken_end(doc, taken, end + 1)
             if stop > end + 1 and doc[end + 1].pos_ != "VERB" and F.names_something(doc, end + 1, stop):
                 return dataclasses.replace(task, arguments=[*task.arguments, _respan(a, doc, words, (end + 1, stop))])
     return task
@@ -177,7 +177,7 @@ def _copular_pair(task: Task, taken: Sequence[Span], doc, words: Sequence[str], 
     j = next((i for i in range(last.end, len(doc)) if _conjunction_at(doc, joins, i)), None)
     if j is None or j == last.end or F.names_something(doc, last.end, j):
         return task
-    stop = next((i for i in range(j + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
+    stop = _untaken_end(doc, taken, j + 1)
     if (any(s < j + 1 and last.end < e for s, e in taken) or stop < j + 3 or not F.names_something(doc, j + 1, stop)
             or any(t.pos_ in ("VERB", "AUX") for t in doc[last.end:stop])):
         return task
@@ -196,7 +196,7 @@ def _copular_statement(task: Task, taken: Sequence[Span], doc, words: Sequence[s
     j = state.end
     if subject.end != task.lu_start or state.start != task.lu_end or not _conjunction_at(doc, joins, j):
         return task
-    stop = next((i for i in range(j + 1, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
+    stop = _untaken_end(doc, taken, j + 1)
     nouns = [i for i in range(j + 1, stop) if doc[i].pos_ in ("NOUN", "PROPN", "PRON")]
     if not nouns or any(t.pos_ in ("VERB", "AUX") for t in doc[j + 1:stop]):
         return task
@@ -492,6 +492,11 @@ def _gapped(task: Task, rest: list[Argument], members: list[Argument], member: A
         return rest + [member]
     parts = _noun_then_phrase(member, before.role, member.role, doc, words)
     return [a for a in rest if a is not before] + parts if parts else rest + [member]
+
+
+def _untaken_end(doc, taken: Sequence[Span], start: int) -> int:
+    """Where the words from ``start`` that no argument and no verb took (``taken``) end."""
+    return next((i for i in range(start, len(doc)) if any(s <= i < e for s, e in taken)), len(doc))
 
 
 def _conjunction_at(doc, joins, i: int) -> bool:
