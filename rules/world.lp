@@ -429,6 +429,10 @@ inner_place(K, F, S, H) :- main_head(K, F, S, W), indefinite_word(W), frame_kind
 asked_inside(K, F, S, L, H) :- inner_place(K, F, S, H), located_pair(F, S, L),
                                #count { H2 : inner_place(K, F, S, H2) } = 1.
 inferred(K, F, L, H) :- asked_inside(K, F, _, L, H), absent(K, F, L).
+% ... and so is one with the place said apart ("are you carrying anything", the parser's Theme "anything" and
+% Location "you"; "is anyone in the kitchen"): what is there, not "What are you looking for?"
+queried(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), frame_kind(F, informational), located_pair(F, S, L),
+                    fills(K, F, L, _), not literal(F, S, _), not fixed_slot(K, F, S).
 lexical(K, F, S) :- fills(K, F, S, _), not literal(F, S, _), not pron(K, F, S, _),
                     not speaker_slot(K, F, S), not robot_slot(K, F, S), not fixed_slot(K, F, S), not vague(K, F, S),
                     not queried(K, F, S).

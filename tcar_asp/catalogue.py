@@ -91,6 +91,30 @@ def addressees(path: Path | None = None) -> frozenset[str]:
     return _words(path, "addressee", "names")
 
 
+@dataclass(frozen=True)
+class Possession:
+    """How a question of what someone has is read (the catalogue's ``[possession]``): its verbs, and the frame
+    and roles of the thing and of the one who has it."""
+
+    verbs: frozenset[str]
+    frame: str
+    thing: str
+    holder: str
+
+
+@lru_cache(maxsize=4)
+def possession(path: Path | None = None) -> Possession | None:
+    """The catalogue's ``[possession]``, or None where the catalogue has none."""
+    data = read_toml(path or config.frames_dir() / "catalogue.toml").get("possession")
+    if not data:
+        return None
+    try:
+        return Possession(_words(path, "possession", "verbs"), str(data["frame"]), str(data["thing"]),
+                          str(data["holder"]))
+    except KeyError as err:
+        raise ConfigError(f"catalogue.toml [possession]: missing {err.args[0]}") from None
+
+
 def _words(path: Path | None, section: str, key: str) -> frozenset[str]:
     """A list of words in a section of the catalogue, lower-cased."""
     data = read_toml(path or config.frames_dir() / "catalogue.toml").get(section, {})

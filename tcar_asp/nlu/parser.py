@@ -40,6 +40,7 @@ from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
 from .ordered import order_tasks
 from .pipeline import doc_from_text, docs_from_words
+from .possessed import read_possession
 from .stranded import drop_stranded
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
                       tune_crf_folds, untuned_folds)
@@ -401,12 +402,13 @@ class Parser:
         parsed = ParsedInstruction(text=text, tokens=list(words), tasks=tasks,
                                    lemmas=[t.lemma_.lower() for t in doc], tags=[t.pos_ for t in doc],
                                    phrases=F.phrases(doc))
-        parsed = drop_unasked(parsed, doc, catalogue.speaker_subjects())
-        types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
 
         def make(s: int, e: int, role: str, p: float) -> Argument:
             return self._argument(doc, words, s, e, role, p)
 
+        parsed = drop_unasked(parsed, doc, catalogue.speaker_subjects())
+        parsed = read_possession(parsed, doc, catalogue.possession(), make)
+        types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
         parsed = claim_unclaimed(parsed, doc, self.roles, types, make)
         parsed = join_partitives(parsed, doc)
         parsed = drop_stranded(parsed, doc, make)

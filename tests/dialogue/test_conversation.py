@@ -286,6 +286,20 @@ def test_what_is_in_the_robots_hand_is_what_it_holds(parser, tmp_path):
     assert conv.start("is the book in your gripper").answer == "Yes, I have the book."
 
 
+def test_what_the_robot_or_a_person_has_is_asked_of_the_world(parser, tmp_path):
+    """"what are you holding", "who has the newspaper": HuRIC has no such question, and the robot had asked
+    "Is this task similar to bringing?" (nlu/possessed.py reads them as asking where the thing is)."""
+    conv = Conversation(_house(tmp_path), parser)
+    assert conv.start("what are you holding").answer == "I am not holding anything."
+    assert conv.start("are you carrying anything").answer == "I am not holding anything."
+    assert conv.start("who has the newspaper").answer == "The newspaper is with Bob."
+    assert conv.start("does bob have the newspaper").answer == "Yes, the newspaper is with Bob."
+    conv.start("take the book")
+    assert conv.start("do you have the book").answer == "Yes, I have the book."
+    assert conv.start("what do you have").answer == "I have the book."
+    assert conv.start("are you holding the mug").answer.startswith("No, the mug is on the kitchen table")
+
+
 @pytest.mark.parametrize("text, answer", [
     # "where did i leave my keys": the parser's releasing at 0.38 had been verified ("Is this task similar to
     # releasing?"), though the rules read a where-question whatever the verb (world.lp where_asked/3)

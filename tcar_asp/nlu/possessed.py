@@ -1,0 +1,66 @@
+"""A question about what someone has reads as asking where the thing is, the one who has it its place.
+
+"what are you holding", "do you have the mug", "who has the newspaper":
+HuRIC has no question of this shape, so the task tagger finds no task in it
+(or reads a command in the verb, as "hold" evokes grasping), and the robot
+asked "Is this task similar to bringing?".  A thing someone has is where
+they are, in their hand (the world's ``holds``), so the question is the one
+the rules already answer for "what is in your hand" or "is the newspaper
+with bob": the catalogue's ``[possession]`` names the verbs, the frame and
+the two roles, the thing and the holder.  The grammar says it is a question
+and not a command ("hold the mug", "can you carry the book"): the verb heads
+the sentence and either a wh-word is its subject or object ("what do you
+have", "who has the newspaper"), or an auxiliary "do" or "be", no modal,
+comes before its subject ("do you have the mug", "are you holding the mug").
+The reading is the grammar's, not a tagger's guess, so it is not offered to
+the user for confirmation; a wh-word holder ("who has") is left unsaid, so
+the rules answer where the thing is, with whom if anyone has it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Callable
+
+from ..catalogue import Possession
+from ..tasks import Argument, ParsedInstruction, Task
+
+_SUBJECTS = ("nsubj", "npadvmod")  # spaCy's small model makes "bob" in "is bob holding the newspaper" npadvmod
+_OBJECTS = ("dobj",)
+_ASKING = ("do", "be")  # the auxiliaries that ask; a modal requests ("can you hold the mug")
+
+
+def read_possession(parsed: ParsedInstruction, doc, possession: Possession | None,
+                    argument: Callable[[int, int, str, float], Argument]) -> ParsedInstruction:
+    """The instruction with each question of what someone has as the catalogue's frame, in place of a task
+    the tagger read in its verb."""
+    if possession is None:
+        return parsed
+    tasks = list(parsed.tasks)
+    for verb in doc:
+        found = _question(verb, possession.verbs)
+        if found is None:
+            continue
+        holder, thing = found
+        args = [argument(thing.left_edge.i, thing.right_edge.i + 1, possession.thing, 1.0)]
+        if not holder.tag_.startswith("W"):
+            args.append(argument(holder.left_edge.i, holder.right_edge.i + 1, possession.holder, 1.0))
+        task = Task(frame=possession.frame, lexical_unit=verb.text, confidence=1.0,
+                    arguments=sorted(args, key=lambda a: a.start), lu_start=verb.i, lu_end=verb.i + 1)
+        tasks = [t for t in tasks if not t.lu_start <= verb.i < t.lu_end]
+        tasks = sorted([*tasks, task], key=lambda t: t.lu_start)
+    return parsed if tasks == parsed.tasks else dataclasses.replace(parsed, tasks=tasks)
+
+
+def _question(verb, verbs: frozenset[str]):
+    """(holder, thing) of a question asking what someone has, with ``verb`` its verb; None if it is not one."""
+    if verb.dep_ != "ROOT" or verb.lemma_.lower() not in verbs:
+        return None
+    holder = next((c for c in verb.children if c.dep_ in _SUBJECTS and c.i < verb.i), None)
+    thing = next((c for c in verb.children if c.dep_ in _OBJECTS), None)
+    if holder is None or thing is None:
+        return None
+    asked = holder.tag_.startswith("W") or thing.tag_.startswith("W")
+    inverted = any(c.dep_ == "aux" and c.lemma_.lower() in _ASKING and c.tag_ != "MD" and c.i < holder.i
+                   for c in verb.children)
+    return (holder, thing) if asked or inverted else None

@@ -1,0 +1,56 @@
+"""A question of what someone has is the catalogue's frame, the thing and its holder its roles
+(tcar_asp/nlu/possessed.py); a command with the same verbs keeps its task."""
+
+from __future__ import annotations
+
+import pytest
+
+from tcar_asp import catalogue
+from tcar_asp.nlu.pipeline import doc_from_text
+from tcar_asp.nlu.possessed import read_possession
+from tcar_asp.tasks import Argument, ParsedInstruction, Task
+
+
+def _read(text: str, *tasks: tuple[str, str]):
+    doc, words = doc_from_text(text)
+    given = [Task(frame, verb, 0.4, [], words.index(verb), words.index(verb) + 1) for frame, verb in tasks]
+
+    def make(s: int, e: int, role: str, p: float) -> Argument:
+        return Argument(role, " ".join(words[s:e]), s, e, confidence=p)
+
+    parsed = read_possession(ParsedInstruction(text, list(words), given), doc, catalogue.possession(), make)
+    return [(t.frame, t.lexical_unit, t.confidence, sorted((a.role, a.text) for a in t.arguments))
+            for t in parsed.tasks]
+
+
+def test_the_catalogue_names_the_verbs_frame_and_roles():
+    found = catalogue.possession()
+    assert found is not None and {"have", "hold"} <= found.verbs
+    assert (found.frame, found.thing, found.holder) == ("Being_located", "Theme", "Location")
+
+
+@pytest.mark.parametrize("text, thing, holder", [
+    ("what are you holding", "what", "you"),
+    ("do you have the mug", "the mug", "you"),
+    ("are you carrying anything", "anything", "you"),
+    ("does bob have the newspaper", "the newspaper", "bob"),
+])
+def test_a_question_of_what_someone_has_asks_where_the_thing_is(text, thing, holder):
+    [(frame, _, confidence, args)] = _read(text)
+    assert frame == "Being_located" and confidence == 1.0
+    assert args == [("Location", holder), ("Theme", thing)]
+
+
+def test_a_wh_holder_is_left_for_the_world_to_answer():
+    assert _read("who has the newspaper") == [("Being_located", "has", 1.0, [("Theme", "the newspaper")])]
+
+
+def test_it_takes_the_place_of_the_command_a_tagger_read_in_its_verb():
+    assert [t[0] for t in _read("are you holding the mug", ("Manipulation", "holding"))] == ["Being_located"]
+
+
+@pytest.mark.parametrize("text, verb", [
+    ("hold the mug", "hold"), ("can you hold the mug", "hold"), ("i have the mug", "have"),
+])
+def test_a_command_or_a_statement_keeps_its_task(text, verb):
+    assert [t[0] for t in _read(text, ("Manipulation", verb))] == ["Manipulation"]
