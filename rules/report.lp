@@ -111,6 +111,10 @@ which_word(K, Role, "one") :- question(K, which, Role), one_to_hold(K, F, S), fi
 % to take the second
 held_value(K, E) :- chosen(K, F), held_goal(F, S), chosen_value(K, S, E), not negated(K).
 held_pair(K, E1, E2) :- held_value(K, E1), held_value(K + 1, E2), E1 != E2.
+% ... nor take a thing right before a task that carries another one somewhere ("take the mug and bring me the
+% book"), where it took the mug and put it back to bring the book
+carried_value(K, E) :- chosen(K, F), goal(K, F, hasobject(H, E)), not init(hasobject(H, E)), not negated(K).
+held_pair(K, E1, E2) :- held_value(K, E1), carried_value(K + 1, E2), E1 != E2.
 problem(K + 1, one_hand, (e(E1), e(E2))) :- held_pair(K, E1, E2), K = #min { K2 : held_pair(K2, _, _) }.
 % ... and a plural pronoun taking them up (world.lp every_pron/6): each of them that suits its slot, done
 % with the earlier task's copy of the same individual (each_with: K with K2, the task before it)
@@ -469,6 +473,14 @@ expand(C) :- class_said(_, _, _, C).
 % "who is in the kitchen?": the query word asks for people (language.lp query_kind/2), the speaker aside
 people_asked(K) :- contents_asked(K, _), main_head(K, "Being_located", theme, W), query_kind(W, person).
 things_asked(K, H) :- contents_asked(K, H), not people_asked(K).
+% ... and asked of the whole home, which the world names nothing by ("who is in the house?", language.lp
+% everywhere_word/1; "is there anyone in the house?", world.lp home_inside/3): each person, where they are, as for
+% "where is everybody" (it had said "I cannot tell." and "What are you looking for?")
+home_people_asked(K) :- chosen(K, "Being_located"), queried(K, "Being_located", theme),
+                        main_head(K, "Being_located", theme, W), query_kind(W, person),
+                        main_head(K, "Being_located", location, H), everywhere_word(H), not label(_, H).
+home_people_asked(K) :- home_inside(K, "Being_located", theme).
+answer_theme(K, P) :- home_people_asked(K), isa(P, person), not isa(P, speaker).
 content(H, O) :- things_asked(_, H), init(hasobject(H, O)).
 % ... and what the robot holds ("what is in your hand?": world.lp robot_slot/3)
 content(H, O) :- things_asked(_, H), isa(H, robot), init(holds(O)).

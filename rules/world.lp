@@ -429,6 +429,12 @@ inner_place(K, F, S, H) :- main_head(K, F, S, W), indefinite_word(W), frame_kind
 asked_inside(K, F, S, L, H) :- inner_place(K, F, S, H), located_pair(F, S, L),
                                #count { H2 : inner_place(K, F, S, H2) } = 1.
 inferred(K, F, L, H) :- asked_inside(K, F, _, L, H), absent(K, F, L).
+% ... or, asking for people, with the whole home inside its words, which the world names nothing by ("is there
+% anyone in the house": everyone, report.lp home_people_asked/1)
+queried(K, F, S) :- home_inside(K, F, S).
+home_inside(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), query_kind(W, person), frame_kind(F, informational),
+                        located_pair(F, S, L), not fills(K, F, L, _), slot_ngram(K, F, S, H, 1, 0), everywhere_word(H),
+                        not label(_, H).
 % ... and so is one with the place said apart ("are you carrying anything", the parser's Theme "anything" and
 % Location "you"; "is anyone in the kitchen"): what is there, not "What are you looking for?"
 queried(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), frame_kind(F, informational), located_pair(F, S, L),

@@ -250,7 +250,8 @@ class Parser:
         if not spans:
             spans = _lexicon_span(base, marginals, self.units, _question_copulas(doc),
                                   frozenset(t.i for t in doc if asks_state(doc, t.i, t.i + 1)))
-        spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units, catalogue.clause_leads()))
+        spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units, catalogue.clause_leads())
+                       + _relative_copulas(doc, lemmas, spans, self.units))
         out = []
         for start, end in spans:
             detected = _detected(marginals, start, end)
@@ -702,6 +703,31 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
         if not _clause_verb(t) or host is None or not any(s <= host < e for s, e in spans):
             continue
         if any(s <= t.i < e for s, e in spans):
+            continue
+        end = _learned_unit_end(lemmas, t.i, learned)
+        if end is not None:
+            out.append((t.i, end))
+    return out
+
+
+def _relative_copulas(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]],
+                      learned: frozenset[tuple[str, ...]]) -> list[tuple[int, int]]:
+    """Copulas with a subject of their own heading a clause a wh-adverb opens, relative or adverbial ("go to the table
+    where the book is", which spaCy hangs on "go"), that the task tagger left outside.
+
+    HuRIC annotates the copula of each of its nine relative clauses ("take the coke that is in the kitchen") as a
+    Being_located task, and the tagger finds them; it misses the one after "where", which HuRIC does not have,
+    and the rules then cannot read the clause as saying which table (rules/world.lp where_clause/4).  A clause a
+    relative pronoun opens stays the tagger's: "the mug that is not red" is the mug's description, which the
+    rules read in its words (a task of its own made it two mugs to bring).  Not a clause
+    the verb takes as its complement ("put the mug where the book is": the Placing's Goal, which the extractor
+    gives the clause's words whole unless they are a task of their own).
+    """
+    out = []
+    for t in doc:
+        if t.dep_ not in ("relcl", "advcl") or t.pos_ != "AUX" or t.left_edge.tag_ != "WRB":
+            continue
+        if not _clause_verb(t) or any(s <= t.i < e for s, e in spans):
             continue
         end = _learned_unit_end(lemmas, t.i, learned)
         if end is not None:

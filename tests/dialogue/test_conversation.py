@@ -127,6 +127,8 @@ def test_a_courtesy_is_answered_and_what_came_before_still_referred_to(parser, t
     assert out.status == "planned" and out.plan[-1].args[:2] == [W + "mug", W + "dining_table"]
     assert conv.start("thanks for nothing").status != "answered"  # not the whole instruction
     assert conv.start("okay").answer == "All right."  # an acknowledgement, not "Is this task similar to bringing?"
+    # ... and "how are you", which had said where the robot is ("I am in the hallway.")
+    assert conv.start("how are you").answer == "I am fine, thank you. What can I do for you?"
     # ... and what the robot can do, named from the catalogue's task types (one added there is named too)
     answer = conv.start("what can you do").answer
     assert answer.startswith("I can help with bringing, taking, placing, moving,") and "grasping, and" in answer
@@ -298,6 +300,16 @@ def test_what_the_robot_or_a_person_has_is_asked_of_the_world(parser, tmp_path):
     assert conv.start("do you have the book").answer == "Yes, I have the book."
     assert conv.start("what do you have").answer == "I have the book."
     assert conv.start("are you holding the mug").answer.startswith("No, the mug is on the kitchen table")
+
+
+def test_the_people_in_the_whole_home_are_everyone_where_they_are(parser, tmp_path):
+    """The world names nothing "house": "who is in the house" had said "I cannot tell.", "is there anyone in the
+    house" asked "What are you looking for?" (report.lp home_people_asked/1)."""
+    conv = Conversation(_house(tmp_path), parser)
+    everyone = "Alice is in the kitchen. Bob is at the dining table in the dining room."
+    assert conv.start("who is in the house").answer == everyone
+    assert conv.start("is there anyone in the house").answer == everyone
+    assert conv.start("who is in the kitchen").answer == "Alice is in the kitchen."
 
 
 @pytest.mark.parametrize("text, answer", [

@@ -706,12 +706,16 @@ def test_more_things_to_hold_than_the_robot_can_ask_which_one(parser, house, tex
     # "pick(apple) put(apple, counter) pick(bread)": the first taken and put down again (report.lp held_pair/3)
     ("take the apple and the bread", "I can hold one thing at a time, so I cannot take both the apple and the bread."),
     ("take the mug and grab the book", "I can hold one thing at a time, so I cannot take both the mug and the book."),
+    # ... nor one taken right before another is carried: it took the mug and put it back to bring the book
+    # (report.lp carried_value/2)
+    ("take the mug and bring me the book", "I can hold one thing at a time, so I cannot take both the mug and the book."),
 ])
 def test_two_things_to_take_one_after_the_other_are_more_than_one_hand_holds(parser, house, text, explanation):
     out = solve(parser.parse(text), house)
     assert (out.status, out.explanation) == ("infeasible", explanation)
-    # ... not where something is done with the first in between, nor of things brought
+    # ... not where something is done with the first in between, nor of things brought, nor of the thing taken
     assert solve(parser.parse("take the mug and put it in the sink"), house).status == "planned"
+    assert solve(parser.parse("take the mug and bring it to me"), house).status == "planned"
     assert solve(parser.parse("bring me the apple and the bread"), house).status == "planned"
 
 
@@ -1310,8 +1314,11 @@ def test_how_many_are_at_a_place_is_said_with_those_there(parser, house, text, a
     ("go to the room where alice is", ("move", "kitchen")),
     # ... the clause in the Goal's words: the robot went to the dining room, where Bob is, and kept the mug
     ("take the book to the room where alice is", ("move", "kitchen")),
+    # ... and a table said with what is on it: the tagger found no task in the clause, and it asked which table
+    # (parser._relative_copulas)
+    ("go to the table where the book is", ("move", "coffee_table")),
 ])
-def test_a_room_said_with_where_someone_is_is_that_room(parser, house, text, last):
+def test_a_place_said_with_where_someone_or_something_is_is_that_place(parser, house, text, last):
     out = solve(parser.parse(text), house)
     assert (out.status, acts(out)[-1], out.answer) == ("planned", last, None), out.question
 

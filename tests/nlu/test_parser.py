@@ -240,6 +240,26 @@ def test_a_learned_catalogue_verb_after_a_word_leading_a_clause_is_a_task_span()
     assert _conjoined_units(doc, lemmas, [(0, 1)], learned, frozenset()) == []
 
 
+def test_a_copula_of_a_clause_a_wh_adverb_opens_is_a_task_span():
+    """"go to the table where the book is": spaCy hangs the clause on "go" (advcl) or on "room" (relcl); its copula,
+    with a subject of its own, is the task the rules read which place by (world.lp where_clause/4)."""
+    from tcar_asp.nlu.parser import _relative_copulas
+    from tcar_asp.nlu.pipeline import docs_from_words
+
+    learned = frozenset({("be",)})
+    for words, at in (("go to the table where the book is", 7), ("go to the room where alice is", 6)):
+        doc = docs_from_words([words.split()])[0]
+        lemmas = [t.lemma_.lower() for t in doc]
+        assert doc[at].dep_ in ("advcl", "relcl")  # the analysis the rule reads
+        assert _relative_copulas(doc, lemmas, [(0, 1)], learned) == [(at, at + 1)]
+        assert _relative_copulas(doc, lemmas, [(0, 1), (at, at + 1)], learned) == []  # already a task
+        assert _relative_copulas(doc, lemmas, [(0, 1)], frozenset()) == []  # never learned as a unit
+    # no clause, or one a relative pronoun opens ("the mug that is not red": the mug's description)
+    for words in ("the book is on the table", "bring me the mug that is not red"):
+        doc = docs_from_words([words.split()])[0]
+        assert _relative_copulas(doc, [t.lemma_.lower() for t in doc], [(0, 1)], learned) == []
+
+
 def test_a_conjoined_copula_is_a_task_span_only_with_a_subject_of_its_own():
     """"the tv is on and the radio is off": the second "is" (spaCy's conj of the first); "be careful", said to the
     robot, is no task's (nlu/unattended.py says it is left out)."""
