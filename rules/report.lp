@@ -152,6 +152,21 @@ count_note(K, Key, (e(E), w(C), w(H))) :- count_case(K, F, S, Key), count_meant(
 count_note(K, Key, (e(E), w(C))) :- count_case(K, F, S, Key), count_meant(K, F, S, E), n_fit(K, F, S, M),
                                     count_said(M, C), not count_noun(K, F, S, Key, _).
 
+% ---- conditions (the driver's conditioned/2: "switch off the lamp if it is on", "if bob is in the kitchen, bring
+% him the mug"): a task is done only where the world says yes to the question its condition asks; where an answer
+% denies it, or none tells (denies/1), the task is not done (unmet/1, world.lp negated/1) and the robot says the
+% answer and that it does nothing for the task (withheld/1: the driver's note). A condition met is not answered: the
+% plan says it. (The condition is asked of the world as it is before the instruction, as any question is.)
+condition(K, K2) :- conditioned(P, Q), lu_at(K, P, _), lu_at(K2, Q, _), K != K2, kind(K, informational).
+denies(no). denies(not_in_state). denies(other_quality). denies(untold_state). denies(unknown_place).
+denies(is_not_a). denies(nothing_at). denies(nobody_at). denies(only_speaker_at). denies(holding_nothing).
+denies(none_in_state). denies(none_at). denies(nothing_in_state).
+denied(K) :- condition(K, _), answer(K, A, _), denies(A).
+denied(K) :- condition(K, _), not answer(K, _, _).
+unmet(K2) :- condition(K, K2), denied(K).
+met_condition(K) :- condition(K, _), not denied(K).
+withheld(K) :- unmet(K), kind(K, action).
+
 % ---- the status: not understood > infeasible > a question > answered/planned ----
 no_task :- not task(_).
 status(not_understood) :- no_task.
@@ -159,11 +174,12 @@ status(not_understood) :- unknown(_).
 status(infeasible)     :- not no_task, not unknown(_), open_problem(_, _, _).
 status(needs_input)    :- not no_task, not unknown(_), not open_problem(_, _, _), asking(_, _, _).
 status(answered)       :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), not act(_),
-                          not declined(_), not halting(_).
+                          not declined(_), not halting(_), not withheld(_).
 % (a task not to be done is planned: nothing to do for it, as for one whose goal already holds)
 status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), act(_).
 status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), declined(_).
 status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), halting(_).
+status(planned)        :- not no_task, not unknown(_), not open_problem(_, _, _), not asking(_, _, _), withheld(_).
 
 explain(0, no_task, ()) :- no_task.
 explain(K, unknown_task, (frame(F),)) :- unknown(K), chosen(K, F).
@@ -584,9 +600,11 @@ reroled(K, Role, R2) :- chosen(K, F2), escorted_person(K, F, F2, R2, _, _, _), e
 #show each_with/2.
 #show count_note/3.
 #show declined/1.
+#show withheld/1.
 #show explain/3.
-#show note/3.
-#show answer(K, Key, Args) : answer(K, Key, Args), not relative_clause(K), not untold_asked(K, _, _).
+#show note(K, Key, Args) : note(K, Key, Args), not unmet(K).
+#show answer(K, Key, Args) : answer(K, Key, Args), not relative_clause(K), not untold_asked(K, _, _),
+                             not met_condition(K), not unmet(K).
 #show expand/1.
 #show name_class/2.
 #show act/1.

@@ -19,6 +19,8 @@
 %   one_gram(K, Role, Src, "w..", N)  an argument's n-grams over a one-word read as the noun it stands for
 %                                ("the blue one" after "the red mug": "blue mug"; said/3 has them too)
 %   numeral("12", 12)            a word of digits said, and its value
+%   conditioned(P, Q)            the task said from token P is the condition of the one said from Q ("switch off
+%                                the lamp if it is on": report.lp unmet/1)
 %   cut(K, Role, X, Next, B)     Role's words might end at token X, not B (Next: the role said right after, or "");
 %                                the words before X are Role's from source cut(Role, X), those after role after's
 %   region_phrase(K, Role, S, "marker", "head")   a phrase from token S after Role's head
@@ -1101,7 +1103,10 @@ negated(K) :- ceasing(K).
 halting(K) :- lu(K, W), cessation_word(W), not has_role(K, _), not ceasing(K).
 negated(K) :- halting(K).
 act(K) :- kind(K, action), not negated(K).
-declined(K) :- kind(K, action), negated(K), not ceasing(K), not halting(K).
+% ... nor one whose condition the world does not meet (report.lp unmet/1), which is not forbidden either: the robot
+% says why it does nothing, not that it was asked not to
+negated(K) :- unmet(K).
+declined(K) :- kind(K, action), negated(K), not ceasing(K), not halting(K), not unmet(K).
 goal(K, G) :- chosen(K, F), goal(K, F, G), act(K).
 goal_not(K, G) :- chosen(K, F), goal_not(K, F, G), act(K).
 % what an earlier task left in a room, or the state it set, stays so during task K, unless a task up to K has a

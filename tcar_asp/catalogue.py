@@ -74,6 +74,20 @@ def clause_leads(path: Path | None = None) -> frozenset[str]:
 
 
 @lru_cache(maxsize=4)
+def condition_words(path: Path | None = None) -> frozenset[str]:
+    """The words leading a clause that says when a task is to be done at all (the catalogue's ``[condition]``)."""
+    return _words(path, "condition", "words")
+
+
+@lru_cache(maxsize=4)
+def finding_out(path: Path | None = None) -> frozenset[str]:
+    """The frames whose clause led by a condition word is what they find out, not a condition ("check if the fridge
+    is open": the catalogue's ``[condition] finding_out``)."""
+    data = read_toml(path or config.frames_dir() / "catalogue.toml").get("condition", {})
+    return frozenset(str(f) for f in data.get("finding_out", ()))
+
+
+@lru_cache(maxsize=4)
 def one_words(path: Path | None = None) -> frozenset[str]:
     """The words that stand for the noun of a thing said before them (the catalogue's ``[anaphora]``)."""
     return _words(path, "anaphora", "one_words")

@@ -80,6 +80,9 @@ class ParsedInstruction:
     #: the words (start, end) of command verbs said alongside the tasks that evoke none, from the verb on
     #: (nlu/unattended.py)
     unattended: list[tuple[int, int]] = field(default_factory=list)
+    #: (condition, conditioned): the token positions where the verbs of a task said as a condition and of the task
+    #: it is the condition of start ("switch off the lamp if it is on": nlu/conditional.py)
+    conditions: list[tuple[int, int]] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         return {"instruction": self.text, "tasks": [t.to_json() for t in self.tasks]}

@@ -127,6 +127,8 @@ class TaskUnderstanding:
         lemmas = self.parsed.lemmas[task.lu_start:task.lu_end] if task.lu_start >= 0 else []
         if self.verify_new_verbs == "off" or not lemmas or not self.ranker.is_new_verb(lemmas):
             return False
+        if possessive_reading(task.frame, lemmas):  # the catalogue's reading, not the parser's guess
+            return False
         return self.verify_new_verbs == "all" or not listed_unit(task.frame, lemmas)
 
     def _only_telling(self, task) -> bool:
@@ -272,6 +274,13 @@ def new_verb_policy(value: bool | str) -> str:
     if value not in NEW_VERB_POLICIES:
         raise TcarError(f"verify new verbs: {value!r} is none of {', '.join(NEW_VERB_POLICIES)}")
     return value
+
+
+def possessive_reading(frame: str | None, lemmas: Sequence[str]) -> bool:
+    """Whether a task is the catalogue's reading of a question of what someone has (``[possession]``: "if you
+    have the mug", nlu/possessed.py), whose verb HuRIC never has."""
+    found = catalogue.possession()
+    return found is not None and frame == found.frame and " ".join(lemmas).lower() in found.verbs
 
 
 def listed_unit(frame: str | None, lemmas: Sequence[str]) -> bool:

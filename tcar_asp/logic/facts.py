@@ -28,7 +28,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
                               "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram",
-                              "unattended", "attribute", "predicated"})
+                              "unattended", "attribute", "predicated", "conditioned"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -452,6 +452,13 @@ def unattended_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
             yield ("unattended", start, lemmas[start].lower(), " ".join(parsed.tokens[start:end]).lower())
 
 
+def condition_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
+    """conditioned(P, Q): the task whose verb is said from token P is the condition of the one said from Q
+    (nlu/conditional.py)."""
+    for p, q in parsed.conditions:
+        yield ("conditioned", p, q)
+
+
 def one_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
     """one_gram(K, Role, instruction, "w..", N) and said(P, N, "w..") for the n-grams over a one-word read as the
     noun it stands for (:func:`standing_for`): the rules take "the blue one" for the blue mug where those words
@@ -483,6 +490,7 @@ def instruction_facts(parsed: ParsedInstruction, hints: Hints | None, world_cont
         out.extend(one_facts(parsed))
     out.extend(numeral_facts(parsed))
     out.extend(unattended_facts(parsed))
+    out.extend(condition_facts(parsed))
     if hints:
         out.extend(hint_facts(hints))
     out.extend(option_facts(world_context, coreference))

@@ -255,15 +255,17 @@ class Report:
 
     def declined(self) -> list[tuple[int, str, tuple[clingo.Symbol, ...]]]:
         """The notes of what the robot will not do, in the person's words from the verb on (rules:
-        ``declined/1``, "do not open the fridge"): "As you asked, I will not do that ("open the fridge")."
-        (quoted: "bring me the umbrella" is the person's "me")."""
+        ``declined/1``, "do not open the fridge": "As you asked, I will not do that ("open the fridge")."; and
+        ``withheld/1``, a condition not met: "So I will not do that (...)."), quoted: "bring me the umbrella" is
+        the person's "me"."""
         tokens, out = self.run.parsed.tokens, []
-        for s in _ordered(self.base.atoms("declined", 1)):
-            k = s.arguments[0].number
-            task = self.run.parsed.tasks[k]
-            end = max([task.lu_end] + [a.end for a in task.arguments if a.start >= task.lu_start])
-            words = " ".join(tokens[task.lu_start:end]) if task.lu_start >= 0 else task.lexical_unit
-            out.append((k, "declined", (clingo.String(words),)))
+        for name in ("declined", "withheld"):
+            for s in _ordered(self.base.atoms(name, 1)):
+                k = s.arguments[0].number
+                task = self.run.parsed.tasks[k]
+                end = max([task.lu_end] + [a.end for a in task.arguments if a.start >= task.lu_start])
+                words = " ".join(tokens[task.lu_start:end]) if task.lu_start >= 0 else task.lexical_unit
+                out.append((k, name, (clingo.String(words),)))
         return out
 
     def messages(self, name: str, section: str, more: Sequence[tuple[int, str, Sequence[clingo.Symbol]]] = (),

@@ -35,6 +35,7 @@ from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
 from .addressed import drop_addressee
 from .asked_state import asks_state
+from .conditional import mark_conditions
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
@@ -250,7 +251,9 @@ class Parser:
         if not spans:
             spans = _lexicon_span(base, marginals, self.units, _question_copulas(doc),
                                   frozenset(t.i for t in doc if asks_state(doc, t.i, t.i + 1)))
-        spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units, catalogue.clause_leads())
+        finding = frozenset(i for i, tag in enumerate(tags) if tag[2:] in catalogue.finding_out())
+        spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units, catalogue.clause_leads(),
+                                                catalogue.condition_words(), finding)
                        + _relative_copulas(doc, lemmas, spans, self.units))
         out = []
         for start, end in spans:
@@ -320,7 +323,8 @@ class Parser:
             return []
         target = F.span_root(doc, *frame)
         spans = [part for sp in spans for part in _verb_phrases(doc, sp, target)]
-        spans = _before_clauses(doc, spans, predicates, catalogue.clause_leads())
+        conditions = frozenset() if name in catalogue.finding_out() else catalogue.condition_words()
+        spans = _before_clauses(doc, spans, predicates, catalogue.clause_leads(), conditions)
         dists = [self.role_classifier.distribution(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
                  for s, e, _ in spans]
         roles = _distinct_roles(doc, [(s, e) for s, e, _ in spans], dists, catalogue.conjunctions())
@@ -408,7 +412,7 @@ class Parser:
             return self._argument(doc, words, s, e, role, p)
 
         parsed = drop_unasked(parsed, doc, catalogue.speaker_subjects())
-        parsed = read_possession(parsed, doc, catalogue.possession(), make)
+        parsed = read_possession(parsed, doc, catalogue.possession(), make, catalogue.condition_words())
         types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
         parsed = claim_unclaimed(parsed, doc, self.roles, types, make)
         parsed = join_partitives(parsed, doc)
@@ -417,6 +421,7 @@ class Parser:
         parsed = split_lists(parsed, doc, catalogue.conjunctions(),
                              lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
         parsed = order_tasks(parsed, doc, *catalogue.ordering())
+        parsed = mark_conditions(parsed, doc, catalogue.condition_words(), catalogue.finding_out())
         return mark_unattended(parsed, doc)
 
 
@@ -611,15 +616,19 @@ def _verb_phrases(doc, span: tuple[int, int, str], target) -> list[tuple[int, in
     return [(a, b, label) for a, b in zip(starts, starts[1:] + [e])]
 
 
-def _before_clauses(doc, spans, predicates: Sequence[tuple[int, int]], leads: frozenset[str]):
+def _before_clauses(doc, spans, predicates: Sequence[tuple[int, int]], leads: frozenset[str],
+                    conditions: frozenset[str] = frozenset()):
     """Spans cut before another task's clause they run into, one led by one of ``leads`` ("close [the fridge] after
-    taking the juice", the extractor's Container_portal "the fridge after taking the juice"); a relative clause
-    ("take the coke that is in the kitchen", HuRIC's Theme) is no such clause."""
+    taking the juice", the extractor's Container_portal "the fridge after taking the juice") or marked by one of
+    ``conditions`` ("close [the fridge] if it is open"); a relative clause ("take the coke that is in the kitchen",
+    HuRIC's Theme) is no such clause."""
     out = []
     for s, e, label in spans:
-        starts = [p for p, _ in predicates if s < p < e and doc[p - 1].lower_ in leads]
+        starts = [p - 1 if doc[p - 1].lower_ in leads else doc[p].left_edge.i for p, _ in predicates
+                  if s < p < e and (doc[p - 1].lower_ in leads or _led_by(doc[p], conditions))]
+        starts = [x for x in starts if x >= s]
         if starts:
-            e = min(starts) - 1
+            e = min(starts)
             while e > s and doc[e - 1].lower_ in leads:
                 e -= 1
         if s < e:
@@ -686,7 +695,9 @@ def _question_copulas(doc) -> frozenset[int]:
 
 
 def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]],
-                     learned: frozenset[tuple[str, ...]], leads: frozenset[str]) -> list[tuple[int, int]]:
+                     learned: frozenset[tuple[str, ...]], leads: frozenset[str],
+                     conditions: frozenset[str] = frozenset(),
+                     finding: frozenset[int] = frozenset()) -> list[tuple[int, int]]:
     """Verbs (a copula too) the task tagger left outside although they are conjoined to a task's verb, or start a
     clause of it after one of ``leads``, and are catalogue units it learned from: "go in front of the main door and
     open it", "the tv is on and the radio is off", "go to the kitchen then come back", "close the fridge after
@@ -695,11 +706,15 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
     In HuRIC every conjoined such verb (79 of 79) evokes a task; the tagger, which reads words and their
     neighbours, now and then misses one after a long first clause (HuRIC has no verb after "then", "after" or
     "before").  The span's frame and confidence are then the taggers' as for any span (the marginals give it a
-    low one).
+    low one).  So is the verb of a clause one of ``conditions`` leads ("close the fridge if it is open":
+    nlu/conditional.py), but not of one hanging on a verb the tagger reads as finding something out (``finding``:
+    HuRIC's "check if the oven is hot" is one Inspecting, the clause its Desired_state).
     """
     out = []
     for t in doc:
         host = _clause_host(doc, t, leads)
+        if host is None and _led_by(t, conditions) and not _finding_out(t, spans, finding):
+            host = t.head.i
         if not _clause_verb(t) or host is None or not any(s <= host < e for s, e in spans):
             continue
         if any(s <= t.i < e for s, e in spans):
@@ -733,6 +748,19 @@ def _relative_copulas(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int
         if end is not None:
             out.append((t.i, end))
     return out
+
+
+def _finding_out(t, spans: Sequence[tuple[int, int]], finding: frozenset[int]) -> bool:
+    """Whether the clause ``t`` heads says what a task finds out: it hangs on a verb of ``finding``, or the last task
+    verb said before it is one ("go to the kitchen and check if the oven is off", spaCy's clause on "go")."""
+    start = t.left_edge.i
+    before = [s for s, e in spans if e <= start]
+    return t.head.i in finding or (bool(before) and max(before) in finding)
+
+
+def _led_by(t, words: frozenset[str]) -> bool:
+    """Whether ``t`` heads an adverbial clause one of ``words`` marks ("if it is open")."""
+    return t.dep_ == "advcl" and any(c.dep_ == "mark" and c.lower_ in words for c in t.children)
 
 
 def _clause_verb(t) -> bool:

@@ -14,7 +14,9 @@ have", "who has the newspaper"), or an auxiliary "do" or "be", no modal,
 comes before its subject ("do you have the mug", "are you holding the mug").
 The reading is the grammar's, not a tagger's guess, so it is not offered to
 the user for confirmation; a wh-word holder ("who has") is left unsaid, so
-the rules answer where the thing is, with whom if anyone has it.
+the rules answer where the thing is, with whom if anyone has it.  A condition
+("if you have the mug, put it on the table") asks the same question, of the
+world as the instruction finds it.
 """
 
 from __future__ import annotations
@@ -31,14 +33,16 @@ _ASKING = ("do", "be")  # the auxiliaries that ask; a modal requests ("can you h
 
 
 def read_possession(parsed: ParsedInstruction, doc, possession: Possession | None,
-                    argument: Callable[[int, int, str, float], Argument]) -> ParsedInstruction:
+                    argument: Callable[[int, int, str, float], Argument],
+                    conditions: frozenset[str] = frozenset()) -> ParsedInstruction:
     """The instruction with each question of what someone has as the catalogue's frame, in place of a task
-    the tagger read in its verb."""
+    the tagger read in its verb; a clause one of ``conditions`` leads asks it too ("if you have the mug, ...":
+    nlu/conditional.py)."""
     if possession is None:
         return parsed
     tasks = list(parsed.tasks)
     for verb in doc:
-        found = _question(verb, possession.verbs)
+        found = _question(verb, possession.verbs, conditions)
         if found is None:
             continue
         holder, thing = found
@@ -52,14 +56,19 @@ def read_possession(parsed: ParsedInstruction, doc, possession: Possession | Non
     return parsed if tasks == parsed.tasks else dataclasses.replace(parsed, tasks=tasks)
 
 
-def _question(verb, verbs: frozenset[str]):
+def _question(verb, verbs: frozenset[str], conditions: frozenset[str]):
     """(holder, thing) of a question asking what someone has, with ``verb`` its verb; None if it is not one."""
-    if verb.dep_ != "ROOT" or verb.lemma_.lower() not in verbs:
+    if verb.lemma_.lower() not in verbs:
+        return None
+    condition = any(c.dep_ == "mark" and c.lower_ in conditions for c in verb.children)
+    if verb.dep_ != "ROOT" and not condition:
         return None
     holder = next((c for c in verb.children if c.dep_ in _SUBJECTS and c.i < verb.i), None)
     thing = next((c for c in verb.children if c.dep_ in _OBJECTS), None)
     if holder is None or thing is None:
         return None
+    if condition:
+        return holder, thing
     asked = holder.tag_.startswith("W") or thing.tag_.startswith("W")
     inverted = any(c.dep_ == "aux" and c.lemma_.lower() in _ASKING and c.tag_ != "MD" and c.i < holder.i
                    for c in verb.children)

@@ -300,6 +300,12 @@ def test_what_the_robot_or_a_person_has_is_asked_of_the_world(parser, tmp_path):
     assert conv.start("do you have the book").answer == "Yes, I have the book."
     assert conv.start("what do you have").answer == "I have the book."
     assert conv.start("are you holding the mug").answer.startswith("No, the mug is on the kitchen table")
+    # ... and asked as a condition, not verified as a new verb ("Is this task similar to telling where something
+    # is?": dialogue/understanding.py possessive_reading)
+    out = conv.start("if you have the book, put it on the dining table")
+    assert out.status == "planned" and out.plan[-1].args[:2] == [W + "book", W + "dining_table"], out.question
+    out = conv.start("if you have the mug, put it on the dining table")
+    assert (out.status, out.plan, out.notes) == ("planned", [], ['So I will not do that ("put it on the dining table").'])
 
 
 def test_the_people_in_the_whole_home_are_everyone_where_they_are(parser, tmp_path):

@@ -622,6 +622,45 @@ def test_a_task_said_not_to_be_done_is_not_done(parser, house):
         'As you asked, I will not do that ("open the doors").']
 
 
+@pytest.mark.parametrize("text, answer, not_done", [
+    # the task had been done whatever the world said, the condition answered besides (report.lp unmet/1)
+    ("if the tv is on, turn on the radio", "No, the tv is not on.", "turn on the radio"),
+    ("if bob is in the kitchen, bring him the mug", "No, Bob is at the dining table in the dining room.",
+     "bring him the mug"),
+    ("bring me the book if it is in the bedroom", "No, the book is on the coffee table in the living room.",
+     "bring me the book"),
+    # ... of a thing several are called: not known to hold of the one meant
+    ("if the mug is red, bring it to me",
+     "No, the blue mug is blue. I do not know whether the mug is red.",
+     "bring it to me"),
+])
+def test_a_task_whose_condition_the_world_does_not_meet_is_not_done(parser, house, text, answer, not_done):
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.plan, out.answer) == ("planned", [], answer), out.question
+    assert out.notes == [f'So I will not do that ("{not_done}").']  # and not where its thing is
+
+
+@pytest.mark.parametrize("text, last", [
+    ("if the tv is off, turn on the radio", ("switch_on", "radio")),
+    ("if alice is in the kitchen, bring her the mug", ("hand", "mug", "alice")),
+    ("switch off the lamp if it is on", ("switch_off", "lamp")),
+    ("if the fridge is closed, open it", ("open", "fridge")),
+])
+def test_a_task_whose_condition_is_met_is_done_and_the_condition_not_answered(parser, house, text, last):
+    out = solve(parser.parse(text), house)
+    assert (out.status, acts(out)[-1], out.answer) == ("planned", last, None), (out.question, out.explanation)
+
+
+@pytest.mark.parametrize("text, answer", [
+    ("check if the fridge is open", "No, the fridge is not open."),
+    # spaCy hangs the clause on "go"; the last task said before it finds out (parser._finding_out)
+    ("can you please go to the kitchen and check if the oven is off", "Yes, the oven is off."),
+])
+def test_what_a_task_finds_out_is_no_condition_of_it(parser, house, text, answer):
+    out = solve(parser.parse(text), house)
+    assert (out.status, acts(out)[-1][0], out.answer) == ("planned", "inspect", answer), out.question
+
+
 def test_no_plan_does_what_the_person_said_not_to_do(parser, house):
     """What a task said not to be done brings about, no other task's plan brings about (planner.lp
     forbidden/2): "don't open the fridge, just bring me the milk" had opened the fridge for the milk while
