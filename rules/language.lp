@@ -86,6 +86,9 @@ negation_word("not"). negation_word("n't"). negation_word("nt"). negation_word("
 % ... and verbs that, said alone as a task right before another task's verb, say to stop doing it ("stop following
 % me": world.lp ceasing/1), no task of their own
 cessation_word("stop").
+% Words that say which of the things the words fit is meant by how far it is from the robot ("bring me the nearest
+% mug": the one in the room the fewest rooms away, world.lp nearest_said/3)
+nearest_word("nearest"). nearest_word("closest").
 
 % Words that ask for what fills a slot ("what is on the kitchen table?"): in an informational frame the
 % slot is the question, not a thing to find (world.lp queried/3, report.lp contents_asked/2).

@@ -654,6 +654,14 @@ goal_room_said(K, R) :- destination(F, S), slot_ngram(K, F, S, W, _, 1), label(R
 later_goal_room(K2, K) :- goal_room_said(K2, _), goal_room_said(K3, _), K2 < K3, K3 < K, task(K).
 room_before(K, R) :- task(K), goal_room_said(K2, R), K2 < K, not later_goal_room(K2, K).
 fit(P, K, F, S, E, 0) :- pool(P, K, F, S, E), room_before(K, R), located(E, R), not isa(E, room).
+% ... and said to be the nearest ("bring me the nearest mug", language.lp nearest_word/1): those in the room the fewest
+% rooms away from the robot's (domain.lp link/2), where it asked which mug
+nearest_said(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, 0), nearest_word(W).
+rooms_away(R, 0) :- nearest_said(_, _, _), robot_room(R).
+rooms_away(R2, D + 1) :- rooms_away(R, D), link(R, R2), D < 20.
+fewest_rooms(R, D) :- rooms_away(R, _), D = #min { D2 : rooms_away(R, D2) }.
+fit(P, K, F, S, E, 90 - D) :- pool(P, K, F, S, E), nearest_said(K, F, S), located(E, R), isa(R, room),
+                              fewest_rooms(R, D).
 best_fit(P, K, F, S, M) :- fit(P, K, F, S, _, _), option(world_context), M = #max { N : fit(P, K, F, S, _, N) }.
 % (the narrow pool unless the wide one is placed by more of the words: "the mugs on the coffee table" is the
 % blue mug there, not the mug on the kitchen table, called "table" too)

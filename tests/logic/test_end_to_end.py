@@ -1362,6 +1362,16 @@ def test_a_place_said_with_where_someone_or_something_is_is_that_place(parser, h
     assert (out.status, acts(out)[-1], out.answer) == ("planned", last, None), out.question
 
 
+def test_the_nearest_is_in_the_room_the_fewest_rooms_away(parser, house):
+    """"bring me the nearest mug" had asked which of the three mugs; from the hallway the living room and the kitchen
+    are one room away, the dining room (the red mug) two (world.lp nearest_said/3)."""
+    out = solve(parser.parse("bring me the nearest mug"), house)
+    assert out.status == "needs_input"
+    assert [c.split("#")[1] for c in out.question.candidates] == ["blue_mug", "mug"]
+    assert acts(solve(parser.parse("open the nearest door"), house)) == [("move", "bathroom_door"),
+                                                                         ("open", "bathroom_door")]
+
+
 def test_a_task_already_done_is_not_also_told_where_its_thing_is(parser, house):
     out = solve(parser.parse("bring the notebook and the pen to the desk"), house)
     assert (out.plan, out.notes) == ([], ["Nothing to do for the notebook and the pen: that is already the case."])
