@@ -29,7 +29,7 @@ def mark_conditions(parsed: ParsedInstruction, doc, words: frozenset[str],
     found = []
     for start in sorted(starts):
         verb = doc[start]
-        if not any(c.dep_ == "mark" and c.lower_ in words for c in verb.children) or verb.head.i == verb.i:
+        if not marked_by(verb, words) or verb.head.i == verb.i:
             continue
         hosts = [t for t in parsed.tasks if t.lu_start != start and t.lu_start <= verb.head.i < t.lu_end]
         before = [t for t in parsed.tasks if 0 <= t.lu_end <= verb.left_edge.i]
@@ -37,3 +37,8 @@ def mark_conditions(parsed: ParsedInstruction, doc, words: frozenset[str],
         if hosts and not finds:
             found.append((start, hosts[0].lu_start))
     return dataclasses.replace(parsed, conditions=found) if found else parsed
+
+
+def marked_by(verb, words: frozenset[str]) -> bool:
+    """Whether the verb's clause is marked by one of ``words`` (spaCy's ``mark``: the "if" of "if it is on")."""
+    return any(c.dep_ == "mark" and c.lower_ in words for c in verb.children)

@@ -35,7 +35,7 @@ from ..tasks import Argument, ParsedInstruction, Task
 from . import features as F
 from .addressed import drop_addressee
 from .asked_state import asks_state
-from .conditional import mark_conditions
+from .conditional import mark_conditions, marked_by
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
@@ -760,7 +760,7 @@ def _finding_out(t, spans: Sequence[tuple[int, int]], finding: frozenset[int]) -
 
 def _led_by(t, words: frozenset[str]) -> bool:
     """Whether ``t`` heads an adverbial clause one of ``words`` marks ("if it is open")."""
-    return t.dep_ == "advcl" and any(c.dep_ == "mark" and c.lower_ in words for c in t.children)
+    return t.dep_ == "advcl" and marked_by(t, words)
 
 
 def _clause_verb(t) -> bool:

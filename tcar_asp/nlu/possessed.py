@@ -26,6 +26,7 @@ from typing import Callable
 
 from ..catalogue import Possession
 from ..tasks import Argument, ParsedInstruction, Task
+from .conditional import marked_by
 
 _SUBJECTS = ("nsubj", "npadvmod")  # spaCy's small model makes "bob" in "is bob holding the newspaper" npadvmod
 _OBJECTS = ("dobj",)
@@ -60,7 +61,7 @@ def _question(verb, verbs: frozenset[str], conditions: frozenset[str]):
     """(holder, thing) of a question asking what someone has, with ``verb`` its verb; None if it is not one."""
     if verb.lemma_.lower() not in verbs:
         return None
-    condition = any(c.dep_ == "mark" and c.lower_ in conditions for c in verb.children)
+    condition = marked_by(verb, conditions)
     if verb.dep_ != "ROOT" and not condition:
         return None
     holder = next((c for c in verb.children if c.dep_ in _SUBJECTS and c.i < verb.i), None)
