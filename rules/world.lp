@@ -1006,8 +1006,7 @@ inferred(K, F, S, E) :- where_lead(K, F, S, E).
 % I check?"
 seen_asked(K) :- rd(K, "Inspecting"), absent(K, "Inspecting", ground), lu_at(K, Q, _), said(P, 1, W), P < Q,
                  query_word(W), not inside_arg(_, P).
-inferred(K, "Inspecting", ground, R) :- seen_asked(K), init(at_robot(P)), room_of(P, R).
-inferred(K, "Inspecting", ground, R) :- seen_asked(K), init(at_robot(R)), isa(R, room).
+inferred(K, "Inspecting", ground, R) :- seen_asked(K), robot_room(R).
 missing(K, F, S) :- rd(K, F), required(F, S), not has_value(K, F, S), not waived(K, F, S), not spared(K, F, S),
                     not ambiguous(K, F, S), not nomatch(K, F, S), not type_error(K, F, S, _),
                     not loose_several(K, F, S).

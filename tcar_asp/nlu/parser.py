@@ -251,7 +251,8 @@ class Parser:
         if not spans:
             spans = _lexicon_span(base, marginals, self.units, _question_copulas(doc),
                                   frozenset(t.i for t in doc if asks_state(doc, t.i, t.i + 1)))
-        finding = frozenset(i for i, tag in enumerate(tags) if tag[2:] in catalogue.finding_out())
+        finding_out = catalogue.finding_out()
+        finding = frozenset(i for i, tag in enumerate(tags) if tag[2:] in finding_out)
         spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units, catalogue.clause_leads(),
                                                 catalogue.condition_words(), finding)
                        + _relative_copulas(doc, lemmas, spans, self.units))
@@ -624,9 +625,8 @@ def _before_clauses(doc, spans, predicates: Sequence[tuple[int, int]], leads: fr
     HuRIC's Theme) is no such clause."""
     out = []
     for s, e, label in spans:
-        starts = [p - 1 if doc[p - 1].lower_ in leads else doc[p].left_edge.i for p, _ in predicates
-                  if s < p < e and (doc[p - 1].lower_ in leads or _led_by(doc[p], conditions))]
-        starts = [x for x in starts if x >= s]
+        starts = [x for p, _ in predicates if s < p < e and (x := _clause_start(doc, p, leads, conditions)) is not None
+                  and x >= s]
         if starts:
             e = min(starts)
             while e > s and doc[e - 1].lower_ in leads:
@@ -634,6 +634,14 @@ def _before_clauses(doc, spans, predicates: Sequence[tuple[int, int]], leads: fr
         if s < e:
             out.append((s, e, label))
     return out
+
+
+def _clause_start(doc, p: int, leads: frozenset[str], conditions: frozenset[str]) -> int | None:
+    """Where the clause of the predicate at ``p`` starts: the lead word right before it ("after taking the juice"),
+    or the first word of a clause one of ``conditions`` marks ("if it is open"); None for any other predicate."""
+    if doc[p - 1].lower_ in leads:
+        return p - 1
+    return doc[p].left_edge.i if _led_by(doc[p], conditions) else None
 
 
 def _trimmed(doc, spans):
