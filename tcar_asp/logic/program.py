@@ -359,13 +359,10 @@ class Facts:
         return cls(groups, constants)
 
     def select(self, rows: dict[Signature, list[int]]) -> "Facts":
-        """Only the facts numbered so in ``rows`` (in order), per predicate."""
-        chosen = {}
-        for sig, numbers in rows.items():
-            facts = self.by_signature.get(sig)
-            if facts and numbers:
-                chosen[sig] = [facts[n] for n in numbers]
-        return Facts(chosen, self.constants)
+        """Only the facts numbered so in ``rows`` (in order), per predicate, the predicates in this one's order
+        (``rows`` may come in any: an order of a set of strings changes with Python's hash seed)."""
+        return Facts({sig: [facts[n] for n in rows[sig]] for sig, facts in self.by_signature.items() if rows.get(sig)},
+                     self.constants)
 
     def symbols(self) -> list[clingo.Symbol]:
         return [*self.constants, *(sym for facts in self.by_signature.values() for sym in facts)]
@@ -444,4 +441,8 @@ def _static_model(world_syms: list[clingo.Symbol], prog: Program) -> list[clingo
     ctl.solve(on_model=lambda m: models.append(m.symbols(atoms=True)))
     if len(models) != 1:  # cannot happen for normal rules without cycles through negation
         raise ConfigError(f"the rules do not load: the world's part has {len(models)} answer sets, not one")
-    return models[0]
+    # in their order of value: clingo lists a model's atoms in an order that hangs on where in memory its
+    # symbols happen to lie, and the instruction's Control takes the facts in this order, which decides
+    # among equally short plans (the same instruction on the same world went by the hallway or the dining
+    # room, as the process had solved something else before or not)
+    return sorted(models[0])
