@@ -37,7 +37,7 @@ from .strategy import TaskRanker, default_ranker
 from .taught import Composite, TaughtTasks
 from .templates import say, section
 from .understanding import (ASK, BEYOND, NEW_VERB_POLICIES, SETTLED, TEACH_STEPS, Move, TaskUnderstanding,
-                            new_verb_policy)
+                            new_verb_policy, plausible_readings)
 
 #: Below this confidence a task type is verified with the person (``TCAR_ASP_CONFIDENCE_THRESHOLD``).
 #: Chosen with ``tcar-asp eval dialogue --validate 3``: at 0.4 about 1% of the right predictions of
@@ -385,6 +385,8 @@ class Conversation:
         self._hints = Hints(earlier=self._earlier)
         self._parsed: ParsedInstruction | None = None
         self._understanding: TaskUnderstanding | None = None
+        #: Tasks whose type was settled without asking (_readings_alike).
+        self._unasked: set[int] = set()
         self._composite: Composite | None = None
         self._repeats = 0
 
@@ -401,7 +403,37 @@ class Conversation:
             answered = self._answered_as_parsed()
             if answered is not None:
                 return answered
+        while move.event == ASK and self._readings_alike(move.question):
+            self._unasked.add(move.question.task)
+            move = self._understanding.accept_unasked()
         return self._after(move)
+
+    def _readings_alike(self, question: Question) -> bool:
+        """Whether the readings a verification of the parser's guess would choose among all do the same in the
+        world: the same plan leaving the same state, or the same answer ("take the remote and give it to
+        alice": giving at 0.35, bringing 0.14; either hands Alice the remote).  The person's answer could then
+        change nothing the robot does, so it is not asked.  A single reading is still verified (the doubt is
+        then whether the words are that task at all), as is a guess at a verb the training data lacks.
+        """
+        assert self._parsed is not None and self._understanding is not None
+        k = question.task
+        if question.kind != "confirm" or k is None or k >= len(self._parsed.tasks):
+            return False
+        task = self._parsed.tasks[k]
+        readings = plausible_readings(task, self.threshold)
+        if task.confidence >= self.threshold or question.frame != task.frame or len(readings) < 2:
+            return False
+        seen = set()
+        for frame in readings:
+            settled = {**self._understanding.settled, k: frame}
+            hints = dataclasses.replace(self._hints, frames={**self._hints.frames, **settled})
+            out, _ = solve_run(reframe(self.parser, self._parsed, settled, self.ranker), self.world, hints,
+                               self.options)
+            if out.status not in ("planned", "answered"):
+                return False
+            seen.add((out.status, tuple((s.action, *s.args) for s in out.plan), tuple(sorted(out.final_state)),
+                      out.answer))
+        return len(seen) == 1
 
     def _answered_as_parsed(self) -> Outcome | None:
         """The instruction's answer, where the world reads it as a question it can answer whatever the parser's
@@ -442,7 +474,7 @@ class Conversation:
             return self._learn(move.steps_text)
         assert move.event == SETTLED and self._understanding is not None and self._parsed is not None
         settled = self._understanding.settled
-        if settled:
+        if set(settled) - self._unasked:
             self._notes.append(say("task_questions", "understood"))
             self._parsed = reframe(self.parser, self._parsed, settled, self.ranker)
             self._hints.frames.update(settled)

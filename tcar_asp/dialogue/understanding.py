@@ -136,8 +136,7 @@ class TaskUnderstanding:
         threshold's share) only tell something from the world ("where is my phone?": telling where it is 0.39,
         whether it is in a category 0.24): a wrong guess among them acts on nothing, it answers
         another question, so it is not worth a verification first."""
-        spread = dict(task.alternatives)
-        spread[task.frame] = max(task.confidence, spread.get(task.frame, 0.0))
+        spread = frame_spread(task)
         known = catalogue.frames()
         telling = sum(p for frame, p in spread.items()
                       if frame in known and known[frame].kind == "informational")
@@ -150,6 +149,12 @@ class TaskUnderstanding:
     def start(self) -> Move:
         """The first question, or SETTLED when every task is certain enough."""
         return self._next_task()
+
+    def accept_unasked(self) -> Move:
+        """The pending verification taken as agreed, unasked (the conversation found every reading the
+        question would choose among acting alike in the world), and the next move."""
+        assert self._state is not None and self._state.stage == "confirm"
+        return self._accept(self._state.frame)
 
     def _next_task(self) -> Move:
         if not self._queue:
@@ -265,6 +270,31 @@ class TaskUnderstanding:
         for arg in list(self.argument_types) + list(task_args):
             values.setdefault(arg.role, self.phrase(arg))
         return values
+
+
+def frame_spread(task) -> dict[str, float]:
+    """A task's frame and its alternatives with their probabilities."""
+    spread = dict(task.alternatives)
+    spread[task.frame] = max(task.confidence, spread.get(task.frame, 0.0))
+    return spread
+
+
+def plausible_readings(task, threshold: float) -> list[str]:
+    """The frames of a task's reading and its alternatives that carry all of their probability but less than
+    the threshold's share, most probable first: those a verification would choose among.
+
+    A share of the frames' probability: the rest of the word's is that it evokes no task at all ("where is
+    alice": telling 0.43 of the frames' 0.50), which a verification does not choose either.
+    """
+    spread = frame_spread(task)
+    total = sum(spread.values())
+    out, carried = [], 0.0
+    for frame, p in sorted(spread.items(), key=lambda kv: (-kv[1], kv[0])):
+        if total <= 0 or carried / total >= 1 - threshold:
+            break
+        out.append(frame)
+        carried += p
+    return out
 
 
 def new_verb_policy(value: bool | str) -> str:

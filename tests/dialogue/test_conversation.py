@@ -334,3 +334,53 @@ def test_a_doubtful_task_the_world_would_act_on_is_still_verified(parser, monkey
     monkeypatch.setenv("TCAR_ASP_CONFIDENCE_THRESHOLD", "1.01")
     out = Conversation(load_world(None), parser).start("take the book")
     assert (out.status, out.question.kind) == ("needs_input", "confirm")
+
+
+class _Doubting:
+    """The real parser, but the tasks of one instruction given the confidences and alternatives the test
+    says: which frames a verification would choose among must not depend on the trained models."""
+
+    def __init__(self, parser, text: str, task: int, frame: str, confidence: float,
+                 alternatives: list[tuple[str, float]]):
+        self._parser, self._text = parser, text
+        self._doubt = (task, frame, confidence, alternatives)
+
+    def __getattr__(self, name):
+        return getattr(self._parser, name)
+
+    def parse(self, text: str):
+        import dataclasses
+
+        parsed = self._parser.parse(text)
+        if text != self._text:
+            return parsed
+        k, frame, confidence, alternatives = self._doubt
+        tasks = list(parsed.tasks)
+        assert tasks[k].frame == frame, (text, tasks[k].frame)
+        tasks[k] = dataclasses.replace(tasks[k], confidence=confidence, alternatives=alternatives)
+        return dataclasses.replace(parsed, tasks=tasks)
+
+
+def test_a_doubt_between_readings_that_act_alike_is_not_asked(parser, tmp_path):
+    # giving it to Alice or bringing it to her: either hands her the remote, so no answer could change the plan
+    text = "take the remote and give it to alice"
+    doubting = _Doubting(parser, text, 1, "Giving", 0.35, [("Bringing", 0.30), ("Placing", 0.02)])
+    out = Conversation(_house(tmp_path), doubting).start(text)
+    assert out.status == "planned" and out.dialogue == [] and "Got it." not in out.notes
+    assert [(s.action, *(a.rsplit("#", 1)[-1] for a in s.args)) for s in out.plan][-1] == ("hand", "remote", "alice")
+
+
+def test_a_doubt_between_readings_that_act_otherwise_is_asked(parser, tmp_path):
+    # taking the mug to the kitchen leaves it there, taking it picks it up: the answer decides the plan
+    text = "take the mug to the kitchen"
+    doubting = _Doubting(parser, text, 0, "Bringing", 0.35, [("Taking", 0.30)])
+    out = Conversation(_house(tmp_path), doubting).start(text)
+    assert (out.status, out.question.text) == ("needs_input", "Is this task similar to bringing?")
+
+
+def test_a_doubt_with_a_single_reading_is_still_asked(parser, tmp_path):
+    # the doubt is then whether the words are that task at all
+    text = "take the remote and give it to alice"
+    doubting = _Doubting(parser, text, 1, "Giving", 0.35, [("Bringing", 0.01)])
+    out = Conversation(_house(tmp_path), doubting).start(text)
+    assert (out.status, out.question.text) == ("needs_input", "Is this task similar to giving?")
