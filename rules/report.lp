@@ -96,6 +96,10 @@ candidate(K, Role, E) :- loose_which(K, F, S, Role), loose_fit(K, F, S, E).
 % the driver copies it (solver.py) and solves again, each copy's slot settled as a which-answer would be
 each_of(K, Role, E) :- chosen(K, F), every(K, F, S), fills(K, F, S, Role), meant(K, F, S, E),
                        not asked_which(K, F, S), not one_to_hold(K, F, S).
+% ... and each place an indefinite thing's words name inside them, where they name several ("is there anything on
+% the table", three tables: world.lp inner_place/4), answered in turn as "what is on the table" is
+each_of(K, Role, H) :- chosen(K, F), inner_place(K, F, S, H), #count { H2 : inner_place(K, F, S, H2) } > 1,
+                       located_pair(F, S, L), slot_role(F, L, Role, P), P = #min { P2 : slot_role(F, L, _, P2) }.
 % ... but of things the task ends holding (templates.lp held_goal/2), more than the robot's one hand holds ("take the
 % mugs", "take everything from the counter"), which one is asked, where it took each in turn and put it down
 % somewhere to take the next; not where a later task takes them up ("take all the mugs and put them in the sink")
@@ -277,6 +281,11 @@ note(K, halting, ()) :- halting(K).
 % a thing put by a device that stands on nothing (templates.lp near_ok/3): set down in its room, which the robot says
 note(K, put_by, (e(O), e(R), e(G))) :- chosen(K, F), near_ok(F, S, _), value(K, F, S, G), value(K, F, theme, O),
                                        goal(K, F, hasobject(R, O)), isa(R, room), not surface(G).
+% ... and a thing put on, in or by another thing, which is no place to put things (templates.lp: where that one is),
+% which the robot says: "put the apple on the plate" had put it in the kitchen cabinet unsaid
+note(K, put_with, (e(O), w(Q), e(H), e(G))) :- chosen(K, F), near_ok(F, S, _), value(K, F, S, G), value(K, F, theme, O),
+                                              isa(G, object), goal(K, F, hasobject(H, O)), init(hasobject(H, G)),
+                                              prep(H, Q).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 % one of several the words fit, the only one the task is still to be done for (world.lp one_to_do/3)
 note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(K, F, S, E),
@@ -602,7 +611,8 @@ reroled(K, Role, R2) :- chosen(K, F2), escorted_person(K, F, F2, R2, _, _, _), e
 #show declined/1.
 #show withheld/1.
 #show explain/3.
-#show note(K, Key, Args) : note(K, Key, Args), not unmet(K).
+% (none of a task not done: "do not take the coke" said where the coke is before it said it would not take it)
+#show note(K, Key, Args) : note(K, Key, Args), not unmet(K), not declined(K).
 #show answer(K, Key, Args) : answer(K, Key, Args), not relative_clause(K), not untold_asked(K, _, _),
                              not met_condition(K), not unmet(K).
 #show expand/1.

@@ -423,11 +423,15 @@ queried(K, F, S) :- which_slot_said(K, F, S), frame_kind(F, informational), not 
 % ... and so is a thing said as an indefinite word with the place it is asked of inside its words, no place said
 % apart ("is there anything in the fridge", the parser's Theme "anything in the fridge": what is in the fridge,
 % not "What are you looking for?"); that place fills where
-% (only where the words name one place: "is there anything on the table", three tables, still asks)
+% (the place their longest words naming any name: "is there anything on the kitchen table" is the kitchen table,
+% not also the kitchen and every table; "is there anything on the table", three tables, is each of them in turn,
+% report.lp each_of/3)
 queried(K, F, S) :- asked_inside(K, F, S, _, _).
-inner_place(K, F, S, H) :- main_head(K, F, S, W), indefinite_word(W), frame_kind(F, informational),
-                           located_pair(F, S, L), not fills(K, F, L, _), slot_ngram(K, F, S, N, _, 0), label(H, N),
-                           place(H).
+inner_gram(K, F, S, G, N) :- main_head(K, F, S, W), indefinite_word(W), frame_kind(F, informational),
+                             located_pair(F, S, L), not fills(K, F, L, _), slot_ngram(K, F, S, G, N, 0), label(H, G),
+                             place(H).
+inner_place(K, F, S, H) :- inner_gram(K, F, S, G, N), label(H, G), place(H),
+                           N = #max { N2 : inner_gram(K, F, S, _, N2) }.
 asked_inside(K, F, S, L, H) :- inner_place(K, F, S, H), located_pair(F, S, L),
                                #count { H2 : inner_place(K, F, S, H2) } = 1.
 inferred(K, F, L, H) :- asked_inside(K, F, _, L, H), absent(K, F, L).

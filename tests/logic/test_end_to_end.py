@@ -620,6 +620,11 @@ def test_a_task_said_not_to_be_done_is_not_done(parser, house):
     # one note, though "the doors" is a task per door
     assert solve(parser.parse("do not open the doors"), house).notes == [
         'As you asked, I will not do that ("open the doors").']
+    # nor said where what it will not take is (the notes of a task not done are not shown)
+    assert solve(parser.parse("do not take the coke"), house).notes == [
+        'As you asked, I will not do that ("take the coke").']
+    assert solve(parser.parse("do not bring the mugs to the kitchen"), house).notes == [
+        'As you asked, I will not do that ("bring the mugs to the kitchen").']
 
 
 @pytest.mark.parametrize("text, answer, not_done", [
@@ -840,6 +845,17 @@ def test_a_thing_put_by_a_device_standing_on_nothing_goes_in_its_room(parser, ho
     assert acts(out)[-1] == ("put", "book", "living_room")
     assert out.notes == ["I will put the book down in the living room, where the tv is."]
     assert solve(parser.parse("put the book on the tv"), house).explanation == "I cannot put things on the tv."
+
+
+@pytest.mark.parametrize("text, put, note", [
+    ("put the apple on the plate", ("put", "apple", "kitchen_cabinet"),
+     "I will put the apple in the kitchen cabinet, where the plate is."),
+    ("put the book on the remote", ("put", "book", "sofa"), "I will put the book on the sofa, where the remote is."),
+])
+def test_a_thing_put_on_another_thing_goes_where_that_one_is_and_the_robot_says_so(parser, house, text, put, note):
+    """Put where the other thing is (templates.lp), which was done unsaid (report.lp put_with note)."""
+    out = solve(parser.parse(text), house)
+    assert (out.status, acts(out)[-1], out.notes) == ("planned", put, [note]), out.explanation
 
 
 def test_several_tasks_whose_goals_all_hold_say_so(parser, house):
@@ -1248,6 +1264,11 @@ def test_a_property_the_world_has_no_word_for_is_not_a_missing_thing(parser, hou
     ("is there anything on the nightstand", "The glasses, the keys and the phone are on the nightstand."),
     ("is there someone in the kitchen", "Alice is in the kitchen."),
     ("is there anybody in the bathroom", "Nobody is in the bathroom."),
+    # the place by its longest words naming one: not also the kitchen and every table (world.lp inner_gram/5)
+    ("is there anything on the kitchen table", "The bottle and the mug are on the kitchen table."),
+    # ... and each place they name, several (report.lp each_of/3), where it asked "What are you looking for?"
+    ("is there something on the table", "The blue mug and the book are on the coffee table. The fork and the red "
+     "mug are on the dining table. The bottle and the mug are on the kitchen table."),
 ])
 def test_whether_anything_is_at_a_place_is_what_is_there(parser, house, text, answer):
     """The parser's Theme (or Category) "anything in the fridge" asked "What are you looking for?" (world.lp
