@@ -645,16 +645,22 @@ def _clause_start(doc, p: int, leads: frozenset[str], conditions: frozenset[str]
 
 
 def _trimmed(doc, spans):
-    """Spans without leading or trailing punctuation (HuRIC has none, so the taggers never learnt to stop at it)."""
+    """Spans without leading or trailing punctuation or interjections: HuRIC has no punctuation, so the taggers
+    never learnt to stop at it, and none of its arguments starts or ends with an interjection ("find [it] please",
+    where the extractor took "it please" and its head "please")."""
     out = []
     for s, e, label in spans:
-        while s < e and doc[s].is_punct:
+        while s < e and _edge_word(doc[s]):
             s += 1
-        while e > s and doc[e - 1].is_punct:
+        while e > s and _edge_word(doc[e - 1]):
             e -= 1
         if s < e:
             out.append((s, e, label))
     return out
+
+
+def _edge_word(token) -> bool:
+    return token.is_punct or token.pos_ == "INTJ"
 
 
 def _lexicon_span(base: Sequence[dict], marginals, learned: frozenset[tuple[str, ...]],

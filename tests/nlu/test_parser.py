@@ -300,3 +300,16 @@ def test_the_cut_at_an_apposition_needs_the_verbs_phrase():
     assert _verb_phrases(doc, (1, 6, "x"), doc[0]) == [(1, 2, "x"), (2, 6, "x")]
     assert _verb_phrases(doc, (1, 6, "x"), doc[3]) == [(1, 6, "x")]  # not the verb's phrase
     assert _verb_phrases(doc, (2, 6, "x"), doc[0]) == [(2, 6, "x")]  # the apposition alone
+
+
+def test_an_argument_neither_starts_nor_ends_with_an_interjection_or_punctuation(parser):
+    """None of HuRIC's arguments does; the extractor had given "find it please" the argument "it please", headed by
+    "please" ("There is no please in this world.")."""
+    from tcar_asp.nlu.parser import _trimmed
+    from tcar_asp.nlu.pipeline import docs_from_words
+
+    doc = docs_from_words([["find", "it", "please", "."]])[0]
+    assert doc[2].pos_ == "INTJ"
+    assert _trimmed(doc, [(1, 4, "ARG"), (2, 4, "ARG")]) == [(1, 2, "ARG")]
+    task = parser.parse("Find it please.").tasks[0]
+    assert [(a.text, a.head) for a in task.arguments] == [("it", "it")]
