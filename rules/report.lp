@@ -339,6 +339,11 @@ state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), n
                         slot_ngram(K, "Being_located", theme, W, 1, _), literal_word(state, W, V),
                         init(current_state(E, _)).
 location_said(K) :- chosen(K, "Being_located"), chosen_value(K, location, _).
+% ... and each state of a choice said as the location ("is the radio on or off": "The radio is off.", below, where it
+% said "Yes, the radio is off.", the first state word taken for the location)
+state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E), location_said(K),
+                        lit(K, "Being_located", location, V), literal_word(state, _, V),
+                        slot_ngram(K, "Being_located", location, W, 1, _), choice_word(W).
 % "are the lights on in the bedroom?": a state word starts the location said, a place after it
 state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E),
                         fills(K, "Being_located", location, Role), arg_at(K, Role, P), said(P, 1, W),

@@ -21,6 +21,7 @@
 %   numeral("12", 12)            a word of digits said, and its value
 %   conditioned(P, Q)            the task said from token P is the condition of the one said from Q ("switch off
 %                                the lamp if it is on": report.lp unmet/1)
+%   was_at(O, H)                 the thing O was at H before the conversation's last plan moved it ("put it back")
 %   cut(K, Role, X, Next, B)     Role's words might end at token X, not B (Next: the role said right after, or "");
 %                                the words before X are Role's from source cut(Role, X), those after role after's
 %   region_phrase(K, Role, S, "marker", "head")   a phrase from token S after Role's head
@@ -312,6 +313,13 @@ marker_at(P, M) :- said(P, 1, M), role_marker(_, _, M).
 slot_given(K, F, Role) :- role_marker(F, Role, _), slot_role(F, S, Role, _), slot_role(F, S, R2, _), given_role(K, R2).
 marked(K, Role, P + 1, W) :- marker_at(P, M), last_start(P, A), arg_start(K, A), role_marker(F, Role, M),
                              reading(K, F, _), not slot_given(K, F, Role), said(P + 1, 1, W), person_word(W).
+% ... and a reading with no role for the person so marked, where another reading has one, is at fault ("take the mug
+% to alice": the parser's Taking, 0.58, has no place for Alice and had only picked the mug up; the Bringing, 0.41,
+% hands it to her)
+% (of a person in no argument: "give the remote to Alice" has her as its Recipient, which the Bringing's marker finds too)
+unclaimed_mark(K, Role) :- marked(K, Role, P, _), not inside_arg(_, P).
+marked_taken(K, F) :- unclaimed_mark(K, Role), rd(K, F), takes_role(F, Role).
+error(K, F, unmarked) :- unclaimed_mark(K, _), rd(K, F), known(F), frame_kind(F, action), not marked_taken(K, F).
 % a literal the parser did not give, said right after the task's own words where no argument starts
 % ("turn left", "go back"): the argument of the first role of the slot it fills
 arg_starts(P) :- arg_at(_, _, P).
@@ -400,6 +408,9 @@ names_nothing(W) :- measure_word(W).
 vague(K, F, S) :- main_head(K, F, S, W), names_nothing(W), not literal(F, S, _), not fixed_slot(K, F, S).
 returned(K, F, S) :- slot_words(K, F, S, W), return_word(W), destination(F, S), not literal(F, S, _),
                      not fixed_slot(K, F, S), not speaker_slot(K, F, S).
+% ... also said as the slot that may stand instead of it ("put it back", the parser's Area "back")
+returned(K, F, S) :- destination(F, S), instead(F, S, S2), slot_words(K, F, S2, W), return_word(W),
+                     not fills(K, F, S, _), not fixed_slot(K, F, S).
 vague(K, F, S) :- returned(K, F, S).
 % where a thing is, asked about, said with no word that says where and no word the world knows ("there are
 % two couches [facing one another]", the parser's Location): it says nothing of where, as if unsaid
@@ -890,7 +901,12 @@ inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), optio
 % a thing put back: where it was when the instruction was given ("take the mug and put it back": on the kitchen
 % table), if it was anywhere but in the robot's hand (language.lp return_word/1: else where is asked)
 inferred(K, F, S, H) :- returned(K, F, S), absent(K, F, S), slot_kind(F, T, thing), value(K, F, T, O),
-                        init(hasobject(H, O)), option(world_context).
+                        init(hasobject(H, O)), option(world_context), not was_at(O, _).
+% ... and where it was before the conversation's last plan moved it (the driver's was_at/2): "take the book", then
+% "put it back", is on the coffee table, where it asked "Where should I put it?"; "bring me the mug", then "put it
+% back", is on the kitchen table, not with the person it was brought to
+inferred(K, F, S, H) :- returned(K, F, S), absent(K, F, S), slot_kind(F, T, thing), value(K, F, T, O),
+                        was_at(O, H), option(world_context).
 inferred(K, F, S, P) :- infer_here(F, S), absent(K, F, S), init(at_robot(P)), option(world_context),
                         not named_elsewhere(K, F, S, P).
 % (not when the task's other words name a person or a thing the robot is not at: "is bob in the dining room",

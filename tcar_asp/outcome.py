@@ -64,6 +64,9 @@ class Hints:
     referents: dict[tuple[int, str], str] = field(default_factory=dict)
     frames: dict[int, str] = field(default_factory=dict)
     earlier: tuple[str, ...] = ()
+    #: Where the things the conversation's last plan moved had been, as (thing, holder): "put it back" after "take
+    #: the book" is where the book was before that.
+    moved: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass

@@ -259,6 +259,8 @@ class Conversation:
         self.outcome: Outcome | None = None
         #: What the last instruction carried out or answered was about (Hints.earlier), for the next one.
         self._earlier: tuple[str, ...] = ()
+        #: Where what the last plan moved had been (Hints.moved), for the next instruction.
+        self._moved: tuple[tuple[str, str], ...] = ()
         self._reset("")
 
     # --- public turns ---------------------------------------------------------------------
@@ -382,7 +384,7 @@ class Conversation:
         self._request = request
         self._dialogue: list[dict[str, str]] = []
         self._notes: list[str] = []
-        self._hints = Hints(earlier=self._earlier)
+        self._hints = Hints(earlier=self._earlier, moved=self._moved)
         self._parsed: ParsedInstruction | None = None
         self._understanding: TaskUnderstanding | None = None
         #: Tasks whose type was settled without asking (_readings_alike).
@@ -511,6 +513,7 @@ class Conversation:
             question = self._described(out.question)
             return self._finish(dataclasses.replace(out, question=question))
         if out.status == "planned" and self.execute and out.final_state:
+            self._moved = _moved(self.world.fluents(), out.final_state)
             self.world.apply_state(out.final_state)
         return self._finish(out)
 
@@ -661,6 +664,13 @@ def _standing_for(words: str, head: str) -> str:
     if not head or head.lower() in ones:
         return words
     return " ".join(head if w.lower() in ones else w for w in words.split())
+
+
+def _moved(before: set, after: Sequence) -> tuple[tuple[str, str], ...]:
+    """(thing, holder) for each thing a plan takes from where it was, the holder being where it was before."""
+    now = {tuple(args) for name, args in after if name == "hasobject"}
+    gone = [tuple(args) for name, args in before if name == "hasobject" and tuple(args) not in now]
+    return tuple(sorted((thing, holder) for holder, thing in gone))
 
 
 def _about(tasks: list[Task]) -> tuple[str, ...]:

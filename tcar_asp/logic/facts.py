@@ -28,7 +28,7 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
                               "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram",
-                              "unattended", "attribute", "predicated", "conditioned"})
+                              "unattended", "attribute", "predicated", "conditioned", "was_at"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -371,6 +371,8 @@ def hint_facts(hints: Hints) -> Iterator[Spec]:
         yield ("hint_frame", k, frame)
     for rank, iri in enumerate(hints.earlier):
         yield ("earlier", iri, rank)
+    for thing, holder in hints.moved:
+        yield ("was_at", thing, holder)
 
 
 def option_facts(world_context: bool, coreference: bool) -> Iterator[Spec]:

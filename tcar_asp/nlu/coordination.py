@@ -488,7 +488,9 @@ def _gapped(task: Task, rest: list[Argument], members: list[Argument], member: A
     first = members[0]
     before = next((a for a in rest if a.start >= 0 and _next_to(a, first, task, doc) and doc[a.start].pos_ != "ADP"),
                   None)
-    if member is first or before is None or doc[first.start].pos_ != "ADP":
+    prepositional = doc[first.start].pos_ == "ADP" or _repeated_marker(doc, (first.start, first.end),
+                                                                        [(m.start, m.end) for m in members[1:]])
+    if member is first or before is None or not prepositional:
         return rest + [member]
     parts = _noun_then_phrase(member, before.role, member.role, doc, words)
     return [a for a in rest if a is not before] + parts if parts else rest + [member]
@@ -561,9 +563,19 @@ def _members_within(arg: Argument, doc, words: Sequence[str], joins, excluding: 
         if i > start:
             spans.append((start, i))
         start = i + 1
-    if len(spans) < 2 or not all(F.names_something(doc, *s) for s in spans):
+    if len(spans) < 2 or not all(F.names_something(doc, *s) or _repeated_marker(doc, s, spans[k + 1:])
+                                 for k, s in enumerate(spans)):
         return []
     return [_respan(arg, doc, words, s) for s in spans]
+
+
+def _repeated_marker(doc, span: Span, later: Sequence[Span]) -> bool:
+    """Whether a member's first word is a preposition a later member says again inside it, the gapped shape
+    ("bring the mug [to alice] and [the book to bob]"): the member is that preposition's phrase, whatever spaCy
+    made of its words (the small pipeline tags a lower-case name after "to" a verb, and "to" its particle)."""
+    word = doc[span[0]].lower_
+    return span[1] - span[0] > 1 and any(doc[j].pos_ == "ADP" and doc[j].lower_ == word
+                                         for s, e in later for j in range(s + 1, e))
 
 
 def _each_on_its_own(doc, arg: Argument, i: int) -> bool:

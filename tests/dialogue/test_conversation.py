@@ -384,3 +384,15 @@ def test_a_doubt_with_a_single_reading_is_still_asked(parser, tmp_path):
     doubting = _Doubting(parser, text, 1, "Giving", 0.35, [("Bringing", 0.01)])
     out = Conversation(_house(tmp_path), doubting).start(text)
     assert (out.status, out.question.text) == ("needs_input", "Is this task similar to giving?")
+
+
+@pytest.mark.parametrize("first, put", [
+    ("take the book", ("put", "book", "coffee_table")),  # it had asked "Where should I put it?"
+    ("bring me the mug", ("put", "mug", "kitchen_table")),  # ... and the mug is not put back with the person
+])
+def test_put_back_is_where_the_last_plan_took_the_thing_from(parser, tmp_path, first, put):
+    conv = Conversation(_house(tmp_path), parser)
+    assert conv.start(first).status == "planned"
+    out = conv.start("put it back")
+    assert out.status == "planned", out.question
+    assert [(s.action, *(a.rsplit("#", 1)[-1] for a in s.args)) for s in out.plan][-1] == put

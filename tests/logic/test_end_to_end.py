@@ -211,6 +211,22 @@ def test_a_thing_the_world_lacks_is_named_as_it_was_said(parser, house):
     assert solve(parser.parse("bring me the umbrella"), house).explanation == "There is no umbrella in this world."
 
 
+def test_a_taking_with_a_person_after_to_that_no_argument_took_is_a_bringing_to_them(parser, house):
+    """"take the mug to alice": the parser's Taking had no role for "to alice" and only picked the mug up
+    (world.lp unclaimed_mark/2, error unmarked); a person the parser gave a role keeps the parser's reading."""
+    out = solve(parser.parse("take the mug to alice"), house)
+    assert (out.tasks[0].frame, acts(out)[-1]) == ("Bringing", ("hand", "mug", "alice")), out.question
+    out = solve(parser.parse("Give the remote to Alice."), house)
+    assert (out.tasks[0].frame, acts(out)[-1]) == ("Giving", ("hand", "remote", "alice"))
+
+
+def test_two_things_each_to_a_person_are_two_tasks(parser, house):
+    """"bring the mug to alice and the book to bob" had brought the mug to Alice only, its Goal "to alice and the book
+    to bob" (spaCy tags "alice" a verb: coordination._repeated_marker)."""
+    out = solve(parser.parse("bring the mug to alice and the book to bob"), house)
+    assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "mug", "alice"), ("hand", "book", "bob")]
+
+
 def test_a_name_said_as_it_is_wins_over_one_its_lemma_gives(parser, house):
     """"glasses" has the lemma "glass", which names the glass too; the words as said name the glasses."""
     out = solve(parser.parse("put the glasses on the desk"), house)
@@ -1180,6 +1196,9 @@ def test_which_of_them_are_at_a_place_is_those_there(parser, house, text, answer
     ("is the fridge open or closed", "The fridge is closed."),
     ("is the tv on or off", "The tv is off."),
     ("is the door open or closed", "The bathroom door is closed. The bedroom door is open."),
+    # the choice as the parser's Location "on or off" had said "Yes, the radio is off."
+    ("is the radio on or off", "The radio is off."),
+    ("is the lamp on or off", "The lamp is on."),
 ])
 def test_a_choice_of_states_is_answered_with_the_one_that_holds(parser, house, text, answer):
     assert solve(parser.parse(text), house).answer == answer
