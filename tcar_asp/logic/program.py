@@ -441,8 +441,7 @@ def _static_model(world_syms: list[clingo.Symbol], prog: Program) -> list[clingo
     ctl.solve(on_model=lambda m: models.append(m.symbols(atoms=True)))
     if len(models) != 1:  # cannot happen for normal rules without cycles through negation
         raise ConfigError(f"the rules do not load: the world's part has {len(models)} answer sets, not one")
-    # in their order of value: clingo lists a model's atoms in an order that hangs on where in memory its
-    # symbols happen to lie, and the instruction's Control takes the facts in this order, which decides
-    # among equally short plans (the same instruction on the same world went by the hallway or the dining
-    # room, as the process had solved something else before or not)
+    # in their order of value, so that the order the instruction's Control takes the facts in (which decides
+    # among equally short plans: tests/logic/test_determinism.py) owes nothing to the order the world's triples
+    # came in from the store
     return sorted(models[0])
