@@ -49,12 +49,39 @@ def read_possession(parsed: ParsedInstruction, doc, possession: Possession | Non
         holder, thing = found
         args = [argument(thing.left_edge.i, thing.right_edge.i + 1, possession.thing, 1.0)]
         if not holder.tag_.startswith("W"):
-            args.append(argument(holder.left_edge.i, holder.right_edge.i + 1, possession.holder, 1.0))
+            args.append(argument(*_holder_span(holder, thing, verb), possession.holder, 1.0))
         task = Task(frame=possession.frame, lexical_unit=verb.text, confidence=1.0,
                     arguments=sorted(args, key=lambda a: a.start), lu_start=verb.i, lu_end=verb.i + 1)
-        tasks = [t for t in tasks if not t.lu_start <= verb.i < t.lu_end]
+        asked = {verb.i, holder.head.i} if verb.dep_ == "acl" else {verb.i}  # and the copula the participle's
+        tasks = [t for t in tasks if not any(t.lu_start <= i < t.lu_end for i in asked)]
         tasks = sorted([*tasks, task], key=lambda t: t.lu_start)
     return parsed if tasks == parsed.tasks else dataclasses.replace(parsed, tasks=tasks)
+
+
+def _holder_span(holder, thing, verb) -> tuple[int, int]:
+    """The holder's words: its phrase, without a wh-word or a participle spaCy hung on it ("what does [bob] have",
+    "is [the robot] holding the mug")."""
+    start = holder.i if holder.left_edge.i <= thing.i < holder.i else holder.left_edge.i
+    end = verb.i if holder.i < verb.i <= holder.right_edge.i else holder.right_edge.i + 1
+    return start, end
+
+
+def _fronted_wh(verb, holder):
+    """The wh-word said first, before the subject, in the verb's clause, where spaCy's small pipeline hung it on
+    another word than the verb ("what" on "bob" in "what does bob have", on "is" in "what is the robot holding")."""
+    first = next(iter(verb.subtree))
+    return first if first.tag_.startswith("W") and first.i < holder.i else None
+
+
+def _participle_question(verb, verbs: frozenset[str]):
+    """(holder, thing) of "is the robot holding the mug", where spaCy makes the copula the root and the participle
+    a modifier of its subject; None otherwise."""
+    holder, thing = verb.head, next((c for c in verb.children if c.dep_ in _OBJECTS), None)
+    copula = holder.head
+    if (verb.dep_ != "acl" or verb.tag_ != "VBG" or holder.dep_ not in _SUBJECTS or thing is None
+            or copula.dep_ != "ROOT" or copula.lemma_.lower() != "be" or copula.i > holder.i):
+        return None
+    return holder, thing
 
 
 def _question(verb, verbs: frozenset[str], conditions: frozenset[str]):
@@ -62,10 +89,17 @@ def _question(verb, verbs: frozenset[str], conditions: frozenset[str]):
     if verb.lemma_.lower() not in verbs:
         return None
     condition = marked_by(verb, conditions)
+    if verb.dep_ == "acl" and not condition:
+        return _participle_question(verb, verbs)
     if verb.dep_ != "ROOT" and not condition:
         return None
     holder = next((c for c in verb.children if c.dep_ in _SUBJECTS and c.i < verb.i), None)
+    if holder is None:  # ... or of the auxiliary before it ("what is the robot holding": "robot" hangs on "is")
+        holder = next((s for c in verb.children if c.pos_ == "AUX" and c.i < verb.i
+                       for s in c.children if s.dep_ in _SUBJECTS), None)
     thing = next((c for c in verb.children if c.dep_ in _OBJECTS), None)
+    if thing is None and holder is not None:  # a wh-word before the subject spaCy hung elsewhere in the clause
+        thing = _fronted_wh(verb, holder)
     if holder is None or thing is None:
         return None
     if condition:

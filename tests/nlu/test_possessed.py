@@ -34,6 +34,11 @@ def test_the_catalogue_names_the_verbs_frame_and_roles():
     ("do you have the mug", "the mug", "you"),
     ("are you carrying anything", "anything", "you"),
     ("does bob have the newspaper", "the newspaper", "bob"),
+    # spaCy hangs the wh-word on the subject or on "is", or makes the copula the root and the participle a
+    # modifier of its subject: no question was read
+    ("what does bob have", "what", "bob"),
+    ("what is the robot holding", "what", "the robot"),
+    ("is the robot holding the mug", "the mug", "the robot"),
 ])
 def test_a_question_of_what_someone_has_asks_where_the_thing_is(text, thing, holder):
     [(frame, _, confidence, args)] = _read(text)
@@ -47,10 +52,14 @@ def test_a_wh_holder_is_left_for_the_world_to_answer():
 
 def test_it_takes_the_place_of_the_command_a_tagger_read_in_its_verb():
     assert [t[0] for t in _read("are you holding the mug", ("Manipulation", "holding"))] == ["Being_located"]
+    # ... and of the copula's task, where the participle hangs on the copula's subject
+    assert [t[0] for t in _read("is the robot holding the mug", ("Being_located", "is"))] == ["Being_located"]
+    assert [t[1] for t in _read("is the robot holding the mug", ("Being_located", "is"))] == ["holding"]
 
 
 @pytest.mark.parametrize("text, verb", [
     ("hold the mug", "hold"), ("can you hold the mug", "hold"), ("i have the mug", "have"),
+    ("bring me the person holding the newspaper", "bring"),
 ])
 def test_a_command_or_a_statement_keeps_its_task(text, verb):
     assert [t[0] for t in _read(text, ("Manipulation", verb))] == ["Manipulation"]
