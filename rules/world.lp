@@ -316,6 +316,12 @@ marked(K, Role, P + 1, W) :- marker_at(P, M), last_start(P, A), arg_start(K, A),
 % ... and a reading with no role for the person so marked, where another reading has one, is at fault ("take the mug
 % to alice": the parser's Taking, 0.58, has no place for Alice and had only picked the mug up; the Bringing, 0.41,
 % hands it to her)
+% ... as is a reading with nowhere for a thing to go, given a person as the role that says where it goes in another
+% reading ("take the mug to alice and the book to bob", two Takings with the Goals "to alice" and "to bob", were two
+% things to hold at once; a place said so may still describe where the thing is: "take the mug to the kitchen table")
+error(K, F, goes_nowhere(Role)) :- given_role(K, Role), head(K, Role, _, W), person_word(W), rd(K, F), known(F),
+                                   frame_kind(F, action), not takes_role(F, Role), not destination(F, _), rd(K, F2),
+                                   destination(F2, S), slot_role(F2, S, Role, _).
 % (of a person in no argument: "give the remote to Alice" has her as its Recipient, which the Bringing's marker finds too)
 unclaimed_mark(K, Role) :- marked(K, Role, P, _), not inside_arg(_, P).
 marked_taken(K, F) :- unclaimed_mark(K, Role), rd(K, F), takes_role(F, Role).

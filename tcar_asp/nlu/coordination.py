@@ -79,6 +79,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _copular_statement(task, taken, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
+        task = _loose_gapped(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
         task = _inner_clause(task, doc, parsed.tokens, joins)
         task = _clauses_in_one(task, doc, parsed.tokens, joins, types)
@@ -398,6 +399,30 @@ def _with_type_spans(task: Task, doc, words: Sequence[str], types: Sequence[Type
     args = [a for a in args if not any(b is not a and b.role == a.role and b.start <= a.start and a.end <= b.end
                                        and (b.start, b.end) != (a.start, a.end) for b in args)]
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+
+
+def _loose_gapped(task: Task, doc, words: Sequence[str], types: Sequence[TypeSpan], taken: list[Span], joins) -> Task:
+    """The task with the words after its arguments that no argument took, where they are a gapped second clause: a
+    phrase, a conjunction, then a phrase of the argument-type predictor led by the same preposition ("give [the mug]
+    to alice and [the book] [to bob]", the extractor's Giving only "the mug"): one argument of that phrase's role
+    over all of them, which the list splitter then reads as two clauses (:func:`_members_within`, :func:`_gapped`)."""
+    said = [a for a in task.arguments if a.start >= 0]
+    if not said or not types:
+        return task
+    start = max(a.end for a in said)
+    if task.lu_end > start or start >= len(doc) or doc[start].pos_ not in ("ADP", "PART"):
+        return task
+    end = _untaken_end(doc, taken, start)
+    conjunction = next((j for j in range(start + 1, end) if joins(j)), None)
+    if conjunction is None:
+        return task
+    marker = doc[start].lower_
+    span = next(((s, e, role) for s, e, role in types
+                 if conjunction < s and e <= end and doc[s].lower_ == marker and doc[s].pos_ == "ADP"), None)
+    if span is None or any(a.role == span[2] for a in said):
+        return task
+    loose = dataclasses.replace(said[-1], role=span[2], confidence=min(a.confidence for a in said))
+    return dataclasses.replace(task, arguments=[*task.arguments, _respan(loose, doc, words, (start, span[1]))])
 
 
 def _loose_conjunction(doc, conjunctions: frozenset[str], taken: list[Span], lus: set[int]) -> bool:

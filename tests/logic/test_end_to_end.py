@@ -225,6 +225,14 @@ def test_two_things_each_to_a_person_are_two_tasks(parser, house):
     to bob" (spaCy tags "alice" a verb: coordination._repeated_marker)."""
     out = solve(parser.parse("bring the mug to alice and the book to bob"), house)
     assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "mug", "alice"), ("hand", "book", "bob")]
+    # ... and the giving the extractor gave only "the mug", which asked "Which alice do you mean: Alice in the
+    # kitchen or Bob at the dining table?" (coordination._loose_gapped)
+    out = solve(parser.parse("give the mug to alice and the book to bob"), house)
+    assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "mug", "alice"), ("hand", "book", "bob")]
+    # ... and two Takings the splitter gives a Goal each are Bringings (world.lp goes_nowhere), where they were two
+    # things to hold at once
+    out = solve(parser.parse("take the mug to alice and the book to bob"), house)
+    assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "mug", "alice"), ("hand", "book", "bob")]
 
 
 def test_a_name_said_as_it_is_wins_over_one_its_lemma_gives(parser, house):
