@@ -73,7 +73,7 @@ def _fronted_wh(verb, holder):
     return first if first.tag_.startswith("W") and first.i < holder.i else None
 
 
-def _participle_question(verb, verbs: frozenset[str]):
+def _participle_question(verb):
     """(holder, thing) of "is the robot holding the mug", where spaCy makes the copula the root and the participle
     a modifier of its subject; None otherwise."""
     holder, thing = verb.head, next((c for c in verb.children if c.dep_ in _OBJECTS), None)
@@ -90,7 +90,7 @@ def _question(verb, verbs: frozenset[str], conditions: frozenset[str]):
         return None
     condition = marked_by(verb, conditions)
     if verb.dep_ == "acl" and not condition:
-        return _participle_question(verb, verbs)
+        return _participle_question(verb)
     if verb.dep_ != "ROOT" and not condition:
         return None
     holder = next((c for c in verb.children if c.dep_ in _SUBJECTS and c.i < verb.i), None)
