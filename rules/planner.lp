@@ -9,7 +9,9 @@
 
 #program base.
 #external current(K) : task(K).
-plan_task(K) :- act(K).
+plan_task(K) :- act(K), not done_before(K).
+% (a task an earlier stage of the solve planned, the driver's done_before/1, is done: the world given is the one it
+% left, where a question said after it is asked: report.lp asked_later/1)
 #show plan_task/1.
 % what a task the speaker said not to do would bring about (world.lp declined/1), all of it, no plan brings about:
 % "don't open the fridge, just bring me the milk" is no plan that opens it; "take the mug but don't bring it to

@@ -69,7 +69,8 @@ some_robot :- isa(_, robot).
 problem(K, no_robot, ()) :- act(K), not some_robot, K = #min { K2 : act(K2) }.
 % ... none of a task the speaker said not to do (world.lp negated/1): "do not bring me the umbrella" is no
 % reason to refuse
-open_problem(K, Key, Args) :- problem(K, Key, Args), not negated(K).
+open_problem(K, Key, Args) :- problem(K, Key, Args), not negated(K), not done_before(K).
+% (nor of one done already, the driver's done_before/1: the world given is the one it left)
 unknown(K) :- chosen(K, F), not known(F).
 unknown(K) :- task(K), not chosen(K, _).
 
@@ -160,7 +161,7 @@ count_note(K, Key, (e(E), w(C))) :- count_case(K, F, S, Key), count_meant(K, F, 
 % him the mug"): a task is done only where the world says yes to the question its condition asks; where an answer
 % denies it, or none tells (denies/1), the task is not done (unmet/1, world.lp negated/1) and the robot says the
 % answer and that it does nothing for the task (withheld/1: the driver's note). A condition met is not answered: the
-% plan says it. (The condition is asked of the world as it is before the instruction, as any question is.)
+% plan says it. (The condition is asked of the world as the tasks before it leave it, as any question is: asked_later/1.)
 condition(K, K2) :- conditioned(P, Q), lu_at(K, P, _), lu_at(K2, Q, _), K != K2, kind(K, informational).
 denies(no). denies(not_in_state). denies(other_quality). denies(untold_state). denies(unknown_place).
 denies(is_not_a). denies(nothing_at). denies(nobody_at). denies(only_speaker_at). denies(holding_nothing).
@@ -170,6 +171,22 @@ denied(K) :- condition(K, _), not answer(K, _, _).
 unmet(K2) :- condition(K, K2), denied(K).
 met_condition(K) :- condition(K, _), not denied(K).
 withheld(K) :- unmet(K), kind(K, action).
+% A question said after a task the robot acts for ("take the mug and tell me where it is", "open the fridge and if it
+% is open take the coke") asks of the world as that task leaves it, not as the instruction finds it: the driver
+% (solver.py _staged) solves the instruction again in the state the plan reaches there, the tasks before it done
+% (done_before/1), and takes the question's answer, and all after it, from that solve. A relative clause asks nothing;
+% a condition is asked where the first task it is the condition of is reached ("switch off the lamp if it is on": before
+% switching it off).
+asked_at(K, K) :- asks(K), not relative_clause(K), not condition(K, _), not stated_task(K).
+asks(K) :- kind(K, informational).
+% (but not a statement, the driver's stated/1: "bring me my aspirin, it is in one of the drawers" says where it is now;
+% asked after the bringing, it had been answered "No, the aspirin is with you.")
+stated_task(K) :- lu_at(K, P, _), stated(P).
+% (and a task that finds out what it answers: "switch off the oven and check if it is off")
+asks(K) :- answer(K, _, _).
+asked_at(K, A) :- condition(K, _), A = #min { K2 : condition(K, K2); K }.
+asked_later(A) :- asked_at(_, A), act(K2), K2 < A, not done_before(K2).
+#show asked_later/1.
 
 % ---- the status: not understood > infeasible > a question > answered/planned ----
 no_task :- not task(_).

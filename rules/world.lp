@@ -21,7 +21,10 @@
 %   numeral("12", 12)            a word of digits said, and its value
 %   conditioned(P, Q)            the task said from token P is the condition of the one said from Q ("switch off
 %                                the lamp if it is on": report.lp unmet/1)
+%   stated(P)                    the task said from token P is said as a statement, not asked ("bring me my aspirin it
+%                                is in the drawer": report.lp asked_later/1)
 %   was_at(O, H)                 the thing O was at H before the conversation's last plan moved it ("put it back")
+%   done_before(K)               an earlier stage of the driver's solve planned task K (report.lp asked_later/1)
 %   cut(K, Role, X, Next, B)     Role's words might end at token X, not B (Next: the role said right after, or "");
 %                                the words before X are Role's from source cut(Role, X), those after role after's
 %   region_phrase(K, Role, S, "marker", "head")   a phrase from token S after Role's head
@@ -520,7 +523,11 @@ cand0(K, F, S, E) :- fills(K, F, S, Role), hint_ref(K, Role, E), not literal(F, 
 % a pronoun takes the value of the compatible slot of the most recent earlier task
 % (the same slot first: "take the pen and bring it to me")
 ante(K, F, S, K2, S2) :- pron(K, F, S, PK), option(coreference), chosen(K2, F2), K2 < K,
-                         fills(K2, F2, S2, _), slot_kind(F2, S2, SK), pronoun_fits(PK, SK), chosen_value(K2, S2, _).
+                         fills(K2, F2, S2, _), slot_kind(F2, S2, SK), pronoun_fits(PK, SK), chosen_value(K2, S2, _),
+                         not where_queried(K, F, S).
+% (but the word asking where, as the place of a question, is what is asked: "take the mug and tell me where the book
+% is", the parser's Location "where", had asked whether the book is on the kitchen table)
+where_queried(K, F, S) :- main_head(K, F, S, W), where_word(W), frame_kind(F, informational), fills(K, F, S, _).
 % (a relative word: the argument it follows, a thing or a place: "what is on [the table] [that is in the
 % kitchen]", relative_after/4 below)
 ante(K, F, S, K2, S2) :- pron(K, F, S, _), option(coreference), fills(K, F, S, Role), relative_after(K, Role, K2, R2),

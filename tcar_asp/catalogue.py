@@ -80,6 +80,12 @@ def condition_words(path: Path | None = None) -> frozenset[str]:
 
 
 @lru_cache(maxsize=4)
+def reason_words(path: Path | None = None) -> frozenset[str]:
+    """The words leading a clause that says why a task is asked for, which asks nothing (the catalogue's ``[reason]``)."""
+    return _words(path, "reason", "words")
+
+
+@lru_cache(maxsize=4)
 def finding_out(path: Path | None = None) -> frozenset[str]:
     """The frames whose clause led by a condition word is what they find out, not a condition ("check if the fridge
     is open": the catalogue's ``[condition] finding_out``)."""
@@ -127,6 +133,30 @@ def possession(path: Path | None = None) -> Possession | None:
                           str(data["holder"]))
     except KeyError as err:
         raise ConfigError(f"catalogue.toml [possession]: missing {err.args[0]}") from None
+
+
+@dataclass(frozen=True)
+class Reported:
+    """How a question said inside another verb's clause is read (the catalogue's ``[reported]``): the verbs that
+    report one, the marks that open a yes-or-no one, and the auxiliary a question of a verb without one takes,
+    by spaCy's tag of the verb."""
+
+    verbs: frozenset[str]
+    marks: frozenset[str]
+    do: dict[str, str]
+
+
+@lru_cache(maxsize=4)
+def reported(path: Path | None = None) -> Reported | None:
+    """The catalogue's ``[reported]``, or None where the catalogue has none."""
+    data = read_toml(path or config.frames_dir() / "catalogue.toml").get("reported")
+    if not data:
+        return None
+    do = data.get("do", {})
+    if not isinstance(do, dict):
+        raise ConfigError("catalogue.toml [reported]: do must be a table of tags and words")
+    return Reported(_words(path, "reported", "verbs"), _words(path, "reported", "marks"),
+                    {str(tag): str(word) for tag, word in do.items()})
 
 
 def _words(path: Path | None, section: str, key: str) -> frozenset[str]:

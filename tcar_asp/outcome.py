@@ -67,6 +67,10 @@ class Hints:
     #: Where the things the conversation's last plan moved had been, as (thing, holder): "put it back" after "take
     #: the book" is where the book was before that.
     moved: tuple[tuple[str, str], ...] = ()
+    #: The tasks an earlier stage of the same solve planned, whose goals hold in the world it is given: a question
+    #: said after them is asked of the world as they leave it (logic/solver.py ``_staged``), and they are not
+    #: planned again.
+    done_before: frozenset[int] = frozenset()
 
 
 @dataclass

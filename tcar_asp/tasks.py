@@ -83,6 +83,9 @@ class ParsedInstruction:
     #: (condition, conditioned): the token positions where the verbs of a task said as a condition and of the task
     #: it is the condition of start ("switch off the lamp if it is on": nlu/conditional.py)
     conditions: list[tuple[int, int]] = field(default_factory=list)
+    #: the token positions where the verbs of tasks said as statements, not asked, start ("bring me my aspirin, it is
+    #: in the drawer": nlu/stated.py)
+    statements: list[int] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         return {"instruction": self.text, "tasks": [t.to_json() for t in self.tasks]}

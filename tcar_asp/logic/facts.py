@@ -28,7 +28,8 @@ _WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)?|\d+", re.UNICODE)
 INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head", "ngram", "lemma_gram", "confidence",
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
                               "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram",
-                              "unattended", "attribute", "predicated", "conditioned", "was_at"})
+                              "unattended", "attribute", "predicated", "conditioned", "was_at",
+                              "done_before", "stated"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -373,6 +374,8 @@ def hint_facts(hints: Hints) -> Iterator[Spec]:
         yield ("earlier", iri, rank)
     for thing, holder in hints.moved:
         yield ("was_at", thing, holder)
+    for k in sorted(hints.done_before):
+        yield ("done_before", k)
 
 
 def option_facts(world_context: bool, coreference: bool) -> Iterator[Spec]:
@@ -456,9 +459,11 @@ def unattended_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
 
 def condition_facts(parsed: ParsedInstruction) -> Iterator[Spec]:
     """conditioned(P, Q): the task whose verb is said from token P is the condition of the one said from Q
-    (nlu/conditional.py)."""
+    (nlu/conditional.py); stated(P): the task whose verb is said from P is said as a statement (nlu/stated.py)."""
     for p, q in parsed.conditions:
         yield ("conditioned", p, q)
+    for p in parsed.statements:
+        yield ("stated", p)
 
 
 def one_facts(parsed: ParsedInstruction) -> Iterator[Spec]:

@@ -269,12 +269,12 @@ class Report:
         return out
 
     def messages(self, name: str, section: str, more: Sequence[tuple[int, str, Sequence[clingo.Symbol]]] = (),
-                 across: bool = False) -> list[str]:
+                 across: bool = False, tasks: range | None = None) -> list[str]:
         """The rules' messages ``name/3`` (and ``more`` after them) as sentences, each said once (with
-        ``across``, joined over the tasks: Speaker.sentences)."""
+        ``across``, joined over the tasks: Speaker.sentences); with ``tasks``, only those of the tasks in it."""
         said = [(s.arguments[0].number, s.arguments[1].name, s.arguments[2].arguments)
-                for s in _ordered(self.base.atoms(name, 3))]
-        return self.speaker.sentences(section, said + list(more), across)
+                for s in _ordered(self.base.atoms(name, 3))] + list(more)
+        return self.speaker.sentences(section, [m for m in said if tasks is None or m[0] in tasks], across)
 
     def _verb(self, task: Task) -> str:
         """The task's words as a question repeats them, in their base form ("is the door closed?" asks
@@ -333,8 +333,7 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     report = Report(run, base)
     # what the counting said ("There are three mugs; I chose ...", "There are three mugs."): the copies' pass
     # counts nothing
-    counted = report.messages("count_note", "notes")
-    how_many = report.messages("count_answer", "answers")
+    counting = Counting(report)
     each = _each_of(base)
     if each:
         together = frozenset(s.arguments[0].number for s in base.atoms("each_with", 2))
@@ -342,11 +341,12 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
         run, base = _grounded(parsed, world, hints, options)
         report = Report(run, base)
     tasks = report.tasks()
-    notes = counted + report.messages("note", "notes", report.declined(), across=True)
-    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=notes)
-    # (the copies of one question, "which rooms are there", answer as one: "The bathroom, ... are rooms.")
-    answers = how_many + report.messages("answer", "answers", across=bool(each))
-    out.answer = " ".join(answers) or None
+    # (a question said after a task to act for is answered once the plan reaches it, not before: _staged)
+    later = [s.arguments[0].number for s in base.atoms("asked_later", 1)]
+    told = _told(report, counting, bool(each),
+                 range(_undone(hints), len(tasks) if base.status() == "planned" else min(later, default=len(tasks))))
+    out = Outcome(parsed.text, base.status(), tasks=tasks, notes=told.notes)
+    out.answer = told.answer
     run.answered = out.answer is not None
     if out.status == "answered" and out.answer is None:  # a question the rules found no answer to ("who is there")
         out.answer = run.speaker.render("answers", "no_answer", [])
@@ -359,8 +359,87 @@ def _solve_run(parsed: ParsedInstruction, world: World, hints: Hints | None,
     run.untouched = untouched(run.world_facts, base)
     out.final_state = plans.state_at(base.atoms("state", 2), 0, run.untouched)
     if out.status == "planned":
-        _plan(run, report, out)
+        groups = _plan(run, report, out)
+        if groups is not None:
+            out = _staged(run, report, out, groups, counting, bool(each))
     return out, run
+
+
+@dataclass
+class Counting:
+    """What the counting said, before the copies' pass (which counts nothing): its notes and answers by task."""
+
+    report: "Report"
+
+    def notes(self, tasks: range) -> list[str]:
+        return self.report.messages("count_note", "notes", tasks=tasks)
+
+    def answers(self, tasks: range) -> list[str]:
+        return self.report.messages("count_answer", "answers", tasks=tasks)
+
+
+def _undone(hints: Hints | None) -> int:
+    """The first task an earlier stage did not do (``Hints.done_before``): the tasks from it on are this solve's to tell."""
+    return max(hints.done_before) + 1 if hints and hints.done_before else 0
+
+
+@dataclass
+class Told:
+    notes: list[str]
+    answers: list[str]
+
+    @property
+    def answer(self) -> str | None:
+        return " ".join(self.answers) or None
+
+
+def _told(report: "Report", counting: Counting, copied: bool, tasks: range) -> Told:
+    """The notes and the answer of the tasks in ``tasks``: the counting's first."""
+    notes = counting.notes(tasks) + report.messages("note", "notes", report.declined(), across=True, tasks=tasks)
+    # (the copies of one question, "which rooms are there", answer as one: "The bathroom, ... are rooms.")
+    answers = counting.answers(tasks) + report.messages("answer", "answers", across=copied, tasks=tasks)
+    return Told(notes, answers)
+
+
+def _staged(run: Run, report: "Report", out: Outcome, groups: dict, counting: Counting, copied: bool) -> Outcome:
+    """The outcome with each question said after a task the robot acts for asked of the world as the plan leaves it
+    there (report.lp ``asked_later/1``: "take the mug and tell me where it is", "open the fridge and if it is open take
+    the coke"): the instruction is solved again from the state the plan reaches before the question, the tasks
+    before it done (``Hints.done_before``, their frames and individuals as this solve chose them), and the plan,
+    notes and answers from the question on are that solve's.  Unchanged where no step comes before the question.
+
+    A solve per stage, not one program: the base part answers before any step is planned, and what the answer is
+    decides what is done after it (a condition), so the state the question sees must be known before its solve.
+    """
+    occurs = plans.occurrences(groups.get(("occurs", 2), []))
+    reached = None
+    for s in sorted(report.base.atoms("asked_later", 1), key=lambda s: s.arguments[0].number):
+        k = s.arguments[0].number
+        t = max((last for j, _first, last in run.segments if j < k), default=0)
+        if t > 0:
+            reached = k, t
+            break
+    if reached is None:
+        return out
+    k, t = reached
+    world = run.world.copy()
+    world.apply_state(plans.state_at(groups.get(("state", 2), []), t, run.untouched))
+    hints = run.hints
+    done = frozenset(range(k))
+    fixed = dataclasses.replace(
+        hints, done_before=hints.done_before | done,
+        frames={**{j: out.tasks[j].frame for j in done}, **hints.frames},
+        referents={**{(j, role): e for j in done for role, e in out.tasks[j].entities.items()}, **hints.referents})
+    later, _ = _solve_run(run.parsed, world, fixed, run.options)
+    if later.status not in ("planned", "answered"):
+        return later
+    told = _told(report, counting, copied, range(_undone(hints), k))
+    # (a sentence both say is said once, as within one solve: "check if the tv is on", the check and its clause)
+    answers = told.answers + [a for a in (later.answer,) if a and a not in told.answers]
+    return dataclasses.replace(
+        later, status="planned", tasks=out.tasks[:k] + later.tasks[k:],
+        notes=told.notes + [n for n in later.notes if n not in told.notes],
+        answer=" ".join(answers) or None, plan=plans.steps(occurs, 1, t) + later.plan)
 
 
 def _grounded(parsed: ParsedInstruction, world: World, hints: Hints | None,
@@ -479,14 +558,16 @@ def _forbidding(run: Run, report: Report, order: list[int], out: Outcome, failed
         words[k].string for k in said_not if k in words))])
 
 
-def _plan(run: Run, report: Report, out: Outcome) -> None:
+def _plan(run: Run, report: Report, out: Outcome) -> dict | None:
+    """Plan the tasks into ``out``; the last model by signature, None where nothing was planned."""
     order = sorted(s.arguments[0].number for s in report.base.atoms("plan_task", 1))
     if not order:  # every task is one the person said not to do: nothing to plan
-        return
+        return None
     groups, last = run.plan(order)
     if groups is None:
         out.status, out.final_state, out.notes = "infeasible", [], out.notes
         out.explanation = _forbidding(run, report, order, out, last) or _no_plan(run, out, last)
-        return
+        return None
     out.plan = plans.steps(plans.occurrences(groups.get(("occurs", 2), [])), 1, last)
     out.final_state = plans.state_at(groups.get(("state", 2), []), last, run.untouched)
+    return groups

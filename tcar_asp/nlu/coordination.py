@@ -78,6 +78,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _copular_pair(task, taken, doc, parsed.tokens, joins)
         task = _copular_statement(task, taken, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
+        task = _loose_first_object(task, doc, parsed.tokens, taken, joins)
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _loose_gapped(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
@@ -390,8 +391,9 @@ def _with_type_spans(task: Task, doc, words: Sequence[str], types: Sequence[Type
         for start, end, role in types:
             if role != a.role:
                 continue
-            if start <= a.start and end > a.end and any(joins(j) for j in range(a.end, end)):
-                args[i] = _respan(a, doc, words, (a.start, end))  # the list the extractor cut short
+            if (start <= a.start and end > a.end and any(joins(j) for j in range(a.end, end))
+                    and not any(b.role != a.role and a.end <= b.start < end for b in args)):
+                args[i] = _respan(a, doc, words, (a.start, end))  # the list the extractor cut short (over no other)
             elif (start >= a.end and _only_joining(doc, a.end, start, joins)
                   and not any(s < end and start < e for s, e in taken)):
                 args.append(_respan(a, doc, words, (start, end)))  # one more member, with no verb of its own
@@ -399,6 +401,30 @@ def _with_type_spans(task: Task, doc, words: Sequence[str], types: Sequence[Type
     args = [a for a in args if not any(b is not a and b.role == a.role and b.start <= a.start and a.end <= b.end
                                        and (b.start, b.end) != (a.start, a.end) for b in args)]
     return dataclasses.replace(task, arguments=args) if args != task.arguments else task
+
+
+#: the parts of speech of a noun phrase no argument took ("bob", "the cook"), and of its head
+_PHRASE = frozenset({"DET", "ADJ", "NOUN", "PROPN", "PRON", "NUM"})
+_HEADS = frozenset({"NOUN", "PROPN", "PRON"})
+
+
+def _loose_first_object(task: Task, doc, words: Sequence[str], taken: list[Span], joins) -> Task:
+    """The task with the noun phrase no argument took between a conjunction and an argument, where they are a second
+    clause of two objects said without the verb: "give [alice] [the mug] and bob [the book]", the extractor's
+    Recipient, Theme and Theme (it had asked "Which alice do you mean", the second Theme read as "the mug and bob"). The
+    phrase takes the role of the first object before it, which :func:`_clauses` then reads as the second clause's."""
+    said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+    for first, second, third in zip(said, said[1:], said[2:]):
+        if (first.end != second.start or first.role == second.role or third.role != second.role
+                or doc[first.start].pos_ == "ADP" or not _conjunction_at(doc, joins, second.end)):
+            continue
+        loose = range(second.end + 1, third.start)
+        if (not loose or any(s <= i < e for i in loose for s, e in taken)
+                or any(doc[i].pos_ not in _PHRASE for i in loose) or doc[loose[-1]].pos_ not in _HEADS):
+            continue
+        phrase = _respan(first, doc, words, (loose[0], loose[-1] + 1))
+        return dataclasses.replace(task, arguments=[*task.arguments, phrase])
+    return task
 
 
 def _loose_gapped(task: Task, doc, words: Sequence[str], types: Sequence[TypeSpan], taken: list[Span], joins) -> Task:

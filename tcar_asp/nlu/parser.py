@@ -40,8 +40,10 @@ from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
 from .ordered import order_tasks
-from .pipeline import doc_from_text, docs_from_words
+from .pipeline import doc_from_said, doc_from_text, docs_from_words
 from .possessed import read_possession
+from .reported import read_reported
+from .stated import mark_statements
 from .stranded import drop_stranded
 from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_probability, to_iob, tune_crf,
                       tune_crf_folds, untuned_folds)
@@ -326,6 +328,8 @@ class Parser:
         spans = [part for sp in spans for part in _verb_phrases(doc, sp, target)]
         conditions = frozenset() if name in catalogue.finding_out() else catalogue.condition_words()
         spans = _before_clauses(doc, spans, predicates, catalogue.clause_leads(), conditions)
+        spans = _before_clauses(doc, spans, _reason_verbs(doc, catalogue.reason_words()), frozenset(),
+                                catalogue.reason_words())
         dists = [self.role_classifier.distribution(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
                  for s, e, _ in spans]
         roles = _distinct_roles(doc, [(s, e) for s, e, _ in spans], dists, catalogue.conjunctions())
@@ -395,7 +399,7 @@ class Parser:
         return Argument(role=role, text=" ".join(words[start:end]), start=start, end=end,
                         head=words[head].lower(), confidence=round(p, 4))
 
-    def _instruction(self, text: str, doc, words: list[str]) -> ParsedInstruction:
+    def _instruction(self, text: str, doc, words: list[str], reported: bool = True) -> ParsedInstruction:
         predicted = self.frames(doc)
         lus = [p.lu for p in predicted]
         tasks = []
@@ -412,7 +416,7 @@ class Parser:
         def make(s: int, e: int, role: str, p: float) -> Argument:
             return self._argument(doc, words, s, e, role, p)
 
-        parsed = drop_unasked(parsed, doc, catalogue.speaker_subjects())
+        parsed = drop_unasked(parsed, doc, catalogue.speaker_subjects(), catalogue.reason_words())
         parsed = read_possession(parsed, doc, catalogue.possession(), make, catalogue.condition_words())
         types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
         parsed = claim_unclaimed(parsed, doc, self.roles, types, make)
@@ -422,8 +426,16 @@ class Parser:
         parsed = split_lists(parsed, doc, catalogue.conjunctions(),
                              lambda: [(s, e, role) for s, e, role, _ in types()], catalogue.exclusions())
         parsed = order_tasks(parsed, doc, *catalogue.ordering())
+        if reported:
+            parsed = read_reported(parsed, doc, catalogue.reported(), self._asked_directly)
         parsed = mark_conditions(parsed, doc, catalogue.condition_words(), catalogue.finding_out())
+        parsed = mark_statements(parsed, doc)
         return mark_unattended(parsed, doc)
+
+    def _asked_directly(self, words: list[str]) -> ParsedInstruction:
+        """The tasks of a question a reporting verb's clause asks, said directly (nlu/reported.py); not read for
+        reported questions again."""
+        return self._instruction(" ".join(words), doc_from_said(words), list(words), reported=False)
 
 
 def _check_length(words: int) -> None:
@@ -634,6 +646,12 @@ def _before_clauses(doc, spans, predicates: Sequence[tuple[int, int]], leads: fr
         if s < e:
             out.append((s, e, label))
     return out
+
+
+def _reason_verbs(doc, reasons: frozenset[str]) -> list[tuple[int, int]]:
+    """The verbs of the clauses one of ``reasons`` marks ("since i am cold"), which say why and are no task
+    (nlu/unasked.py): an argument ends before them ("close [the window] since i am cold")."""
+    return [(t.i, t.i + 1) for t in doc if t.i > 0 and _led_by(t, reasons)]
 
 
 def _clause_start(doc, p: int, leads: frozenset[str], conditions: frozenset[str]) -> int | None:

@@ -95,6 +95,13 @@ def docs_from_words(sentences: Iterable[Sequence[str]], batch_size: int = 256) -
     return [_DOC_MEMO[s] for s in sentences]
 
 
+def doc_from_said(words: Sequence[str]):
+    """An analysed Doc of words said as one sentence: a space between them and none after the last, as
+    :func:`doc_from_text` gives (spaCy's parse of "are the fridge and the door closed" differs with a space after
+    "closed": :func:`docs_from_words` has one, as the parser was trained)."""
+    return load_spacy()(_doc(words, [True] * (len(words) - 1) + [False]))
+
+
 def doc_from_text(text: str):
     """Tokenize raw text with spaCy and analyse it; returns (doc, original-case words)."""
     nlp = load_spacy()

@@ -12,7 +12,11 @@ whose action it is:
 - the speaker's own: the verb is the open complement (xcomp) of a verb whose
   subject is the speaker, with no subject or object between them that would
   be the one who acts ("i want *you* to go", "i would like *you* to bring");
-- a state: the verb is passive ("the lights are switched off").
+- a state: the verb is passive ("the lights are switched off");
+- a reason: the verb heads a clause one of the catalogue's ``[reason]`` words marks ("switch off the lamp
+  because it is on"): the clause says why the robot is asked, and asks nothing itself (it had been answered
+  as a question, "Yes, the lamp is on.", and, asked of the world the switching leaves, "No, the lamp is not
+  on."). HuRIC has no such clause.
 
 Such a task is dropped when the instruction has another task; alone ("i want
 to go to the kitchen", "the door is closed") it stays, and what the robot
@@ -26,6 +30,7 @@ import dataclasses
 from typing import Collection
 
 from ..tasks import ParsedInstruction, Task
+from .conditional import marked_by
 
 #: dependency labels of a verb's own subject, and of an object of its governor that controls it
 _SUBJECTS = ("nsubj", "nsubjpass", "expl")
@@ -34,19 +39,20 @@ _OBJECTS = ("dobj", "dative", "iobj")
 _PASSIVE = ("auxpass", "nsubjpass")
 
 
-def drop_unasked(parsed: ParsedInstruction, doc, subjects: Collection[str]) -> ParsedInstruction:
+def drop_unasked(parsed: ParsedInstruction, doc, subjects: Collection[str],
+                 reasons: frozenset[str] = frozenset()) -> ParsedInstruction:
     """The instruction without the tasks it does not ask for, if any other task is left."""
-    unasked = [k for k, task in enumerate(parsed.tasks) if _unasked(doc, task, subjects)]
+    unasked = [k for k, task in enumerate(parsed.tasks) if _unasked(doc, task, subjects, reasons)]
     if not unasked or len(unasked) == len(parsed.tasks):
         return parsed
     return dataclasses.replace(parsed, tasks=[t for k, t in enumerate(parsed.tasks) if k not in unasked])
 
 
-def _unasked(doc, task: Task, subjects: Collection[str]) -> bool:
+def _unasked(doc, task: Task, subjects: Collection[str], reasons: frozenset[str]) -> bool:
     if not 0 <= task.lu_start < task.lu_end <= len(doc):
         return False
     verbs = doc[task.lu_start:task.lu_end]
-    return any(_speakers(verb, subjects) or _passive(verb) for verb in verbs)
+    return any(_speakers(verb, subjects) or _passive(verb) or marked_by(verb, reasons) for verb in verbs)
 
 
 def _speakers(verb, subjects: Collection[str]) -> bool:

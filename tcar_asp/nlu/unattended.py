@@ -5,7 +5,8 @@ washing, so it tags "go" alone, and the robot would go to the bathroom and
 say nothing of the rest.  A verb the catalogue lists is made a task by the
 parser (``_conjoined_units``); any other that is conjoined to a task's verb
 and is, like it, a command (the verb's base form, spaCy's VB: not "thank you",
-not a noun misread as "stands") is kept here by position, for the rules to say
+not a noun misread as "stands") and whose words say no task ("tell me where it is" reports the question
+the parser reads in it, nlu/reported.py) is kept here by position, for the rules to say
 what the robot leaves out (the driver's ``unattended/3``, report.lp ``unattended_after/2``).  Which such verbs stand
 for a task said before them ("do it slowly") is the rules' to say, not this
 module's.
@@ -29,6 +30,7 @@ def mark_unattended(parsed: ParsedInstruction, doc) -> ParsedInstruction:
     taken = lus | {i for task in parsed.tasks for a in task.arguments if a.source == "instruction"
                    for i in range(max(a.start, 0), max(a.end, 0))}
     found = [_said_with(t) for t in doc if t.tag_ == _IMPERATIVE and t.i not in taken and _conjoined_to(t, lus)]
+    found = [(s, e) for s, e in found if not any(s <= i < e for i in lus)]  # its words say a task: "tell me where"
     return dataclasses.replace(parsed, unattended=found) if found else parsed
 
 

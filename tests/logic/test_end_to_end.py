@@ -233,6 +233,11 @@ def test_two_things_each_to_a_person_are_two_tasks(parser, house):
     # things to hold at once
     out = solve(parser.parse("take the mug to alice and the book to bob"), house)
     assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "mug", "alice"), ("hand", "book", "bob")]
+    # ... and the two objects of each said first, the second clause's person in no argument (the extractor's
+    # Recipient, Theme, Theme: coordination._loose_first_object), which asked "Which alice do you mean"
+    for verb in ("give", "bring"):
+        out = solve(parser.parse(f"{verb} alice the mug and bob the book"), house)
+        assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "mug", "alice"), ("hand", "book", "bob")], verb
 
 
 def test_a_name_said_as_it_is_wins_over_one_its_lemma_gives(parser, house):
@@ -688,6 +693,82 @@ def test_a_task_whose_condition_is_met_is_done_and_the_condition_not_answered(pa
 def test_what_a_task_finds_out_is_no_condition_of_it(parser, house, text, answer):
     out = solve(parser.parse(text), house)
     assert (out.status, acts(out)[-1][0], out.answer) == ("planned", "inspect", answer), out.question
+
+
+@pytest.mark.parametrize("reported, direct", [
+    ("tell me if the fridge is open", "is the fridge open"),
+    ("tell me what you are holding", "what are you holding"),
+    ("can you tell me whether alice has the book", "does alice have the book"),
+    ("tell me who has the newspaper", "who has the newspaper"),
+    ("let me know if the door is closed", "is the door closed"),
+    # (the direct question analysed as said, no space after its last word: spaCy parses it otherwise)
+    ("tell me if the fridge and the door are closed", "are the fridge and the door closed"),
+])
+def test_a_question_a_verb_reports_is_answered_as_said_directly(parser, house, reported, direct):
+    """nlu/reported.py: these had asked "Is this task similar to bringing?" (or opening or closing)."""
+    assert _answered(parser, house, reported) == _answered(parser, house, direct)
+
+
+def _after(parser, house, first: str):
+    """The house as the plan for ``first`` leaves it."""
+    out = solve(parser.parse(first), house)
+    assert out.status == "planned", (out.question, out.explanation)
+    later = house.copy()
+    later.apply_state(out.final_state)
+    return later
+
+
+@pytest.mark.parametrize("text, first, question", [
+    # the answer had been of the world as the instruction found it: "The mug is on the kitchen table in the kitchen."
+    ("take the mug and tell me where it is", "take the mug", "where is the mug"),
+    ("bring me the mug and tell me where it is", "bring me the mug", "where is the mug"),
+    ("take the mug, then tell me what you are holding", "take the mug", "what are you holding"),
+    # the fridge opened for the coke is left open: "No, the fridge is not open." had been its state before
+    ("bring me the coke and tell me if the fridge is open", "bring me the coke", "is the fridge open"),
+    # ... and a place asked with "where" is no place said before it (world.lp where_queried/3): it had asked whether
+    # the book is on the kitchen table, where the mug was
+    ("take the mug and tell me where the book is", "take the mug", "where is the book"),
+    # a task that finds out answers so too: it had said "No, the tv is off."
+    ("switch on the tv and check if the tv is on", "switch on the tv", "is the tv on"),
+])
+def test_a_question_after_a_task_is_asked_of_the_world_the_task_leaves(parser, house, text, first, question):
+    """report.lp asked_later/1 and solver._staged: the answer is the one the question gets alone, asked once the
+    earlier tasks are done; the plan is the earlier tasks' plan."""
+    out = solve(parser.parse(text), house)
+    alone = solve(parser.parse(question), _after(parser, house, first))
+    assert alone.status == "answered" and out.status == "planned", (out.question, out.explanation)
+    assert out.answer == alone.answer
+    before = acts(solve(parser.parse(first), house))
+    assert acts(out)[:len(before)] == before
+
+
+def test_a_condition_after_a_task_is_asked_of_the_world_the_task_leaves(parser, house):
+    """"open the fridge and if it is open take the coke" had answered "No, the fridge is not open." of the fridge
+    before it was opened, and not taken the coke; "take the mug and if you have it, bring it to me" had not brought
+    it. A condition met is not answered."""
+    out = solve(parser.parse("open the fridge and if it is open take the coke"), house)
+    assert acts(out) == [("move", "fridge"), ("open", "fridge"), ("pick", "coke", "fridge")], out.notes
+    assert out.answer is None and fl("holds", "coke") in out.final_state
+    out = solve(parser.parse("take the mug and if you have it, bring it to me"), house)
+    assert acts(out)[-1] == ("hand", "mug", "user") and out.answer is None, out.notes
+    # a condition said after the task it is of is asked before that task: the lamp is on, so it is switched off
+    out = solve(parser.parse("switch off the lamp if it is on"), house)
+    assert (acts(out)[-1], out.answer) == (("switch_off", "lamp"), None)
+
+
+def test_a_statement_after_a_task_is_of_the_world_the_instruction_finds(parser, house):
+    """nlu/stated.py: "bring me the book it is on the coffee table" says where the book is before the bringing; asked
+    after it, it had been answered "No, the book is with you."."""
+    out = solve(parser.parse("bring me the book it is on the coffee table"), house)
+    assert out.status == "planned" and acts(out)[-1] == ("hand", "book", "user")
+    assert out.answer == _answered(parser, house, "is the book on the coffee table")
+
+
+def test_a_question_after_a_task_still_to_settle_is_not_answered_yet(parser, house):
+    """"take all the mugs and tell me what you are holding" asks which mug first; it had answered "I am not holding
+    anything." of the robot before it took any."""
+    out = solve(parser.parse("take all the mugs and tell me what you are holding"), house)
+    assert (out.status, out.answer) == ("needs_input", None)
 
 
 def test_no_plan_does_what_the_person_said_not_to_do(parser, house):

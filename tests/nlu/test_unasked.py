@@ -14,7 +14,8 @@ def _kept(text: str, *units: tuple[str, str]) -> list[str]:
     """The frames left of tasks (frame, verb) placed at their verbs' first occurrence."""
     doc, words = doc_from_text(text)
     tasks = [Task(frame, verb, 0.9, [], words.index(verb), words.index(verb) + 1) for frame, verb in units]
-    parsed = drop_unasked(ParsedInstruction(text, list(words), tasks), doc, catalogue.speaker_subjects())
+    parsed = drop_unasked(ParsedInstruction(text, list(words), tasks), doc, catalogue.speaker_subjects(),
+                          catalogue.reason_words())
     return [t.frame for t in parsed.tasks]
 
 
@@ -39,6 +40,17 @@ def test_a_state_said_in_the_passive_is_no_task():
     assert _kept("check whether the lights in the bathroom are switched off",
                  ("Inspecting", "check"), ("Change_operational_state", "switched")) == ["Inspecting"]
     assert _kept("switch off the lights", ("Change_operational_state", "switch")) == ["Change_operational_state"]
+
+
+def test_a_clause_saying_why_is_no_task():
+    """"switch off the lamp because it is on" had answered "Yes, the lamp is on." as if asked."""
+    assert "because" in catalogue.reason_words()
+    assert _kept("switch off the lamp because it is on",
+                 ("Change_operational_state", "switch"), ("Being_located", "is")) == ["Change_operational_state"]
+    # a condition is a question the task waits on, and stays
+    assert _kept("switch off the lamp if it is on",
+                 ("Change_operational_state", "switch"), ("Being_located", "is")) == [
+        "Change_operational_state", "Being_located"]
 
 
 def _unit(text: str, verb: str):
@@ -93,3 +105,13 @@ def test_a_frame_the_catalogue_lists_for_the_unit_goes_first():
     assert _reading("open the cold water", "open", opened, frozenset({(("open",), "Change_operational_state")})) == opened
     flipped = _reading("open the cold water", "open", opened, frozenset({(("open",), "Closure")}))
     assert max(flipped, key=flipped.get) == "Closure"
+
+
+def test_an_argument_ends_before_a_clause_saying_why(parser):
+    """parser._reason_verbs: "close the window since i am cold" had the Container_portal "the window since i am
+    cold"; the reason's verb, no task, ends it as a task's clause does."""
+    tasks = parser.parse("close the window since i am cold").tasks
+    assert [(t.frame, [(a.role, a.text) for a in t.arguments]) for t in tasks] == [
+        ("Closure", [("Container_portal", "the window")])]
+    tasks = parser.parse("switch off the lamp because it is on").tasks
+    assert [t.frame for t in tasks] == ["Change_operational_state"]

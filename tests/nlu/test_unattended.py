@@ -35,3 +35,13 @@ def test_no_other_verb_is_kept():
     assert _unattended("go to the bathroom and wash the towel", "go", "to the bathroom and wash the towel") == []
     assert _unattended("go to the bathroom please thank you", "go", "to the bathroom") == []
     assert _unattended("go to the kitchen because i want to eat", "go", "to the kitchen") == []
+
+
+def test_a_verb_whose_words_say_a_task_is_not_left_out():
+    """"go to the kitchen and tell me what is on the table": the question "tell" reports is a task (nlu/reported.py);
+    the robot had answered it and said "I do not know how to tell me what is on the table, so I have left that
+    out."."""
+    doc, words = doc_from_text("go to the kitchen and tell me what is on the table")
+    tasks = [Task("Motion", "go", 0.9, [Argument("Goal", "to the kitchen", 1, 4, "kitchen")], 0, 1),
+             Task("Being_located", "is", 0.9, [Argument("Theme", "what", 7, 8, "what")], 8, 9)]
+    assert mark_unattended(ParsedInstruction("", list(words), tasks), doc).unattended == []
