@@ -38,6 +38,8 @@ everywhere_word("house"). everywhere_word("home"). everywhere_word("apartment").
 % instruction was given (world.lp returned/3), which the world does not keep of a thing the robot held already, whose
 % place is then asked as if unsaid ("bring the book back" is to the speaker, hither_with/2)
 return_word("back").
+% ... and the copula of a clause saying so ("put the book where it was")
+past_copula("was"). past_copula("were").
 % ... and units of length ("go forward two meters": the robot's moves have no length, so a move that way)
 measure_word("meter"). measure_word("meters"). measure_word("metre"). measure_word("metres").
 measure_word("step").  measure_word("steps").  measure_word("foot").  measure_word("feet").

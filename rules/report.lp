@@ -303,6 +303,8 @@ note(K, put_by, (e(O), e(R), e(G))) :- chosen(K, F), near_ok(F, S, _), value(K, 
 note(K, put_with, (e(O), w(Q), e(H), e(G))) :- chosen(K, F), near_ok(F, S, _), value(K, F, S, G), value(K, F, theme, O),
                                               isa(G, object), goal(K, F, hasobject(H, O)), init(hasobject(H, G)),
                                               prep(H, Q).
+% ... and said so where the place is a clause's ("put the book where the mug is", world.lp where_is/5)
+note(K, put_with, (e(T), w(Q), e(H), e(O))) :- where_is(K, F, _, O, H), value(K, F, theme, T), prep(H, Q).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 % one of several the words fit, the only one the task is still to be done for (world.lp one_to_do/3)
 note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(K, F, S, E),

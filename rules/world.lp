@@ -420,6 +420,10 @@ returned(K, F, S) :- slot_words(K, F, S, W), return_word(W), destination(F, S), 
 % ... also said as the slot that may stand instead of it ("put it back", the parser's Area "back")
 returned(K, F, S) :- destination(F, S), instead(F, S, S2), slot_words(K, F, S2, W), return_word(W),
                      not fills(K, F, S, _), not fixed_slot(K, F, S).
+% ... and said as a clause of where the thing was, right after it ("put the book where it was": where_clause/4, its verb
+% a language.lp past_copula/1, its subject a pronoun), where it asked "Where should I put the book?"
+returned(K, F, S) :- destination(F, S), chosen(K, F), where_clause(K2, R2, K, _), lu(K2, W), past_copula(W),
+                     head(K2, R2, instruction, H), pronoun(H, thing), not fills(K, F, S, _), not fixed_slot(K, F, S).
 vague(K, F, S) :- returned(K, F, S).
 % where a thing is, asked about, said with no word that says where and no word the world knows ("there are
 % two couches [facing one another]", the parser's Location): it says nothing of where, as if unsaid
@@ -915,6 +919,12 @@ inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), optio
 % table), if it was anywhere but in the robot's hand (language.lp return_word/1: else where is asked)
 inferred(K, F, S, H) :- returned(K, F, S), absent(K, F, S), slot_kind(F, T, thing), value(K, F, T, O),
                         init(hasobject(H, O)), option(world_context), not was_at(O, _).
+% ... and, said as a clause of where another thing is ("put the book where the mug is": where_clause/4, no
+% past_copula/1), where that thing is, where it asked "Where should I put the book?"
+where_is(K, F, S, O, H) :- destination(F, S), absent(K, F, S), chosen(K, F), where_clause(K2, R2, K, _), lu(K2, W),
+                           not past_copula(W), chosen(K2, F2), slot_role(F2, T2, R2, _), chosen_value(K2, T2, O),
+                           init(hasobject(H, O)), option(world_context), not returned(K, F, S).
+inferred(K, F, S, H) :- where_is(K, F, S, _, H).
 % ... and where it was before the conversation's last plan moved it (the driver's was_at/2): "take the book", then
 % "put it back", is on the coffee table, where it asked "Where should I put it?"; "bring me the mug", then "put it
 % back", is on the kitchen table, not with the person it was brought to

@@ -29,14 +29,31 @@ def mark_conditions(parsed: ParsedInstruction, doc, words: frozenset[str],
     found = []
     for start in sorted(starts):
         verb = doc[start]
-        if not marked_by(verb, words) or verb.head.i == verb.i:
+        if not marked_by(verb, words):
             continue
-        hosts = [t for t in parsed.tasks if t.lu_start != start and t.lu_start <= verb.head.i < t.lu_end]
+        hosts = [t for t in parsed.tasks if t.lu_start != start and any(t.lu_start <= h < t.lu_end for h in _hosts(verb))]
         before = [t for t in parsed.tasks if 0 <= t.lu_end <= verb.left_edge.i]
         finds = [t for t in hosts + before[-1:] if t.frame in finding_out]  # the last task said before it, too
         if hosts and not finds:
             found.append((start, hosts[0].lu_start))
     return dataclasses.replace(parsed, conditions=found) if found else parsed
+
+
+def _hosts(verb) -> list[int]:
+    """Where the verb the condition's clause hangs on may be: its head; but, said with no comma, spaCy may make a
+    command after the clause the clause's own complement ("if you have the mug put it on the table": "put" the
+    ccomp of "have", also where "have" is conjoined to a task before it), or the clause the root, the command
+    conjoined to it: then that command."""
+    later = [c.i for c in verb.children if c.dep_ == "ccomp" and c.i > verb.i and c.tag_ == _IMPERATIVE]
+    if later:
+        return later
+    if verb.head.i != verb.i:
+        return [verb.head.i]
+    return [c.i for c in verb.children if c.dep_ in ("conj", "dep") and c.i > verb.i]
+
+
+#: spaCy's fine-grained tag of a verb's base form, which a command has
+_IMPERATIVE = "VB"
 
 
 def marked_by(verb, words: frozenset[str]) -> bool:

@@ -73,6 +73,15 @@ def _fronted_wh(verb, holder):
     return first if first.tag_.startswith("W") and first.i < holder.i else None
 
 
+def _object_of_the_next(verb):
+    """The thing of "if you have the mug put it on the table", where spaCy (no comma) makes "the mug" the subject
+    of "put", the clausal complement of "have" (or the verb "have" hangs on: "if alice has the book bring it to me"):
+    that clause's subject said right after the verb; None otherwise."""
+    clauses = [c for c in verb.children if c.dep_ == "ccomp" and c.i > verb.i]
+    clauses += [verb.head] if verb.head.i > verb.i else []
+    return next((s for c in clauses for s in c.children if s.dep_ in _SUBJECTS and s.left_edge.i == verb.i + 1), None)
+
+
 def _participle_question(verb):
     """(holder, thing) of "is the robot holding the mug", where spaCy makes the copula the root and the participle
     a modifier of its subject; None otherwise."""
@@ -100,6 +109,8 @@ def _question(verb, verbs: frozenset[str], conditions: frozenset[str]):
     thing = next((c for c in verb.children if c.dep_ in _OBJECTS), None)
     if thing is None and holder is not None:  # a wh-word before the subject spaCy hung elsewhere in the clause
         thing = _fronted_wh(verb, holder)
+    if thing is None and condition:  # ... or the object made the subject of the next clause, said with no comma
+        thing = _object_of_the_next(verb)
     if holder is None or thing is None:
         return None
     if condition:

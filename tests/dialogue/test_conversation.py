@@ -391,8 +391,9 @@ def test_a_doubt_with_a_single_reading_is_still_asked(parser, tmp_path):
     ("bring me the mug", ("put", "mug", "kitchen_table")),  # ... and the mug is not put back with the person
 ])
 def test_put_back_is_where_the_last_plan_took_the_thing_from(parser, tmp_path, first, put):
-    conv = Conversation(_house(tmp_path), parser)
-    assert conv.start(first).status == "planned"
-    out = conv.start("put it back")
-    assert out.status == "planned", out.question
-    assert [(s.action, *(a.rsplit("#", 1)[-1] for a in s.args)) for s in out.plan][-1] == put
+    for again in ("put it back", "put it where it was"):  # (world.lp returned/3 of a clause where it was)
+        conv = Conversation(_house(tmp_path), parser)
+        assert conv.start(first).status == "planned"
+        out = conv.start(again)
+        assert out.status == "planned", (again, out.question)
+        assert [(s.action, *(a.rsplit("#", 1)[-1] for a in s.args)) for s in out.plan][-1] == put, again

@@ -667,6 +667,9 @@ def test_a_task_said_not_to_be_done_is_not_done(parser, house):
     ("if the mug is red, bring it to me",
      "No, the blue mug is blue. I do not know whether the mug is red.",
      "bring it to me"),
+    # ... said with no comma, spaCy making "the book" the subject of "bring": the condition had been lost
+    ("if alice has the book bring it to me", "No, the book is on the coffee table in the living room.",
+     "bring it to me"),
 ])
 def test_a_task_whose_condition_the_world_does_not_meet_is_not_done(parser, house, text, answer, not_done):
     out = solve(parser.parse(text), house)
@@ -751,6 +754,8 @@ def test_a_condition_after_a_task_is_asked_of_the_world_the_task_leaves(parser, 
     assert out.answer is None and fl("holds", "coke") in out.final_state
     out = solve(parser.parse("take the mug and if you have it, bring it to me"), house)
     assert acts(out)[-1] == ("hand", "mug", "user") and out.answer is None, out.notes
+    out = solve(parser.parse("take the mug and if you have it put it on the dining table"), house)  # (no comma)
+    assert acts(out)[-1] == ("put", "mug", "dining_table") and out.answer is None, out.notes
     # a condition said after the task it is of is asked before that task: the lamp is on, so it is switched off
     out = solve(parser.parse("switch off the lamp if it is on"), house)
     assert (acts(out)[-1], out.answer) == (("switch_off", "lamp"), None)
@@ -1358,6 +1363,16 @@ def test_a_thing_put_back_goes_where_it_was(parser, house):
     # ... "bring the book back" is still to the speaker, "go back" still a turn
     assert acts(solve(parser.parse("bring the book back"), house))[-1] == ("hand", "book", "user")
     assert acts(solve(parser.parse("go back"), house)) == [("go", "around")]
+
+
+def test_a_thing_put_where_another_is_goes_there(parser, house):
+    """"put the book where the mug is" (the copula a task of its own: no Goal) asked "Where should I put the book?"
+    (world.lp where_is/5), and "put the book where it was" too (returned/3): the place the clause says."""
+    out = solve(parser.parse("put the book where the mug is"), house)
+    assert acts(out)[-1] == ("put", "book", "kitchen_table"), out.question
+    assert out.notes == ["I will put the book on the kitchen table, where the mug is."]
+    assert solve(parser.parse("put the book where it was"), house).notes == [
+        "Nothing to do for the book: that is already the case."]
 
 
 def test_a_property_the_world_has_no_word_for_is_not_a_missing_thing(parser, house):

@@ -29,6 +29,10 @@ def test_the_catalogue_names_the_condition_words_and_the_frames_that_find_out():
     # no condition word, or none leading the clause
     ("switch off the lamp and turn on the tv", ("switch", "turn"), []),
     ("switch off the lamp because it is on", ("switch", "is"), []),
+    # said with no comma, spaCy makes the command the clausal complement of the condition's verb (conditional._hosts),
+    # also where that verb is conjoined to a task before it
+    ("if you have the mug put it on the table", ("have", "put"), [(2, 5)]),
+    ("take the mug and if you have it put it on the table", ("take", "have", "put"), [(6, 8)]),
 ])
 def test_a_clause_a_condition_word_leads_is_the_condition_of_its_host(text, verbs, found):
     assert _conditions(text, *verbs) == found

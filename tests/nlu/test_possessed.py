@@ -46,6 +46,18 @@ def test_a_question_of_what_someone_has_asks_where_the_thing_is(text, thing, hol
     assert args == [("Location", holder), ("Theme", thing)]
 
 
+@pytest.mark.parametrize("text", ["if you have the mug put it on the table", "if you have the mug , put it on the table"])
+def test_a_condition_of_what_someone_has_asks_it_too(text):
+    """With no comma spaCy makes "the mug" the subject of "put" (possessed._object_of_the_next): the condition was lost,
+    and the robot put down whatever it held."""
+    doc, words = doc_from_text(text)
+    parsed = read_possession(ParsedInstruction(text, list(words), []), doc, catalogue.possession(),
+                             lambda s, e, role, p: Argument(role, " ".join(words[s:e]), s, e, confidence=p),
+                             catalogue.condition_words())
+    assert [(t.frame, t.lexical_unit, sorted((a.role, a.text) for a in t.arguments)) for t in parsed.tasks] == [
+        ("Being_located", "have", [("Location", "you"), ("Theme", "the mug")])]
+
+
 def test_a_wh_holder_is_left_for_the_world_to_answer():
     assert _read("who has the newspaper") == [("Being_located", "has", 1.0, [("Theme", "the newspaper")])]
 
