@@ -16,7 +16,7 @@ The reading is the grammar's, not a tagger's guess, so it is not offered to
 the user for confirmation; a wh-word holder ("who has") is left unsaid, so
 the rules answer where the thing is, with whom if anyone has it.  A condition
 ("if you have the mug, put it on the table") asks the same question, of the
-world as the instruction finds it.
+world as the tasks said before it leave it (rules/report.lp ``asked_later/1``).
 """
 
 from __future__ import annotations
