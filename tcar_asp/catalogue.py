@@ -86,6 +86,12 @@ def reason_words(path: Path | None = None) -> frozenset[str]:
 
 
 @lru_cache(maxsize=4)
+def courtesy(path: Path | None = None) -> frozenset[tuple[str, ...]]:
+    """The words of courtesy said around a request, each as its words (the catalogue's ``[courtesy]``)."""
+    return frozenset(tuple(w.split()) for w in _words(path, "courtesy", "words"))
+
+
+@lru_cache(maxsize=4)
 def finding_out(path: Path | None = None) -> frozenset[str]:
     """The frames whose clause led by a condition word is what they find out, not a condition ("check if the fridge
     is open": the catalogue's ``[condition] finding_out``)."""

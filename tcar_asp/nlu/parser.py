@@ -663,18 +663,31 @@ def _clause_start(doc, p: int, leads: frozenset[str], conditions: frozenset[str]
 
 
 def _trimmed(doc, spans):
-    """Spans without leading or trailing punctuation or interjections: HuRIC has no punctuation, so the taggers
-    never learnt to stop at it, and none of its arguments starts or ends with an interjection ("find [it] please",
-    where the extractor took "it please" and its head "please")."""
+    """Spans without leading or trailing punctuation, interjections or the catalogue's ``[courtesy]`` words: HuRIC
+    has no punctuation, so the taggers never learnt to stop at it, and none of its arguments starts or ends with an
+    interjection ("find [it] please", where the extractor took "it please" and its head "please") or a courtesy
+    ("take [the book] thanks" had the Goal "thanks": "There are no thanks in this world.")."""
+    courtesy = catalogue.courtesy()
     out = []
     for s, e, label in spans:
-        while s < e and _edge_word(doc[s]):
-            s += 1
-        while e > s and _edge_word(doc[e - 1]):
-            e -= 1
+        while s < e and (n := _edge_length(doc, s, e, courtesy, True)):
+            s += n
+        while e > s and (n := _edge_length(doc, s, e, courtesy, False)):
+            e -= n
         if s < e:
             out.append((s, e, label))
     return out
+
+
+def _edge_length(doc, s: int, e: int, courtesy: frozenset[tuple[str, ...]], first: bool) -> int:
+    """How many words to cut off the span ``s:e`` at its start (``first``) or end: one punctuation mark or
+    interjection, or the words of a courtesy (``courtesy``: "thank you"); 0 for none."""
+    if _edge_word(doc[s] if first else doc[e - 1]):
+        return 1
+    words = [t.lower_ for t in doc[s:e]]
+    found = [len(c) for c in courtesy
+             if len(c) <= len(words) and tuple(words[:len(c)] if first else words[-len(c):]) == c]
+    return max(found, default=0)
 
 
 def _edge_word(token) -> bool:

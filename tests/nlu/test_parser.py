@@ -313,3 +313,19 @@ def test_an_argument_neither_starts_nor_ends_with_an_interjection_or_punctuation
     assert _trimmed(doc, [(1, 4, "ARG"), (2, 4, "ARG")]) == [(1, 2, "ARG")]
     task = parser.parse("Find it please.").tasks[0]
     assert [(a.text, a.head) for a in task.arguments] == [("it", "it")]
+
+
+def test_an_argument_neither_starts_nor_ends_with_a_courtesy(parser):
+    """The catalogue's [courtesy]: "take the book thanks" had the Goal "thanks" ("There are no thanks in this
+    world."), "bring me the mug thank you" the Theme "the mug thank you" (spaCy tags neither an interjection)."""
+    from tcar_asp import catalogue
+    from tcar_asp.nlu.parser import _trimmed
+    from tcar_asp.nlu.pipeline import docs_from_words
+
+    assert {("thanks",), ("thank", "you")} <= catalogue.courtesy()
+    doc = docs_from_words([["bring", "me", "the", "mug", "thank", "you"]])[0]
+    assert _trimmed(doc, [(2, 6, "ARG"), (4, 6, "ARG")]) == [(2, 4, "ARG")]
+    for text, arguments in [("take the book thanks", [("Theme", "the book")]),
+                            ("bring me the mug thank you", [("Beneficiary", "me"), ("Theme", "the mug")])]:
+        [task] = parser.parse(text).tasks
+        assert [(a.role, a.text) for a in task.arguments] == arguments, text
