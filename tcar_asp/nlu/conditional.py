@@ -17,6 +17,7 @@ from __future__ import annotations
 import dataclasses
 
 from ..tasks import ParsedInstruction
+from .features import IMPERATIVE
 
 
 def mark_conditions(parsed: ParsedInstruction, doc, words: frozenset[str],
@@ -44,16 +45,13 @@ def _hosts(verb) -> list[int]:
     command after the clause the clause's own complement ("if you have the mug put it on the table": "put" the
     ccomp of "have", also where "have" is conjoined to a task before it), or the clause the root, the command
     conjoined to it: then that command."""
-    later = [c.i for c in verb.children if c.dep_ == "ccomp" and c.i > verb.i and c.tag_ == _IMPERATIVE]
+    later = [c.i for c in verb.children if c.dep_ == "ccomp" and c.i > verb.i and c.tag_ == IMPERATIVE]
     if later:
         return later
     if verb.head.i != verb.i:
         return [verb.head.i]
     return [c.i for c in verb.children if c.dep_ in ("conj", "dep") and c.i > verb.i]
 
-
-#: spaCy's fine-grained tag of a verb's base form, which a command has
-_IMPERATIVE = "VB"
 
 
 def marked_by(verb, words: frozenset[str]) -> bool:

@@ -34,6 +34,11 @@ def names_something(doc, start: int, end: int) -> bool:
 
 #: Universal POS tags of words that only introduce a phrase ("to" the kitchen, "the" mug).
 FUNCTIONAL = frozenset({"ADP", "SCONJ", "PART", "DET", "AUX", "CCONJ"})
+#: spaCy's dependency labels of a clause's own subject (the expletive "there" too), and of an auxiliary
+SUBJECTS = ("nsubj", "nsubjpass", "expl")
+AUXILIARIES = ("aux", "auxpass")
+#: spaCy's fine-grained tag of a verb's base form, which a command has
+IMPERATIVE = "VB"
 WINDOW = 2
 
 

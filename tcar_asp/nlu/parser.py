@@ -733,7 +733,7 @@ def _question_copulas(doc) -> frozenset[int]:
         if t.pos_ != "AUX" or t.dep_ not in ("ROOT", "ccomp"):
             continue
         wh_before = any(w.tag_.startswith("W") and w.i < t.i for w in t.subtree)
-        subject_after = any(c.dep_ in ("nsubj", "nsubjpass", "expl") and c.i > t.i for c in t.children)
+        subject_after = any(c.dep_ in F.SUBJECTS and c.i > t.i for c in t.children)
         if wh_before or (subject_after and t.dep_ == "ROOT"):
             out.add(t.i)
     return frozenset(out)

@@ -26,10 +26,9 @@ from typing import Callable
 
 from ..catalogue import Reported
 from ..tasks import Argument, ParsedInstruction, Task
+from .features import AUXILIARIES, SUBJECTS
 
 _CLAUSES = ("ccomp", "advcl")
-_SUBJECTS = ("nsubj", "nsubjpass", "expl")
-_AUXILIARIES = ("aux", "auxpass")
 
 
 def read_reported(parsed: ParsedInstruction, doc, reported: Reported | None,
@@ -77,7 +76,7 @@ def _direct(clause, reported: Reported) -> tuple[list[str], list[int]] | None:
     wh = opener is not None and opener.tag_.startswith("W")
     if not (marked or wh) or (marked and wh):
         return None
-    subject = next((c for c in clause.children if c.dep_ in _SUBJECTS and c.i < clause.i), None)
+    subject = next((c for c in clause.children if c.dep_ in SUBJECTS and c.i < clause.i), None)
     if subject is None:
         return None
     if wh and opener.i >= subject.left_edge.i:  # the wh-word is (in) the subject: said in the clause's order
@@ -101,7 +100,7 @@ def _auxiliary(clause, subject):
     open"), or the clause's first auxiliary after its subject ("you are holding"); None for a verb without one."""
     if clause.lemma_.lower() == "be" and clause.i > subject.i:
         return clause
-    return next((c for c in clause.children if c.dep_ in _AUXILIARIES and subject.i < c.i < clause.i), None)
+    return next((c for c in clause.children if c.dep_ in AUXILIARIES and subject.i < c.i < clause.i), None)
 
 
 def _put_back(task: Task, origin: list[int], tokens: list[str]) -> Task:

@@ -16,9 +16,7 @@ from __future__ import annotations
 import dataclasses
 
 from ..tasks import ParsedInstruction
-
-_SUBJECTS = ("nsubj", "nsubjpass", "expl")
-_AUXILIARIES = ("aux", "auxpass")
+from .features import AUXILIARIES, SUBJECTS
 
 
 def mark_statements(parsed: ParsedInstruction, doc) -> ParsedInstruction:
@@ -31,13 +29,13 @@ def mark_statements(parsed: ParsedInstruction, doc) -> ParsedInstruction:
 
 def _stated(verb) -> bool:
     """Whether the clause ``verb`` heads (or is the auxiliary of) states something rather than asks it."""
-    head = verb.head if verb.dep_ in _AUXILIARIES else verb
-    subject = next((c for c in head.children if c.dep_ in _SUBJECTS), None)
+    head = verb.head if verb.dep_ in AUXILIARIES else verb
+    subject = next((c for c in head.children if c.dep_ in SUBJECTS), None)
     if subject is None or subject.i > verb.i:
         return False
     if head.left_edge.tag_.startswith("W") or any(c.dep_ == "mark" for c in head.children):
         return False
-    if any(c.dep_ in _AUXILIARIES and c.i < subject.i for c in head.children):
+    if any(c.dep_ in AUXILIARIES and c.i < subject.i for c in head.children):
         return False
     end = head.right_edge.i + 1  # (spaCy hangs the question mark on the verb, or leaves it after the clause)
     return not any(t.text == "?" for t in head.doc[head.left_edge.i:end + 1])

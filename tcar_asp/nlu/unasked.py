@@ -31,9 +31,9 @@ from typing import Collection
 
 from ..tasks import ParsedInstruction, Task
 from .conditional import marked_by
+from .features import SUBJECTS
 
-#: dependency labels of a verb's own subject, and of an object of its governor that controls it
-_SUBJECTS = ("nsubj", "nsubjpass", "expl")
+#: dependency labels of an object of a verb's governor that controls it (its own subject: features.SUBJECTS)
 _OBJECTS = ("dobj", "dative", "iobj")
 #: dependency labels that make a verb passive
 _PASSIVE = ("auxpass", "nsubjpass")
@@ -57,12 +57,12 @@ def _unasked(doc, task: Task, subjects: Collection[str], reasons: frozenset[str]
 
 def _speakers(verb, subjects: Collection[str]) -> bool:
     """Whether the verb is an xcomp of a verb whose subject, a speaker word, is the one who acts."""
-    if verb.dep_ != "xcomp" or any(c.dep_ in _SUBJECTS for c in verb.children):
+    if verb.dep_ != "xcomp" or any(c.dep_ in SUBJECTS for c in verb.children):
         return False
     governor = verb.head
     if any(c.dep_ in _OBJECTS for c in governor.children):
         return False
-    return any(c.dep_ in _SUBJECTS and c.lower_ in subjects for c in governor.children)
+    return any(c.dep_ in SUBJECTS and c.lower_ in subjects for c in governor.children)
 
 
 def _passive(verb) -> bool:

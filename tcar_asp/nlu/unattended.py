@@ -17,9 +17,7 @@ from __future__ import annotations
 import dataclasses
 
 from ..tasks import ParsedInstruction
-
-#: spaCy's fine-grained tag of a verb's base form, which an imperative has
-_IMPERATIVE = "VB"
+from .features import IMPERATIVE
 
 
 def mark_unattended(parsed: ParsedInstruction, doc) -> ParsedInstruction:
@@ -29,7 +27,7 @@ def mark_unattended(parsed: ParsedInstruction, doc) -> ParsedInstruction:
     lus = {i for task in parsed.tasks for i in range(max(task.lu_start, 0), max(task.lu_end, 0))}
     taken = lus | {i for task in parsed.tasks for a in task.arguments if a.source == "instruction"
                    for i in range(max(a.start, 0), max(a.end, 0))}
-    found = [_said_with(t) for t in doc if t.tag_ == _IMPERATIVE and t.i not in taken and _conjoined_to(t, lus)]
+    found = [_said_with(t) for t in doc if t.tag_ == IMPERATIVE and t.i not in taken and _conjoined_to(t, lus)]
     found = [(s, e) for s, e in found if not any(s <= i < e for i in lus)]  # its words say a task: "tell me where"
     return dataclasses.replace(parsed, unattended=found) if found else parsed
 
