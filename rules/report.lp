@@ -371,6 +371,10 @@ state_asked(K, E, V) :- chosen(K, "Being_located"), chosen_value(K, theme, E),
 % slots ("the fridge closed"): the state of the device those words name
 state_asked(K, E, V) :- chosen(K, "Being_in_category"), category_state(K, S, V), chosen_value(K, S, E),
                         init(current_state(E, _)).
+% ... or the state all the category's words, the thing the item's ("if the bedroom door is closed, open it": the
+% parser's Item "the bedroom door", Category "closed"; it had answered "No, the bedroom door is not a close.")
+state_asked(K, E, V) :- chosen(K, "Being_in_category"), slot_words(K, "Being_in_category", category, W),
+                        literal_word(state, W, V), chosen_value(K, item, E), init(current_state(E, _)).
 % ... and one a check is to see ("check if the oven is off"), said with the plan that goes to look
 state_asked(K, E, V) :- chosen(K, "Inspecting"), act(K), chosen_value(K, ground, E), chosen_value(K, state, V),
                         init(current_state(E, _)).

@@ -336,6 +336,15 @@ literal_after(K, F, Role, P, W) :- lu_at(K, _, P), said(P, 1, W), not arg_starts
                                    literal(F, S, Kind), literal_word(Kind, W, _), slot_role(F, S, Role, 1),
                                    not given_role(K, Role).
 found_role(K, Role, P, W) :- literal_after(K, _, Role, P, W).
+% the thing a state is said of, a pronoun the parser left out right before the state's words where no argument
+% starts ("take the mug and check if it is off", the parser's Desired_state "is off" alone, had asked "What should
+% I check?"): the argument of the first role of a slot the frame requires and no given role fills
+state_subject(K, F, Role, A - 1, W) :- reading(K, F, _), literal(F, S2, state), fills(K, F, S2, R2), arg_at(K, R2, A),
+                                       said(A - 1, 1, W), pronoun(W, thing), not arg_starts(A - 1), required(F, S),
+                                       S != S2, slot_role(F, S, Role, 1), not slot_told(K, F, S).
+slot_told(K, F, S) :- reading(K, F, _), slot_role(F, S, R, _), given_role(K, R).
+slot_told(K, F, S) :- reading(K, F, _), slot_role(F, S, R, _), hint_ref(K, R, _).
+found_role(K, Role, P, W) :- state_subject(K, _, Role, P, W).
 
 % the person so found is an argument of the task, at its position: the companion as the frame element
 % FrameNet names Cotheme (HuRIC: "come with me" has the Cotheme "with me"), which the Cotheme template's
@@ -348,6 +357,7 @@ found_role(K, Role, P, W) :- marked(K, Role, P, W).
 found_span(K, Role, P - 1, P + 1) :- marked(K, Role, P, _).
 found_span(K, "Cotheme", P - 1, P + 1) :- companion(K, P, _).
 found_span(K, Role, P, P + 1) :- literal_after(K, _, Role, P, _).
+found_span(K, Role, P, P + 1) :- state_subject(K, _, Role, P, _).
 words(K, Role, instruction, W) :- found_role(K, Role, _, W).
 head(K, Role, instruction, W) :- found_role(K, Role, _, W).
 ngram(K, Role, instruction, W, 1, 1) :- found_role(K, Role, _, W).

@@ -79,6 +79,7 @@ def split_lists(parsed: ParsedInstruction, doc, conjunctions: frozenset[str],
         task = _copular_statement(task, taken, doc, parsed.tokens, joins)
         task = _conjunct_split(task, doc, parsed.tokens, spans, joins) if led else task
         task = _loose_first_object(task, doc, parsed.tokens, taken, joins)
+        task = _gapped_objects(task, doc, parsed.tokens, taken, joins)
         task = _with_type_spans(task, doc, parsed.tokens, spans, taken, joins)
         task = _loose_gapped(task, doc, parsed.tokens, spans, taken, joins)
         task = _with_exclusions(task, doc, parsed.tokens, joins, exclusions)
@@ -424,6 +425,35 @@ def _loose_first_object(task: Task, doc, words: Sequence[str], taken: list[Span]
             continue
         phrase = _respan(first, doc, words, (loose[0], loose[-1] + 1))
         return dataclasses.replace(task, arguments=[*task.arguments, phrase])
+    return task
+
+
+def _gapped_objects(task: Task, doc, words: Sequence[str], taken: list[Span], joins) -> Task:
+    """The task with a second clause of two objects said without the verb, which no argument took, as two more
+    arguments of the first clause's objects' roles: "give [alice] [the newspaper] and bob the remote", where the
+    extractor stopped at the conjunction (the argument-type predictor's Theme "bob the remote" had been given to
+    Alice). spaCy's tree marks the clause: the first object after the conjunction is coordinated with the verb or
+    with an object before, and the second is its own object, ending where the untaken words do."""
+    said = sorted((a for a in task.arguments if a.start >= 0), key=lambda a: a.start)
+    if task.lu_start < 0 or len(said) < 2:
+        return task
+    first, second = said[-2], said[-1]
+    j = second.end
+    if (first.end != second.start or first.role == second.role or doc[first.start].pos_ == "ADP"
+            or not _conjunction_at(doc, joins, j)):
+        return task
+    stop = _untaken_end(doc, taken, j + 1)
+    near = {task.lu_start, *range(first.start, second.end)}
+    for tok in doc[j + 1:stop]:
+        obj = next((c for c in tok.children if c.dep_ == "dobj" and c.i > tok.i and c.right_edge.i < stop), None)
+        if tok.dep_ != "conj" or tok.head.i not in near or tok.pos_ not in _HEADS or obj is None:
+            continue
+        cut = obj.left_edge.i
+        if (any(doc[i].pos_ not in _PHRASE for i in range(j + 1, cut))
+                or not F.names_something(doc, cut, obj.right_edge.i + 1)):
+            return task
+        return dataclasses.replace(task, arguments=[*task.arguments, _respan(first, doc, words, (j + 1, cut)),
+                                                    _respan(second, doc, words, (cut, obj.right_edge.i + 1))])
     return task
 
 

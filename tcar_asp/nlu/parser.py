@@ -36,12 +36,14 @@ from . import features as F
 from .addressed import drop_addressee
 from .asked_state import asks_state
 from .conditional import mark_conditions, marked_by
+from .found_out import ask_once, finds_out
 from .coordination import split_lists
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
 from .ordered import order_tasks
 from .pipeline import doc_from_said, doc_from_text, docs_from_words
 from .possessed import read_possession
+from .punctuated import comma_after_clause
 from .reported import read_reported
 from .stated import mark_statements
 from .stranded import drop_stranded
@@ -391,7 +393,7 @@ class Parser:
         doc, words = doc_from_text(text.strip())
         if doc is None:
             raise InputError("empty instruction")
-        return doc, words
+        return comma_after_clause(doc, words, catalogue.condition_words() | frozenset().union(*catalogue.ordering()))
 
     @staticmethod
     def _argument(doc, words, start, end, role, p) -> Argument:
@@ -430,7 +432,8 @@ class Parser:
             parsed = read_reported(parsed, doc, catalogue.reported(), self._asked_directly)
         parsed = mark_conditions(parsed, doc, catalogue.condition_words(), catalogue.finding_out())
         parsed = mark_statements(parsed, doc)
-        return mark_unattended(parsed, doc)
+        parsed = mark_unattended(parsed, doc)
+        return ask_once(parsed, doc, _question_marks(), catalogue.finding_out())
 
     def _asked_directly(self, words: list[str]) -> ParsedInstruction:
         """The tasks of a question a reporting verb's clause asks, said directly (nlu/reported.py); not read for
@@ -758,7 +761,7 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
     out = []
     for t in doc:
         host = _clause_host(doc, t, leads)
-        if host is None and _led_by(t, conditions) and not _finding_out(t, spans, finding):
+        if host is None and _led_by(t, conditions) and not finds_out(t, spans, finding):
             host = t.head.i
         if not _clause_verb(t) or host is None or not any(s <= host < e for s, e in spans):
             continue
@@ -795,12 +798,10 @@ def _relative_copulas(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int
     return out
 
 
-def _finding_out(t, spans: Sequence[tuple[int, int]], finding: frozenset[int]) -> bool:
-    """Whether the clause ``t`` heads says what a task finds out: it hangs on a verb of ``finding``, or the last task
-    verb said before it is one ("go to the kitchen and check if the oven is off", spaCy's clause on "go")."""
-    start = t.left_edge.i
-    before = [s for s, e in spans if e <= start]
-    return t.head.i in finding or (bool(before) and max(before) in finding)
+def _question_marks() -> frozenset[str]:
+    """The words that open a yes-or-no question in a clause (the catalogue's ``[reported]`` marks; else ``[condition]``)."""
+    reported = catalogue.reported()
+    return reported.marks if reported is not None else catalogue.condition_words()
 
 
 def _led_by(t, words: frozenset[str]) -> bool:

@@ -5,8 +5,8 @@ HuRIC commands keep HuRIC's own tokens (so gold spans stay aligned) and raw
 text is tokenized by spaCy; in both cases the words are lower-cased before
 tagging because HuRIC is lower-case and the tagger behaves differently on
 capitalised text.  The named-entity recognizer is not used by any feature and
-is left out for speed; one component of the project's own runs after the
-parser (:mod:`.asked_state`).
+is left out for speed; two components of the project's own run after the
+parser (:mod:`.unknown_verbs`, then :mod:`.asked_state`).
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from typing import Iterable, Sequence
 from .. import config
 from ..atomic import write_atomic
 from ..errors import ConfigError
-from . import asked_state
+from . import asked_state, unknown_verbs
 
 _UNUSED_COMPONENTS = ("ner",)
 
@@ -49,6 +49,7 @@ def _load(spacy, name: str):
     result is remembered in the cache, so a custom tokenizer is always read.
     """
     nlp = spacy.load(name, exclude=[*_UNUSED_COMPONENTS, "tokenizer"])
+    nlp.add_pipe(unknown_verbs.NAME)
     nlp.add_pipe(asked_state.NAME)
     saved = Path(nlp.path) / "tokenizer" if nlp.path else None
     if saved is None or not saved.is_file():
@@ -85,12 +86,17 @@ _DOC_MEMO: dict[tuple[str, ...], object] = {}
 
 
 def docs_from_words(sentences: Iterable[Sequence[str]], batch_size: int = 256) -> list:
-    """Analysed Docs for pre-tokenized sentences, memoized (the analysis never changes in a process)."""
+    """Analysed Docs for pre-tokenized sentences, memoized (the analysis never changes in a process).
+
+    These are HuRIC's commands, for training and evaluation: they are analysed as the taggers learnt them, without
+    :mod:`.unknown_verbs`, which mends what spaCy makes of raw text (three of HuRIC's 656 commands would change).
+    """
     sentences = [tuple(s) for s in sentences]
     missing = list(dict.fromkeys(s for s in sentences if s not in _DOC_MEMO))
     if missing:
         nlp = load_spacy()
-        for words, doc in zip(missing, nlp.pipe((_doc(w) for w in missing), batch_size=batch_size)):
+        docs = nlp.pipe((_doc(w) for w in missing), batch_size=batch_size, disable=[unknown_verbs.NAME])
+        for words, doc in zip(missing, docs):
             _DOC_MEMO[words] = doc
     return [_DOC_MEMO[s] for s in sentences]
 
@@ -99,14 +105,18 @@ def doc_from_said(words: Sequence[str]):
     """An analysed Doc of words said as one sentence: a space between them and none after the last, as
     :func:`doc_from_text` gives (spaCy's parse of "are the fridge and the door closed" differs with a space after
     "closed": :func:`docs_from_words` has one, as the parser was trained)."""
-    return load_spacy()(_doc(words, [True] * (len(words) - 1) + [False]))
+    return doc_from_spaced(words, [True] * (len(words) - 1) + [False])
+
+
+def doc_from_spaced(words: Sequence[str], spaces: Sequence[bool]):
+    """An analysed Doc of words with the spaces after each as given (spaCy's parse depends on them)."""
+    return load_spacy()(_doc(words, spaces))
 
 
 def doc_from_text(text: str):
     """Tokenize raw text with spaCy and analyse it; returns (doc, original-case words)."""
-    nlp = load_spacy()
-    tokens = [t for t in nlp.tokenizer(text) if not t.is_space]
+    tokens = [t for t in load_spacy().tokenizer(text) if not t.is_space]
     words = [t.text for t in tokens]
     if not words:
         return None, []
-    return nlp(_doc(words, [bool(t.whitespace_) for t in tokens])), words
+    return doc_from_spaced(words, [bool(t.whitespace_) for t in tokens]), words

@@ -733,6 +733,12 @@ def _after(parser, house, first: str):
     ("take the mug and tell me where the book is", "take the mug", "where is the book"),
     # a task that finds out answers so too: it had said "No, the tv is off."
     ("switch on the tv and check if the tv is on", "switch on the tv", "is the tv on"),
+    # ... the check with no argument of its own, its question the clause's task (nlu/found_out.py): it had asked
+    # "What should I check?"
+    ("switch on the tv and check if it is on", "switch on the tv", "is the tv on"),
+    # ... and the thing a pronoun before the state's words, which the parser left out (world.lp state_subject/5)
+    ("open the fridge and check if it is open", "open the fridge", "is the fridge open"),
+    ("switch off the tv and check if it is off", "switch off the tv", "is the tv off"),
 ])
 def test_a_question_after_a_task_is_asked_of_the_world_the_task_leaves(parser, house, text, first, question):
     """report.lp asked_later/1 and solver._staged: the answer is the one the question gets alone, asked once the
@@ -1705,3 +1711,35 @@ def test_a_relative_word_after_a_place_refers_to_the_place(parser, house):
     out = solve(parser.parse("what is on the table that is in the kitchen"), house)
     assert (out.status, out.question) == ("answered", None)
     assert out.answer == "The bottle and the mug are on the kitchen table."
+
+
+def test_a_condition_said_with_no_comma_is_still_a_condition(parser, house):
+    """nlu/punctuated.py: "if the fridge is open close it" had asked "Is this task similar to bringing?" (spaCy made
+    "close" an adverb), "if the fridge is closed open it" read a closing of "open it"."""
+    out = solve(parser.parse("if the fridge is open close it"), house)
+    assert (out.status, out.answer, acts(out)) == ("planned", "No, the fridge is not open.", [])
+    out = solve(parser.parse("if the fridge is closed open it"), house)
+    assert acts(out) == [("move", "fridge"), ("open", "fridge")] and out.answer is None, out.notes
+
+
+def test_a_state_said_as_the_whole_category_is_asked_of_the_item(parser, house):
+    """report.lp state_asked/3: the parser's Item "the bedroom door" and Category "closed" had answered "No, the
+    bedroom door is not a close."."""
+    out = solve(parser.parse("if the bedroom door is closed, open it"), house)
+    assert out.answer == "No, the bedroom door is not closed." and acts(out) == []
+
+
+def test_seeing_whether_someone_is_somewhere_answers_it(parser, house):
+    """nlu/found_out.py: the seeing, with no argument, had asked "What should I check?"."""
+    out = solve(parser.parse("go and see if alice is in the kitchen"), house)
+    assert out.status == "planned" and out.answer == "Yes, Alice is in the kitchen."
+
+
+def test_a_second_clause_a_misread_name_hid_is_a_task_of_its_own(parser, house):
+    """nlu/unknown_verbs.py: spaCy read "alice" as a verb; the remote had been left out, or "alice the remote" was a
+    command the robot did not know."""
+    out = solve(parser.parse("give the newspaper to alice and the remote to bob"), house)
+    assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "newspaper", "alice"), ("hand", "remote", "bob")]
+    out = solve(parser.parse("give bob the newspaper and alice the remote"), house)  # Bob has the newspaper
+    assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "remote", "alice")]
+    assert not any("do not know how" in n for n in out.notes)

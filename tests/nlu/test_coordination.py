@@ -292,3 +292,13 @@ def test_a_copula_s_statement_with_nothing_after_the_conjunction_s_noun_is_left_
                 lu_start=2, lu_end=3)
     parsed = split_lists(ParsedInstruction(" ".join(words), list(words), [task]), doc, frozenset({"and"}))
     assert [t.argument("Theme").text for t in parsed.tasks] == ["the mug"]
+
+
+@pytest.mark.parametrize("text", ["give alice the newspaper and bob the remote", "bring alice the newspaper and bob the remote"])
+def test_a_second_clause_of_two_objects_no_argument_took_is_a_task_of_its_own(parser, text):
+    """The extractor stopped at the conjunction; the argument-type predictor's Theme "bob the remote" had been given
+    to Alice (coordination._gapped_objects)."""
+    tasks = parser.parse(text).tasks
+    assert [[a.text for a in sorted(t.arguments, key=lambda a: a.start)] for t in tasks] == [
+        ["alice", "the newspaper"], ["bob", "the remote"]]
+    assert [a.role for a in tasks[1].arguments] == [a.role for a in tasks[0].arguments]
