@@ -921,7 +921,7 @@ inferred(K, F, S, H) :- infer_holder(F, S, T), absent(K, F, S), value(K, F, T, O
 % (not for a pronoun: "give it to her" with no one named before it is a question, not the speaker; nor for
 % words that name no one: "bring the book to someone" asks who)
 inferred(K, F, S, U) :- infer_speaker(F, S), absent(K, F, S), not pron(K, F, S, _), not vague(K, F, S),
-                        isa(U, speaker), option(world_context), not goes_with(K, _).
+                        isa(U, speaker), option(world_context), not goes_with(K, _), not where_is(K, F, S, _, _).
 % (a list's member goes where the last one does: above)
 inferred(K, F, S, V) :- goes_with(K, K2), destination(F, S), absent(K, F, S), chosen(K2, F), value(K2, F, S, V).
 inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), option(world_context).
@@ -930,7 +930,8 @@ inferred(K, F, S, O) :- infer_held(F, S), absent(K, F, S), init(holds(O)), optio
 inferred(K, F, S, H) :- returned(K, F, S), absent(K, F, S), slot_kind(F, T, thing), value(K, F, T, O),
                         init(hasobject(H, O)), option(world_context), not was_at(O, _).
 % ... and, said as a clause of where another thing is ("put the book where the mug is": where_clause/4, no
-% past_copula/1), where that thing is, where it asked "Where should I put the book?"
+% past_copula/1), where that thing is, where it asked "Where should I put the book?" (and no speaker is inferred for
+% it: "bring the mug where the book is" had been to the speaker and there, with no plan for both)
 where_is(K, F, S, O, H) :- destination(F, S), absent(K, F, S), chosen(K, F), where_clause(K2, R2, K, _), lu(K2, W),
                            not past_copula(W), chosen(K2, F2), slot_role(F2, T2, R2, _), chosen_value(K2, T2, O),
                            init(hasobject(H, O)), option(world_context), not returned(K, F, S).

@@ -330,6 +330,7 @@ class Parser:
         spans = [part for sp in spans for part in _verb_phrases(doc, sp, target)]
         conditions = frozenset() if name in catalogue.finding_out() else catalogue.condition_words()
         spans = _before_clauses(doc, spans, predicates, catalogue.clause_leads(), conditions)
+        spans = _outside_clauses(doc, spans, [p for p in predicates if p != frame], catalogue.clause_leads(), conditions)
         spans = _before_clauses(doc, spans, _reason_verbs(doc, catalogue.reason_words()), frozenset(),
                                 catalogue.reason_words())
         dists = [self.role_classifier.distribution(F.role_features(doc, base, s, e, frame, name), self.roles.get(name))
@@ -651,6 +652,16 @@ def _before_clauses(doc, spans, predicates: Sequence[tuple[int, int]], leads: fr
     return out
 
 
+def _outside_clauses(doc, spans, predicates: Sequence[tuple[int, int]], leads: frozenset[str],
+                     conditions: frozenset[str] = frozenset()):
+    """Spans not wholly inside another task's clause led by one of ``leads`` or marked by one of ``conditions``
+    (``predicates``: the other tasks' verbs): "if the bedroom door is open, close it" had the closing's Agent "is
+    open", the condition's words."""
+    clauses = [(x, doc[p].right_edge.i + 1) for p, _ in predicates
+               if (x := _clause_start(doc, p, leads, conditions)) is not None]
+    return [(s, e, label) for s, e, label in spans if not any(x <= s and e <= c for x, c in clauses)]
+
+
 def _reason_verbs(doc, reasons: frozenset[str]) -> list[tuple[int, int]]:
     """The verbs of the clauses one of ``reasons`` marks ("since i am cold"), which say why and are no task
     (nlu/unasked.py): an argument ends before them ("close [the window] since i am cold")."""
@@ -775,20 +786,23 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
 
 def _relative_copulas(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]],
                       learned: frozenset[tuple[str, ...]]) -> list[tuple[int, int]]:
-    """Copulas with a subject of their own heading a clause a wh-adverb opens, relative or adverbial ("go to the table
-    where the book is", which spaCy hangs on "go"), that the task tagger left outside.
+    """Copulas with a subject of their own heading a clause a wh-adverb opens, relative, adverbial or complement ("go to
+    the table where the book is", which spaCy hangs on "go"), that the task tagger left outside.
 
     HuRIC annotates the copula of each of its nine relative clauses ("take the coke that is in the kitchen") as a
     Being_located task, and the tagger finds them; it misses the one after "where", which HuRIC does not have,
     and the rules then cannot read the clause as saying which table (rules/world.lp where_clause/4).  A clause a
     relative pronoun opens stays the tagger's: "the mug that is not red" is the mug's description, which the
-    rules read in its words (a task of its own made it two mugs to bring).  Not a clause
-    the verb takes as its complement ("put the mug where the book is": the Placing's Goal, which the extractor
-    gives the clause's words whole unless they are a task of their own).
+    rules read in its words (a task of its own made it two mugs to bring).  So is a clause spaCy makes the verb's
+    complement after its object ("bring the mug where the book is": the extractor gave the clause's words no role, and
+    the robot brought the mug to the speaker; the rules read the clause as where it goes, world.lp where_is/5), not
+    right after the verb ("go where the mug is", whose words the rules read as where to go, world.lp loose_word/3).
     """
     out = []
     for t in doc:
-        if t.dep_ not in ("relcl", "advcl") or t.pos_ != "AUX" or t.left_edge.tag_ != "WRB":
+        if t.dep_ not in ("relcl", "advcl", "ccomp") or t.pos_ != "AUX" or t.left_edge.tag_ != "WRB":
+            continue
+        if t.dep_ == "ccomp" and t.left_edge.i <= t.head.i + 1:  # "go where the mug is": where to go, no question
             continue
         if not _clause_verb(t) or any(s <= t.i < e for s, e in spans):
             continue

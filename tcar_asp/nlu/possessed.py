@@ -12,6 +12,9 @@ and not a command ("hold the mug", "can you carry the book"): the verb heads
 the sentence and either a wh-word is its subject or object ("what do you
 have", "who has the newspaper"), or an auxiliary "do" or "be", no modal,
 comes before its subject ("do you have the mug", "are you holding the mug").
+spaCy's small pipeline misparses some lower-case questions: "what is alice holding" has "alice" the
+participle's compound, "what is bob holding" the participle a noun, the subject of "is", and "bob" its
+compound; the name right before the participle is the holder there too.
 The reading is the grammar's, not a tagger's guess, so it is not offered to
 the user for confirmation; a wh-word holder ("who has") is left unsaid, so
 the rules answer where the thing is, with whom if anyone has it.  A condition
@@ -53,6 +56,7 @@ def read_possession(parsed: ParsedInstruction, doc, possession: Possession | Non
         task = Task(frame=possession.frame, lexical_unit=verb.text, confidence=1.0,
                     arguments=sorted(args, key=lambda a: a.start), lu_start=verb.i, lu_end=verb.i + 1)
         asked = {verb.i, holder.head.i} if verb.dep_ == "acl" else {verb.i}  # and the copula the participle's
+        asked |= {verb.head.i} if verb.dep_ == "nsubj" else set()  # ... or the copula the "noun" is the subject of
         tasks = [t for t in tasks if not any(t.lu_start <= i < t.lu_end for i in asked)]
         tasks = sorted([*tasks, task], key=lambda t: t.lu_start)
     return parsed if tasks == parsed.tasks else dataclasses.replace(parsed, tasks=tasks)
@@ -93,10 +97,28 @@ def _participle_question(verb):
     return holder, thing
 
 
+def _nominal_participle(word, verbs: frozenset[str]):
+    """(holder, thing) of "what is bob holding", where spaCy's small pipeline makes the participle a noun, the subject
+    of "is", and the name its compound; None otherwise. The participle is a verb's with "-ing" ("holding", "having")."""
+    forms = {f"{v}ing" for v in verbs} | {f"{v.removesuffix('e')}ing" for v in verbs}
+    copula = word.head
+    if (word.tag_ != "NN" or word.lower_ not in forms or word.dep_ != "nsubj" or copula.dep_ != "ROOT"
+            or copula.lemma_.lower() != "be"):
+        return None
+    holder = _compound_before(word)
+    thing = next((c for c in copula.children if c.tag_.startswith("W") and c.i < copula.i), None)
+    return (holder, thing) if holder is not None and thing is not None else None
+
+
+def _compound_before(verb):
+    """The name right before the verb that spaCy hung on it as a compound ("what is [alice] holding"), or None."""
+    return next((c for c in verb.children if c.dep_ == "compound" and c.i == verb.i - 1), None)
+
+
 def _question(verb, verbs: frozenset[str], conditions: frozenset[str]):
     """(holder, thing) of a question asking what someone has, with ``verb`` its verb; None if it is not one."""
     if verb.lemma_.lower() not in verbs:
-        return None
+        return _nominal_participle(verb, verbs)
     condition = marked_by(verb, conditions)
     if verb.dep_ == "acl" and not condition:
         return _participle_question(verb)
@@ -106,6 +128,8 @@ def _question(verb, verbs: frozenset[str], conditions: frozenset[str]):
     if holder is None:  # ... or of the auxiliary before it ("what is the robot holding": "robot" hangs on "is")
         holder = next((s for c in verb.children if c.pos_ == "AUX" and c.i < verb.i
                        for s in c.children if s.dep_ in _SUBJECTS), None)
+    if holder is None and verb.tag_ == "VBG":  # ... or a name made the participle's compound ("what is alice holding")
+        holder = _compound_before(verb)
     thing = next((c for c in verb.children if c.dep_ in _OBJECTS), None)
     if thing is None and holder is not None:  # a wh-word before the subject spaCy hung elsewhere in the clause
         thing = _fronted_wh(verb, holder)

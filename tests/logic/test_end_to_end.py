@@ -1743,3 +1743,18 @@ def test_a_second_clause_a_misread_name_hid_is_a_task_of_its_own(parser, house):
     out = solve(parser.parse("give bob the newspaper and alice the remote"), house)  # Bob has the newspaper
     assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "remote", "alice")]
     assert not any("do not know how" in n for n in out.notes)
+
+
+def test_what_someone_named_in_lower_case_is_holding_is_answered(parser, house):
+    """possessed._nominal_participle, _compound_before: "what is bob holding" had answered where Bob is, "what is alice
+    holding" had found no task ("Is this task similar to bringing?")."""
+    assert _answered(parser, house, "what is bob holding") == "The newspaper is with Bob."
+    assert _answered(parser, house, "what is alice holding") == "There is nothing with Alice."
+
+
+def test_a_thing_brought_where_another_is_goes_there(parser, house):
+    """parser._relative_copulas (spaCy makes the clause the verb's complement) and world.lp where_is/5: "bring the mug
+    where the book is" had dropped the clause and brought the mug to the speaker."""
+    out = solve(parser.parse("bring the mug where the book is"), house)
+    assert acts(out)[-1] == ("put", "mug", "coffee_table"), out.explanation
+    assert "I will put the mug on the coffee table, where the book is." in out.notes

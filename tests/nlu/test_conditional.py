@@ -49,3 +49,10 @@ def test_the_parser_gives_the_conditions(parser):
     assert [(t.frame, t.lu_start) for t in parsed.tasks] == [("Change_operational_state", 0), ("Being_located", 6)]
     assert parsed.conditions == [(6, 0)]
     assert parser.parse("go and see if alice is in the kitchen").conditions == []
+
+
+def test_no_argument_of_a_task_lies_inside_its_condition_s_clause(parser):
+    """parser._outside_clauses: the closing's Agent had been "is open", the condition's own words."""
+    tasks = parser.parse("if the bedroom door is open, close it").tasks
+    assert [(t.frame, [(a.role, a.text) for a in t.arguments]) for t in tasks] == [
+        ("Being_located", [("Theme", "the bedroom door"), ("Location", "open")]), ("Closure", [("Container_portal", "it")])]

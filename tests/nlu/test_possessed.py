@@ -38,6 +38,10 @@ def test_the_catalogue_names_the_verbs_frame_and_roles():
     # modifier of its subject: no question was read
     ("what does bob have", "what", "bob"),
     ("what is the robot holding", "what", "the robot"),
+    # spaCy makes a lower-case name the participle's compound, or the participle a noun ("bob holding" the subject
+    # of "is"): no task had been found at all, or "bob holding" a Being_in_category's Item
+    ("what is alice holding", "what", "alice"),
+    ("what is bob holding", "what", "bob"),
     ("is the robot holding the mug", "the mug", "the robot"),
 ])
 def test_a_question_of_what_someone_has_asks_where_the_thing_is(text, thing, holder):
@@ -56,6 +60,10 @@ def test_a_condition_of_what_someone_has_asks_it_too(text):
                              catalogue.condition_words())
     assert [(t.frame, t.lexical_unit, sorted((a.role, a.text) for a in t.arguments)) for t in parsed.tasks] == [
         ("Being_located", "have", [("Location", "you"), ("Theme", "the mug")])]
+
+
+def test_the_copula_a_participle_read_as_a_noun_is_the_subject_of_is_no_task_of_its_own():
+    assert [t[:2] for t in _read("what is bob holding", ("Being_in_category", "is"))] == [("Being_located", "holding")]
 
 
 def test_a_wh_holder_is_left_for_the_world_to_answer():
