@@ -36,8 +36,8 @@ from . import features as F
 from .addressed import drop_addressee
 from .asked_state import asks_state
 from .conditional import mark_conditions, marked_by
-from .found_out import ask_once, finds_out
 from .coordination import split_lists
+from .found_out import ask_once, finds_out
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
 from .ordered import order_tasks

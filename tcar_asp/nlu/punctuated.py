@@ -8,7 +8,8 @@ closing whose Container_portal is "open it".  With the comma typed ("if the
 fridge is open, close it") the same pipeline parses the command's verb as the
 imperative the clause hangs on, which nlu/conditional.py and nlu/ordered.py
 read.  So where a clause led by a word of the catalogue's ``[condition]`` or
-``[ordering]`` (earlier, later) has no imperative after it to hang on, the
+``[ordering]`` (earlier, later), opening the sentence or said after a
+conjunction or comma, has no imperative after it to hang on, the
 instruction is analysed again with a comma after each word of the clause in
 turn, and the first analysis that makes the next word an imperative the clause
 hangs on, the clause complete before it, is kept, the comma among its words.
@@ -32,7 +33,7 @@ def comma_after_clause(doc, words: list[str], leads: frozenset[str]):
         return doc, words
     spaces = [bool(t.whitespace_) for t in doc]
     for mark in (t for t in doc if t.dep_ == "mark" and t.lower_ in leads and t.i < t.head.i):
-        if _hangs_on_a_command(mark.head):
+        if not _leading(mark) or _hangs_on_a_command(mark.head):
             continue
         for k in range(mark.head.i + 1, len(words)):
             said = [*words[:k], ",", *words[k:]]
@@ -42,6 +43,12 @@ def comma_after_clause(doc, words: list[str], leads: frozenset[str]):
                 if clause.i < k and _complete_before(clause, k) and _hangs_on_a_command(clause, k + 1):
                     return again, said
     return doc, words
+
+
+def _leading(mark) -> bool:
+    """Whether the mark opens the sentence or a clause after a conjunction or comma ("take the mug and if ..."), not
+    a clause after its command ("switch off the lamp if it is on")."""
+    return mark.i == 0 or mark.doc[mark.i - 1].pos_ in ("CCONJ", "PUNCT")
 
 
 def _hangs_on_a_command(verb, at: int | None = None) -> bool:
