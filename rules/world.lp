@@ -687,6 +687,14 @@ where_clause(K2, R2, K, Role) :- arg_at(K2, R2, P + 1), said(P, 1, W), where_wor
 where_modifier(K, F, S, T, N) :- lexical(K, F, S), fills(K, F, S, Role), where_clause(K2, R2, K, Role),
                                  ngram(K2, R2, instruction, W, N, _), label(T, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), where_modifier(K, F, S, T, N), located(T, E).
+% ... which, said of a place a thing is taken from, places the thing too and outweighs where the thing's own words
+% would have it ("bring me the mug from the table where the book is": the blue mug on the coffee table, where it
+% took the mug on the kitchen table, the one called just "mug")
+where_placed(P, K, F, S, H, N) :- located_pair(F, _, S), pool(P, K, F, S, H), where_modifier(K, F, S, X, N),
+                                  located(X, H).
+fit(P, K, F, S, H, 100 + N) :- where_placed(P, K, F, S, H, N).
+fit(P, K, F, T, O, 100 + N) :- located_pair(F, T, S), where_placed(P, K, F, S, H, N), pool(P, K, F, T, O),
+                               located(O, H).
 % "go to the bathroom and open the cabinet": an earlier task of the instruction takes the robot to a room
 % its words name (the latest such task), so of the individuals that fit, those in that room fit a little
 % better (weight 0: any word of the slot's own that places them still decides)

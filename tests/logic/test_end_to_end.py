@@ -1758,3 +1758,11 @@ def test_a_thing_brought_where_another_is_goes_there(parser, house):
     out = solve(parser.parse("bring the mug where the book is"), house)
     assert acts(out)[-1] == ("put", "mug", "coffee_table"), out.explanation
     assert "I will put the mug on the coffee table, where the book is." in out.notes
+
+
+def test_a_where_clause_of_the_place_a_thing_is_taken_from_places_the_thing(parser, house):
+    """world.lp where_placed/6: "the table where the book is" is the coffee table, so the mug taken from it is the blue
+    mug there; the mug called just "mug", on the kitchen table, had outweighed the clause."""
+    out = solve(parser.parse("bring me the mug from the table where the book is"), house)
+    assert acts(out)[:2] == [("move", "coffee_table"), ("pick", "blue_mug", "coffee_table")]
+    assert acts(solve(parser.parse("bring me the mug from the table"), house))[1] == ("pick", "mug", "kitchen_table")
