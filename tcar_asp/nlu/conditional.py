@@ -53,7 +53,6 @@ def _hosts(verb) -> list[int]:
     return [c.i for c in verb.children if c.dep_ in ("conj", "dep") and c.i > verb.i]
 
 
-
 def marked_by(verb, words: frozenset[str]) -> bool:
     """Whether the verb's clause is marked by one of ``words`` (spaCy's ``mark``: the "if" of "if it is on")."""
     return any(c.dep_ == "mark" and c.lower_ in words for c in verb.children)

@@ -37,6 +37,8 @@ FUNCTIONAL = frozenset({"ADP", "SCONJ", "PART", "DET", "AUX", "CCONJ"})
 #: spaCy's dependency labels of a clause's own subject (the expletive "there" too), and of an auxiliary
 SUBJECTS = ("nsubj", "nsubjpass", "expl")
 AUXILIARIES = ("aux", "auxpass")
+#: spaCy's labels of a clause hanging on a verb, as its complement or as an adverbial ("tell me if ...", "check if ...")
+CLAUSAL = ("ccomp", "advcl")
 #: spaCy's fine-grained tag of a verb's base form, which a command has
 IMPERATIVE = "VB"
 WINDOW = 2

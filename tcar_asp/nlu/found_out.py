@@ -25,11 +25,9 @@ from __future__ import annotations
 import dataclasses
 from typing import Sequence
 
-from ..tasks import ParsedInstruction, Task
+from ..tasks import ParsedInstruction
 from .conditional import marked_by
-
-#: spaCy's labels of the clause a mark leads: on a verb ("check if ...") or its complement ("see if ...")
-_CLAUSES = ("advcl", "ccomp")
+from .features import CLAUSAL
 
 
 def ask_once(parsed: ParsedInstruction, doc, marks: frozenset[str], finding_out: frozenset[str]) -> ParsedInstruction:
@@ -40,9 +38,11 @@ def ask_once(parsed: ParsedInstruction, doc, marks: frozenset[str], finding_out:
     finding = frozenset(t.lu_start for t in parsed.tasks if t.frame in finding_out and t.lu_start >= 0)
     dropped: set[int] = set()
     for k, task in enumerate(parsed.tasks):
-        if not 0 <= task.lu_start < len(doc) or not in_clause_of_finding(doc[task.lu_start], spans, marks, finding):
+        verb = doc[task.lu_start] if 0 <= task.lu_start < len(doc) else None
+        if verb is None or verb.dep_ not in CLAUSAL or not marked_by(verb, marks):
             continue
-        finder = _finder(parsed.tasks, doc[task.lu_start], finding)
+        at = _finding_verb(verb, spans, finding)  # (None: no task's verb starts there)
+        finder = next((j for j, t in enumerate(parsed.tasks) if t.lu_start == at), None)
         if finder is None:
             continue
         if not parsed.tasks[finder].arguments:
@@ -54,20 +54,16 @@ def ask_once(parsed: ParsedInstruction, doc, marks: frozenset[str], finding_out:
     return dataclasses.replace(parsed, tasks=[t for k, t in enumerate(parsed.tasks) if k not in dropped])
 
 
-def in_clause_of_finding(verb, spans: Sequence[tuple[int, int]], marks: frozenset[str],
-                         finding: frozenset[int]) -> bool:
-    """Whether the verb's clause, led by one of ``marks``, says what a task of ``finding`` finds out."""
-    return verb.dep_ in _CLAUSES and marked_by(verb, marks) and finds_out(verb, spans, finding)
-
-
 def finds_out(t, spans: Sequence[tuple[int, int]], finding: frozenset[int]) -> bool:
-    """Whether the clause ``t`` heads says what a task finds out: it hangs on a verb of ``finding``, or the last task
-    verb said before it is one ("go to the kitchen and check if the oven is off", spaCy's clause on "go")."""
+    """Whether the clause ``t`` heads says what a task finds out (:func:`_finding_verb`)."""
+    return _finding_verb(t, spans, finding) is not None
+
+
+def _finding_verb(t, spans: Sequence[tuple[int, int]], finding: frozenset[int]) -> int | None:
+    """Where the verb of the task of ``finding`` whose finding the clause ``t`` heads says starts: the verb it hangs
+    on, or the last task verb said before it ("go to the kitchen and check if the oven is off", spaCy's clause on
+    "go"); None where neither finds something out."""
+    if t.head.i in finding:
+        return t.head.i
     before = [s for s, e in spans if e <= t.left_edge.i]
-    return t.head.i in finding or (bool(before) and max(before) in finding)
-
-
-def _finder(tasks: Sequence[Task], verb, finding: frozenset[int]) -> int | None:
-    """The index of the finding-out task the clause of ``verb`` belongs to."""
-    start = verb.head.i if verb.head.i in finding else max(s for s in finding if s < verb.left_edge.i)
-    return next((k for k, t in enumerate(tasks) if t.lu_start == start), None)
+    return max(before) if before and max(before) in finding else None

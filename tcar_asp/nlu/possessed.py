@@ -100,10 +100,10 @@ def _participle_question(verb):
 def _nominal_participle(word, verbs: frozenset[str]):
     """(holder, thing) of "what is bob holding", where spaCy's small pipeline makes the participle a noun, the subject
     of "is", and the name its compound; None otherwise. The participle is a verb's with "-ing" ("holding", "having")."""
-    forms = {f"{v}ing" for v in verbs} | {f"{v.removesuffix('e')}ing" for v in verbs}
     copula = word.head
-    if (word.tag_ != "NN" or word.lower_ not in forms or word.dep_ != "nsubj" or copula.dep_ != "ROOT"
-            or copula.lemma_.lower() != "be"):
+    if word.tag_ != "NN" or word.dep_ != "nsubj" or copula.dep_ != "ROOT" or copula.lemma_.lower() != "be":
+        return None
+    if word.lower_ not in {f"{v}ing" for v in verbs} | {f"{v.removesuffix('e')}ing" for v in verbs}:
         return None
     holder = _compound_before(word)
     thing = next((c for c in copula.children if c.tag_.startswith("W") and c.i < copula.i), None)

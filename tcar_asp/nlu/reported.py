@@ -26,9 +26,7 @@ from typing import Callable
 
 from ..catalogue import Reported
 from ..tasks import Argument, ParsedInstruction, Task
-from .features import AUXILIARIES, SUBJECTS
-
-_CLAUSES = ("ccomp", "advcl")
+from .features import AUXILIARIES, CLAUSAL, SUBJECTS
 
 
 def read_reported(parsed: ParsedInstruction, doc, reported: Reported | None,
@@ -57,7 +55,7 @@ def read_reported(parsed: ParsedInstruction, doc, reported: Reported | None,
 
 def _reporter(clause, verbs: frozenset[str]):
     """The reporting verb whose clause ``clause`` heads ("tell" of "tell me if ..."), or None."""
-    if clause.dep_ not in _CLAUSES:
+    if clause.dep_ not in CLAUSAL:
         return None
     host = clause.head
     if host.lemma_.lower() in verbs and host.i < clause.i:
