@@ -22,6 +22,10 @@ relative_word("which"). relative_word("that"). relative_word("who").
 
 % The indefinite articles: a category said with one is a kind ("is the mug a cup?", world.lp kind_said/3).
 indefinite_article("a"). indefinite_article("an").
+% ... and the definite one, and the word for the one not meant before: a definite description of a thing an earlier
+% task of the instruction was about is that thing, "other" one of the rest (world.lp said_before/2)
+definite_article("the").
+other_word("other").
 
 % Words that name no particular thing and refer to none said before ("bring me something"): the slot is
 % asked about as if unsaid (world.lp vague/3).
@@ -34,6 +38,9 @@ measure_word("bit"). measure_word("little"). measure_word("while"). measure_word
 % ... and words for the whole home, said where something is or goes ("how many people are in the house"): where the
 % world names no individual so, they say no more than that it is somewhere here, as if unsaid (world.lp vague/3)
 everywhere_word("house"). everywhere_word("home"). everywhere_word("apartment"). everywhere_word("flat").
+% ... and words saying a thing goes off, not where to ("put the mug away", "go out"): as all of where it goes, the
+% slot is as if unsaid and where is asked (world.lp vague/3), where it said "There is no away in this world."
+off_word("away"). off_word("out").
 % ... and, as all of where a thing goes, a word for where it was ("put the milk back"): where the thing was when the
 % instruction was given (world.lp returned/3), which the world does not keep of a thing the robot held already, whose
 % place is then asked as if unsaid ("bring the book back" is to the speaker, hither_with/2)
@@ -131,6 +138,13 @@ function_word("please").
 
 % Words for the part of a thing that opens, said after its name ("the fridge door": that thing, world.lp portal_of/4).
 portal_word("door"). portal_word("lid"). portal_word("hatch").
+% Words for a portion of a thing, said before "of" and the thing's name ("bring me a glass of milk", HuRIC's "find a
+% bottle of water", whose semantic map grounds the water): the thing, not a glass the word alone names (world.lp
+% portion_of/4); with no thing so named, the word's own ("bring me a glass of wine": a glass).
+portion_word("glass"). portion_word("cup"). portion_word("mug"). portion_word("bottle"). portion_word("can").
+portion_word("pack"). portion_word("packet"). portion_word("box"). portion_word("carton"). portion_word("jar").
+portion_word("bowl"). portion_word("piece"). portion_word("slice"). portion_word("bit").
+of_word("of").
 
 % Words that join two members of a list or two tasks ("open and close the fridge": world.lp raised/1; the same
 % words are `conjunctions` in frames/catalogue.toml).

@@ -162,7 +162,11 @@ count_note(K, Key, (e(E), w(C))) :- count_case(K, F, S, Key), count_meant(K, F, 
 % denies it, or none tells (denies/1), the task is not done (unmet/1, world.lp negated/1) and the robot says the
 % answer and that it does nothing for the task (withheld/1: the driver's note). A condition met is not answered: the
 % plan says it. (The condition is asked of the world as the tasks before it leave it, as any question is: asked_later/1.)
-condition(K, K2) :- conditioned(P, Q), lu_at(K, P, _), lu_at(K2, Q, _), K != K2, kind(K, informational).
+condition(K, K2) :- conditioned(P, Q), lu_at(K, P, _), lu_at(K2, Q, _), K != K2, kind(K, informational),
+                    not copied_apart(K, K2).
+% (a condition copied with the task it conditions, one copy each of several individuals, is that copy's alone: the
+% driver's copy_group/2, world.lp every_ante/6)
+copied_apart(K, K2) :- copy_group(K, G), copy_group(K2, G2), G != G2.
 denies(no). denies(not_in_state). denies(other_quality). denies(untold_state). denies(unknown_place).
 denies(is_not_a). denies(nothing_at). denies(nobody_at). denies(only_speaker_at). denies(holding_nothing).
 denies(none_in_state). denies(none_at). denies(nothing_in_state).
@@ -304,7 +308,9 @@ note(K, put_with, (e(O), w(Q), e(H), e(G))) :- chosen(K, F), near_ok(F, S, _), v
                                               isa(G, object), goal(K, F, hasobject(H, O)), init(hasobject(H, G)),
                                               prep(H, Q).
 % ... and said so where the place is a clause's ("put the book where the mug is", world.lp where_is/5)
-note(K, put_with, (e(T), w(Q), e(H), e(O))) :- where_is(K, F, _, O, H), value(K, F, theme, T), prep(H, Q).
+note(K, put_with, (e(T), w(Q), e(H), e(O))) :- where_is(K, F, _, O, H), H != O, value(K, F, theme, T), prep(H, Q).
+% (a person's place is the person: "bring the book where alice is")
+note(K, to_person, (e(T), e(O))) :- where_is(K, F, _, O, O), value(K, F, theme, T).
 note(K, held, (e(O),)) :- chosen(K, F), inferred(K, F, S, O), infer_held(F, S).
 % one of several the words fit, the only one the task is still to be done for (world.lp one_to_do/3)
 note(K, to_do_for, (e(E), e(D))) :- chosen(K, F), one_to_do(K, F, S), to_do_for(K, F, S, E),

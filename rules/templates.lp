@@ -205,6 +205,10 @@ accompanied_reading("Motion", "Cotheme").
 % Bringing of Theme "me"): the robot cannot carry a person, it goes there with them (world.lp escorted/3);
 % "bring me", "bring me both of the mugs" (the parser's Theme "me both of the mugs") are no such thing
 escorted_reading("Bringing", "Theme", "Cotheme", "Cotheme", "Goal").
+% ... and the speaker said alone as the thing brought or given ("bring me", "give me", the parser's Theme "me"): who
+% it is for, what asked (world.lp led/4), where it said "You are a person; I can only pick up objects."
+speaker_theme_reading("Bringing", "Theme", "Beneficiary").
+speaker_theme_reading("Giving", "Theme", "Recipient").
 % "leave the kitchen": a room let go is a room gone out of (world.lp left_room/3); "leave the mug" stays a release
 left_reading("Releasing", "Theme", "Motion", "Source").
 % ... and "get out of the kitchen", the parser's Taking with only the Source, is the robot going (world.lp

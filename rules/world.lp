@@ -165,6 +165,8 @@ swapped(K, F, Role, R2) :- lead_role(F, M, R2), lead_swap(F, R2), rd(K, F), arg_
 % (the other a phrase that names something the world has: "which rooms are there" asks for rooms, "there" no thing)
 lead_said(K, F, R2) :- lead_role(F, M, R2), arg_at(K, R2, P), said(P, _, M).
 led(K, F, Role, R2) :- swapped(K, F, Role, R2).
+led(K, F, Role, R2) :- speaker_theme_reading(F, Role, R2), rd(K, F), use(K, Role, instruction),
+                       words(K, Role, instruction, W), speaker_word(W), not has_role(K, R2), not escorted(K, F, _).
 led(K, F, R2, Role) :- swapped(K, F, Role, R2).
 led_slot(K, F, S) :- led(K, F, _, R2), slot_role(F, S, R2, _).
 % (of the roles left: a phrase led to another slot leaves its own to the next role)
@@ -358,6 +360,25 @@ found_span(K, Role, P - 1, P + 1) :- marked(K, Role, P, _).
 found_span(K, "Cotheme", P - 1, P + 1) :- companion(K, P, _).
 found_span(K, Role, P, P + 1) :- literal_after(K, _, Role, P, _).
 found_span(K, Role, P, P + 1) :- state_subject(K, _, Role, P, _).
+% the last phrase of the place a relative clause of a thing says, a place the place before it is not in or on, where
+% the thing's task is told nowhere for it to go: where it goes ("put the mug which is on the coffee table in the
+% sink", spaCy's "in the sink" the clause's: the mug there goes in the sink, where it asked "Where should I put the
+% mug?"; "the book which is on the table in the living room" stays where it is said to be)
+clause_end(K, A, X, B) :- relative_after(K2, _, K, _), reading(K2, F2, _), located_pair(F2, _, L2),
+                          slot_role(F2, L2, RL, _), parser_span(K2, RL, A, B), said(X, 1, M), place_marker(M),
+                          A < X, X < B - 1, first_place(A, X, _), last_place(X, B, _).
+first_place(A, X, Q) :- said(A, 1, M), place_marker(M), said(P, N, W), A < P, P + N <= X, label(Q, W),
+                        said(X, 1, _).
+last_place(X, B, H) :- said(X, 1, M), place_marker(M), said(P, N, W), X < P, P + N = B, label(H, W), place(H).
+placed_before(K, X, B) :- clause_end(K, A, X, B), first_place(A, X, Q), last_place(X, B, H), located(Q, H).
+clause_goal(K, Role, X, B) :- clause_end(K, _, X, B), not placed_before(K, X, B), reading(K, F, _), destination(F, S),
+                              slot_role(F, S, Role, 1), not slot_told(K, F, S).
+words(K, Role, instruction, W) :- clause_goal(K, Role, X, B), said(X, B - X, W).
+head(K, Role, instruction, W) :- clause_goal(K, Role, _, B), said(B - 1, 1, W).
+ngram(K, Role, instruction, W, N, 1) :- clause_goal(K, Role, X, B), said(P, N, W), X <= P, P + N = B.
+ngram(K, Role, instruction, W, N, 0) :- clause_goal(K, Role, X, B), said(P, N, W), X <= P, P + N < B.
+role_at(K, Role, X) :- clause_goal(K, Role, X, _).
+found_span(K, Role, X, B) :- clause_goal(K, Role, X, B).
 words(K, Role, instruction, W) :- found_role(K, Role, _, W).
 head(K, Role, instruction, W) :- found_role(K, Role, _, W).
 ngram(K, Role, instruction, W, 1, 1) :- found_role(K, Role, _, W).
@@ -373,6 +394,13 @@ lit(K, F, S, V) :- literal(F, S, Kind), Kind != words, slot_ngram(K, F, S, W, _,
                    not state_checked(F).
 lit(K, F, S, W) :- literal(F, S, words), slot_head(K, F, S, W).
 lit_value(K, F, S, V) :- lit(K, F, S, _), V = #min { V2 : lit(K, F, S, V2) }.
+% words of a literal slot that say a literal of another kind only are a fault of the reading ("follow alice and
+% turn around", the parser's switching, its Operational_state "around": a turn, where it asked "What should I switch
+% around?")
+error(K, F, other_literal(S)) :- rd(K, F), literal(F, S, Kind), Kind != words, fills(K, F, S, _), not lit(K, F, S, _),
+                                 slot_ngram(K, F, S, W, _, _), literal_word(Kind2, W, _), Kind2 != Kind,
+                                 not kind_word(K, F, S, Kind).
+kind_word(K, F, S, Kind) :- literal(F, S, Kind), slot_ngram(K, F, S, W, _, _), literal_word(Kind, W, _).
 % the lexical unit settles the state ("open the fridge", "deactivate the oven")
 lu_value(K, F, S, V) :- literal(F, S, state), rd(K, F), not lit(K, F, S, _), lu(K, W), lu_state(F, W, V).
 lu_value(K, F, S, V) :- literal(F, S, state), rd(K, F), not lit(K, F, S, _), not lu_full(K, F),
@@ -425,6 +453,10 @@ robot_slot(K, F, S) :- slot_head(K, F, S, W), robot_part_word(W), slot_ngram(K, 
 names_nothing(W) :- indefinite_word(W).
 names_nothing(W) :- measure_word(W).
 vague(K, F, S) :- main_head(K, F, S, W), names_nothing(W), not literal(F, S, _), not fixed_slot(K, F, S).
+% (a word saying only that it goes off, as all the words of a slot of where it goes: "put the mug away", not "move
+% away from the oven", nor "go away", away from the speaker: speaker_slot/3)
+vague(K, F, S) :- slot_words(K, F, S, W), off_word(W), not literal(F, S, _), not fixed_slot(K, F, S),
+                  not slot_role(F, S, "Source", _).
 returned(K, F, S) :- slot_words(K, F, S, W), return_word(W), destination(F, S), not literal(F, S, _),
                      not fixed_slot(K, F, S), not speaker_slot(K, F, S).
 % ... also said as the slot that may stand instead of it ("put it back", the parser's Area "back")
@@ -488,7 +520,20 @@ match(K, F, S, E, N) :- lexical(K, F, S), slot_ngram(K, F, S, W, N, 1), label(E,
                         not only_after_except(K, F, S, W).
 best_match(K, F, S, N) :- match(K, F, S, _, _), N = #max { N2 : match(K, F, S, _, N2) }.
 cand0(K, F, S, E) :- match(K, F, S, E, N), best_match(K, F, S, N), not in_room_side(K, F, S),
-                     not portal_side(K, F, S).
+                     not portal_side(K, F, S), not portion_side(K, F, S).
+% a portion word said as the head before "of" and the name of a thing that suits the slot ("bring me a glass of milk",
+% "find a bottle of water"; language.lp portion_word/1): the thing, where it brought an empty glass
+portion_gram(K, F, S, E, N) :- lexical(K, F, S), main_head(K, F, S, W), portion_word(W), slot_span(K, F, S, A, B),
+                               said(P, 1, W), A <= P, said(P + 1, 1, O), of_word(O), said(Q, N, G), P + 1 < Q,
+                               Q + N <= B, label(E, G), slot_ok(F, S, C), isa(E, C).
+% (not where a thing the word names is held where that thing is: then that is the thing's portion, "find a bottle of
+% water", a bottle and water side by side on HuRIC's map: the bottle, as HuRIC's annotation has it four times of six)
+portion_held(K, F, S, E) :- portion_gram(K, F, S, E, _), main_head(K, F, S, W), label(C, W), C != E,
+                            init(hasobject(H, C)), init(hasobject(H, E)).
+portion_free(K, F, S, E, N) :- portion_gram(K, F, S, E, N), not portion_held(K, F, S, E).
+portion_of(K, F, S, E) :- portion_free(K, F, S, E, N), N = #max { N2 : portion_free(K, F, S, _, N2) }.
+portion_side(K, F, S) :- portion_of(K, F, S, _).
+cand0(K, F, S, E) :- portion_of(K, F, S, E).
 % a portal said as the head after the name of a thing, no individual called by both ("close the fridge door";
 % "the bathroom door" is one): the thing, not the doors the head alone names (language.lp portal_word/1); a
 % thing that does not open is then told so ("open the oven door"), a room's door is a door in it
@@ -673,9 +718,14 @@ fit(P, K, F, S, E, 1) :- pool(P, K, F, S, E), lexical(K, F, S), slot_ngram(K, F,
                          not only_after_except(K, F, S, W).
 % ... and the place a relative clause right after the words says ("put [the mug] [which is on the coffee
 % table] ...": the parser's Being_located, its theme a relative word, language.lp relative_word/1)
-clause_modifier(K, F, S, H, N) :- lexical(K, F, S), fills(K, F, S, Role), relative_after(K2, RT, K, Role),
-                                  reading(K2, F2, _), located_pair(F2, T2, L2), slot_role(F2, T2, RT, _),
-                                  slot_role(F2, L2, RL, _), ngram(K2, RL, instruction, W, N, _), label(H, W).
+clause_place(K, F, S, K2, RL) :- lexical(K, F, S), fills(K, F, S, Role), relative_after(K2, RT, K, Role),
+                                 reading(K2, F2, _), located_pair(F2, T2, L2), slot_role(F2, T2, RT, _),
+                                 slot_role(F2, L2, RL, _).
+clause_modifier(K, F, S, H, N) :- clause_place(K, F, S, K2, RL), ngram(K2, RL, instruction, W, N, _), label(H, W),
+                                  not clause_goal(K, _, _, _).
+% (the clause's words before where the thing goes, where its last phrase is that: clause_goal/4)
+clause_modifier(K, F, S, H, N) :- clause_place(K, F, S, K2, RL), clause_goal(K, _, X, B), parser_span(K2, RL, A, B),
+                                  said(P, N, W), A <= P, P + N <= X, label(H, W).
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), clause_modifier(K, F, S, H, N), located(E, H).
 % ... and the place a clause led by a where-word right after the words (or at their end) says ("go to [the room]
 % where alice is", "bring the mug [to the room where bob is]": the room Alice is in; the clause's task, its theme
@@ -686,6 +736,11 @@ where_clause(K2, R2, K, Role) :- arg_at(K2, R2, P + 1), said(P, 1, W), where_wor
                                  located_pair(F2, T2, _), slot_role(F2, T2, R2, _).
 where_modifier(K, F, S, T, N) :- lexical(K, F, S), fills(K, F, S, Role), where_clause(K2, R2, K, Role),
                                  ngram(K2, R2, instruction, W, N, _), label(T, W).
+% (where the one the clause's own words ground to is, a little more: "go to the table where the mug is", three mugs,
+% is the kitchen table, where the mug called just "mug" is, where it asked which table)
+where_modifier(K, F, S, T, N + 1) :- lexical(K, F, S), fills(K, F, S, Role), where_clause(K2, R2, K, Role),
+                                     chosen(K2, F2), slot_role(F2, T2, R2, _), chosen_value(K2, T2, T),
+                                     N = #max { N2 : ngram(K2, R2, instruction, _, N2, _) }.
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), where_modifier(K, F, S, T, N), located(T, E).
 % ... which, said of a place a thing is taken from, places the thing too and outweighs where the thing's own words
 % would have it ("bring me the mug from the table where the book is": the blue mug on the coffee table, where it
@@ -704,6 +759,15 @@ goal_room_said(K, R) :- destination(F, S), slot_ngram(K, F, S, W, _, 1), label(R
 later_goal_room(K2, K) :- goal_room_said(K2, _), goal_room_said(K3, _), K2 < K3, K3 < K, task(K).
 room_before(K, R) :- task(K), goal_room_said(K2, R), K2 < K, not later_goal_room(K2, K).
 fit(P, K, F, S, E, 0) :- pool(P, K, F, S, E), room_before(K, R), located(E, R), not isa(E, room).
+% ... and the one an earlier task of the instruction was about, said again by its words with the definite article
+% ("open the bathroom door and then close the door": the bathroom door, where it asked which door), or, said
+% "other", the rest ("open the bathroom door and close the other door": the bedroom door)
+said_before(K, E) :- task(K), chosen_value(K2, S2, E), chosen(K2, F2), lexical(K2, F2, S2), K2 < K.
+definite_said(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, _), definite_article(W),
+                          not slot_ngram(K, F, S, O, 1, _) : other_word(O).
+fit(P, K, F, S, E, 0) :- pool(P, K, F, S, E), definite_said(K, F, S), said_before(K, E).
+fit(P, K, F, S, E, 0) :- pool(P, K, F, S, E), lexical(K, F, S), slot_ngram(K, F, S, O, 1, _), other_word(O),
+                         not said_before(K, E), said_before(K, E2), pool(P, K, F, S, E2).
 % ... and said to be the nearest ("bring me the nearest mug", language.lp nearest_word/1): those in the room the fewest
 % rooms away from the robot's (domain.lp link/2), where it asked which mug
 nearest_said(K, F, S) :- lexical(K, F, S), slot_ngram(K, F, S, W, 1, 0), nearest_word(W).
@@ -789,6 +853,10 @@ universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), state_said
 universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), slot_last(K, F, S, W),
                       literal_word(state, W, _), not state_placed(K, F, S).
 state_placed(K, F, S) :- located_pair(F, _, S), rd(K, F).
+% ... and so for a state the parser took for the place ("if the door is open, close it", its Location "open": which
+% door had been asked, and the closing said not to be done)
+universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), located_pair(F, S, L), rd(K, F),
+                      lit(K, F, L, V), literal_word(state, _, V).
 state_placed(K, F, T) :- located_pair(F, T, L), fills(K, F, L, _).
 % ... and which of them are in a state said after them, asked by a word starting theirs ("which door is open?",
 % "which doors are closed?": report.lp state_which/1 says those that are), not "Which door do you mean"
@@ -897,6 +965,11 @@ meant_rank(K, F, S, E, R) :- meant_key(K, F, S, E, A),
 every_ante(K, F, S, K2, F2, S2) :- pron(K, F, S, PK), pron_head(K, F, S, W), plural_pronoun(W), rd(K, F),
                                    every(K2, F2, S2), chosen(K2, F2), K2 < K, slot_kind(F2, S2, SK),
                                    pronoun_fits(PK, SK).
+% ... and so does a singular one right after a condition asked of several ("if the door is closed, open it", two
+% doors): each is asked in turn, and the task done for those that meet it (report.lp unmet/1 of each copy)
+every_ante(K, F, S, K - 1, F2, S2) :- pron(K, F, S, PK), pron_head(K, F, S, W), not plural_pronoun(W), rd(K, F),
+                                      every(K - 1, F2, S2), chosen(K - 1, F2), condition(K - 1, K),
+                                      slot_kind(F2, S2, SK), pronoun_fits(PK, SK).
 every_pron(K, F, S, K2, F2, S2) :- every_ante(K, F, S, K2, F2, S2),
                                    K2 = #max { K3 : every_ante(K, F, S, K3, _, _) }.
 nomatch(K, F, S) :- lexical(K, F, S), not cand0(K, F, S, _), not word_fallback(F, S), not lit_fallback(K, F, S),
@@ -940,9 +1013,13 @@ inferred(K, F, S, H) :- returned(K, F, S), absent(K, F, S), slot_kind(F, T, thin
 % ... and, said as a clause of where another thing is ("put the book where the mug is": where_clause/4, no
 % past_copula/1), where that thing is, where it asked "Where should I put the book?" (and no speaker is inferred for
 % it: "bring the mug where the book is" had been to the speaker and there, with no plan for both)
-where_is(K, F, S, O, H) :- destination(F, S), absent(K, F, S), chosen(K, F), where_clause(K2, R2, K, _), lu(K2, W),
-                           not past_copula(W), chosen(K2, F2), slot_role(F2, T2, R2, _), chosen_value(K2, T2, O),
-                           init(hasobject(H, O)), option(world_context), not returned(K, F, S).
+where_said(K, F, S, O) :- destination(F, S), absent(K, F, S), chosen(K, F), where_clause(K2, R2, K, _), lu(K2, W),
+                          not past_copula(W), chosen(K2, F2), slot_role(F2, T2, R2, _), chosen_value(K2, T2, O),
+                          option(world_context), not returned(K, F, S).
+where_is(K, F, S, O, H) :- where_said(K, F, S, O), init(hasobject(H, O)).
+% (of a person, to that person where the slot takes one: "bring the book where alice is", the clause spaCy's relative
+% of "the book", had brought it to the speaker)
+where_is(K, F, S, O, O) :- where_said(K, F, S, O), isa(O, person), slot_ok(F, S, person).
 inferred(K, F, S, H) :- where_is(K, F, S, _, H).
 % ... and where it was before the conversation's last plan moved it (the driver's was_at/2): "take the book", then
 % "put it back", is on the coffee table, where it asked "Where should I put it?"; "bring me the mug", then "put it

@@ -71,6 +71,9 @@ class Hints:
     #: said after them is asked of the world as they leave it (logic/solver.py ``_staged``), and they are not
     #: planned again.
     done_before: frozenset[int] = frozenset()
+    #: Task -> the run of tasks copied together for one individual (logic/solver.py ``one_task_each``): a condition
+    #: and the task it conditions copied so ("if the door is closed, open it") go with their own copy only.
+    copy_groups: dict[int, int] = field(default_factory=dict)
 
 
 @dataclass

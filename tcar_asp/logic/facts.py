@@ -29,7 +29,7 @@ INPUT_PREDICATES = frozenset({"task", "reading", "lu", "lu_word", "words", "head
                               "hint_ref", "hint_frame", "option", "said", "arg_at", "lu_at",
                               "region_phrase", "phrase_part", "cut", "earlier", "numeral", "one_gram",
                               "unattended", "attribute", "predicated", "conditioned", "was_at",
-                              "done_before", "stated"})
+                              "done_before", "stated", "copy_group"})
 
 #: The longest n-gram of the whole instruction given as ``said/3`` (longer labels are rare).
 SAID_MAX = 4
@@ -374,6 +374,8 @@ def hint_facts(hints: Hints) -> Iterator[Spec]:
         yield ("earlier", iri, rank)
     for thing, holder in hints.moved:
         yield ("was_at", thing, holder)
+    for k, group in sorted(hints.copy_groups.items()):
+        yield ("copy_group", k, group)
     for k in sorted(hints.done_before):
         yield ("done_before", k)
 

@@ -231,7 +231,11 @@ class Report:
             if renamed:  # the role a phrase's first words made it (world.lp led/4)
                 args = [dataclasses.replace(a, role=renamed[a.role]) if a.role in renamed else a for a in args]
                 ents = {renamed.get(role, role): e for role, e in ents.items()}
-            args += self._found(k, {a.role for a in args})
+            found = self._found(k, {a.role for a in args})
+            # (the parser's words the rules read under another role, none under its own: "give the mug to bob and
+            # the book to alice", the list's Goal "to bob" the Giving's Recipient, had listed both)
+            args = [a for a in args if a.role in ents or not any(f.start == a.start and f.end == a.end for f in found)]
+            args += found
             for (hk, role), words in self.run.hints.arguments.items():
                 if hk == k:
                     args = [a for a in args if a.role != role] + [Argument(role, words, source="dialogue")]
@@ -265,8 +269,17 @@ class Report:
                 task = self.run.parsed.tasks[k]
                 end = max([task.lu_end] + [a.end for a in task.arguments if a.start >= task.lu_start])
                 words = " ".join(tokens[task.lu_start:end]) if task.lu_start >= 0 else task.lexical_unit
-                out.append((k, name, (clingo.String(words),)))
+                out.append((k, name, (clingo.String(words), *self._copy_of(k))))
         return out
+
+    def _copy_of(self, k: int) -> tuple[clingo.Symbol, ...]:
+        """``e(individual)`` of a task copied with others for one individual (solver.one_task_each), the one its
+        copy is settled on; () for any other task. "if the door is open, close it", two doors: what is not done
+        is said of one door, while the plan closes the other."""
+        if k not in self.run.hints.copy_groups:
+            return ()
+        iris = [iri for (task, _), iri in sorted(self.run.hints.referents.items()) if task == k]
+        return (clingo.Function("e", [clingo.String(iris[0])]),) if iris else ()
 
     def messages(self, name: str, section: str, more: Sequence[tuple[int, str, Sequence[clingo.Symbol]]] = (),
                  across: bool = False, tasks: range | None = None) -> list[str]:
@@ -478,20 +491,24 @@ def one_task_each(parsed: ParsedInstruction, hints: Hints, each: dict[int, tuple
     """
     tasks: list[Task] = []
     copies: dict[int, list[int]] = {}
+    groups: dict[int, int] = {}
     k = 0
     while k < len(parsed.tasks):
         run = [k]
         while run[-1] + 1 in together and k in each and each.get(run[-1] + 1, ("", []))[1] == each[k][1]:
             run.append(run[-1] + 1)
         for _ in range(len(each[k][1]) if k in each else 1):
+            group = len(tasks)
             for j in run:
                 copies.setdefault(j, []).append(len(tasks))
+                if len(run) > 1:
+                    groups[len(tasks)] = group
                 tasks.append(dataclasses.replace(parsed.tasks[j]))
         k = run[-1] + 1
     out = dataclasses.replace(
         hints, arguments={(c, role): v for (k, role), v in hints.arguments.items() for c in copies.get(k, ())},
         referents={(c, role): v for (k, role), v in hints.referents.items() for c in copies.get(k, ())},
-        frames={c: v for k, v in hints.frames.items() for c in copies.get(k, ())})
+        frames={c: v for k, v in hints.frames.items() for c in copies.get(k, ())}, copy_groups=groups)
     for k, (role, individuals) in each.items():
         for c, individual in zip(copies[k], individuals):
             out.referents[(c, role)] = individual

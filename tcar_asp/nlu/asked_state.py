@@ -34,6 +34,9 @@ _SUBJECTS = ("nsubj", "nsubjpass")
 _PARTICIPLES = ("VBN", "VBD")
 #: ... and an adjective, which spaCy makes the root the same way ("are the doors open": "open" the root)
 _STATES = (*_PARTICIPLES, "JJ")
+#: ... and a noun, of a quality spaCy reads as one when another comes before the thing ("is the blue mug red": "red"
+#: the root, "is" its auxiliary; no task had been found)
+_ROOT_STATES = (*_STATES, "NN")
 
 
 @Language.component(NAME)
@@ -61,7 +64,7 @@ def _asked(token: Token) -> tuple[Token, Token, Token] | None:
     """
     if token.dep_ != "ROOT":
         return None
-    if token.tag_ in _STATES:
+    if token.tag_ in _ROOT_STATES:
         participle = token
         copula = next((c for c in token.children if c.dep_ in _AUXILIARIES and c.lemma_ == "be"), None)
     elif token.lemma_ == "be":

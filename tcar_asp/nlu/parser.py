@@ -257,12 +257,20 @@ class Parser:
                                   frozenset(t.i for t in doc if asks_state(doc, t.i, t.i + 1)))
         finding_out = catalogue.finding_out()
         finding = frozenset(i for i, tag in enumerate(tags) if tag[2:] in finding_out)
-        spans = sorted(spans + _conjoined_units(doc, lemmas, spans, self.units, catalogue.clause_leads(),
-                                                catalogue.condition_words(), finding)
-                       + _relative_copulas(doc, lemmas, spans, self.units))
+        leads, conditions = catalogue.clause_leads(), catalogue.condition_words()
+        # the grammar's spans are tasks by the grammar's evidence (a conjoined catalogue verb evokes one in 79 of
+        # HuRIC's 79 cases), not by the tagger's, which missed them: only their frame is uncertain ...
+        added = (_conjoined_units(doc, lemmas, spans, self.units, leads, conditions, finding)
+                 + _relative_copulas(doc, lemmas, spans, self.units))
+        # ... and so are the tagger's own that the grammar would have added ("take the newspaper from bob and give it
+        # to alice": the giving 0.38, asked "Is this task similar to giving?")
+        vouched = {s for s, _ in added} | {sp[0] for sp in spans if sp[0] in {
+            s for s, _ in _conjoined_units(doc, lemmas, [o for o in spans if o != sp], self.units, leads, conditions,
+                                           finding)}}
+        spans = sorted(spans + added)
         out = []
         for start, end in spans:
-            detected = _detected(marginals, start, end)
+            detected = 1.0 if start in vouched else _detected(marginals, start, end)
             crf = _crf_frames(marginals, start, end, labels)
             clf = self.frame_classifier.distribution(F.sentence_features(doc, base, (start, end), spans))
             dist = self._with_argument_evidence(doc, base, (start, end), spans, _mix(crf, clf, self.classifier_weight))
@@ -698,10 +706,28 @@ def _edge_length(doc, s: int, e: int, courtesy: frozenset[tuple[str, ...]], firs
     interjection, or the words of a courtesy (``courtesy``: "thank you"); 0 for none."""
     if _edge_word(doc[s] if first else doc[e - 1]):
         return 1
+    if not first and (n := _dangling(doc, s, e)):
+        return n
     words = [t.lower_ for t in doc[s:e]]
     found = [len(c) for c in courtesy
              if len(c) <= len(words) and tuple(words[:len(c)] if first else words[-len(c):]) == c]
     return max(found, default=0)
+
+
+def _dangling(doc, s: int, e: int) -> int:
+    """How many words at the end of the span ``s:e`` begin what was never said: an article spaCy makes the phrase's
+    head, for want of its noun, with the prepositions it hangs on ("go [to the]": "There is no the in this world."),
+    or a subordinating conjunction with no clause in the span ("check [if]"; not a wh-adverb, "[where]", which stands
+    for a place). None of HuRIC's gold arguments ends so."""
+    last = doc[e - 1]
+    if last.pos_ == "SCONJ" and last.tag_ == "IN" and not any(last.children) and not s <= last.head.i < e - 1:
+        return 1
+    if "Art" not in last.morph.get("PronType") or last.dep_ == "det":
+        return 0
+    n = 1
+    while e - n - 1 >= s and doc[e - n - 1].pos_ == "ADP" and doc[e - n].head.i == e - n - 1:
+        n += 1
+    return n
 
 
 def _edge_word(token) -> bool:
@@ -764,8 +790,10 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
 
     In HuRIC every conjoined such verb (79 of 79) evokes a task; the tagger, which reads words and their
     neighbours, now and then misses one after a long first clause (HuRIC has no verb after "then", "after" or
-    "before").  The span's frame and confidence are then the taggers' as for any span (the marginals give it a
-    low one).  So is the verb of a clause one of ``conditions`` leads ("close the fridge if it is open":
+    "before").  The span's frame is then the taggers' as for any span; its confidence is that frame's share, the
+    task itself being the grammar's finding (the marginals would give it a low one, and a question on a task the
+    person plainly asked for: "close the fridge after taking the juice" asked "Is this task similar to taking?").
+    So is the verb of a clause one of ``conditions`` leads ("close the fridge if it is open":
     nlu/conditional.py), but not of one hanging on a verb the tagger reads as finding something out (``finding``:
     HuRIC's "check if the oven is hot" is one Inspecting, the clause its Desired_state).
     """

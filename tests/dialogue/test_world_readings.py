@@ -165,3 +165,19 @@ def test_company_belongs_to_the_task_said_just_before_it():
     parsed = ParsedInstruction(text, parsed.tokens, [parsed.tasks[0], second], lemmas=parsed.lemmas)
     out = solve(parsed, _house())
     assert [t.frame for t in out.tasks] == ["Cotheme", "Motion"]
+
+
+def test_a_literal_of_another_kind_rules_the_reading_out():
+    """world.lp other_literal: the switching's Operational_state "around" is a direction, so the turn the parser
+    offered (0.04) is verified, where it asked "What should I switch around?"."""
+    text = "follow alice and turn around"
+    parsed = _parse(text, "Change_operational_state", "turn", {"Operational_state": "around"},
+                    confidence=0.88, alternatives=[("Change_direction", 0.04)])
+    task = parsed.tasks[0]
+    parsed = ParsedInstruction(text, parsed.tokens, [Task(task.frame, "turn", 0.88, task.arguments, 3, 4,
+                                                          alternatives=task.alternatives)], lemmas=parsed.lemmas)
+    conv = Conversation(_house(), _Stub(parsed, []), threshold=0.4, execute=False)
+    out = conv.start(text)
+    assert (out.question.kind, out.question.frame) == ("confirm", "Change_direction")
+    out = conv.reply("yes")
+    assert out.status == "planned" and [(s.action, *s.args) for s in out.plan] == [("turn", "around")]

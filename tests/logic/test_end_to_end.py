@@ -330,8 +330,10 @@ def test_words_for_every_one_of_a_kind_make_a_task_of_each(parser, house):
                                       ["I take it you mean the bedroom door: for the bathroom door that is already "
                                        "the case."])
     assert solve(parser.parse("open the cabinet"), house).question.kind == "which"
-    # ... as of what an earlier task changes: the bathroom door, opened first, is to close too (HuRIC 3503 lost its plan)
-    assert solve(parser.parse("open the bathroom door and then close the door"), house).question.kind == "which"
+    # ... not of what an earlier task changes: the bathroom door, opened first, is to close too (HuRIC 3503 lost its
+    # plan), and is the one said again (world.lp said_before/2: it had asked which door)
+    assert acts(solve(parser.parse("open the bathroom door and then close the door"), house))[-1] == \
+        ("close", "bathroom_door")
     # all three mugs, though only one is called just "mug"; each handed over
     out = solve(parser.parse("bring me all the mugs"), house)
     assert sorted(t.entities["Theme"] for t in out.tasks) == [W + "blue_mug", W + "mug", W + "red_mug"]
@@ -663,10 +665,6 @@ def test_a_task_said_not_to_be_done_is_not_done(parser, house):
      "bring him the mug"),
     ("bring me the book if it is in the bedroom", "No, the book is on the coffee table in the living room.",
      "bring me the book"),
-    # ... of a thing several are called: not known to hold of the one meant
-    ("if the mug is red, bring it to me",
-     "No, the blue mug is blue. I do not know whether the mug is red.",
-     "bring it to me"),
     # ... said with no comma, spaCy making "the book" the subject of "bring": the condition had been lost
     ("if alice has the book bring it to me", "No, the book is on the coffee table in the living room.",
      "bring it to me"),
@@ -1013,10 +1011,10 @@ def test_a_relative_clause_says_which_thing_and_asks_nothing(parser, house):
     out = solve(parser.parse("find the keys on the sofa"), house)
     assert out.notes == ["The keys are on the nightstand, not on the sofa."]
     # a clause the parser left out of the theme still says which thing (world.lp clause_modifier/5: it was the mug,
-    # "not on the coffee table"); its Location ran over where the mug goes, so that is asked
+    # "not on the coffee table"); its Location ran over where the mug goes, which goes there (world.lp clause_goal/4)
     out = solve(parser.parse("put the mug which is on the coffee table in the sink"), house)
     assert out.tasks[0].entities["Theme"] == W + "blue_mug" and out.notes == []
-    assert (out.question.kind, out.question.role) == ("missing", "Goal")
+    assert out.status == "planned" and out.tasks[0].entities["Goal"] == W + "sink"
     # a question is still answered
     out = solve(parser.parse("is the book on the sofa"), house)
     assert out.answer == "No, the book is on the coffee table in the living room."
@@ -1766,3 +1764,160 @@ def test_a_where_clause_of_the_place_a_thing_is_taken_from_places_the_thing(pars
     out = solve(parser.parse("bring me the mug from the table where the book is"), house)
     assert acts(out)[:2] == [("move", "coffee_table"), ("pick", "blue_mug", "coffee_table")]
     assert acts(solve(parser.parse("bring me the mug from the table"), house))[1] == ("pick", "mug", "kitchen_table")
+
+
+@pytest.mark.parametrize("text, done, spared", [
+    # the bedroom door is open, the bathroom door closed
+    ("if the door is closed, open it", ("open", "bathroom_door"), "bedroom door"),
+    # (the parser's Location "open": which door had been asked, and the closing said not to be done)
+    ("if the door is open, close it", ("close", "bedroom_door"), "bathroom door"),
+    ("if the doors are open, close them", ("close", "bedroom_door"), "bathroom door"),
+])
+def test_a_condition_asked_of_several_things_is_met_by_each_on_its_own(parser, house, text, done, spared):
+    """world.lp every_ante/6 (a pronoun after a condition of several), report.lp copied_apart/2 (each copy of the
+    condition conditions its own copy of the task only): the robot had done nothing, one door not being so."""
+    out = solve(parser.parse(text), house)
+    assert out.status == "planned" and [a for a in acts(out) if a[0] != "move"] == [done]
+    assert f"So I will not do that for the {spared}" in " ".join(out.notes)
+
+
+def test_a_quality_asked_of_several_things_is_met_by_the_one_that_has_it(parser, house):
+    """Three mugs: the condition had been answered of each and the bringing not done, "the mug" (called just so)
+    not known to be red."""
+    out = solve(parser.parse("if the mug is red, bring it to me"), house)
+    assert acts(out)[-2:] == [("move", "user"), ("hand", "red_mug", "user")]
+    assert out.answer == "No, the blue mug is blue. I do not know whether the mug is red."
+    assert out.notes[-2:] == ['So I will not do that for the blue mug ("bring it to me").',
+                              'So I will not do that for the mug ("bring it to me").']
+
+
+def test_a_condition_of_one_thing_not_met_is_said_as_before(parser, house):
+    out = solve(parser.parse("if the fridge is open close it"), house)
+    assert acts(out) == [] and out.notes[-1] == 'So I will not do that ("close it").'
+
+
+def test_words_the_rules_read_under_another_role_are_listed_once(parser, house):
+    """solver.Report.tasks: the list splitter's Goal "to bob" (the argument-type predictor's role, which no Giving
+    has) is the Giving's Recipient to the rules; the task had listed both."""
+    out = solve(parser.parse("give the mug to bob and the book to alice"), house)
+    assert [[(a.role, a.text) for a in t.arguments] for t in out.tasks] == [
+        [("Theme", "the mug"), ("Recipient", "to bob")], [("Theme", "the book"), ("Recipient", "to alice")]]
+    assert [a for a in acts(out) if a[0] == "hand"] == [("hand", "mug", "bob"), ("hand", "book", "alice")]
+
+
+@pytest.mark.parametrize("text, thing, person", [
+    # spaCy makes the clause a relative of "the book", inside the parser's Theme
+    ("bring the book where alice is", "book", "alice"),
+    ("bring the mug where bob is", "mug", "bob"),
+])
+def test_a_thing_brought_where_a_person_is_goes_to_the_person(parser, house, text, thing, person):
+    """world.lp where_is/5 of a person: the book had been brought to the speaker."""
+    out = solve(parser.parse(text), house)
+    assert acts(out)[-1] == ("hand", thing, person), out.explanation
+    assert f"I will take the {thing} to {person.title()}." in out.notes
+
+
+def test_a_thing_brought_to_the_speaker_from_where_a_person_is_still_comes_to_the_speaker(parser, house):
+    assert acts(solve(parser.parse("bring me the book where alice is"), house))[-1] == ("hand", "book", "user")
+
+
+@pytest.mark.parametrize("text, question", [
+    # (the parser's Goal "away": "There is no away in this world.")
+    ("put the mug away", "Where should I put the mug?"),
+    ("go out", "Where should I go?"),
+])
+def test_words_saying_only_that_something_goes_off_ask_where(parser, house, text, question):
+    """language.lp off_word/1 (as if unsaid, world.lp vague/3); "go away" is away from the speaker (below)."""
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.question.text if out.question else None) == ("needs_input", question), out.explanation
+
+
+@pytest.mark.parametrize("text, closed", [
+    # the definite description of what the first task was about ("Which door do you mean" before)
+    ("open the bathroom door and then close the door", "bathroom_door"),
+    # ... and "other": the rest
+    ("open the bathroom door and close the other door", "bedroom_door"),
+])
+def test_a_thing_said_again_by_its_words_is_the_one_said_before(parser, house, text, closed):
+    """world.lp said_before/2 (language.lp definite_article/1, other_word/1)."""
+    out = solve(parser.parse(text), house)
+    assert out.status == "planned" and acts(out)[-1] == ("close", closed), out.question
+
+
+def test_a_mug_said_again_is_the_mug_taken(parser, house):
+    out = solve(parser.parse("take the red mug and put the mug in the sink"), house)
+    assert acts(out)[-1] == ("put", "red_mug", "sink")
+
+
+@pytest.mark.parametrize("text, last", [
+    # spaCy hangs "in the sink" in the relative clause: "Where should I put the mug?" had been asked
+    ("put the mug which is on the coffee table in the sink", ("put", "blue_mug", "sink")),
+    ("put the mug that is on the coffee table on the kitchen table", ("put", "blue_mug", "kitchen_table")),
+])
+def test_a_relative_clause_ending_where_the_thing_goes_says_where_it_goes(parser, house, text, last):
+    """world.lp clause_goal/4: the clause's last phrase is a place the place before it is not in or on."""
+    out = solve(parser.parse(text), house)
+    assert out.status == "planned" and acts(out)[-1] == last, out.question
+    assert acts(out)[1][:2] == ("pick", "blue_mug")  # the clause's first place still says which mug
+
+
+def test_a_relative_clause_of_a_place_and_its_room_stays_where_the_thing_is(parser, house):
+    out = solve(parser.parse("bring me the book which is on the table in the living room"), house)
+    assert acts(out)[-1] == ("hand", "book", "user")
+
+
+@pytest.mark.parametrize("text, question", [
+    # the parser's Theme "me": "You are a person; I can only pick up objects."
+    ("bring me", "What should I bring you?"),
+    # (it had asked "Is this task similar to following?")
+    ("give me", "What should I give you?"),
+])
+def test_the_speaker_said_alone_as_the_thing_brought_is_who_it_is_for(parser, house, text, question):
+    """templates.lp speaker_theme_reading/3, world.lp led/4."""
+    out = solve(parser.parse(text), house)
+    assert (out.status, out.question.text if out.question else out.explanation) == ("needs_input", question)
+
+
+def test_the_speaker_taken_somewhere_is_still_escorted(parser, house):
+    out = solve(parser.parse("take me to the kitchen"), house)
+    assert ("follow", "user") in acts(out) and acts(out)[-1] == ("move", "kitchen")
+
+
+@pytest.mark.parametrize("text, last", [
+    # three mugs: the one called just "mug" is on the kitchen table ("Which table do you mean" before)
+    ("go to the table where the mug is", ("move", "kitchen_table")),
+    ("put the book on the table where the mug is", ("put", "book", "kitchen_table")),
+    ("go to the table where the red mug is", ("move", "dining_table")),
+])
+def test_a_where_clause_places_by_the_thing_its_words_ground_to(parser, house, text, last):
+    """world.lp where_modifier/5 of the clause task's own value."""
+    out = solve(parser.parse(text), house)
+    assert out.status == "planned" and acts(out)[-1] == last, out.question
+
+
+@pytest.mark.parametrize("text, thing", [
+    # (an empty glass from the kitchen cabinet had been brought)
+    ("bring me a glass of milk", "milk"),
+    ("bring me a bottle of coke", "coke"),
+    # no wine: the glass the word names
+    ("bring me a glass of wine", "glass"),
+])
+def test_a_portion_of_a_thing_is_the_thing(parser, house, text, thing):
+    """world.lp portion_of/4, language.lp portion_word/1."""
+    out = solve(parser.parse(text), house)
+    assert acts(out)[-1] == ("hand", thing, "user"), out.explanation
+
+
+def test_a_portion_word_naming_a_thing_beside_it_is_that_thing(parser, tmp_path):
+    """world.lp portion_held/4: a bottle and water side by side, as HuRIC's maps have them, is the bottle."""
+    path = tmp_path / "bottle.ttl"
+    path.write_text(config.default_world().read_text() + 'w:bottle a tcar:Object ; rdfs:label "bottle" ; tcar:at w:counter .\n'
+                    'w:water a tcar:Object ; rdfs:label "water" ; tcar:at w:counter .\n')
+    world = load_world(path)
+    assert acts(solve(parser.parse("bring me a bottle of water"), world))[-1] == ("hand", "bottle", "user")
+    assert acts(solve(parser.parse("bring me a glass of water"), world))[-1] == ("hand", "water", "user")
+
+
+def test_a_quality_asked_of_a_thing_named_by_another_is_answered(parser, house):
+    """nlu/asked_state.py: spaCy made "red" the root noun of "is the blue mug red", and no task was found."""
+    assert _answered(parser, house, "is the blue mug red") == "No, the blue mug is blue."

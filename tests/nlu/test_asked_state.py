@@ -21,6 +21,7 @@ def _tree(text: str) -> list[tuple[str, str, str]]:
     ("which doors are closed", "closed"),          # spaCy: "closed" the root, "doors" the subject of "are"
     ("what is switched on", "switched"),
     ("are the doors open", "open"),                # spaCy: the adjective the root
+    ("is the blue mug red", "red"),                # ... or a noun ("no task found")
     # spaCy: "closed" a conjunct of "are", "door" its subject (the two things as two clauses)
     ("are the fridge and the door closed", "closed"),
 ])

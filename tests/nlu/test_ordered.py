@@ -62,9 +62,28 @@ def test_a_verb_leading_a_clause_of_a_task_is_a_task(parser, text, tasks):
     assert found == tasks
 
 
-def test_a_task_found_so_is_confirmed_and_done_in_order(parser):
-    """Its confidence is the taggers' (low), so the robot asks before it plans, as of any such task."""
-    conversation = Conversation(load_world(None), parser)
-    assert conversation.start("close the fridge after taking the juice").status == "needs_input"
-    out = conversation.reply("yes")
-    assert [s.action for s in out.plan] == ["move", "open", "pick", "close"]
+@pytest.mark.parametrize("text, actions", [
+    ("close the fridge after taking the juice", ["move", "open", "pick", "close"]),
+    ("go to the kitchen then come back", ["move", "move", "move"]),
+])
+def test_a_task_found_so_is_done_in_order_unasked(parser, text, actions):
+    """The task is the grammar's finding, so its confidence is its frame's share, not the tagger's (which missed
+    it): both had asked "Is this task similar to taking?" (or "to moving?") first."""
+    out = Conversation(load_world(None), parser).start(text)
+    assert out.status == "planned" and out.question is None
+    assert [s.action for s in out.plan] == actions
+
+
+def test_a_task_the_grammar_finds_is_as_sure_as_its_frame(parser):
+    """parser.frames: the tagger's detection is not what vouches for such a span (it had given 0.36)."""
+    tasks = {t.lexical_unit: t for t in parser.parse("close the fridge after taking the juice").tasks}
+    assert tasks["taking"].frame == "Taking" and tasks["taking"].confidence > 0.7
+
+
+def test_a_conjoined_verb_the_tagger_found_is_vouched_for_too(parser):
+    """The giving had 0.38 and asked "Is this task similar to giving?"."""
+    text = "take the newspaper from bob and give it to alice"
+    give = parser.parse(text).tasks[1]
+    assert give.frame == "Giving" and give.confidence > 0.5
+    out = Conversation(load_world(None), parser).start(text)
+    assert out.status == "planned" and [(s.action, *s.args) for s in out.plan][-1][0] == "hand"

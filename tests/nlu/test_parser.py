@@ -315,6 +315,23 @@ def test_an_argument_neither_starts_nor_ends_with_an_interjection_or_punctuation
     assert [(a.text, a.head) for a in task.arguments] == [("it", "it")]
 
 
+@pytest.mark.parametrize("text, arguments", [
+    # an article spaCy makes the phrase's head, and the preposition it hangs on ("There is no the in this world.")
+    ("go to the", []),
+    ("put it on the", [("Theme", "it")]),
+    ("bring me the", [("Beneficiary", "me")]),
+    # a conjunction with no clause ("There is no if in this world.")
+    ("check if", []),
+    # ... but a particle stays, as does an article that is a noun's
+    ("turn it on", [("Device", "it"), ("Operational_state", "on")]),
+    ("go to the kitchen", [("Goal", "to the kitchen")]),
+])
+def test_an_argument_does_not_end_in_what_was_never_said(parser, text, arguments):
+    """parser._dangling: none of HuRIC's gold arguments ends so."""
+    [task] = parser.parse(text).tasks
+    assert sorted((a.role, a.text) for a in task.arguments) == sorted(arguments)
+
+
 def test_an_argument_neither_starts_nor_ends_with_a_courtesy(parser):
     """The catalogue's [courtesy]: "take the book thanks" had the Goal "thanks" ("There are no thanks in this
     world."), "bring me the mug thank you" the Theme "the mug thank you" (spaCy tags neither an interjection)."""
