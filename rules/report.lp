@@ -213,8 +213,14 @@ explain(K, unknown_task, (frame(F),)) :- unknown(K), not chosen(K, _), reading(K
 explain(K, Key, Args) :- open_problem(K, Key, Args), not unknown(_).
 % the first question only (task order, then role)
 first_ask(K) :- asking(K, _, _), K = #min { K2 : asking(K2, _, _) }.
-question(K, Kind, Role) :- first_ask(K), asking(K, Kind, Role),
-                           Role = #min { R : asking(K, _, R) }.
+% (of its questions, one of the thing itself first: "take out" asks "What should I take out?", not "Who should I take it
+% to?", the roles' names in order)
+thing_asked(K, Role) :- asking(K, missing, Role), chosen(K, F), ask_role(K, F, S, Role), slot_kind(F, S, thing).
+ask_rank(K, Role, 0) :- thing_asked(K, Role).
+ask_rank(K, Role, 1) :- asking(K, _, Role), not thing_asked(K, Role).
+first_rank(K, N) :- first_ask(K), N = #min { N2 : ask_rank(K, _, N2) }.
+question(K, Kind, Role) :- first_ask(K), first_rank(K, N), asking(K, Kind, Role), ask_rank(K, Role, N),
+                           Role = #min { R : asking(K, _, R), ask_rank(K, R, N) }.
 question_candidate(K, Role, E) :- question(K, which, Role), candidate(K, Role, E).
 % the word a which-question asks about: a pronoun's antecedent as said ("the cup is dirty, put it in the
 % sink": "Which cup do you mean", not "Which it"); else the argument's own head (the driver's default)

@@ -364,13 +364,14 @@ found_span(K, Role, P, P + 1) :- state_subject(K, _, Role, P, _).
 % the thing's task is told nowhere for it to go: where it goes ("put the mug which is on the coffee table in the
 % sink", spaCy's "in the sink" the clause's: the mug there goes in the sink, where it asked "Where should I put the
 % mug?"; "the book which is on the table in the living room" stays where it is said to be)
-clause_end(K, A, X, B) :- relative_after(K2, _, K, _), reading(K2, F2, _), located_pair(F2, _, L2),
+clause_cut(K, A, X, B) :- relative_after(K2, _, K, _), reading(K2, F2, _), located_pair(F2, _, L2),
                           slot_role(F2, L2, RL, _), parser_span(K2, RL, A, B), said(X, 1, M), place_marker(M),
-                          A < X, X < B - 1, first_place(A, X, _), last_place(X, B, _).
-first_place(A, X, Q) :- said(A, 1, M), place_marker(M), said(P, N, W), A < P, P + N <= X, label(Q, W),
-                        said(X, 1, _).
-last_place(X, B, H) :- said(X, 1, M), place_marker(M), said(P, N, W), X < P, P + N = B, label(H, W), place(H).
-placed_before(K, X, B) :- clause_end(K, A, X, B), first_place(A, X, Q), last_place(X, B, H), located(Q, H).
+                          A < X, X < B - 1.
+first_place(K, A, X, Q) :- clause_cut(K, A, X, _), said(A, 1, M), place_marker(M), said(P, N, W), A < P, P + N <= X,
+                           label(Q, W).
+last_place(K, X, B, H) :- clause_cut(K, _, X, B), said(P, N, W), X < P, P + N = B, label(H, W), place(H).
+clause_end(K, A, X, B) :- clause_cut(K, A, X, B), first_place(K, A, X, _), last_place(K, X, B, _).
+placed_before(K, X, B) :- clause_end(K, A, X, B), first_place(K, A, X, Q), last_place(K, X, B, H), located(Q, H).
 clause_goal(K, Role, X, B) :- clause_end(K, _, X, B), not placed_before(K, X, B), reading(K, F, _), destination(F, S),
                               slot_role(F, S, Role, 1), not slot_told(K, F, S).
 words(K, Role, instruction, W) :- clause_goal(K, Role, X, B), said(X, B - X, W).

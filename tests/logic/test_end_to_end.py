@@ -1921,3 +1921,14 @@ def test_a_portion_word_naming_a_thing_beside_it_is_that_thing(parser, tmp_path)
 def test_a_quality_asked_of_a_thing_named_by_another_is_answered(parser, house):
     """nlu/asked_state.py: spaCy made "red" the root noun of "is the blue mug red", and no task was found."""
     assert _answered(parser, house, "is the blue mug red") == "No, the blue mug is blue."
+
+
+@pytest.mark.parametrize("text, question", [
+    # the thing first, where the roles' names in order had asked "Who should I take it to?"
+    ("take out", "What should I take out?"),
+    ("take it out", "What should I take out?"),
+])
+def test_of_several_questions_the_thing_s_is_asked_first(parser, house, text, question):
+    """report.lp ask_rank/3."""
+    out = solve(parser.parse(text), house)
+    assert out.question is not None and out.question.text == question
