@@ -138,9 +138,9 @@ function_word("please").
 
 % Words for the part of a thing that opens, said after its name ("the fridge door": that thing, world.lp portal_of/4).
 portal_word("door"). portal_word("lid"). portal_word("hatch").
-% Words for a portion of a thing, said before "of" and the thing's name ("bring me a glass of milk", HuRIC's "find a
-% bottle of water", whose semantic map grounds the water): the thing, not a glass the word alone names (world.lp
-% portion_of/4); with no thing so named, the word's own ("bring me a glass of wine": a glass).
+% Words for a portion of a thing, said before "of" and the thing's name ("bring me a glass of milk"): the thing, not a
+% glass the word alone names (world.lp portion_of/4); with no thing so named, the word's own ("bring me a glass of
+% wine": a glass), and so where a thing the word names is held where the thing is (a bottle beside its water).
 portion_word("glass"). portion_word("cup"). portion_word("mug"). portion_word("bottle"). portion_word("can").
 portion_word("pack"). portion_word("packet"). portion_word("box"). portion_word("carton"). portion_word("jar").
 portion_word("bowl"). portion_word("piece"). portion_word("slice"). portion_word("bit").

@@ -528,7 +528,7 @@ portion_gram(K, F, S, E, N) :- lexical(K, F, S), main_head(K, F, S, W), portion_
                                said(P, 1, W), A <= P, said(P + 1, 1, O), of_word(O), said(Q, N, G), P + 1 < Q,
                                Q + N <= B, label(E, G), slot_ok(F, S, C), isa(E, C).
 % (not where a thing the word names is held where that thing is: then that is the thing's portion, "find a bottle of
-% water", a bottle and water side by side on HuRIC's map: the bottle, as HuRIC's annotation has it four times of six)
+% water", a bottle and water side by side on HuRIC's map: the bottle, as HuRIC's gold plans have it five times of seven)
 portion_held(K, F, S, E) :- portion_gram(K, F, S, E, _), main_head(K, F, S, W), label(C, W), C != E,
                             init(hasobject(H, C)), init(hasobject(H, E)).
 portion_free(K, F, S, E, N) :- portion_gram(K, F, S, E, N), not portion_held(K, F, S, E).
@@ -854,11 +854,11 @@ universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), state_said
 universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), slot_last(K, F, S, W),
                       literal_word(state, W, _), not state_placed(K, F, S).
 state_placed(K, F, S) :- located_pair(F, _, S), rd(K, F).
+state_placed(K, F, T) :- located_pair(F, T, L), fills(K, F, L, _).
 % ... and so for a state the parser took for the place ("if the door is open, close it", its Location "open": which
 % door had been asked, and the closing said not to be done)
 universal(K, F, S) :- lexical(K, F, S), frame_kind(F, informational), located_pair(F, S, L), rd(K, F),
                       lit(K, F, L, V), literal_word(state, _, V).
-state_placed(K, F, T) :- located_pair(F, T, L), fills(K, F, L, _).
 % ... and which of them are in a state said after them, asked by a word starting theirs ("which door is open?",
 % "which doors are closed?": report.lp state_which/1 says those that are), not "Which door do you mean"
 % (ambiguous/3)

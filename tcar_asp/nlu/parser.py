@@ -264,9 +264,7 @@ class Parser:
                  + _relative_copulas(doc, lemmas, spans, self.units))
         # ... and so are the tagger's own that the grammar would have added ("take the newspaper from bob and give it
         # to alice": the giving 0.38, asked "Is this task similar to giving?")
-        vouched = {s for s, _ in added} | {sp[0] for sp in spans if sp[0] in {
-            s for s, _ in _conjoined_units(doc, lemmas, [o for o in spans if o != sp], self.units, leads, conditions,
-                                           finding)}}
+        vouched = {s for s, _ in added} | _vouched(doc, lemmas, spans, self.units, leads, conditions, finding)
         spans = sorted(spans + added)
         out = []
         for start, end in spans:
@@ -809,6 +807,17 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
         end = _learned_unit_end(lemmas, t.i, learned)
         if end is not None:
             out.append((t.i, end))
+    return out
+
+
+def _vouched(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]], learned: frozenset[tuple[str, ...]],
+             leads: frozenset[str], conditions: frozenset[str], finding: frozenset[int]) -> set[int]:
+    """Where the tagger's spans start that :func:`_conjoined_units` would have made tasks had the tagger missed them."""
+    out = set()
+    for span in spans:
+        others = [o for o in spans if o != span]
+        if any(s == span[0] for s, _ in _conjoined_units(doc, lemmas, others, learned, leads, conditions, finding)):
+            out.add(span[0])
     return out
 
 
