@@ -735,13 +735,12 @@ fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), clause_modifier(K, F, S, H, N), lo
 where_clause(K2, R2, K, Role) :- arg_at(K2, R2, P + 1), said(P, 1, W), where_word(W), in_or_after(K, Role, P),
                                  K2 != K, reading(K2, F2, _), frame_kind(F2, informational),
                                  located_pair(F2, T2, _), slot_role(F2, T2, R2, _).
-where_modifier(K, F, S, T, N) :- lexical(K, F, S), fills(K, F, S, Role), where_clause(K2, R2, K, Role),
-                                 ngram(K2, R2, instruction, W, N, _), label(T, W).
+where_of(K, F, S, K2, R2) :- lexical(K, F, S), fills(K, F, S, Role), where_clause(K2, R2, K, Role).
+where_modifier(K, F, S, T, N) :- where_of(K, F, S, K2, R2), ngram(K2, R2, instruction, W, N, _), label(T, W).
 % (where the one the clause's own words ground to is, a little more: "go to the table where the mug is", three mugs,
 % is the kitchen table, where the mug called just "mug" is, where it asked which table)
-where_modifier(K, F, S, T, N + 1) :- lexical(K, F, S), fills(K, F, S, Role), where_clause(K2, R2, K, Role),
-                                     chosen(K2, F2), slot_role(F2, T2, R2, _), chosen_value(K2, T2, T),
-                                     N = #max { N2 : ngram(K2, R2, instruction, _, N2, _) }.
+where_modifier(K, F, S, T, N + 1) :- where_of(K, F, S, K2, R2), chosen(K2, F2), slot_role(F2, T2, R2, _),
+                                     chosen_value(K2, T2, T), N = #max { N2 : ngram(K2, R2, instruction, _, N2, _) }.
 fit(P, K, F, S, E, N) :- pool(P, K, F, S, E), where_modifier(K, F, S, T, N), located(T, E).
 % ... which, said of a place a thing is taken from, places the thing too and outweighs where the thing's own words
 % would have it ("bring me the mug from the table where the book is": the blue mug on the coffee table, where it

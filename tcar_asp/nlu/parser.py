@@ -260,11 +260,11 @@ class Parser:
         leads, conditions = catalogue.clause_leads(), catalogue.condition_words()
         # the grammar's spans are tasks by the grammar's evidence (a conjoined catalogue verb evokes one in 79 of
         # HuRIC's 79 cases), not by the tagger's, which missed them: only their frame is uncertain ...
-        added = (_conjoined_units(doc, lemmas, spans, self.units, leads, conditions, finding)
-                 + _relative_copulas(doc, lemmas, spans, self.units))
+        conjoined = _conjoined_verbs(doc, lemmas, spans, self.units, leads, conditions, finding)
+        added = _untagged(conjoined, spans) + _relative_copulas(doc, lemmas, spans, self.units)
         # ... and so are the tagger's own that the grammar would have added ("take the newspaper from bob and give it
         # to alice": the giving 0.38, asked "Is this task similar to giving?")
-        vouched = {s for s, _ in added} | _vouched(doc, lemmas, spans, self.units, leads, conditions, finding)
+        vouched = {s for s, _ in added} | ({s for s, _ in conjoined} & {s for s, _ in spans})
         spans = sorted(spans + added)
         out = []
         for start, end in spans:
@@ -795,29 +795,30 @@ def _conjoined_units(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]
     nlu/conditional.py), but not of one hanging on a verb the tagger reads as finding something out (``finding``:
     HuRIC's "check if the oven is hot" is one Inspecting, the clause its Desired_state).
     """
+    return _untagged(_conjoined_verbs(doc, lemmas, spans, learned, leads, conditions, finding), spans)
+
+
+def _untagged(units: Sequence[tuple[int, int]], spans: Sequence[tuple[int, int]]) -> list[tuple[int, int]]:
+    """The units that start outside every one of the tagger's spans."""
+    return [u for u in units if not any(s <= u[0] < e for s, e in spans)]
+
+
+def _conjoined_verbs(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]],
+                     learned: frozenset[tuple[str, ...]], leads: frozenset[str],
+                     conditions: frozenset[str] = frozenset(),
+                     finding: frozenset[int] = frozenset()) -> list[tuple[int, int]]:
+    """The verbs :func:`_conjoined_units` takes, whether the tagger left them outside or not: conjoined to the verb
+    of a task other than their own (Parser.frames vouches for those the tagger found)."""
     out = []
     for t in doc:
         host = _clause_host(doc, t, leads)
         if host is None and _led_by(t, conditions) and not finds_out(t, spans, finding):
             host = t.head.i
-        if not _clause_verb(t) or host is None or not any(s <= host < e for s, e in spans):
-            continue
-        if any(s <= t.i < e for s, e in spans):
+        if not _clause_verb(t) or host is None or not any(s <= host < e and not s <= t.i < e for s, e in spans):
             continue
         end = _learned_unit_end(lemmas, t.i, learned)
         if end is not None:
             out.append((t.i, end))
-    return out
-
-
-def _vouched(doc, lemmas: Sequence[str], spans: Sequence[tuple[int, int]], learned: frozenset[tuple[str, ...]],
-             leads: frozenset[str], conditions: frozenset[str], finding: frozenset[int]) -> set[int]:
-    """Where the tagger's spans start that :func:`_conjoined_units` would have made tasks had the tagger missed them."""
-    out = set()
-    for span in spans:
-        others = [o for o in spans if o != span]
-        if any(s == span[0] for s, _ in _conjoined_units(doc, lemmas, others, learned, leads, conditions, finding)):
-            out.add(span[0])
     return out
 
 
