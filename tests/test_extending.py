@@ -11,20 +11,7 @@ from tcar_asp.kb import load_world
 from tcar_asp.logic.solver import SolveOptions, solve
 from tcar_asp.tasks import Argument, ParsedInstruction, Task
 
-CLEANING = """
-#program base.
-frame_kind("Cleaning", action).
-slot_role("Cleaning", target, "Location", 1).
-slot_ok("Cleaning", target, furniture).
-slot_kind("Cleaning", target, place).
-required("Cleaning", target).
-goal(K, "Cleaning", done(wiped, F)) :- value(K, "Cleaning", target, F).
-action(wipe(F)) :- rel_place(F), isa(F, furniture).
-
-#program step(t).
-poss(wipe(F), t) :- action(wipe(F)), holds(at_robot(F), t-1).
-holds(done(wiped, F), t) :- occurs(wipe(F), t).
-"""
+CLEANING = (Path(__file__).parent / "data" / "cleaning.lp").read_text()
 
 HOUSE = "https://w3id.org/tcar-asp/world/house#"
 

@@ -1,4 +1,4 @@
-"""``tcar-asp corpus import DIR`` and ``tcar-asp corpus stats``."""
+"""``tcar-asp corpus import DIR``, ``tcar-asp corpus stats`` and ``tcar-asp corpus examples``."""
 
 from __future__ import annotations
 
@@ -9,7 +9,9 @@ from pathlib import Path
 
 from ..errors import InputError
 from .huric import read_corpus_dir
-from .store import load_corpus, write_corpus
+from .examples import examples_dir, read_examples, training_corpus
+from .model import Command
+from .store import write_corpus
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -19,9 +21,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     imp.add_argument("directory", type=Path, help="HuRIC's English folder (one sub-folder per group)")
     imp.add_argument("-o", "--output", type=Path, default=None, help="where to write (default: the bundled copy)")
     imp.set_defaults(func=cmd_import)
-    stats = sub.add_parser("stats", help="counts per group and per frame")
+    stats = sub.add_parser("stats", help="counts per group and per frame (the examples as group 'examples')")
     stats.add_argument("--json", action="store_true")
     stats.set_defaults(func=cmd_stats)
+    examples = sub.add_parser("examples", help="the hand-written examples of frames/examples, as the taggers read them")
+    examples.add_argument("--json", action="store_true", help="one object per example, as the corpus keeps it")
+    examples.set_defaults(func=cmd_examples)
 
 
 def cmd_import(args: argparse.Namespace) -> int:
@@ -50,7 +55,7 @@ def corpus_stats(commands) -> dict:
 
 
 def cmd_stats(args: argparse.Namespace) -> int:
-    stats = corpus_stats(load_corpus())
+    stats = corpus_stats(training_corpus())
     if args.json:
         print(json.dumps(stats, indent=2))
         return 0
@@ -63,3 +68,24 @@ def cmd_stats(args: argparse.Namespace) -> int:
     for f, n in stats["per_frame"].items():
         print(f"{f:<28}{n:>6}")
     return 0
+
+
+def cmd_examples(args: argparse.Namespace) -> int:
+    examples = read_examples()
+    if args.json:
+        print(json.dumps([c.to_record() for c in examples], indent=2, ensure_ascii=False))
+        return 0
+    if not examples:
+        print(f"no examples in {examples_dir()}")
+    for c in examples:
+        print(f"{c.id}  {c.sentence}")
+        for line in describe_frames(c):
+            print(f"    {line}")
+    return 0
+
+
+def describe_frames(command: Command) -> list[str]:
+    """One line per frame: its name, lexical unit and arguments, as the taggers will learn them."""
+    return [f"{f.name} [{command.span_text(f.lexical_unit)}]"
+            + "".join(f"; {e.role}={command.span_text(e.tokens)}" for e in f.elements)
+            for f in command.frames]

@@ -67,9 +67,9 @@ def _head_id(element) -> int | None:
 
 @lru_cache(maxsize=1)
 def corpus_head_roles() -> dict[str, Counter]:
-    from ..corpus import load_corpus
+    from ..corpus import training_corpus
 
-    return head_roles(load_corpus())
+    return head_roles(training_corpus())
 
 
 def person_words(world=None) -> frozenset[str]:
@@ -109,9 +109,9 @@ def person_roles(commands: Iterable, words: frozenset[str]) -> Counter:
 
 @lru_cache(maxsize=4)
 def _corpus_person_roles(words: frozenset[str]) -> Counter:
-    from ..corpus import load_corpus
+    from ..corpus import training_corpus
 
-    return person_roles(load_corpus(), words)
+    return person_roles(training_corpus(), words)
 
 
 @dataclass(frozen=True)
@@ -142,7 +142,7 @@ def role_distributions(parser, text: str, doc=None, heads: Mapping[str, Counter]
     """Per argument span of the argument-type predictor: its role distribution (best few, renormalised).
 
     The predictor's distribution is mixed with the corpus role counts of the
-    span's head lemma (``heads``, the bundled corpus's by default) with weight
+    span's head lemma (``heads``, the training corpus's by default: HuRIC's and the examples') with weight
     ``head_weight``.  With ``persons``, every person word outside the spans adds
     the roles persons fill (:class:`Persons`).  None when the parser does not
     expose its argument-type CRFs.

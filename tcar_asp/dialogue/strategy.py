@@ -37,7 +37,7 @@ from functools import lru_cache
 from typing import Iterable, Mapping, Sequence
 
 from .. import catalogue
-from ..corpus import Command, load_corpus
+from ..corpus import Command, training_corpus
 
 #: Add-half smoothing of P(AT_P ⊆ AT_D | T) in the product ranking.
 LIKELIHOOD_PRIOR = 0.5
@@ -253,10 +253,11 @@ def parser_distribution(frame: str | None, confidence: float,
 
 
 def default_ranker(**options) -> TaskRanker:
-    """The ranker over the bundled corpus (the parser's training data); options as :class:`TaskRanker`'s."""
+    """The ranker over the parser's training data (the bundled corpus and the examples); options as
+    :class:`TaskRanker`'s."""
     return _default_ranker(tuple(sorted(options.items())))
 
 
 @lru_cache(maxsize=8)
 def _default_ranker(options: tuple) -> TaskRanker:
-    return TaskRanker.from_commands(load_corpus(), **dict(options))
+    return TaskRanker.from_commands(training_corpus(), **dict(options))

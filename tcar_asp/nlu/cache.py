@@ -1,6 +1,6 @@
 """The trained parser on disk, keyed by everything it was derived from.
 
-The key hashes the corpus bytes, the source of every ``tcar_asp/nlu`` module,
+The key hashes the corpus bytes, the hand-written examples' (``frames/examples``), the source of every ``tcar_asp/nlu`` module,
 the frame catalogue and the spaCy pipeline's name and version, so editing any
 of them retrains instead of loading a stale model.  Files are written
 atomically and a lock file keeps two processes from training at once.
@@ -23,10 +23,12 @@ _LOADED: dict[str, object] = {}
 
 
 def model_key() -> str:
+    from ..corpus.examples import example_files
     from .pipeline import pipeline_id
 
     h = hashlib.sha256()
-    for path in [config.corpus_file(), config.frames_dir() / "catalogue.toml", *sorted(NLU_DIR.glob("*.py"))]:
+    for path in [config.corpus_file(), *example_files(), config.frames_dir() / "catalogue.toml",
+                 *sorted(NLU_DIR.glob("*.py"))]:
         h.update(path.name.encode())
         h.update(path.read_bytes() if path.is_file() else b"")
     h.update(pipeline_id().encode())
@@ -51,16 +53,16 @@ def _read(path: Path):
 
 
 def _train(key: str, progress: bool):
-    from ..corpus import load_corpus
+    from ..corpus import training_corpus
     from .parser import Parser
 
-    parser = Parser.train(load_corpus(), progress=progress)
+    parser = Parser.train(training_corpus(), progress=progress)
     parser.info["key"] = key
     return parser
 
 
 def train_and_save(progress: bool = True):
-    """Train on the bundled corpus and cache the result; returns the parser."""
+    """Train on the bundled corpus and the examples, and cache the result; returns the parser."""
     key = model_key()
     parser = _train(key, progress)
     save(parser, model_path(key))
