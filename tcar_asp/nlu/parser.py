@@ -41,7 +41,7 @@ from .found_out import ask_once, finds_out
 from .gold import gold_frames, sentence_elements
 from .partitives import join_partitives
 from .ordered import order_tasks
-from .pipeline import doc_from_said, doc_from_text, docs_from_words
+from .pipeline import doc_from_said, doc_from_text, docs_from_words, load_spacy
 from .possessed import read_possession
 from .punctuated import comma_after_clause
 from .reported import read_reported
@@ -52,6 +52,7 @@ from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_
 from .unasked import drop_unasked
 from .unattended import mark_unattended
 from .unclaimed import claim_unclaimed
+from .unknown_verbs import lemma_index
 
 #: Alternatives below this probability are not worth offering to the logic program.
 MIN_ALTERNATIVE = 0.01
@@ -715,10 +716,15 @@ def _edge_length(doc, s: int, e: int, courtesy: frozenset[tuple[str, ...]], firs
 def _dangling(doc, s: int, e: int) -> int:
     """How many words at the end of the span ``s:e`` begin what was never said: an article spaCy makes the phrase's
     head, for want of its noun, with the prepositions it hangs on ("go [to the]": "There is no the in this world."),
-    or a subordinating conjunction with no clause in the span ("check [if]"; not a wh-adverb, "[where]", which stands
-    for a place). None of HuRIC's gold arguments ends so."""
+    a subordinating conjunction with no clause in the span ("check [if]"; not a wh-adverb, "[where]", which stands
+    for a place), or a preposition with no object that is no adverb either ("bring the mug [to]", "get [out of]";
+    "turn it [on]" and "come [behind]" end in an adverb, as 19 of HuRIC's gold arguments do). None of HuRIC's gold
+    arguments ends so."""
     last = doc[e - 1]
     if last.pos_ == "SCONJ" and last.tag_ == "IN" and not any(last.children) and not s <= last.head.i < e - 1:
+        return 1
+    if last.tag_ in ("IN", "TO") and (last.pos_ == "ADP" or last.dep_ == "prep") and not any(last.children) \
+            and _adverbs() and last.lower_ not in _adverbs():
         return 1
     if "Art" not in last.morph.get("PronType") or last.dep_ == "det":
         return 0
@@ -726,6 +732,13 @@ def _dangling(doc, s: int, e: int) -> int:
     while e - n - 1 >= s and doc[e - n - 1].pos_ == "ADP" and doc[e - n].head.i == e - n - 1:
         n += 1
     return n
+
+
+@functools.lru_cache(maxsize=1)
+def _adverbs() -> frozenset[str]:
+    """The adverbs of the lemmatizer's (WordNet's) index: the prepositions among them may end a phrase alone.  With
+    another lemmatizer the index is empty, and no preposition is taken for a dangling one."""
+    return lemma_index(load_spacy(), "adv")
 
 
 def _edge_word(token) -> bool:

@@ -38,11 +38,11 @@ _NOMINAL_CHILDREN = frozenset({"aux", "cc", "conj", "punct"})
 
 @Language.factory(NAME)
 def make_unknown_verbs(nlp: Language, name: str):
-    verbs, nouns = _index(nlp, "verb"), _index(nlp, "noun")
+    verbs, nouns = lemma_index(nlp, "verb"), lemma_index(nlp, "noun")
     return (lambda doc: _renamed(doc, verbs, nouns)) if verbs else (lambda doc: doc)
 
 
-def _index(nlp: Language, part: str) -> frozenset[str]:
+def lemma_index(nlp: Language, part: str) -> frozenset[str]:
     """The lemmas of one part of speech in the lemmatizer's index; empty where it has none."""
     if "lemmatizer" not in nlp.pipe_names:
         return frozenset()

@@ -322,7 +322,10 @@ def test_an_argument_neither_starts_nor_ends_with_an_interjection_or_punctuation
     ("bring me the", [("Beneficiary", "me")]),
     # a conjunction with no clause ("There is no if in this world.")
     ("check if", []),
-    # ... but a particle stays, as does an article that is a noun's
+    # a preposition with no object that is no adverb either ("There is no to in this world.")
+    ("bring the mug to", [("Theme", "the mug")]),
+    ("take the book from", [("Theme", "the book")]),
+    # ... but a particle stays, as does an article that is a noun's, and a preposition that is an adverb too
     ("turn it on", [("Device", "it"), ("Operational_state", "on")]),
     ("go to the kitchen", [("Goal", "to the kitchen")]),
 ])
@@ -330,6 +333,24 @@ def test_an_argument_does_not_end_in_what_was_never_said(parser, text, arguments
     """parser._dangling: none of HuRIC's gold arguments ends so."""
     [task] = parser.parse(text).tasks
     assert sorted((a.role, a.text) for a in task.arguments) == sorted(arguments)
+
+
+def test_a_preposition_ends_an_argument_alone_only_where_it_is_an_adverb_too():
+    """19 of HuRIC's gold arguments end in a preposition with no object ("turn the tv [on]", "come [behind]"); each
+    is in the lemmatizer's adverb index, which "to", "from", "of" and "with" are not."""
+    from tcar_asp.corpus import load_corpus
+    from tcar_asp.nlu.gold import gold_frames
+    from tcar_asp.nlu.parser import _adverbs, _dangling
+    from tcar_asp.nlu.pipeline import docs_from_words
+
+    assert {"on", "behind", "in", "off"} <= _adverbs() and not {"to", "from", "of", "with"} & _adverbs()
+    corpus = load_corpus()
+    docs = docs_from_words([c.words for c in corpus])
+    alone = [d[e.end - 1].lower_ for c, d in zip(corpus, docs) for f in gold_frames(c) for e in f.elements
+             if d[e.end - 1].tag_ == "IN" and not any(d[e.end - 1].children)]
+    assert len(alone) == 19 and set(alone) <= _adverbs()
+    assert not any(_dangling(d, e.start, e.end) for c, d in zip(corpus, docs) for f in gold_frames(c)
+                   for e in f.elements)
 
 
 def test_an_argument_neither_starts_nor_ends_with_a_courtesy(parser):
