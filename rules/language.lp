@@ -19,6 +19,9 @@ pronoun("he", person).   pronoun("she", person).
 % Words that start a relative clause ("the mug [that is on the table]"): a question said that way after a
 % thing says which thing is meant, and asks nothing (report.lp relative_clause/1).
 relative_word("which"). relative_word("that"). relative_word("who").
+% ... also the one that is its own antecedent ("bring the book to [whoever is in the kitchen]"), an indefinite word for
+% a person too (below, and world.lp person_somewhere/3)
+relative_word("whoever"). own_antecedent("whoever").
 
 % The indefinite articles: a category said with one is a kind ("is the mug a cup?", world.lp kind_said/3).
 indefinite_article("a"). indefinite_article("an").
@@ -31,6 +34,7 @@ other_word("other").
 % asked about as if unsaid (world.lp vague/3).
 indefinite_word("something"). indefinite_word("anything"). indefinite_word("somebody").
 indefinite_word("someone").   indefinite_word("anybody").  indefinite_word("anyone").
+indefinite_word("whoever").  % (one that starts a clause saying who: relative_word/1)
 
 % Words that say how much, not which thing ("move a little bit to the right", "a couple"): said in a slot
 % for a thing or a place, they name none of it, and the slot is as if unsaid (world.lp vague/3).
@@ -106,7 +110,7 @@ query_word("what"). query_word("who").
 query_kind("what", thing). query_kind("who", person).
 % ... as the indefinite words that ask so ("is there anyone in the kitchen": world.lp asked_inside/5) do
 query_kind("somebody", person). query_kind("someone", person). query_kind("anybody", person).
-query_kind("anyone", person).
+query_kind("anyone", person). query_kind("whoever", person).
 % ... and the words that ask which place something is in or on ("which room is the sofa in?"): where it is
 % (templates.lp lead_role/3 and which_reading/3 of Being_located, world.lp queried/3)
 which_phrase("which room"). which_phrase("what room").

@@ -453,7 +453,16 @@ robot_slot(K, F, S) :- slot_head(K, F, S, W), robot_part_word(W), slot_ngram(K, 
 % unsaid one
 names_nothing(W) :- indefinite_word(W).
 names_nothing(W) :- measure_word(W).
-vague(K, F, S) :- main_head(K, F, S, W), names_nothing(W), not literal(F, S, _), not fixed_slot(K, F, S).
+vague(K, F, S) :- main_head(K, F, S, W), names_nothing(W), not literal(F, S, _), not fixed_slot(K, F, S),
+                  not person_somewhere(K, F, S).
+% ... but not an indefinite word for a person with words naming a place, in a task to do ("bring the mug to anyone in
+% the kitchen", "give it to someone at the dining table"): a person there, as "a person in the kitchen" is
+% (class_said/4), where it asked "Who should I bring the mug to?"
+person_somewhere(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), query_kind(W, person), slot_ok(F, S, person),
+                             frame_kind(F, action), slot_ngram(K, F, S, G, _, 0), label(H, G), place(H).
+% ... or with a relative clause saying so ("follow whoever is in the kitchen": clause_place/5)
+person_somewhere(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), query_kind(W, person), slot_ok(F, S, person),
+                             frame_kind(F, action), fills(K, F, S, Role), relative_after(_, _, K, Role).
 % (a word saying only that it goes off, as all the words of a slot of where it goes: "put the mug away", not "move
 % away from the oven", nor "go away", away from the speaker: speaker_slot/3)
 vague(K, F, S) :- slot_words(K, F, S, W), off_word(W), not literal(F, S, _), not fixed_slot(K, F, S),
@@ -604,6 +613,10 @@ ante_task(K, F, S, KM) :- ante_ok(K, F, S, _, _), not some_rel_ante(K, F, S),
 % (relative_after(K, Role, K2, R2): K's Role is a relative word said in or right after K2's R2)
 relative_after(K, Role, K2, R2) :- arg_at(K, Role, P), head(K, Role, instruction, W), relative_word(W),
                                    in_or_after(K2, R2, P), K2 != K.
+% ... or one that is its own antecedent, said first in the argument (language.lp own_antecedent/1: "follow [whoever] is
+% in the kitchen")
+relative_after(K, Role, K2, R2) :- arg_at(K, Role, P), head(K, Role, instruction, W), own_antecedent(W),
+                                   arg_at(K2, R2, P), K2 != K.
 % (in_or_after(K, Role, P): token P is said inside K's Role's words, not first, or right after them)
 in_or_after(K, Role, P) :- parser_span(K, Role, A, B), said(P, 1, _), A < P, P <= B.
 rel_ante(K, F, S, K2) :- pron(K, F, S, _), fills(K, F, S, Role), relative_after(K, Role, K2, _),
@@ -786,12 +799,17 @@ cand(K, F, S, E) :- placed_by(K, F, S, P), best_fit(P, K, F, S, M), fit(P, K, F,
 cand(K, F, S, E) :- ok_cand(K, F, S, E), not placed_by(K, F, S, _).
 n_cand(K, F, S, N) :- ok_cand(K, F, S, _), N = #count { E : cand(K, F, S, E) }.
 val(K, F, S, E) :- cand(K, F, S, E), n_cand(K, F, S, 1).
-ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1, not one_to_do(K, F, S), not asked_which(K, F, S).
+ambiguous(K, F, S) :- n_cand(K, F, S, N), N > 1, not one_to_do(K, F, S), not asked_which(K, F, S),
+                      not person_somewhere(K, F, S).
+% ... but any one will do of the people an indefinite word names there ("bring the mug to anyone in the kitchen", Alice
+% and Bob in it): the first by name, where it asked "Which anyone do you mean: ...?"
+val(K, F, S, E) :- person_somewhere(K, F, S), n_cand(K, F, S, N), N > 1, E = #min { E2 : cand(K, F, S, E2) }.
 % ... unless the task is already done for all of them but one ("close the door", the bathroom door closed, the
 % bedroom door open): that one (report.lp says so).  The task is tried with each in the slot and the other slots
 % as the words fix them (pick/3, no task: the values the world infers from this slot's are left out, so that
 % no choice waits on itself)
-several(K, F, S) :- n_cand(K, F, S, N), N > 1, not universal(K, F, S), option(world_context).
+several(K, F, S) :- n_cand(K, F, S, N), N > 1, not universal(K, F, S), option(world_context),
+                    not person_somewhere(K, F, S).
 fixed_value(K, F, S, V) :- val(K, F, S, V), n_cand(K, F, S, 1).
 fixed_value(K, F, S, V) :- lit_value(K, F, S, V).
 fixed_value(K, F, S, V) :- lu_value(K, F, S, V).
@@ -889,6 +907,7 @@ class_said(K, F, S, C) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngr
                           class_word(W, C).
 class_said(K, F, S, C) :- lexical(K, F, S), not best_match(K, F, S, _), slot_ngram(K, F, S, W, 1, 1),
                           any_word(W), slot_ok(F, S, C).
+class_said(K, F, S, person) :- person_somewhere(K, F, S), lexical(K, F, S), not best_match(K, F, S, _).
 cand0(K, F, S, E) :- class_said(K, F, S, C), isa(E, C), not isa(E, speaker), not isa(E, robot).
 % of every one the slot may mean (every_pool/4: those that fit, or with an exclusion those below), the ones the
 % other words and the world fit best

@@ -72,8 +72,8 @@ def test_a_malformed_line_says_what_is_wrong(line, says):
     assert says in str(err.value)
 
 
-def test_files_are_read_in_order_without_comments_and_an_error_names_file_and_line(tmp_path: Path):
-    (tmp_path / "b.txt").write_text("{Closure: open} [Containing_object: the fridge]\n")
+def test_files_are_read_in_order_without_comments_or_a_bom_and_an_error_names_file_and_line(tmp_path: Path):
+    (tmp_path / "b.txt").write_text("\ufeff{Closure: open} [Containing_object: the fridge]\n", encoding="utf-8")
     (tmp_path / "a.txt").write_text("# comment\n\n{Motion: go} [Goal: to the kitchen]\n")
     (tmp_path / "notes.md").write_text("{Closure: open} [Containing_object: the door]\n")  # not an example file
     assert [(c.id, c.sentence) for c in read_examples(tmp_path)] == [

@@ -74,7 +74,7 @@ def _read(files: tuple[tuple[str, int], ...]) -> tuple[Command, ...]:
     for name, _ in files:
         path = Path(name)
         try:
-            lines = path.read_text(encoding="utf-8").splitlines()
+            lines = path.read_text(encoding="utf-8-sig").splitlines()  # a BOM is no word
         except (OSError, UnicodeDecodeError) as err:
             raise ConfigError(f"{path}: cannot read: {err}") from None
         for n, line in enumerate(lines, 1):

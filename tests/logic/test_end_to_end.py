@@ -1932,3 +1932,37 @@ def test_of_several_questions_the_thing_s_is_asked_first(parser, house, text, qu
     """report.lp ask_rank/3."""
     out = solve(parser.parse(text), house)
     assert out.question is not None and out.question.text == question
+
+
+@pytest.mark.parametrize("text, person", [
+    ("bring the mug to anyone in the kitchen", "alice"),
+    ("give the remote to someone in the dining room", "bob"),
+    ("bring the mug to somebody at the dining table", "bob"),
+    # "whoever" starts a clause saying who, and is its own antecedent
+    ("bring the book to whoever is in the kitchen", "alice"),
+    ("follow whoever is in the kitchen", "alice"),
+])
+def test_an_indefinite_person_said_with_a_place_is_a_person_there(parser, house, text, person):
+    """world.lp person_somewhere/3: each had asked who ("Who should I bring the mug to?"), the words naming nobody,
+    or said "There is no whoever in this world."; the clause of "whoever" gets no answer (report.lp
+    relative_clause/1)."""
+    out = solve(parser.parse(text), house)
+    assert out.status == "planned", (out.question, out.explanation)
+    assert acts(out)[-1][-1] == person and out.answer is None
+
+
+def test_any_one_of_the_people_there_will_do(parser, tmp_path):
+    """Of two people in the kitchen, "anyone in the kitchen" is one of them, where it asked "Which anyone do you mean:
+    Alice in the kitchen or Bob in the kitchen?"; "a person in the kitchen" still asks which."""
+    path = tmp_path / "two.ttl"
+    path.write_text(config.default_world().read_text() + "w:bob tcar:inRoom w:kitchen .\n")
+    world = load_world(path)
+    out = solve(parser.parse("bring the mug to anyone in the kitchen"), world)
+    assert out.status == "planned" and acts(out)[-1] == ("hand", "mug", "alice")
+    out = solve(parser.parse("bring the mug to a person in the kitchen"), world)
+    assert out.status == "needs_input" and out.question.text.startswith("Which person do you mean")
+
+
+def test_an_indefinite_person_with_no_place_is_still_asked_about(parser, house):
+    out = solve(parser.parse("take the mug to someone"), house)
+    assert out.status == "needs_input" and out.question.text == "Who should I take the mug to?"
