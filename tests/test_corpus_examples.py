@@ -44,7 +44,8 @@ def test_an_argument_belongs_to_the_last_task_said_before_it_or_to_the_one_it_na
     c = parse_example("[Agent: you] {Taking: take} [Theme: the book] and {Placing: put} [Theme: it] "
                       "[Goal: on the shelf] [Source@1: from the table]")
     assert _roles(c) == [
-        ("Taking", "take", [("Agent", "you", "you"), ("Theme", "the book", "book"), ("Source", "from the table", "table")]),
+        ("Taking", "take", [("Agent", "you", "you"), ("Theme", "the book", "book"),
+                            ("Source", "from the table", "table")]),
         ("Placing", "put", [("Theme", "it", "it"), ("Goal", "on the shelf", "shelf")])]
 
 
@@ -183,7 +184,8 @@ def test_a_new_task_type_is_recognised_in_english_from_files_alone(tmp_path: Pat
     (home / "frames" / "examples").mkdir(exist_ok=True)
     (home / "frames" / "examples" / "cleaning.txt").write_text(CLEANING_EXAMPLES)
     trained = _run(home, cache, "train", "--quiet")
-    assert trained.returncode == 0 and "trained on 664 commands" in trained.stdout, trained.stderr
+    assert trained.returncode == 0, trained.stderr
+    assert "trained on 664 commands (8 of them examples of frames/examples)" in trained.stdout
 
     out = _solve(home, cache, "please wipe the coffee table")  # neither the words nor the table of any example
     assert out["status"] == "planned" and [t["frame"] for t in out["tasks"]] == ["Cleaning"]

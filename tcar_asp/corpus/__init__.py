@@ -5,5 +5,5 @@ from .model import Command, Dependency, Entity, Frame, FrameElement, Grounding, 
 from .examples import read_examples, training_corpus
 from .store import load_corpus
 
-__all__ = ["Command", "Dependency", "Entity", "Frame", "FrameElement", "Grounding", "Token", "load_corpus", "read_examples",
-           "training_corpus"]
+__all__ = ["Command", "Dependency", "Entity", "Frame", "FrameElement", "Grounding", "Token", "load_corpus",
+           "read_examples", "training_corpus"]

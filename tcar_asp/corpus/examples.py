@@ -28,7 +28,7 @@ from ..errors import ConfigError
 from .model import Command, Dependency, Frame, FrameElement, Token
 from .store import load_corpus
 
-#: ``{`` or ``[``, a label (a frame's or a role's name, a role's optionally ``@`` a task's number), a colon
+#: what follows ``{`` or ``[``: a label (a frame's or a role's name, a role's optionally ``@`` a task's number), a colon
 _OPENING = re.compile(r"\s*([A-Za-z][\w-]*)(?:@(\d+))?\s*:")
 _CLOSING = {"{": "}", "[": "]"}
 GROUP = "examples"

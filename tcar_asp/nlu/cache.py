@@ -54,10 +54,13 @@ def _read(path: Path):
 
 def _train(key: str, progress: bool):
     from ..corpus import training_corpus
+    from ..corpus.examples import GROUP
     from .parser import Parser
 
-    parser = Parser.train(training_corpus(), progress=progress)
+    commands = training_corpus()
+    parser = Parser.train(commands, progress=progress)
     parser.info["key"] = key
+    parser.info["examples"] = sum(c.group == GROUP for c in commands)
     return parser
 
 

@@ -26,7 +26,9 @@ def cmd_train(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     parser = train_and_save(progress=not args.quiet)
     c = parser.info.get("c", {})
-    print(f"trained on {parser.info.get('commands')} commands in {time.perf_counter() - t0:.1f} s "
+    examples = parser.info.get("examples")
+    of_them = f" ({examples} of them examples of frames/examples)" if examples else ""
+    print(f"trained on {parser.info.get('commands')} commands{of_them} in {time.perf_counter() - t0:.1f} s "
           f"(c1/c2: {', '.join(f'{k} {v[0]:g}/{v[1]:g}' for k, v in c.items())}); saved {model_path()}")
     return 0
 
