@@ -51,7 +51,7 @@ from .tagging import (DEFAULT_C, GRID, OUTSIDE, Tagger, fit_crf, from_iob, span_
                       tune_crf_folds, untuned_folds)
 from .unasked import drop_unasked
 from .unattended import mark_unattended
-from .unclaimed import claim_unclaimed
+from .unclaimed import claim_clauses, claim_unclaimed
 from .unknown_verbs import lemma_index
 
 #: Alternatives below this probability are not worth offering to the logic program.
@@ -311,6 +311,15 @@ class Parser:
         rescored = _normalize({f: math.exp(v - top) for f, v in scores.items()})
         return {**dist, **{f: mass * q for f, q in rescored.items()}}
 
+    def _role_of(self, doc, s: int, e: int, task: Task) -> tuple[str, float] | None:
+        """The role classifier's best role of the span ``s:e`` for the task's frame (None where it allows none)."""
+        allowed = self.roles.get(task.frame)
+        if not allowed:
+            return None
+        dist = self.role_classifier.distribution(F.role_features(doc, F.token_features(doc), s, e,
+                                                                 (task.lu_start, task.lu_end), task.frame), allowed)
+        return max(dist.items(), key=lambda kv: kv[1]) if dist else None
+
     def _argument_fit(self, doc, base, lu: tuple[int, int], name: str,
                       predicates: Sequence[tuple[int, int]]) -> tuple[float, float]:
         """Log-probability of the extractor's best labelling under frame ``name``, and of its spans having its roles."""
@@ -430,6 +439,7 @@ class Parser:
         parsed = read_possession(parsed, doc, catalogue.possession(), make, catalogue.condition_words())
         types = functools.cache(lambda: self.element_spans(doc))  # the argument-type predictor, run at most once
         parsed = claim_unclaimed(parsed, doc, self.roles, types, make)
+        parsed = claim_clauses(parsed, doc, functools.partial(self._role_of, doc), make)
         parsed = join_partitives(parsed, doc)
         parsed = drop_stranded(parsed, doc, make)
         parsed = drop_addressee(parsed, doc, catalogue.addressees(), make)

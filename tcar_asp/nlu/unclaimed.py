@@ -1,4 +1,5 @@
-"""Words after a task's verb that no argument took, given the role the argument-type predictor reads in them.
+"""Words after a task's verb that no argument took, given the role the argument-type predictor reads in them, and
+a clause a preposition of the verb takes, of the role the role classifier reads in it (:func:`claim_clauses`).
 
 The argument extractor tags each frame instance's elements; now and then it
 tags none of the words that follow the verb although they are plainly one
@@ -69,3 +70,55 @@ _CONTENT = F.NOMINAL | {"VERB", "ADJ", "ADV"}
 
 def _loose_content(doc, region: tuple[int, int], taken: list[tuple[int, int]]) -> bool:
     return any(doc[i].pos_ in _CONTENT and not any(s <= i < e for s, e in taken) for i in range(*region))
+
+
+#: spaCy's tags of a wh-word that stands for what its clause is about ("whoever", "whatever")
+_WH = frozenset({"WP", "WDT"})
+#: spaCy's labels of a preposition hung on a verb, and of a clause a preposition takes
+_VERB_PREPOSITION = frozenset({"prep", "dative"})
+_CLAUSE_OBJECT = "pcomp"
+
+
+def claim_clauses(parsed: ParsedInstruction, doc,
+                  role_of: Callable[[int, int, Task], tuple[str, float] | None],
+                  argument: Callable[[int, int, str, float], Argument]) -> ParsedInstruction:
+    """Each task given a clause its verb's preposition takes, said of a wh-word and headed by another task's verb,
+    with the preposition ("give the remote [to whoever is in the kitchen]", "go [to whoever is in the dining room]").
+
+    The tagger makes the clause's copula a task (Being_located, "whoever" its Theme), and the extractor, which
+    HuRIC taught no such clause (none of its commands has one), gave the verb's task none of its words: the robot
+    gave the remote to the speaker and answered where Alice is, and "go" asked where.  ``role_of`` gives the span's
+    role for the task's frame (the role classifier's best), and the argument is added where the task has no
+    argument of that role and none holding the preposition; the rules read the wh-word (rules/language.lp
+    ``own_antecedent/1``).
+    """
+    verbs = {i for t in parsed.tasks for i in range(t.lu_start, t.lu_end) if t.lu_start >= 0}
+    tasks = []
+    for task in parsed.tasks:
+        added = []
+        for s, e in _clause_objects(doc, task, verbs):
+            if any(a.start <= s < a.end for a in task.arguments):
+                continue
+            found = role_of(s, e, task)
+            if found and found[0] not in {a.role for a in [*task.arguments, *added]}:
+                added.append(argument(s, e, *found))
+        tasks.append(dataclasses.replace(task, arguments=[*task.arguments, *added]) if added else task)
+    return dataclasses.replace(parsed, tasks=tasks)
+
+
+def _clause_objects(doc, task: Task, verbs: set[int]) -> list[tuple[int, int]]:
+    """(start, end) of each preposition of the task's verb with the clause it takes, of another task's verb and
+    said of a wh-word."""
+    if task.lu_start < 0:
+        return []
+    out = []
+    for i in range(task.lu_start, task.lu_end):
+        for prep in doc[i].children:
+            if prep.dep_ not in _VERB_PREPOSITION or prep.i < task.lu_end:
+                continue
+            for clause in prep.children:
+                if (clause.dep_ == _CLAUSE_OBJECT and clause.i in verbs
+                        and any(w.tag_ in _WH and w.dep_.startswith("nsubj") for w in clause.children)):
+                    out.append((prep.i, clause.right_edge.i + 1))
+    return out
+

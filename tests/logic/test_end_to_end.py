@@ -1941,6 +1941,9 @@ def test_of_several_questions_the_thing_s_is_asked_first(parser, house, text, qu
     # "whoever" starts a clause saying who, and is its own antecedent
     ("bring the book to whoever is in the kitchen", "alice"),
     ("follow whoever is in the kitchen", "alice"),
+    # ... also where the extractor gave the task none of the clause's words (nlu/unclaimed.py claim_clauses)
+    ("give the remote to whoever is in the kitchen", "alice"),
+    ("go to whoever is in the dining room", "bob"),
 ])
 def test_an_indefinite_person_said_with_a_place_is_a_person_there(parser, house, text, person):
     """world.lp person_somewhere/3: each had asked who ("Who should I bring the mug to?"), the words naming nobody,
