@@ -458,11 +458,11 @@ vague(K, F, S) :- main_head(K, F, S, W), names_nothing(W), not literal(F, S, _),
 % ... but not an indefinite word for a person with words naming a place, in a task to do ("bring the mug to anyone in
 % the kitchen", "give it to someone at the dining table"): a person there, as "a person in the kitchen" is
 % (class_said/4), where it asked "Who should I bring the mug to?"
-person_somewhere(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), query_kind(W, person), slot_ok(F, S, person),
-                             frame_kind(F, action), slot_ngram(K, F, S, G, _, 0), label(H, G), place(H).
+person_indefinite(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), query_kind(W, person),
+                              slot_ok(F, S, person), frame_kind(F, action).
+person_somewhere(K, F, S) :- person_indefinite(K, F, S), slot_ngram(K, F, S, G, _, 0), label(H, G), place(H).
 % ... or with a relative clause saying so ("follow whoever is in the kitchen": clause_place/5)
-person_somewhere(K, F, S) :- main_head(K, F, S, W), indefinite_word(W), query_kind(W, person), slot_ok(F, S, person),
-                             frame_kind(F, action), fills(K, F, S, Role), relative_after(_, _, K, Role).
+person_somewhere(K, F, S) :- person_indefinite(K, F, S), fills(K, F, S, Role), relative_after(_, _, K, Role).
 % (a word saying only that it goes off, as all the words of a slot of where it goes: "put the mug away", not "move
 % away from the oven", nor "go away", away from the speaker: speaker_slot/3)
 vague(K, F, S) :- slot_words(K, F, S, W), off_word(W), not literal(F, S, _), not fixed_slot(K, F, S),

@@ -109,16 +109,20 @@ def _home(tmp_path: Path) -> Path:
     return home
 
 
+def _env(home: Path, cache: Path) -> dict[str, str]:
+    return {**os.environ, "TCAR_ASP_HOME": str(home), "TCAR_ASP_CACHE": str(cache),
+            "TCAR_ASP_USER_RULES": str(home / "no-user-rules")}
+
+
 def _run(home: Path, cache: Path, *args: str, stdin: str = ""):
-    env = {**os.environ, "TCAR_ASP_HOME": str(home), "TCAR_ASP_CACHE": str(cache),
-           "TCAR_ASP_USER_RULES": str(home / "no-user-rules")}
-    return subprocess.run([*CLI, *args], input=stdin, capture_output=True, text=True, env=env, timeout=600)
+    return subprocess.run([*CLI, *args], input=stdin, capture_output=True, text=True, env=_env(home, cache),
+                          timeout=600)
 
 
 def _model_key(home: Path, cache: Path) -> str:
-    env = {**os.environ, "TCAR_ASP_HOME": str(home), "TCAR_ASP_CACHE": str(cache)}
     code = "from tcar_asp.nlu.cache import model_key; print(model_key())"
-    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env).stdout.strip()
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env=_env(home, cache)).stdout.strip()
 
 
 def test_an_example_file_retrains_the_parser_and_a_bad_one_is_one_line(tmp_path: Path):

@@ -94,9 +94,9 @@ def parse_example(line: str, example_id: str = "example") -> Command:
         if m.frame and m.label not in frames_known:
             raise ValueError(f"{{{m.label}: ...}}: {m.label} is not a frame of frames/catalogue.toml")
     from ..nlu.features import semantic_head
-    from ..nlu.pipeline import docs_from_words, load_spacy
+    from ..nlu.pipeline import docs_from_words, tokenize
 
-    tokens = [t for t in load_spacy().tokenizer(plain) if not t.is_space]
+    tokens = tokenize(plain)
     if not tokens:
         raise ValueError("no words")
     spans = [_token_span(tokens, m, plain) for m in marks]

@@ -1,7 +1,7 @@
 """The trained parser on disk, keyed by everything it was derived from.
 
-The key hashes the corpus bytes, the hand-written examples' (``frames/examples``), the source of every ``tcar_asp/nlu`` module,
-the frame catalogue and the spaCy pipeline's name and version, so editing any
+The key hashes the corpus bytes, the hand-written examples' (``frames/examples``),
+the source of every ``tcar_asp/nlu`` module, the frame catalogue and the spaCy pipeline's name and version, so editing any
 of them retrains instead of loading a stale model.  Files are written
 atomically and a lock file keeps two processes from training at once.
 """

@@ -316,9 +316,8 @@ class Parser:
         allowed = self.roles.get(task.frame)
         if not allowed:
             return None
-        dist = self.role_classifier.distribution(F.role_features(doc, F.token_features(doc), s, e,
-                                                                 (task.lu_start, task.lu_end), task.frame), allowed)
-        return max(dist.items(), key=lambda kv: kv[1]) if dist else None
+        return self.role_classifier.best(F.role_features(doc, F.token_features(doc), s, e,
+                                                         (task.lu_start, task.lu_end), task.frame), allowed)
 
     def _argument_fit(self, doc, base, lu: tuple[int, int], name: str,
                       predicates: Sequence[tuple[int, int]]) -> tuple[float, float]:

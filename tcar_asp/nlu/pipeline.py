@@ -113,9 +113,15 @@ def doc_from_spaced(words: Sequence[str], spaces: Sequence[bool]):
     return load_spacy()(_doc(words, spaces))
 
 
+def tokenize(text: str) -> list:
+    """spaCy's tokens of raw text, whitespace dropped: the words of an instruction, and of a hand-written example
+    (corpus/examples.py), which must be tokenized alike."""
+    return [t for t in load_spacy().tokenizer(text) if not t.is_space]
+
+
 def doc_from_text(text: str):
     """Tokenize raw text with spaCy and analyse it; returns (doc, original-case words)."""
-    tokens = [t for t in load_spacy().tokenizer(text) if not t.is_space]
+    tokens = tokenize(text)
     words = [t.text for t in tokens]
     if not words:
         return None, []

@@ -87,7 +87,7 @@ def claim_clauses(parsed: ParsedInstruction, doc,
 
     The tagger makes the clause's copula a task (Being_located, "whoever" its Theme), and the extractor, which
     HuRIC taught no such clause (none of its commands has one), gave the verb's task none of its words: the robot
-    gave the remote to the speaker and answered where Alice is, and "go" asked where.  ``role_of`` gives the span's
+    gave the remote to the speaker and answered where Alice is, and "go" planned no move.  ``role_of`` gives the span's
     role for the task's frame (the role classifier's best), and the argument is added where the task has no
     argument of that role and none holding the preposition; the rules read the wh-word (rules/language.lp
     ``own_antecedent/1``).
@@ -121,4 +121,3 @@ def _clause_objects(doc, task: Task, verbs: set[int]) -> list[tuple[int, int]]:
                         and any(w.tag_ in _WH and w.dep_.startswith("nsubj") for w in clause.children)):
                     out.append((prep.i, clause.right_edge.i + 1))
     return out
-
